@@ -1,0 +1,3 @@
+from redopt.cli import main
+
+main()

@@ -1,0 +1,174 @@
+"""Command-line interface: load, call one library function, write.
+
+Exit codes: 0 success; 2 bad input (files, fields, values, options);
+3 the plan is infeasible, singular, or fails its independent check;
+1 an unexpected internal error (run with --debug for the traceback).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from redopt import __version__
+from redopt.errors import InputError, PlanFailure, RedoptError
+
+app = typer.Typer(
+    name="redopt",
+    help="Optimal redundancy control of robot manipulators: minimum-time planning "
+    "along Cartesian paths (PGV, WPV, ACC + TOPP-RA).",
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+)
+console = Console()
+error_console = Console(stderr=True)
+_state = {"debug": False}
+
+
+def _version(value: bool) -> None:
+    if value:
+        console.print(f"redopt {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(
+    version: Annotated[
+        bool, typer.Option("--version", callback=_version, is_eager=True, help="Print version.")
+    ] = False,
+    debug: Annotated[bool, typer.Option("--debug", help="Show tracebacks of errors.")] = False,
+) -> None:
+    _state["debug"] = debug
+
+
+def _fail(exc: Exception) -> None:
+    """Print an error as one paragraph and exit with its code."""
+    if _state["debug"]:
+        raise exc
+    if isinstance(exc, RedoptError):
+        error_console.print(f"[bold red]error:[/] {exc}", highlight=False, soft_wrap=True)
+        raise typer.Exit(exc.exit_code)
+    error_console.print(
+        f"[bold red]internal error:[/] {type(exc).__name__}: {exc}. "
+        "Run again with --debug for the traceback, and report it.",
+        highlight=False,
+        soft_wrap=True,
+    )
+    raise typer.Exit(1)
+
+
+def _format(value: float | None, spec: str) -> str:
+    return "-" if value is None else format(value, spec)
+
+
+@app.command()
+def plan(
+    task: Annotated[Path, typer.Argument(help="Task file (YAML).")],
+    method: Annotated[
+        str | None, typer.Option("--method", "-m", help="Scheme: pgv, wpv or acc.")
+    ] = None,
+    set_: Annotated[
+        list[str] | None,
+        typer.Option("--set", "-s", help="Override a task field: KEY=VALUE, e.g. planner.delta=0."),
+    ] = None,
+    out: Annotated[
+        Path | None,
+        typer.Option("--out", "-o", help="Result folder [default: <task output>/<method>]."),
+    ] = None,
+) -> None:
+    """Plan the minimum-time motion along the task's Cartesian path."""
+    from redopt.config import load_task
+    from redopt.output import write_plan
+    from redopt.planner import plan as make_plan
+    from redopt.results import PlanStatus
+
+    try:
+        task_file, problem = load_task(task, set_ or [], method)
+        unused = _unused_overrides(problem.method, set_ or [])
+        if unused:
+            error_console.print(
+                f"note: {', '.join(unused)} set on the command line but not used by "
+                f"{problem.method}.",
+                highlight=False,
+            )
+        with console.status(f"planning {problem.name} with {problem.method} ..."):
+            result = make_plan(problem)
+        folder = out if out is not None else task_file.output_folder() / problem.method
+        write_plan(folder, problem, result, task)
+    except Exception as exc:  # noqa: BLE001 - every error is reported, never a traceback
+        _fail(exc)
+        return
+
+    check = result.check
+    table = Table(title=f"{problem.name}: {problem.robot.name}, {problem.method}")
+    table.add_column("figure")
+    table.add_column("value", justify="right")
+    rows = [
+        ("status", str(result.status)),
+        ("minimum time t_f [s]", _format(result.duration_s, ".4f")),
+        ("step 1 wall time [s]", f"{result.step1_wall_s:.3f}"),
+        ("step 2 wall time [s]", f"{result.step2_wall_s:.3f}"),
+        ("max |tau_i| / tau_i,max", _format(check and check.max_torque_ratio, ".4f")),
+        ("max |qd_i| / qd_i,max", _format(check and check.max_velocity_ratio, ".4f")),
+        ("max path error [m]", _format(check and check.max_path_error_m, ".2e")),
+    ]
+    for row in rows:
+        table.add_row(*row)
+    console.print(table)
+    console.print(f"results in {folder}")
+    if result.status is not PlanStatus.OK:
+        _fail(PlanFailure(result.message))
+
+
+def _unused_overrides(method: str, overrides: list[str]) -> list[str]:
+    """Planner parameters set with --set that the chosen method ignores."""
+    from redopt.config.task import METHOD_FIELDS
+
+    shared = {"method", "ds", "min_singular_value"}
+    unused = []
+    for text in overrides:
+        key = text.partition("=")[0].strip()
+        section, _, name = key.partition(".")
+        if section == "planner" and name not in shared and name not in METHOD_FIELDS[method]:
+            unused.append(key)
+    return unused
+
+
+@app.command()
+def validate(
+    file: Annotated[Path, typer.Argument(help="Task or robot file (YAML).")],
+) -> None:
+    """Check a task or robot file against its schema, and its robot and start point."""
+    from redopt.config import load_robot, load_task
+    from redopt.config.loader import read_yaml
+
+    try:
+        if "kinematics" in read_yaml(file):
+            robot = load_robot(file)
+            console.print(
+                f"{file}: valid robot file: {robot.name}, {robot.n} active joints, "
+                f"task {robot.task} (m = {robot.m})."
+            )
+        else:
+            _, problem = load_task(file)
+            console.print(
+                f"{file}: valid task file: {problem.name} on {problem.robot.name} "
+                f"(n = {problem.robot.n}, m = {problem.robot.m}), method {problem.method}."
+            )
+    except Exception as exc:  # noqa: BLE001
+        _fail(exc)
+
+
+def main() -> None:
+    """Console-script entry point."""
+    try:
+        app()
+    except InputError as exc:  # raised by a callback before a command ran
+        error_console.print(f"[bold red]error:[/] {exc}")
+        sys.exit(exc.exit_code)

@@ -1,0 +1,86 @@
+"""Shared pieces of the file schemas: strict models, numbers as expressions.
+
+Numbers in robot and task files may be written as plain numbers or as short
+arithmetic expressions in strings, so that the thesis's tables can be typed in
+as printed: ``"pi/4"``, ``"3*pi/8"``, ``"(1 + sqrt(2))/2"``. Only numbers,
+``pi``, ``e``, ``sqrt``, ``sin``, ``cos``, ``tan``, ``+ - * / **`` and
+parentheses are allowed.
+"""
+
+from __future__ import annotations
+
+import ast
+import math
+import operator
+from typing import Annotated, Any
+
+from pydantic import BaseModel, BeforeValidator, ConfigDict
+
+_CONSTANTS = {"pi": math.pi, "e": math.e}
+_FUNCTIONS = {"sqrt": math.sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan}
+_BINARY = {
+    ast.Add: operator.add,
+    ast.Sub: operator.sub,
+    ast.Mult: operator.mul,
+    ast.Div: operator.truediv,
+    ast.Pow: operator.pow,
+}
+_UNARY = {ast.UAdd: operator.pos, ast.USub: operator.neg}
+
+
+def evaluate_expression(text: str) -> float:
+    """Value of an arithmetic expression such as ``"3*pi/8"``.
+
+    Raises:
+        ValueError: The text is not such an expression.
+    """
+
+    def visit(node: ast.AST) -> float:
+        if isinstance(node, ast.Expression):
+            return visit(node.body)
+        if isinstance(node, ast.Constant) and isinstance(node.value, int | float):
+            return float(node.value)
+        if isinstance(node, ast.Name) and node.id in _CONSTANTS:
+            return _CONSTANTS[node.id]
+        if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
+            return _BINARY[type(node.op)](visit(node.left), visit(node.right))
+        if isinstance(node, ast.UnaryOp) and type(node.op) in _UNARY:
+            return _UNARY[type(node.op)](visit(node.operand))
+        if (
+            isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Name)
+            and node.func.id in _FUNCTIONS
+            and len(node.args) == 1
+            and not node.keywords
+        ):
+            return _FUNCTIONS[node.func.id](visit(node.args[0]))
+        raise ValueError("not an arithmetic expression")
+
+    try:
+        value = visit(ast.parse(text.strip(), mode="eval"))
+    except (SyntaxError, ValueError, ZeroDivisionError, OverflowError) as exc:
+        raise ValueError(
+            f"{text!r} is not a number or an arithmetic expression of numbers, pi, e, "
+            "sqrt, sin, cos, tan"
+        ) from exc
+    if not math.isfinite(value):
+        raise ValueError(f"{text!r} is not a finite number")
+    return value
+
+
+def _number(value: Any) -> Any:
+    if isinstance(value, bool):
+        raise ValueError("expected a number, got a boolean")
+    if isinstance(value, str):
+        return evaluate_expression(value)
+    return value
+
+
+#: A float that may be written as an expression string.
+Number = Annotated[float, BeforeValidator(_number)]
+
+
+class StrictModel(BaseModel):
+    """Base of every file schema: unknown fields are errors, values are checked."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)

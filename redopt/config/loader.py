@@ -1,0 +1,307 @@
+"""Load robot and task files, apply ``--set`` overrides, build plain problems.
+
+Every way a file can be wrong ends here as an :class:`InputError` whose
+message names the file, the field, the value and what is expected.
+"""
+
+from __future__ import annotations
+
+import copy
+import csv
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ValidationError
+
+from redopt.config.robot import RobotFile
+from redopt.config.task import METHOD_FIELDS, CircleSpec, EllipseSpec, LineSpec, TaskFile
+from redopt.errors import InputError
+from redopt.model import Robot, build_robot
+from redopt.paths import CartesianPath, Circle, Ellipse, Line, SplinePath
+from redopt.planner import PlanningProblem
+from redopt.redundancy import SCHEMES
+from redopt.timing import ToppSettings
+
+
+def shipped_robots() -> dict[str, Path]:
+    """Robot files that ship with redopt, by name."""
+    folder = resources.files("redopt.shipped_robots")
+    return {
+        Path(entry.name).stem: Path(str(entry))
+        for entry in folder.iterdir()
+        if entry.name.endswith(".yaml")
+    }
+
+
+def read_yaml(path: Path) -> dict[str, Any]:
+    """A YAML mapping from ``path``, or an InputError naming the problem and the line."""
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such file.") from None
+    except OSError as exc:
+        raise InputError(f"{path}: cannot be read ({exc.strerror}).") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        where = ""
+        mark = getattr(exc, "problem_mark", None)
+        if mark is not None:
+            where = f" at line {mark.line + 1}, column {mark.column + 1}"
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise InputError(f"{path}: malformed YAML{where}: {problem}.") from None
+    if not isinstance(data, dict):
+        raise InputError(
+            f"{path}: expected a YAML mapping of fields at the top level, "
+            f"got {type(data).__name__}."
+        )
+    return data
+
+
+def _describe(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
+def validation_message(
+    path: Path, exc: ValidationError, overridden: set[str] | None = None
+) -> str:
+    """One paragraph listing each invalid field of ``path`` with its value."""
+    parts = []
+    for error in exc.errors(include_url=False):
+        location = ".".join(str(item) for item in error["loc"]) or "(top level)"
+        message = error["msg"].removeprefix("Value error, ")
+        if error["type"] == "extra_forbidden":
+            message = "unknown field (check its spelling and the schema in docs/)"
+        if error["type"] == "missing":
+            parts.append(f"field '{location}' is missing: it is required")
+            continue
+        source = ""
+        if overridden and any(
+            location == key or location.startswith(key + ".") for key in overridden
+        ):
+            source = " (set on the command line)"
+        parts.append(f"field '{location}' = {_describe(error['input'])}{source}: {message}")
+    return f"{path}: " + "; ".join(parts) + "."
+
+
+def validate(model: type[BaseModel], data: dict[str, Any], path: Path, overridden=None):
+    """``model`` validated from ``data``, or an InputError naming the fields."""
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        raise InputError(validation_message(path, exc, overridden)) from None
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """``key.sub=value`` into its dotted key and YAML-parsed value."""
+    key, sep, raw = text.partition("=")
+    key = key.strip()
+    if not sep or not key:
+        raise InputError(f"--set {text!r}: expected KEY=VALUE, e.g. --set planner.delta=0.005.")
+    try:
+        value = yaml.safe_load(raw) if raw.strip() else None
+    except yaml.YAMLError:
+        raise InputError(f"--set {text!r}: the value {raw!r} is not valid YAML.") from None
+    return key, value
+
+
+def apply_overrides(data: dict[str, Any], overrides: list[str]) -> tuple[dict[str, Any], set[str]]:
+    """A copy of ``data`` with each ``key.sub=value`` set, and the keys set."""
+    result = copy.deepcopy(data)
+    keys = set()
+    for text in overrides:
+        key, value = parse_override(text)
+        node = result
+        parts = key.split(".")
+        for part in parts[:-1]:
+            child = node.get(part)
+            if child is None:
+                child = node[part] = {}
+            if not isinstance(child, dict):
+                raise InputError(f"--set {text!r}: '{part}' is not a section with fields.")
+            node = child
+        node[parts[-1]] = value
+        keys.add(key)
+    return result, keys
+
+
+def resolve_robot_reference(reference: str, task_path: Path) -> Path:
+    """The robot file a task names: a path relative to the task, or a shipped name."""
+    candidate = (task_path.parent / reference).resolve()
+    if candidate.is_file():
+        return candidate
+    shipped = shipped_robots()
+    if reference in shipped:
+        return shipped[reference]
+    raise InputError(
+        f"{task_path}: field 'robot' = {reference!r}: no such robot file (looked for "
+        f"{candidate}) and no shipped robot of that name; shipped robots are "
+        f"{', '.join(sorted(shipped))}."
+    )
+
+
+def load_robot_file(path: Path) -> RobotFile:
+    """Validated robot file."""
+    return validate(RobotFile, read_yaml(path), path)
+
+
+def load_robot(path: Path) -> Robot:
+    """Robot built from a robot file."""
+    spec = load_robot_file(path)
+    description = spec.to_description(path)
+    if description.urdf is not None and not description.urdf.is_file():
+        raise InputError(
+            f"{path}: field 'kinematics.urdf.file' = {spec.kinematics.urdf.file!r}: no such "
+            f"file (looked for {description.urdf})."
+        )
+    try:
+        return build_robot(description)
+    except ValueError as exc:
+        raise InputError(f"{path}: the model cannot be built: {exc}.") from None
+
+
+def build_path(spec, task_path: Path) -> CartesianPath:
+    """Plain path object from a validated path spec."""
+    if isinstance(spec, LineSpec):
+        return Line(np.array(spec.start, float), spec.end_point())
+    if isinstance(spec, CircleSpec):
+        return Circle(
+            np.array(spec.centre, float), spec.radius, np.array(spec.axes, float),
+            spec.start_angle, spec.sweep,
+        )
+    if isinstance(spec, EllipseSpec):
+        return Ellipse(
+            np.array(spec.centre, float), spec.semi_axes, np.array(spec.axes, float),
+            spec.start_angle, spec.sweep,
+        )
+    if spec.points is not None:
+        points = np.array(spec.points, float)
+    else:
+        points = _read_points_csv(task_path.parent / spec.csv, task_path)
+    try:
+        return SplinePath(points)
+    except ValueError as exc:
+        raise InputError(f"{task_path}: field 'path': {exc}.") from None
+
+
+def _read_points_csv(path: Path, task_path: Path) -> np.ndarray:
+    if not path.is_file():
+        raise InputError(f"{task_path}: field 'path.csv': no such file {path}.")
+    rows = []
+    with path.open(newline="") as handle:
+        for number, row in enumerate(csv.reader(handle), start=1):
+            if not row or row[0].lstrip().startswith("#"):
+                continue
+            try:
+                rows.append([float(cell) for cell in row])
+            except ValueError:
+                if rows:  # only the first row may be a header
+                    raise InputError(
+                        f"{path}: line {number} is not a row of numbers: {row!r}."
+                    ) from None
+    if len(rows) < 2 or len({len(r) for r in rows}) != 1:
+        raise InputError(f"{path}: expected at least two rows of equal length (x, y[, z]).")
+    return np.array(rows)
+
+
+def scheme_params(planner, method: str, n: int, m: int, task_path: Path):
+    """Parameters of ``method`` from the planner section, sized to the robot."""
+
+    def diagonal(name: str, size: int) -> np.ndarray:
+        value = getattr(planner, name)
+        vector = np.full(size, float(value)) if np.isscalar(value) else np.array(value, float)
+        if vector.shape != (size,):
+            raise InputError(
+                f"{task_path}: field 'planner.{name}' = {value!r}: expected a number or "
+                f"{size} numbers (one per {'joint' if size == n else 'task coordinate'})."
+            )
+        return vector
+
+    params_class = SCHEMES[method].Params
+    values: dict[str, Any] = {}
+    for name in METHOD_FIELDS[method]:
+        if name == "D":
+            values["damping"] = diagonal("D", n)
+        elif name in ("kp", "kd"):
+            values[name] = diagonal(name, m)
+        else:
+            values[name] = getattr(planner, name)
+    return params_class(**values)
+
+
+def load_task(
+    path: Path, overrides: list[str] | None = None, method: str | None = None
+) -> tuple[TaskFile, PlanningProblem]:
+    """Validated task file and its plain planning problem.
+
+    Args:
+        path: Task file.
+        overrides: ``key.sub=value`` strings, applied before validation.
+        method: Scheme overriding ``planner.method``.
+
+    Raises:
+        InputError: Anything in the task, its robot or the overrides is not acceptable.
+    """
+    path = Path(path)
+    data, overridden = apply_overrides(read_yaml(path), list(overrides or []))
+    if method is not None:
+        data.setdefault("planner", {})
+        if not isinstance(data["planner"], dict):
+            raise InputError(f"{path}: field 'planner' must be a section with fields.")
+        data["planner"]["method"] = method
+        overridden.add("planner.method")
+    task = validate(TaskFile, data, path, overridden)
+    robot = load_robot(resolve_robot_reference(task.robot, path))
+    cartesian_path = build_path(task.path, path)
+
+    q0 = np.array(task.q0, float)
+    if q0.shape != (robot.n,):
+        raise InputError(
+            f"{path}: field 'q0' has {q0.size} values but robot {robot.name!r} has "
+            f"{robot.n} active joints: give one angle [rad] per active joint."
+        )
+    if cartesian_path.dim != robot.m:
+        raise InputError(
+            f"{path}: field 'path' is {cartesian_path.dim}-dimensional but the task of robot "
+            f"{robot.name!r} ({robot.task}) has {robot.m} coordinates."
+        )
+    start, reached = cartesian_path.position(0.0), robot.forward_kinematics(q0)
+    gap = float(np.linalg.norm(start - reached))
+    if gap > task.start_tolerance_m:
+        raise InputError(
+            f"{path}: the path starts at x(0) = {np.round(start, 6).tolist()} m but q0 puts "
+            f"the end effector at f(q0) = {np.round(reached, 6).tolist()} m, {gap * 1e3:.3f} mm "
+            f"away; expected at most {task.start_tolerance_m * 1e3:g} mm (fields 'path' and "
+            "'q0', or 'start_tolerance_m')."
+        )
+
+    planner = task.planner
+    limits = task.limits
+    topp = ToppSettings(
+        gridpoints=task.topp.gridpoints,
+        torque=limits.torque,
+        velocity=limits.velocity,
+        torque_scale=limits.torque_scale,
+        velocity_scale=limits.velocity_scale,
+        sd_start=task.topp.sd_start,
+        sd_end=task.topp.sd_end,
+    )
+    problem = PlanningProblem(
+        name=task.name,
+        robot=robot,
+        path=cartesian_path,
+        q0=q0,
+        method=planner.method,
+        params=scheme_params(planner, planner.method, robot.n, robot.m, path),
+        ds=planner.ds,
+        topp=topp,
+        min_singular_value=planner.min_singular_value,
+        check_density=task.check.density,
+        limit_tolerance=task.check.limit_tolerance,
+        path_tolerance_m=task.check.path_tolerance_m,
+    )
+    return task, problem

@@ -1,0 +1,207 @@
+"""Schema of robot files (``robots/*.yaml``).
+
+A robot file gives the kinematics (a standard DH table, or a URDF file and an
+end-effector frame), the inertia of each link, the limits of each joint, the
+gravity vector, the kind of task coordinates, and the joints to freeze.
+
+DH convention: the transform from frame i-1 to frame i is
+``T_i = Rz(theta_i + offset) Tz(d) Tx(a) Rx(alpha)``; joint i turns about the
+z axis of frame i-1; link i's centre of mass and inertia are given in frame i
+(the frame at the link's far end). Units: m, rad, kg, kg m^2, rad/s, Nm.
+
+Example::
+
+    name: planar3r
+    kinematics:
+      dh:
+        - {a: 0.5, alpha: 0, d: 0}
+        - {a: 0.5, alpha: 0, d: 0}
+        - {a: 0.5, alpha: 0, d: 0}
+    links:
+      - rod: {length: 0.5, mass: 1.0}
+      - {mass: 1.0, com: [-0.25, 0, 0], inertia: {ixx: 0, iyy: 0.0208, izz: 0.0208}}
+      - rod: {length: 0.5, mass: 1.0}
+    joints:
+      - {position: [-pi, pi], velocity: 10, torque: 20}
+      - ...
+    gravity: [0, 0, -9.81]
+    task: position_xy
+    frozen: {}            # e.g. {6: 0.0}: joint 6 (1-based) held at 0 rad
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, PositiveFloat, model_validator
+
+from redopt.config.common import Number, StrictModel
+from redopt.model import DHRow, JointLimits, LinkInertia, RobotDescription
+
+
+class DHRowSpec(StrictModel):
+    """One standard DH row: a [m], alpha [rad], d [m], offset on theta [rad]."""
+
+    a: Number
+    alpha: Number
+    d: Number
+    offset: Number = 0.0
+
+
+class URDFSpec(StrictModel):
+    """A URDF file (relative to the robot file) and the end-effector frame."""
+
+    file: str
+    end_effector: str
+
+
+class KinematicsSpec(StrictModel):
+    """Kinematics: exactly one of ``dh`` and ``urdf``."""
+
+    dh: list[DHRowSpec] | None = Field(default=None, min_length=1)
+    urdf: URDFSpec | None = None
+
+    @model_validator(mode="after")
+    def _one_source(self) -> KinematicsSpec:
+        if (self.dh is None) == (self.urdf is None):
+            raise ValueError("give exactly one of 'dh' (a DH table) and 'urdf'")
+        return self
+
+
+class RodSpec(StrictModel):
+    """Uniform thin rod along the x axis of the DH frame: I = m l^2 / 12."""
+
+    length: PositiveFloat
+    mass: PositiveFloat
+
+
+class InertiaTensorSpec(StrictModel):
+    """Inertia tensor about the centre of mass [kg m^2]."""
+
+    ixx: Number = Field(ge=0)
+    iyy: Number = Field(ge=0)
+    izz: Number = Field(ge=0)
+    ixy: Number = 0.0
+    ixz: Number = 0.0
+    iyz: Number = 0.0
+
+    def matrix(self) -> np.ndarray:
+        return np.array(
+            [
+                [self.ixx, self.ixy, self.ixz],
+                [self.ixy, self.iyy, self.iyz],
+                [self.ixz, self.iyz, self.izz],
+            ]
+        )
+
+    @model_validator(mode="after")
+    def _physical(self) -> InertiaTensorSpec:
+        eigenvalues = np.linalg.eigvalsh(self.matrix())
+        tol = 1e-12 * max(1.0, float(np.max(np.abs(eigenvalues))))
+        if eigenvalues[0] < -tol:
+            raise ValueError("the inertia tensor is not positive semi-definite")
+        a, b, c = eigenvalues
+        if a + b < c - tol:
+            raise ValueError("the principal moments violate the triangle inequality")
+        return self
+
+
+class LinkSpec(StrictModel):
+    """Inertia of one link: a uniform ``rod``, or mass, com and inertia."""
+
+    rod: RodSpec | None = None
+    mass: PositiveFloat | None = None
+    com: list[Number] | None = Field(default=None, min_length=3, max_length=3)
+    inertia: InertiaTensorSpec | None = None
+
+    @model_validator(mode="after")
+    def _complete(self) -> LinkSpec:
+        explicit = (self.mass, self.com, self.inertia)
+        if self.rod is not None:
+            if any(value is not None for value in explicit):
+                raise ValueError("give either 'rod' or 'mass', 'com' and 'inertia', not both")
+        elif any(value is None for value in explicit):
+            raise ValueError("give 'rod: {length, mass}', or all of 'mass', 'com' and 'inertia'")
+        return self
+
+    def to_inertia(self) -> LinkInertia:
+        if self.rod is not None:
+            return LinkInertia.uniform_rod(self.rod.length, self.rod.mass)
+        return LinkInertia(self.mass, np.array(self.com, float), self.inertia.matrix())
+
+
+class JointSpec(StrictModel):
+    """Limits of one joint: position range [rad], velocity [rad/s], torque [Nm]."""
+
+    position: tuple[Number, Number] = (-np.pi, np.pi)
+    velocity: PositiveFloat
+    torque: PositiveFloat
+
+    @model_validator(mode="after")
+    def _ordered(self) -> JointSpec:
+        if not self.position[0] < self.position[1]:
+            raise ValueError(
+                f"position range {list(self.position)} is inverted or empty; "
+                "expected [lower, upper] with lower < upper"
+            )
+        return self
+
+
+class RobotFile(StrictModel):
+    """A robot file."""
+
+    name: str
+    description: str = ""
+    kinematics: KinematicsSpec
+    links: list[LinkSpec] | None = None
+    joints: list[JointSpec] = Field(min_length=1)
+    gravity: tuple[Number, Number, Number] = (0.0, 0.0, -9.81)
+    task: Literal["position_xy", "position"]
+    frozen: dict[int, Number] = Field(default_factory=dict)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> RobotFile:
+        n_joints = len(self.joints)
+        if self.kinematics.dh is not None:
+            if self.links is None:
+                raise ValueError("a DH robot needs 'links' (one inertia per DH row)")
+            if len(self.links) != len(self.kinematics.dh):
+                raise ValueError(
+                    f"{len(self.kinematics.dh)} DH rows but {len(self.links)} links"
+                )
+            if n_joints != len(self.kinematics.dh):
+                raise ValueError(f"{len(self.kinematics.dh)} DH rows but {n_joints} joints")
+        for joint in self.frozen:
+            if not 1 <= joint <= n_joints:
+                raise ValueError(f"frozen joint {joint} is not in 1..{n_joints}")
+        if len(self.frozen) >= n_joints:
+            raise ValueError("every joint is frozen; at least one must move")
+        return self
+
+    def to_description(self, source: Path) -> RobotDescription:
+        """Plain description, with file paths resolved against ``source``'s folder."""
+        limits = JointLimits(
+            position_lower=np.array([j.position[0] for j in self.joints]),
+            position_upper=np.array([j.position[1] for j in self.joints]),
+            velocity=np.array([j.velocity for j in self.joints]),
+            torque=np.array([j.torque for j in self.joints]),
+        )
+        common = dict(
+            name=self.name,
+            limits=limits,
+            gravity=np.array(self.gravity, float),
+            task=self.task,
+            frozen={joint - 1: value for joint, value in self.frozen.items()},
+        )
+        if self.kinematics.dh is not None:
+            return RobotDescription(
+                dh=tuple(DHRow(r.a, r.alpha, r.d, r.offset) for r in self.kinematics.dh),
+                links=tuple(link.to_inertia() for link in self.links),
+                **common,
+            )
+        urdf = self.kinematics.urdf
+        return RobotDescription(
+            urdf=(source.parent / urdf.file).resolve(), end_effector=urdf.end_effector, **common
+        )

@@ -1,0 +1,73 @@
+"""From a robot description (plain values) to a :class:`Robot`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from redopt.model.dh import END_EFFECTOR_FRAME, DHRow, LinkInertia, build_dh_model
+from redopt.model.robot import JointLimits, Robot
+
+
+@dataclass(frozen=True)
+class RobotDescription:
+    """Everything needed to build a :class:`Robot`, as validated plain values.
+
+    Exactly one of ``dh`` (with ``links``) and ``urdf`` is given.
+
+    Attributes:
+        name: Robot name.
+        limits: Limits of all joints, frozen ones included.
+        gravity: Gravity vector in the base frame [m/s^2].
+        task: Kind of task coordinates (``position_xy`` or ``position``).
+        dh: Standard DH table.
+        links: Link inertias in their DH frames.
+        urdf: URDF file.
+        end_effector: Frame whose position is the task (URDF robots).
+        frozen: Joints held fixed, by 0-based index, with their values [rad].
+    """
+
+    name: str
+    limits: JointLimits
+    gravity: np.ndarray
+    task: str
+    dh: tuple[DHRow, ...] | None = None
+    links: tuple[LinkInertia, ...] | None = None
+    urdf: Path | None = None
+    end_effector: str = END_EFFECTOR_FRAME
+    frozen: dict[int, float] = field(default_factory=dict)
+
+
+def build_robot(description: RobotDescription) -> Robot:
+    """Build the Pinocchio model of a description, freeze joints, wrap it.
+
+    Frozen joints are removed with ``pinocchio.buildReducedModel`` at their
+    given values, so the returned robot has only the active joints.
+    """
+    if description.dh is not None:
+        model = build_dh_model(description.name, list(description.dh), list(description.links))
+    elif description.urdf is not None:
+        model = pin.buildModelFromUrdf(str(description.urdf))
+    else:
+        raise ValueError("a robot description needs a DH table or a URDF file")
+    model.gravity.linear = np.asarray(description.gravity, dtype=float)
+
+    limits = description.limits
+    active = np.ones(model.nq, dtype=bool)
+    if description.frozen:
+        reference = pin.neutral(model)
+        for index, value in description.frozen.items():
+            reference[index] = value
+            active[index] = False
+        locked = [index + 1 for index in sorted(description.frozen)]  # joint 0 is the universe
+        model = pin.buildReducedModel(model, locked, reference)
+    active_limits = JointLimits(
+        position_lower=np.asarray(limits.position_lower, float)[active],
+        position_upper=np.asarray(limits.position_upper, float)[active],
+        velocity=np.asarray(limits.velocity, float)[active],
+        torque=np.asarray(limits.torque, float)[active],
+    )
+    return Robot(description.name, model, description.end_effector, description.task, active_limits)

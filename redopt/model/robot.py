@@ -1,0 +1,137 @@
+"""Robot model: kinematics and dynamics of the active joints, and the task map.
+
+A :class:`Robot` wraps a Pinocchio model (already reduced to the active
+joints) and the task coordinates x = f(q) of eq. (1.1): the end-effector
+position, or its first two components for planar arms. Every method takes and
+returns plain numpy arrays in SI units.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+#: Rows of the frame's linear velocity that make up each kind of task.
+TASK_ROWS: dict[str, tuple[int, ...]] = {
+    "position_xy": (0, 1),
+    "position": (0, 1, 2),
+}
+
+_WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+@dataclass(frozen=True)
+class JointLimits:
+    """Symmetric limits of the active joints.
+
+    Attributes:
+        position_lower: Lower joint positions [rad], shape (n,).
+        position_upper: Upper joint positions [rad], shape (n,).
+        velocity: Velocity bounds qd_max [rad/s], shape (n,).
+        torque: Torque bounds tau_max [Nm], shape (n,).
+    """
+
+    position_lower: np.ndarray
+    position_upper: np.ndarray
+    velocity: np.ndarray
+    torque: np.ndarray
+
+
+class Robot:
+    """Kinematics, dynamics and task map of a serial manipulator.
+
+    Args:
+        name: Robot name.
+        model: Pinocchio model of the active joints (frozen joints removed).
+        end_effector_frame: Name of the frame whose position is the task.
+        task: Kind of task coordinates, a key of :data:`TASK_ROWS`.
+        limits: Limits of the active joints.
+    """
+
+    def __init__(
+        self,
+        name: str,
+        model: pin.Model,
+        end_effector_frame: str,
+        task: str,
+        limits: JointLimits,
+    ) -> None:
+        if task not in TASK_ROWS:
+            raise ValueError(f"unknown task kind {task!r}; expected one of {sorted(TASK_ROWS)}")
+        self.name = name
+        self.model = model
+        self.data = model.createData()
+        self.frame_id = model.getFrameId(end_effector_frame)
+        if self.frame_id >= len(model.frames):
+            raise ValueError(f"no frame named {end_effector_frame!r} in the model of {name}")
+        self.end_effector_frame = end_effector_frame
+        self.task = task
+        self.rows = list(TASK_ROWS[task])
+        self.limits = limits
+        # A copy without gravity gives the velocity- and acceleration-dependent
+        # torques alone, as needed by the time-scaling coefficients of eq. (2.4).
+        self._model_no_gravity = model.copy()
+        self._model_no_gravity.gravity.setZero()
+        self._data_no_gravity = self._model_no_gravity.createData()
+
+    @property
+    def n(self) -> int:
+        """Number of active joints."""
+        return self.model.nv
+
+    @property
+    def m(self) -> int:
+        """Dimension of the task."""
+        return len(self.rows)
+
+    def forward_kinematics(self, q: np.ndarray) -> np.ndarray:
+        """Task coordinates x = f(q) [m], eq. (1.1)."""
+        pin.framesForwardKinematics(self.model, self.data, q)
+        return self.data.oMf[self.frame_id].translation[self.rows].copy()
+
+    def jacobian(self, q: np.ndarray) -> np.ndarray:
+        """Analytic task Jacobian J(q) = df/dq, eq. (1.2), shape (m, n) [m/rad]."""
+        return self.kinematics(q)[1]
+
+    def kinematics(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Task coordinates f(q) [m] and Jacobian J(q) [m/rad] in one pass."""
+        J6 = pin.computeFrameJacobian(self.model, self.data, q, self.frame_id, _WORLD_ALIGNED)
+        x = self.data.oMf[self.frame_id].translation[self.rows].copy()
+        return x, J6[self.rows]
+
+    def jacobian_drift(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Velocity-product term J'(q, v) v, eq. (1.29)/(2.18) [m/s^2 or m per s-unit^2].
+
+        This is the task acceleration produced by joint velocity v at zero joint
+        acceleration (the classical, not the spatial, acceleration of the point).
+        """
+        pin.forwardKinematics(self.model, self.data, q, v, np.zeros(self.n))
+        acc = pin.getFrameClassicalAcceleration(
+            self.model, self.data, self.frame_id, _WORLD_ALIGNED
+        )
+        return acc.linear[self.rows].copy()
+
+    def mass_matrix(self, q: np.ndarray) -> np.ndarray:
+        """Joint-space inertia matrix M(q), eq. (1.32), shape (n, n) [kg m^2]."""
+        M = pin.crba(self.model, self.data, q)
+        # crba fills the upper triangle only.
+        return np.triu(M) + np.triu(M, 1).T
+
+    def inverse_dynamics(self, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
+        """Joint torques tau = M(q) a + c(q, v) + g(q), eq. (1.32) [Nm]."""
+        return pin.rnea(self.model, self.data, q, v, a).copy()
+
+    def inverse_dynamics_without_gravity(
+        self, q: np.ndarray, v: np.ndarray, a: np.ndarray
+    ) -> np.ndarray:
+        """Joint torques M(q) a + c(q, v), with the gravity term left out [Nm]."""
+        return pin.rnea(self._model_no_gravity, self._data_no_gravity, q, v, a).copy()
+
+    def gravity_torque(self, q: np.ndarray) -> np.ndarray:
+        """Gravity torques g(q), eq. (1.32) [Nm]."""
+        return pin.computeGeneralizedGravity(self.model, self.data, q).copy()
+
+    def __repr__(self) -> str:
+        return f"Robot({self.name!r}, n={self.n}, m={self.m}, task={self.task!r})"

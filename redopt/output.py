@@ -1,0 +1,125 @@
+"""Write plan results: summary.json and CSV files, atomically.
+
+A result folder is written in a temporary sibling folder and renamed into
+place at the end, so an interrupted run never leaves a half-written folder.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from redopt import __version__
+from redopt.planner import PlanningProblem
+from redopt.results import PlanResult
+
+
+@contextmanager
+def atomic_folder(target: Path) -> Iterator[Path]:
+    """A temporary folder that replaces ``target`` when the block ends without error."""
+    target = Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
+    try:
+        yield staging
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    old = None
+    if target.exists():
+        old = target.with_name(f".{target.name}.old-{os.getpid()}")
+        os.replace(target, old)
+    os.replace(staging, target)
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def _write_csv(path: Path, header: list[str], columns: list[np.ndarray]) -> None:
+    table = np.column_stack([np.asarray(c, float).reshape(len(columns[0]), -1) for c in columns])
+    np.savetxt(path, table, delimiter=",", header=",".join(header), comments="", fmt="%.10g")
+
+
+def _joint_names(prefix: str, n: int) -> list[str]:
+    return [f"{prefix}{i}" for i in range(1, n + 1)]
+
+
+def summary(problem: PlanningProblem, result: PlanResult, task_file: Path | None) -> dict[str, Any]:
+    """The summary.json content of a plan."""
+    check = result.check
+    joint_path = result.joint_path
+    data: dict[str, Any] = {
+        "task": problem.name,
+        "task_file": str(task_file) if task_file else None,
+        "robot": problem.robot.name,
+        "method": result.method,
+        "params": result.params,
+        "ds": problem.ds,
+        "status": str(result.status),
+        "message": result.message,
+        "duration_s": result.duration_s,
+        "q0": problem.q0.tolist(),
+        "q_final": None if joint_path is None else joint_path.q[-1].tolist(),
+        "joint_path_length_rad": None if joint_path is None else joint_path.joint_length(),
+        "step1_wall_s": result.step1_wall_s,
+        "step2_wall_s": result.step2_wall_s,
+        "check_wall_s": result.check_wall_s,
+        "max_torque_ratio": None if check is None else check.max_torque_ratio,
+        "max_velocity_ratio": None if check is None else check.max_velocity_ratio,
+        "max_path_error_m": None if check is None else check.max_path_error_m,
+        "check_samples": None if check is None else check.samples,
+        "limits": {
+            "torque": problem.topp.torque,
+            "velocity": problem.topp.velocity,
+            "torque_scale": problem.topp.torque_scale,
+            "velocity_scale": problem.topp.velocity_scale,
+            "torque_max_nm": problem.topp.torque_limits(problem.robot).tolist(),
+            "velocity_max_rad_s": problem.topp.velocity_limits(problem.robot).tolist(),
+        },
+        "topp_gridpoints": None if result.timing is None else len(result.timing.grid),
+        "step1_info": {} if joint_path is None else joint_path.info,
+        "redopt_version": __version__,
+    }
+    return data
+
+
+def write_plan(
+    folder: Path, problem: PlanningProblem, result: PlanResult, task_file: Path | None = None
+) -> Path:
+    """Write a plan's results to ``folder`` (replaced atomically); returns ``folder``.
+
+    Files: summary.json always; joint_path.csv once step 1 succeeded;
+    phase.csv and trajectory.csv once step 2 succeeded.
+    """
+    n = problem.robot.n
+    with atomic_folder(folder) as staging:
+        with (staging / "summary.json").open("w") as handle:
+            json.dump(summary(problem, result, task_file), handle, indent=2)
+            handle.write("\n")
+        if result.joint_path is not None:
+            jp = result.joint_path
+            _write_csv(staging / "joint_path.csv", ["s", *_joint_names("q", n)], [jp.s, jp.q])
+        if result.timing is not None:
+            timing = result.timing
+            _write_csv(
+                staging / "phase.csv",
+                ["s", "sd", "mvc_t", "mvc_v"],
+                [timing.grid, timing.sd, timing.mvc_torque, timing.mvc_velocity],
+            )
+        if result.trajectory is not None:
+            tr = result.trajectory
+            header = ["t", "s", "sd", "sdd", *_joint_names("q", n), *_joint_names("dq", n),
+                      *_joint_names("ddq", n), *_joint_names("tau", n)]
+            _write_csv(
+                staging / "trajectory.csv",
+                header,
+                [tr.t, tr.s, tr.sd, tr.sdd, tr.q, tr.qd, tr.qdd, tr.tau],
+            )
+    return folder

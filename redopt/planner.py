@@ -1,0 +1,116 @@
+"""The two-step minimum-time planner along a Cartesian path (§2.2-2.3).
+
+Step 1 turns x(s) into a joint path q(s) with a redundancy scheme (PGV, WPV
+or ACC); step 2 finds the time-optimal s(t) on it under the joint limits
+(TOPP-RA); then every plan is checked independently on a dense resampling.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from redopt.model import Robot
+from redopt.paths import CartesianPath
+from redopt.redundancy import SCHEMES, SchemeParams, SingularJacobianError
+from redopt.results import PlanResult, PlanStatus
+from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize
+from redopt.verify import check_plan, sample_trajectory
+
+#: Rows of the time-uniform trajectory: at least this many, and 1 kHz at least.
+MIN_TRAJECTORY_ROWS = 1000
+TRAJECTORY_RATE_HZ = 1000.0
+
+
+@dataclass
+class PlanningProblem:
+    """A validated planning task, as plain values.
+
+    Attributes:
+        name: Task name.
+        robot: The robot (active joints only).
+        path: Cartesian path x(s), s in [0, 1].
+        q0: Start configuration [rad], f(q0) = x(0).
+        method: Redundancy scheme, a key of ``redopt.redundancy.SCHEMES``.
+        params: Parameters of that scheme.
+        ds: Step of the path samples.
+        topp: What step 2 enforces.
+        min_singular_value: Rank threshold on J [m/rad].
+        check_density: Dense samples per TOPP grid interval in the check (>= 10).
+        limit_tolerance: Relative excess over a limit that fails the check.
+        path_tolerance_m: Path error that fails the check [m].
+    """
+
+    name: str
+    robot: Robot
+    path: CartesianPath
+    q0: np.ndarray
+    method: str
+    params: SchemeParams
+    ds: float = 0.001
+    topp: ToppSettings = ToppSettings()
+    min_singular_value: float = 1e-4
+    check_density: int = 10
+    limit_tolerance: float = 0.01
+    path_tolerance_m: float = 1e-4
+
+
+def plan(problem: PlanningProblem) -> PlanResult:
+    """Plan the minimum-time motion of ``problem``; never raises for expected failures.
+
+    Returns:
+        A result whose status says whether step 1 or 2 failed, or whether the
+        plan failed its independent check; the fields filled are those reached.
+    """
+    scheme_class = SCHEMES[problem.method]
+    scheme = scheme_class(problem.robot, problem.params, problem.min_singular_value)
+    result = PlanResult(
+        status=PlanStatus.OK, method=problem.method, params=problem.params.as_dict()
+    )
+
+    start = time.perf_counter()
+    try:
+        result.joint_path = scheme.resolve(problem.path, problem.q0, problem.ds)
+    except SingularJacobianError as exc:
+        result.status = PlanStatus.SINGULAR
+        result.message = f"Step 1 ({problem.method}) stopped: {exc}."
+        return result
+    finally:
+        result.step1_wall_s = time.perf_counter() - start
+    if not np.all(np.isfinite(result.joint_path.q)):
+        result.status = PlanStatus.SINGULAR
+        result.message = f"Step 1 ({problem.method}) diverged: the joint path is not finite."
+        return result
+
+    start = time.perf_counter()
+    try:
+        result.timing = parameterize(problem.robot, result.joint_path, problem.topp)
+    except InfeasibleParameterization as exc:
+        result.status = PlanStatus.INFEASIBLE
+        result.message = f"Step 2 failed: {exc}."
+        return result
+    finally:
+        result.step2_wall_s = time.perf_counter() - start
+
+    start = time.perf_counter()
+    result.check = check_plan(
+        problem.robot,
+        problem.path,
+        result.joint_path,
+        result.timing,
+        problem.topp,
+        density=problem.check_density,
+        tolerance=problem.limit_tolerance,
+        path_tolerance_m=problem.path_tolerance_m,
+    )
+    rows = max(MIN_TRAJECTORY_ROWS, int(np.ceil(result.timing.duration * TRAJECTORY_RATE_HZ)) + 1)
+    result.trajectory = sample_trajectory(problem.robot, result.joint_path, result.timing, rows)
+    result.check_wall_s = time.perf_counter() - start
+    if not result.check.passed:
+        result.status = PlanStatus.LIMIT_VIOLATION
+        result.message = "The plan fails its independent check: " + "; ".join(
+            result.check.violations
+        ) + "."
+    return result

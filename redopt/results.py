@@ -1,0 +1,202 @@
+"""Typed results of the planner: joint path, time parameterization, checks, plan."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import StrEnum
+from typing import Any
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+
+
+class PlanStatus(StrEnum):
+    """Outcome of a plan."""
+
+    OK = "ok"
+    SINGULAR = "singular"  # the task Jacobian lost rank along the path (step 1)
+    INFEASIBLE = "infeasible"  # no parameterization meets the limits (step 2)
+    LIMIT_VIOLATION = "limit_violation"  # the plan fails its independent check
+
+
+@dataclass
+class JointPath:
+    """Joint path q(s) from step 1: samples on the s grid and a C2 interpolant.
+
+    The interpolant is a cubic spline through all samples (not-a-knot ends),
+    as in §2.4; its derivatives give q'(s) and q''(s).
+
+    Attributes:
+        s: Path parameter samples, shape (N,).
+        q: Joint positions at the samples [rad], shape (N, n).
+        info: Scheme-specific figures (e.g. minimum singular value of J).
+    """
+
+    s: np.ndarray
+    q: np.ndarray
+    info: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self.spline = CubicSpline(self.s, self.q, axis=0, bc_type="not-a-knot")
+        self._d1 = self.spline.derivative(1)
+        self._d2 = self.spline.derivative(2)
+
+    @property
+    def dof(self) -> int:
+        return self.q.shape[1]
+
+    def __call__(self, s: float | np.ndarray, order: int = 0) -> np.ndarray:
+        """q(s), q'(s) or q''(s) for order 0, 1, 2 [rad per unit s^order]."""
+        if order == 0:
+            return self.spline(s)
+        if order == 1:
+            return self._d1(s)
+        if order == 2:
+            return self._d2(s)
+        return self.spline(s, order)
+
+    def joint_length(self) -> float:
+        """Length of the path in joint space, sum of ||q_k+1 - q_k|| [rad]."""
+        return float(np.sum(np.linalg.norm(np.diff(self.q, axis=0), axis=1)))
+
+
+@dataclass
+class TimeParameterization:
+    """Time-optimal s(t) on a grid from step 2 (§2.2).
+
+    Between grid points the path acceleration is constant, so
+    sd^2 is linear in s and the time of interval i is 2 ds_i / (sd_i + sd_i+1).
+
+    Attributes:
+        grid: Grid points s_i, shape (K,).
+        sd: Path velocity s-dot at the grid points [1/s], shape (K,).
+        sdd: Path acceleration on each interval [1/s^2], shape (K - 1,).
+        mvc_torque: Maximum velocity curve MVC_t at the grid points [1/s] (inf where
+            torque limits are not applied or do not bound s-dot).
+        mvc_velocity: Maximum velocity curve MVC_v, eq. (2.8) [1/s].
+    """
+
+    grid: np.ndarray
+    sd: np.ndarray
+    sdd: np.ndarray
+    mvc_torque: np.ndarray
+    mvc_velocity: np.ndarray
+
+    @property
+    def interval_times(self) -> np.ndarray:
+        """Duration of each grid interval [s]."""
+        return 2.0 * np.diff(self.grid) / (self.sd[1:] + self.sd[:-1])
+
+    @property
+    def times(self) -> np.ndarray:
+        """Time at each grid point [s]."""
+        return np.concatenate([[0.0], np.cumsum(self.interval_times)])
+
+    @property
+    def duration(self) -> float:
+        """Motion time t_f [s], summed over the grid intervals."""
+        return float(np.sum(self.interval_times))
+
+    def locate(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Path velocity, acceleration and time at path positions s (inside [0, 1])."""
+        index = np.clip(np.searchsorted(self.grid, s, side="right") - 1, 0, len(self.sdd) - 1)
+        ds = s - self.grid[index]
+        sdd = self.sdd[index]
+        sd = np.sqrt(np.maximum(self.sd[index] ** 2 + 2.0 * sdd * ds, 0.0))
+        t = self.times[index] + 2.0 * ds / np.maximum(self.sd[index] + sd, 1e-300)
+        return sd, sdd, t
+
+    def sample_in_time(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Path position, velocity and acceleration at times t [s], shape (T,) each."""
+        grid_times = self.times
+        index = np.clip(np.searchsorted(grid_times, times, side="right") - 1, 0, len(self.sdd) - 1)
+        tau = times - grid_times[index]
+        sdd = self.sdd[index]
+        sd = np.maximum(self.sd[index] + sdd * tau, 0.0)
+        s = np.minimum(self.grid[index] + self.sd[index] * tau + 0.5 * sdd * tau**2, self.grid[-1])
+        return s, sd, sdd
+
+
+@dataclass
+class Trajectory:
+    """Joint trajectory sampled uniformly in time.
+
+    Attributes:
+        t: Times [s], shape (T,).
+        s, sd, sdd: Path position, velocity [1/s], acceleration [1/s^2].
+        q, qd, qdd: Joint positions [rad], velocities [rad/s], accelerations [rad/s^2].
+        tau: Joint torques from inverse dynamics [Nm].
+    """
+
+    t: np.ndarray
+    s: np.ndarray
+    sd: np.ndarray
+    sdd: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    tau: np.ndarray
+
+
+@dataclass
+class PlanCheck:
+    """Independent check of a plan on a dense resampling (see :mod:`redopt.verify`).
+
+    Ratios are to the applied (scaled) limits; a ratio above 1 + tolerance fails.
+    """
+
+    samples: int
+    max_torque_ratio: float
+    max_velocity_ratio: float
+    max_path_error_m: float
+    torque_checked: bool
+    velocity_checked: bool
+    tolerance: float = 0.01
+    path_tolerance_m: float = 1e-4
+
+    @property
+    def violations(self) -> list[str]:
+        """What the plan violates, in words; empty when it passes."""
+        found = []
+        if self.torque_checked and self.max_torque_ratio > 1.0 + self.tolerance:
+            found.append(f"torque reaches {self.max_torque_ratio:.4f} of its limit")
+        if self.velocity_checked and self.max_velocity_ratio > 1.0 + self.tolerance:
+            found.append(f"velocity reaches {self.max_velocity_ratio:.4f} of its limit")
+        if self.max_path_error_m > self.path_tolerance_m:
+            found.append(
+                f"path error {self.max_path_error_m:.3g} m exceeds {self.path_tolerance_m:g} m"
+            )
+        return found
+
+    @property
+    def passed(self) -> bool:
+        return not self.violations
+
+
+@dataclass
+class PlanResult:
+    """Everything a plan produced; fields after step 1 are None if it stopped early.
+
+    Attributes:
+        status: Outcome.
+        message: One-paragraph explanation when the status is not OK.
+        method: Redundancy scheme name.
+        params: Scheme parameters as used.
+        step1_wall_s, step2_wall_s: Wall time of the two steps [s].
+    """
+
+    status: PlanStatus
+    method: str
+    params: dict[str, Any]
+    message: str = ""
+    joint_path: JointPath | None = None
+    timing: TimeParameterization | None = None
+    trajectory: Trajectory | None = None
+    check: PlanCheck | None = None
+    step1_wall_s: float = 0.0
+    step2_wall_s: float = 0.0
+    check_wall_s: float = 0.0
+
+    @property
+    def duration_s(self) -> float | None:
+        return None if self.timing is None else self.timing.duration

@@ -1,0 +1,218 @@
+"""Step 2: time-optimal parameterization of a joint path (§2.2) with TOPP-RA.
+
+The torque bounds (2.3) become, along q(s), the linear constraints (2.4) on
+(s-dd, s-dot^2): tau_min <= a(s) s-dd + b(s) s-dot^2 + g(s) <= tau_max, with
+a = M q' and b = M q'' + S(q, q') q'. The coefficients come from Pinocchio's
+RNEA; toppra's reachability analysis then finds the fastest rest-to-rest s(t).
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+import toppra
+import toppra.algorithm
+import toppra.constraint
+from toppra.constraint import DiscretizationType, LinearConstraint
+from toppra.constraint.linear_constraint import canlinear_colloc_to_interpolate
+from toppra.interpolator import AbstractGeometricPath
+
+from redopt.model import Robot
+from redopt.results import JointPath, TimeParameterization
+
+# toppra logs a warning for every failed parameterization; redopt reports it as a status.
+logging.getLogger("toppra").setLevel(logging.ERROR)
+
+#: |a_i(s)| below this is a zero-inertia point of joint i (§2.2) [Nm per unit s-dd].
+ZERO_INERTIA = 1e-12
+
+
+class InfeasibleParameterization(Exception):
+    """No parameterization of the path satisfies the limits."""
+
+
+@dataclass(frozen=True)
+class ToppSettings:
+    """What step 2 enforces and on which grid.
+
+    Attributes:
+        gridpoints: Number of grid points on [0, 1]; None uses the step-1 samples.
+        torque: Enforce the torque limits.
+        velocity: Enforce the joint velocity limits.
+        torque_scale: Fraction of the nominal torque limits applied.
+        velocity_scale: Fraction of the nominal velocity limits applied.
+        sd_start: Path velocity at s = 0 [1/s] (0 for a start at rest).
+        sd_end: Path velocity at s = 1 [1/s] (0 for a stop at rest).
+    """
+
+    gridpoints: int | None = None
+    torque: bool = True
+    velocity: bool = True
+    torque_scale: float = 1.0
+    velocity_scale: float = 1.0
+    sd_start: float = 0.0
+    sd_end: float = 0.0
+
+    def torque_limits(self, robot: Robot) -> np.ndarray:
+        """Applied torque bounds [Nm]."""
+        return self.torque_scale * robot.limits.torque
+
+    def velocity_limits(self, robot: Robot) -> np.ndarray:
+        """Applied velocity bounds [rad/s]."""
+        return self.velocity_scale * robot.limits.velocity
+
+
+class _ToppraPath(AbstractGeometricPath):
+    """A :class:`JointPath` seen through toppra's geometric-path interface."""
+
+    def __init__(self, joint_path: JointPath) -> None:
+        self._joint_path = joint_path
+
+    def __call__(self, path_positions, order: int = 0):
+        return self._joint_path(path_positions, order)
+
+    @property
+    def dof(self) -> int:
+        return self._joint_path.dof
+
+    @property
+    def path_interval(self) -> np.ndarray:
+        return np.array([self._joint_path.s[0], self._joint_path.s[-1]])
+
+    @property
+    def waypoints(self):
+        return self._joint_path.s, self._joint_path.q
+
+
+def dynamics_coefficients(
+    robot: Robot, joint_path: JointPath, grid: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Coefficients a(s), b(s), g(s) of eq. (2.4) at the grid points, each (K, n).
+
+    a = M q' and b = M q'' + c(q, q') come from RNEA without gravity, with
+    (velocity, acceleration) = (0, q') and (q', q''); g(s) = g(q(s)).
+    """
+    q, qp, qpp = joint_path(grid), joint_path(grid, 1), joint_path(grid, 2)
+    zero = np.zeros(robot.n)
+    inverse_dynamics = robot.inverse_dynamics_without_gravity
+    a = np.array([inverse_dynamics(qi, zero, d1) for qi, d1 in zip(q, qp, strict=True)])
+    b = np.array(
+        [inverse_dynamics(qi, d1, d2) for qi, d1, d2 in zip(q, qp, qpp, strict=True)]
+    )
+    g = np.array([robot.gravity_torque(qi) for qi in q])
+    return a, b, g
+
+
+class _TorqueConstraint(LinearConstraint):
+    """tau_min <= a u + b x + g <= tau_max with precomputed coefficients, eq. (2.4)."""
+
+    def __init__(self, a: np.ndarray, b: np.ndarray, g: np.ndarray, torque_limits: np.ndarray):
+        super().__init__()
+        self.dof = a.shape[1]
+        self._coefficients = (a, b, g)
+        self._F = np.vstack([np.eye(self.dof), -np.eye(self.dof)])
+        self._g = np.concatenate([torque_limits, torque_limits])
+        self.identical = True
+        self.set_discretization_type(DiscretizationType.Interpolation)
+
+    def compute_constraint_params(self, path, gridpoints):
+        a, b, c = self._coefficients
+        return canlinear_colloc_to_interpolate(
+            a, b, c, self._F, self._g, None, None, gridpoints, identical=True
+        )
+
+
+def torque_mvc(
+    a: np.ndarray, b: np.ndarray, g: np.ndarray, torque_limits: np.ndarray
+) -> np.ndarray:
+    """Maximum velocity curve MVC_t(s) of §2.2 from the coefficients of eq. (2.4) [1/s].
+
+    For x = s-dot^2, joint i bounds s-dd between the lines alpha_i(x) and
+    beta_i(x) of §2.2; alpha(x) <= beta(x) holds iff alpha_i(x) <= beta_j(x)
+    for every pair (i, j), each a linear inequality in x. MVC_t is the root of
+    the largest x meeting all of them, and 0 where even x = 0 fails.
+    """
+    tau_max, tau_min = torque_limits, -torque_limits
+    moving = np.abs(a) > ZERO_INERTIA
+    safe_a = np.where(moving, a, 1.0)
+    # s-dd >= low0 + low1 x and s-dd <= high0 + high1 x, per joint with a_i != 0.
+    bound_min = (tau_min - g) / safe_a
+    bound_max = (tau_max - g) / safe_a
+    positive = a > 0
+    low0 = np.where(positive, bound_min, bound_max)
+    high0 = np.where(positive, bound_max, bound_min)
+    low1 = high1 = -b / safe_a
+    # Pairwise: (low1_i - high1_j) x <= high0_j - low0_i.
+    slope = low1[:, :, None] - high1[:, None, :]
+    room = high0[:, None, :] - low0[:, :, None]
+    pair_ok = moving[:, :, None] & moving[:, None, :]
+    slope = np.where(pair_ok, slope, 0.0)
+    room = np.where(pair_ok, room, np.inf)
+    x_max = np.where(slope > 0, room / np.where(slope > 0, slope, 1.0), np.inf).min(axis=(1, 2))
+    infeasible_at_rest = (room < 0).any(axis=(1, 2))
+    # Zero-inertia joints bound x directly: tau_min - g <= b x <= tau_max - g.
+    lower_room, upper_room = tau_min - g, tau_max - g
+    with np.errstate(divide="ignore", invalid="ignore"):
+        direct = np.where(b > 0, upper_room / b, np.where(b < 0, lower_room / b, np.inf))
+    direct = np.where(moving, np.inf, direct)
+    infeasible_at_rest |= (~moving & ((lower_room > 0) | (upper_room < 0))).any(axis=1)
+    x_max = np.minimum(x_max, direct.min(axis=1))
+    return np.where(infeasible_at_rest, 0.0, np.sqrt(np.maximum(x_max, 0.0)))
+
+
+def velocity_mvc(qp: np.ndarray, velocity_limits: np.ndarray) -> np.ndarray:
+    """Maximum velocity curve MVC_v(s) = min_i qd_max_i / |q'_i(s)|, eqs. (2.7)-(2.8)."""
+    with np.errstate(divide="ignore"):
+        return np.min(velocity_limits / np.abs(qp), axis=1)
+
+
+def time_grid(joint_path: JointPath, settings: ToppSettings) -> np.ndarray:
+    """Grid of step 2: the step-1 samples, or ``gridpoints`` uniform points."""
+    if settings.gridpoints is None:
+        return joint_path.s.copy()
+    return np.linspace(joint_path.s[0], joint_path.s[-1], settings.gridpoints)
+
+
+def parameterize(
+    robot: Robot, joint_path: JointPath, settings: ToppSettings
+) -> TimeParameterization:
+    """Minimum-time s(t) along ``joint_path`` under the limits of ``settings``.
+
+    Raises:
+        InfeasibleParameterization: toppra finds no parameterization (it
+            returns None/NaN), e.g. because the path cannot start or stop at
+            the requested velocities within the limits.
+    """
+    grid = time_grid(joint_path, settings)
+    a, b, g = dynamics_coefficients(robot, joint_path, grid)
+    torque_limits = settings.torque_limits(robot)
+    velocity_limits = settings.velocity_limits(robot)
+    mvc_t = torque_mvc(a, b, g, torque_limits)
+    mvc_v = velocity_mvc(joint_path(grid, 1), velocity_limits)
+
+    constraints = []
+    if settings.torque:
+        constraints.append(_TorqueConstraint(a, b, g, torque_limits))
+    if settings.velocity:
+        constraints.append(toppra.constraint.JointVelocityConstraint(velocity_limits))
+    if not constraints:
+        raise InfeasibleParameterization(
+            "no limit applies (torque and velocity are both off): the minimum time is zero"
+        )
+    instance = toppra.algorithm.TOPPRA(
+        constraints, _ToppraPath(joint_path), gridpoints=grid, solver_wrapper="seidel"
+    )
+    _, sd, _ = instance.compute_parameterization(settings.sd_start, settings.sd_end)
+    if sd is None or not np.all(np.isfinite(sd)):
+        raise InfeasibleParameterization(
+            f"TOPP-RA found no parameterization (return code "
+            f"{instance.problem_data.return_code}): the path is not controllable from "
+            f"s-dot(0) = {settings.sd_start:g} to s-dot(1) = {settings.sd_end:g} within the "
+            "limits"
+        )
+    # Path accelerations consistent with the returned velocities (toppra trims
+    # each x_i+1 slightly below the greedy value, so its own u_i differ a bit).
+    sdd = np.diff(sd**2) / (2.0 * np.diff(grid))
+    return TimeParameterization(grid=grid, sd=sd, sdd=sdd, mvc_torque=mvc_t, mvc_velocity=mvc_v)

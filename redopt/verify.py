@@ -1,0 +1,79 @@
+"""Independent checks of a plan: recompute torques and path errors densely.
+
+Nothing here uses toppra or the scheme that made the plan: the joint path and
+s(t) are resampled at several points per grid interval, torques come from
+Pinocchio's RNEA, task positions from forward kinematics.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from redopt.model import Robot
+from redopt.paths import CartesianPath
+from redopt.results import JointPath, PlanCheck, TimeParameterization, Trajectory
+from redopt.timing import ToppSettings
+
+
+def dense_path_positions(grid: np.ndarray, density: int) -> np.ndarray:
+    """``density`` evenly spaced points in every grid interval, plus the last point."""
+    fractions = np.arange(density) / density
+    inner = grid[:-1, None] + np.diff(grid)[:, None] * fractions[None, :]
+    return np.concatenate([inner.ravel(), grid[-1:]])
+
+
+def joint_motion(
+    robot: Robot, joint_path: JointPath, s: np.ndarray, sd: np.ndarray, sdd: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """q, qd = q' sd, qdd = q' sdd + q'' sd^2 (eq. 2.2), and tau from RNEA."""
+    q, qp, qpp = joint_path(s), joint_path(s, 1), joint_path(s, 2)
+    qd = qp * sd[:, None]
+    qdd = qp * sdd[:, None] + qpp * (sd**2)[:, None]
+    tau = np.array([robot.inverse_dynamics(*state) for state in zip(q, qd, qdd, strict=True)])
+    return q, qd, qdd, tau
+
+
+def check_plan(
+    robot: Robot,
+    path: CartesianPath,
+    joint_path: JointPath,
+    timing: TimeParameterization,
+    settings: ToppSettings,
+    density: int = 10,
+    tolerance: float = 0.01,
+    path_tolerance_m: float = 1e-4,
+) -> PlanCheck:
+    """Torque and velocity ratios to the applied limits, and the path error [m]."""
+    s = dense_path_positions(timing.grid, density)
+    sd, sdd, _ = timing.locate(s)
+    q, qd, _, tau = joint_motion(robot, joint_path, s, sd, sdd)
+    # At a switch of s-dd the torque jumps; take the larger of the two one-sided
+    # values at each grid point by also evaluating the interval ending there.
+    ends = timing.grid[1:]
+    end_sd = timing.sd[1:]
+    _, _, _, tau_end = joint_motion(robot, joint_path, ends, end_sd, timing.sdd)
+    tau_all = np.vstack([tau, tau_end])
+    torque_ratio = float(np.max(np.abs(tau_all) / settings.torque_limits(robot)))
+    velocity_ratio = float(np.max(np.abs(qd) / settings.velocity_limits(robot)))
+    reached = np.array([robot.forward_kinematics(qi) for qi in q])
+    path_error = float(np.max(np.linalg.norm(reached - path.position(s), axis=1)))
+    return PlanCheck(
+        samples=len(s) + len(ends),
+        max_torque_ratio=torque_ratio,
+        max_velocity_ratio=velocity_ratio,
+        max_path_error_m=path_error,
+        torque_checked=settings.torque,
+        velocity_checked=settings.velocity,
+        tolerance=tolerance,
+        path_tolerance_m=path_tolerance_m,
+    )
+
+
+def sample_trajectory(
+    robot: Robot, joint_path: JointPath, timing: TimeParameterization, rows: int
+) -> Trajectory:
+    """The planned motion at ``rows`` instants uniform in time over [0, t_f]."""
+    t = np.linspace(0.0, timing.duration, rows)
+    s, sd, sdd = timing.sample_in_time(t)
+    q, qd, qdd, tau = joint_motion(robot, joint_path, s, sd, sdd)
+    return Trajectory(t=t, s=s, sd=sd, sdd=sdd, q=q, qd=qd, qdd=qdd, tau=tau)
