@@ -13,6 +13,7 @@ from typing import Annotated
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from redopt import __version__
@@ -52,10 +53,12 @@ def _fail(exc: Exception) -> None:
     if _state["debug"]:
         raise exc
     if isinstance(exc, RedoptError):
-        error_console.print(f"[bold red]error:[/] {exc}", highlight=False, soft_wrap=True)
+        error_console.print(
+            f"[bold red]error:[/] {escape(str(exc))}", highlight=False, soft_wrap=True
+        )
         raise typer.Exit(exc.exit_code)
     error_console.print(
-        f"[bold red]internal error:[/] {type(exc).__name__}: {exc}. "
+        f"[bold red]internal error:[/] {type(exc).__name__}: {escape(str(exc))}. "
         "Run again with --debug for the traceback, and report it.",
         highlight=False,
         soft_wrap=True,
@@ -118,10 +121,10 @@ def plan(
         ("max |qd_i| / qd_i,max", _format(check and check.max_velocity_ratio, ".4f")),
         ("max path error [m]", _format(check and check.max_path_error_m, ".2e")),
     ]
-    for row in rows:
-        table.add_row(*row)
+    for name, value in rows:
+        table.add_row(escape(name), value)
     console.print(table)
-    console.print(f"results in {folder}")
+    console.print(f"results in {escape(str(folder))}")
     if result.status is not PlanStatus.OK:
         _fail(PlanFailure(result.message))
 
@@ -170,5 +173,5 @@ def main() -> None:
     try:
         app()
     except InputError as exc:  # raised by a callback before a command ran
-        error_console.print(f"[bold red]error:[/] {exc}")
+        error_console.print(f"[bold red]error:[/] {escape(str(exc))}")
         sys.exit(exc.exit_code)

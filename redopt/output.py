@@ -115,8 +115,16 @@ def write_plan(
             )
         if result.trajectory is not None:
             tr = result.trajectory
-            header = ["t", "s", "sd", "sdd", *_joint_names("q", n), *_joint_names("dq", n),
-                      *_joint_names("ddq", n), *_joint_names("tau", n)]
+            header = [
+                "t",
+                "s",
+                "sd",
+                "sdd",
+                *_joint_names("q", n),
+                *_joint_names("dq", n),
+                *_joint_names("ddq", n),
+                *_joint_names("tau", n),
+            ]
             _write_csv(
                 staging / "trajectory.csv",
                 header,

@@ -14,7 +14,7 @@ import numpy as np
 
 from redopt.model import Robot
 from redopt.paths import CartesianPath
-from redopt.redundancy import SCHEMES, SchemeParams, SingularJacobianError
+from redopt.redundancy import SCHEMES, PathLostError, ResolutionError, SchemeParams
 from redopt.results import PlanResult, PlanStatus
 from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize
 from redopt.verify import check_plan, sample_trajectory
@@ -73,8 +73,9 @@ def plan(problem: PlanningProblem) -> PlanResult:
     start = time.perf_counter()
     try:
         result.joint_path = scheme.resolve(problem.path, problem.q0, problem.ds)
-    except SingularJacobianError as exc:
-        result.status = PlanStatus.SINGULAR
+    except ResolutionError as exc:
+        lost = isinstance(exc, PathLostError)
+        result.status = PlanStatus.PATH_LOST if lost else PlanStatus.SINGULAR
         result.message = f"Step 1 ({problem.method}) stopped: {exc}."
         return result
     finally:
@@ -110,7 +111,7 @@ def plan(problem: PlanningProblem) -> PlanResult:
     result.check_wall_s = time.perf_counter() - start
     if not result.check.passed:
         result.status = PlanStatus.LIMIT_VIOLATION
-        result.message = "The plan fails its independent check: " + "; ".join(
-            result.check.violations
-        ) + "."
+        result.message = (
+            "The plan fails its independent check: " + "; ".join(result.check.violations) + "."
+        )
     return result

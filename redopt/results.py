@@ -15,6 +15,7 @@ class PlanStatus(StrEnum):
 
     OK = "ok"
     SINGULAR = "singular"  # the task Jacobian lost rank along the path (step 1)
+    PATH_LOST = "path_lost"  # the arm cannot follow the path, e.g. out of reach (step 1)
     INFEASIBLE = "infeasible"  # no parameterization meets the limits (step 2)
     LIMIT_VIOLATION = "limit_violation"  # the plan fails its independent check
 
@@ -43,6 +44,7 @@ class JointPath:
 
     @property
     def dof(self) -> int:
+        """Number of joints n."""
         return self.q.shape[1]
 
     def __call__(self, s: float | np.ndarray, order: int = 0) -> np.ndarray:
@@ -170,6 +172,7 @@ class PlanCheck:
 
     @property
     def passed(self) -> bool:
+        """Whether the plan meets every limit and the path tolerance."""
         return not self.violations
 
 
@@ -199,4 +202,5 @@ class PlanResult:
 
     @property
     def duration_s(self) -> float | None:
+        """Motion time t_f [s], or None if step 2 was not reached."""
         return None if self.timing is None else self.timing.duration

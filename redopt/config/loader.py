@@ -36,8 +36,9 @@ def shipped_robots() -> dict[str, Path]:
     }
 
 
-def read_yaml(path: Path) -> dict[str, Any]:
+def read_yaml(path: Path | str) -> dict[str, Any]:
     """A YAML mapping from ``path``, or an InputError naming the problem and the line."""
+    path = Path(path)
     try:
         text = path.read_text()
     except FileNotFoundError:
@@ -66,9 +67,7 @@ def _describe(value: Any) -> str:
     return text if len(text) <= 80 else text[:77] + "..."
 
 
-def validation_message(
-    path: Path, exc: ValidationError, overridden: set[str] | None = None
-) -> str:
+def validation_message(path: Path, exc: ValidationError, overridden: set[str] | None = None) -> str:
     """One paragraph listing each invalid field of ``path`` with its value."""
     parts = []
     for error in exc.errors(include_url=False):
@@ -144,13 +143,15 @@ def resolve_robot_reference(reference: str, task_path: Path) -> Path:
     )
 
 
-def load_robot_file(path: Path) -> RobotFile:
+def load_robot_file(path: Path | str) -> RobotFile:
     """Validated robot file."""
+    path = Path(path)
     return validate(RobotFile, read_yaml(path), path)
 
 
-def load_robot(path: Path) -> Robot:
+def load_robot(path: Path | str) -> Robot:
     """Robot built from a robot file."""
+    path = Path(path)
     spec = load_robot_file(path)
     description = spec.to_description(path)
     if description.urdf is not None and not description.urdf.is_file():
@@ -170,13 +171,19 @@ def build_path(spec, task_path: Path) -> CartesianPath:
         return Line(np.array(spec.start, float), spec.end_point())
     if isinstance(spec, CircleSpec):
         return Circle(
-            np.array(spec.centre, float), spec.radius, np.array(spec.axes, float),
-            spec.start_angle, spec.sweep,
+            np.array(spec.centre, float),
+            spec.radius,
+            np.array(spec.axes, float),
+            spec.start_angle,
+            spec.sweep,
         )
     if isinstance(spec, EllipseSpec):
         return Ellipse(
-            np.array(spec.centre, float), spec.semi_axes, np.array(spec.axes, float),
-            spec.start_angle, spec.sweep,
+            np.array(spec.centre, float),
+            spec.semi_axes,
+            np.array(spec.axes, float),
+            spec.start_angle,
+            spec.sweep,
         )
     if spec.points is not None:
         points = np.array(spec.points, float)
@@ -234,7 +241,7 @@ def scheme_params(planner, method: str, n: int, m: int, task_path: Path):
 
 
 def load_task(
-    path: Path, overrides: list[str] | None = None, method: str | None = None
+    path: Path | str, overrides: list[str] | None = None, method: str | None = None
 ) -> tuple[TaskFile, PlanningProblem]:
     """Validated task file and its plain planning problem.
 

@@ -88,6 +88,7 @@ class InertiaTensorSpec(StrictModel):
     iyz: Number = 0.0
 
     def matrix(self) -> np.ndarray:
+        """The symmetric 3x3 tensor [kg m^2]."""
         return np.array(
             [
                 [self.ixx, self.ixy, self.ixz],
@@ -127,6 +128,7 @@ class LinkSpec(StrictModel):
         return self
 
     def to_inertia(self) -> LinkInertia:
+        """Plain inertia in the DH frame."""
         if self.rod is not None:
             return LinkInertia.uniform_rod(self.rod.length, self.rod.mass)
         return LinkInertia(self.mass, np.array(self.com, float), self.inertia.matrix())
@@ -168,9 +170,7 @@ class RobotFile(StrictModel):
             if self.links is None:
                 raise ValueError("a DH robot needs 'links' (one inertia per DH row)")
             if len(self.links) != len(self.kinematics.dh):
-                raise ValueError(
-                    f"{len(self.kinematics.dh)} DH rows but {len(self.links)} links"
-                )
+                raise ValueError(f"{len(self.kinematics.dh)} DH rows but {len(self.links)} links")
             if n_joints != len(self.kinematics.dh):
                 raise ValueError(f"{len(self.kinematics.dh)} DH rows but {n_joints} joints")
         for joint in self.frozen:

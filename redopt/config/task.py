@@ -68,6 +68,7 @@ class LineSpec(StrictModel):
         return self
 
     def end_point(self) -> np.ndarray:
+        """The end of the line [m], from ``end`` or from ``direction`` and ``length``."""
         if self.end is not None:
             return np.array(self.end, float)
         direction = np.array(self.direction, float)
@@ -124,9 +125,7 @@ class SplineSpec(StrictModel):
         return self
 
 
-PathSpec = Annotated[
-    LineSpec | CircleSpec | EllipseSpec | SplineSpec, Field(discriminator="type")
-]
+PathSpec = Annotated[LineSpec | CircleSpec | EllipseSpec | SplineSpec, Field(discriminator="type")]
 
 DiagonalGain = NonNegativeFloat | list[NonNegativeFloat]
 

@@ -55,7 +55,7 @@ class CartesianPath(ABC):
 
 
 def _as_column(s: float | np.ndarray) -> tuple[np.ndarray, bool]:
-    """s as an (N, 1) array, and whether the caller gave a scalar."""
+    """S as an (N, 1) array, and whether the caller gave a scalar."""
     array = np.asarray(s, dtype=float)
     return array.reshape(-1, 1), array.ndim == 0
 

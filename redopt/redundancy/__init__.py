@@ -4,7 +4,9 @@ from redopt.redundancy.acc import ACC, ACCParams
 from redopt.redundancy.pgv import PGV, PGVParams
 from redopt.redundancy.scheme import (
     SCHEMES,
+    PathLostError,
     RedundancyScheme,
+    ResolutionError,
     SchemeParams,
     SingularJacobianError,
     path_grid,
@@ -15,6 +17,8 @@ __all__ = [
     "ACC",
     "PGV",
     "SCHEMES",
+    "PathLostError",
+    "ResolutionError",
     "WPV",
     "ACCParams",
     "PGVParams",

@@ -79,12 +79,12 @@ class ACC(RedundancyScheme):
         sigma_min = np.inf
         for k in range(len(s) - 1):
             x, J = robot.kinematics(q[k])
-            sigma_min = min(sigma_min, self._check_rank(J, s[k]))
+            error = x_path[k] - x
+            sigma_min = min(sigma_min, self._check_sample(J, error, s[k]))
             _, Q_gamma_inv = inertia_weights(robot.mass_matrix(q[k]), torque_limits, p.gamma)
             J_pinv = weighted_pseudoinverse(J, Q_gamma_inv)
             projector = null_space_projector(J, J_pinv)
             task_acceleration = J_pinv @ (xpp_path[k] - robot.jacobian_drift(q[k], qp[k]))
-            error = x_path[k] - x
             error_rate = xp_path[k] - J @ qp[k]
             gradient = normalized_gradient(robot, q[k], tangents[k], p.gamma)
             projected_norm = np.linalg.norm(projector @ gradient)

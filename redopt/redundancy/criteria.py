@@ -18,11 +18,11 @@ from redopt.redundancy.linalg import (
 )
 
 #: Step of the central differences [rad]: truncation ~h^2, round-off ~eps/h.
-GRADIENT_STEP = 1e-6
+GRADIENT_STEP = 1e-5
 
 
 def chiacchio_criterion(M: np.ndarray, J: np.ndarray, tangent: np.ndarray) -> np.ndarray:
-    """k = t^T (M J#)^T M J# t, eq. (2.14), with the plain pseudoinverse J#.
+    """K = t^T (M J#)^T M J# t, eq. (2.14), with the plain pseudoinverse J#.
 
     Args:
         M: Inertia matrix (matrices), shape (..., n, n).

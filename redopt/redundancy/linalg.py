@@ -42,7 +42,11 @@ def inertia_weights(
     """Weight Q of eq. (2.16) and the inverse of Q_gamma = exp(gamma ln Q), eq. (2.17).
 
     Q = (L^-1 M)^T L^-1 M is symmetric positive definite, so its principal
-    logarithm and Q_gamma come from its eigendecomposition: Q_gamma = V diag(l^gamma) V^T.
+    logarithm and Q_gamma come from its eigendecomposition. With the singular
+    values sigma and right singular vectors V of L^-1 M, Q = V diag(sigma^2) V^T
+    and Q_gamma^-1 = V diag(sigma^(-2 gamma)) V^T; the SVD of L^-1 M keeps the
+    small eigenvalues of Q accurate, where an eigendecomposition of Q itself
+    would square the condition number first.
 
     Args:
         M: Inertia matrix (matrices), shape (..., n, n) [kg m^2].
@@ -56,8 +60,8 @@ def inertia_weights(
     Q = np.swapaxes(A, -1, -2) @ A
     if gamma == 0.0:
         return Q, np.broadcast_to(np.eye(M.shape[-1]), Q.shape)
-    eigenvalues, V = np.linalg.eigh(Q)
-    Q_gamma_inv = (V * eigenvalues[..., None, :] ** (-gamma)) @ np.swapaxes(V, -1, -2)
+    _, sigma, VT = np.linalg.svd(A)
+    Q_gamma_inv = (np.swapaxes(VT, -1, -2) * sigma[..., None, :] ** (-2.0 * gamma)) @ VT
     return Q, Q_gamma_inv
 
 

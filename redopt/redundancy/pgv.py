@@ -47,7 +47,7 @@ class PGV(RedundancyScheme):
         sigma_min = np.inf
         for k in range(len(s) - 1):
             x, J = self.robot.kinematics(q[k])
-            sigma_min = min(sigma_min, self._check_rank(J, s[k]))
+            sigma_min = min(sigma_min, self._check_sample(J, targets[k] - x, s[k]))
             J_pinv = weighted_pseudoinverse(J)
             step = J_pinv @ (targets[k + 1] - x)
             if self.params.delta:

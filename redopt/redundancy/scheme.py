@@ -17,16 +17,40 @@ from redopt.results import JointPath
 SCHEMES: dict[str, type[RedundancyScheme]] = {}
 
 
-class SingularJacobianError(Exception):
+#: Task error at a sample beyond which the arm has lost the path [m].
+LOST_PATH_ERROR = 1e-3
+
+
+class ResolutionError(Exception):
+    """Step 1 cannot go on at path sample ``s``."""
+
+    def __init__(self, s: float, message: str) -> None:
+        super().__init__(message)
+        self.s = s
+
+
+class SingularJacobianError(ResolutionError):
     """The task Jacobian lost rank at a path sample."""
 
     def __init__(self, s: float, sigma_min: float, threshold: float) -> None:
         super().__init__(
+            s,
             f"the task Jacobian loses rank at s = {s:.4f}: its smallest singular value "
-            f"{sigma_min:.3g} is below {threshold:g}"
+            f"{sigma_min:.3g} is below {threshold:g} (field 'planner.min_singular_value')",
         )
-        self.s = s
         self.sigma_min = sigma_min
+
+
+class PathLostError(ResolutionError):
+    """The end effector is too far from the path at a sample (out of reach)."""
+
+    def __init__(self, s: float, error: float) -> None:
+        super().__init__(
+            s,
+            f"the end effector is {error * 1e3:.3f} mm off the path at s = {s:.4f} (more than "
+            f"{LOST_PATH_ERROR * 1e3:g} mm): the path leaves the reachable workspace there",
+        )
+        self.error = error
 
 
 @dataclass(frozen=True)
@@ -70,7 +94,7 @@ class RedundancyScheme(ABC):
         """Joint path through the samples s_k = k ds, starting at q0.
 
         Raises:
-            SingularJacobianError: J loses rank at a sample.
+            ResolutionError: J loses rank at a sample, or the arm loses the path.
         """
 
     def _project_onto(self, q: np.ndarray, target: np.ndarray) -> np.ndarray:
@@ -83,8 +107,11 @@ class RedundancyScheme(ABC):
         x, J = self.robot.kinematics(q)
         return q + weighted_pseudoinverse(J) @ (target - x)
 
-    def _check_rank(self, J: np.ndarray, s: float) -> float:
-        """Smallest singular value of J; raises if below the threshold."""
+    def _check_sample(self, J: np.ndarray, error: np.ndarray, s: float) -> float:
+        """Smallest singular value of J; raises if J is singular or the path is lost."""
+        distance = float(np.linalg.norm(error))
+        if distance > LOST_PATH_ERROR:
+            raise PathLostError(s, distance)
         sigma_min = float(np.sqrt(max(np.linalg.eigvalsh(J @ J.T)[0], 0.0)))
         if sigma_min < self.min_singular_value:
             raise SingularJacobianError(s, sigma_min, self.min_singular_value)

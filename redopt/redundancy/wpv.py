@@ -43,7 +43,7 @@ class WPV(RedundancyScheme):
         sigma_min = np.inf
         for k in range(len(s) - 1):
             x, J = self.robot.kinematics(q[k])
-            sigma_min = min(sigma_min, self._check_rank(J, s[k]))
+            sigma_min = min(sigma_min, self._check_sample(J, targets[k] - x, s[k]))
             _, Q_gamma_inv = inertia_weights(
                 self.robot.mass_matrix(q[k]), torque_limits, self.params.gamma
             )

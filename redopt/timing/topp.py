@@ -98,9 +98,7 @@ def dynamics_coefficients(
     zero = np.zeros(robot.n)
     inverse_dynamics = robot.inverse_dynamics_without_gravity
     a = np.array([inverse_dynamics(qi, zero, d1) for qi, d1 in zip(q, qp, strict=True)])
-    b = np.array(
-        [inverse_dynamics(qi, d1, d2) for qi, d1, d2 in zip(q, qp, qpp, strict=True)]
-    )
+    b = np.array([inverse_dynamics(qi, d1, d2) for qi, d1, d2 in zip(q, qp, qpp, strict=True)])
     g = np.array([robot.gravity_torque(qi) for qi in q])
     return a, b, g
 

@@ -1,0 +1,24 @@
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from redopt.config import load_robot, load_task
+
+ROOT = Path(__file__).resolve().parents[1]
+TASK_3R_LINE = ROOT / "tasks" / "thesis" / "ch2_3r_line.yaml"
+
+
+@pytest.fixture(scope="session")
+def planar3r():
+    return load_robot(ROOT / "robots" / "planar3r.yaml")
+
+
+@pytest.fixture(scope="session")
+def line_problem():
+    return load_task(TASK_3R_LINE)
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(20181)

@@ -1,0 +1,221 @@
+"""The command line on the shipped task, and bad input: messages and exit codes."""
+
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from redopt import __version__
+from redopt.cli import app
+from tests.conftest import ROOT, TASK_3R_LINE
+
+runner = CliRunner()
+
+
+def run(*args):
+    return runner.invoke(app, [str(a) for a in args])
+
+
+def test_version():
+    result = run("--version")
+    assert result.exit_code == 0
+    assert __version__ in result.output
+
+
+def test_plan_shipped_task_writes_every_output(tmp_path):
+    out = tmp_path / "pgv"
+    result = run("plan", TASK_3R_LINE, "--method", "pgv", "--set", "planner.delta=0", "--out", out)
+    assert result.exit_code == 0, result.output
+    assert "0.608" in result.output
+    summary = json.loads((out / "summary.json").read_text())
+    for key in (
+        "method",
+        "params",
+        "duration_s",
+        "q_final",
+        "step1_wall_s",
+        "step2_wall_s",
+        "max_torque_ratio",
+        "max_velocity_ratio",
+        "max_path_error_m",
+        "status",
+        "redopt_version",
+    ):
+        assert key in summary
+    assert summary["status"] == "ok" and summary["method"] == "pgv"
+    assert summary["params"] == {"delta": 0.0}
+    assert summary["duration_s"] == pytest.approx(0.6082, rel=0.005)
+    with (out / "trajectory.csv").open() as handle:
+        header = next(csv.reader(handle))
+    expected = ["t", "s", "sd", "sdd"] + [
+        f"{p}{i}" for p in ("q", "dq", "ddq", "tau") for i in (1, 2, 3)
+    ]
+    assert header == expected
+    table = np.loadtxt(out / "trajectory.csv", delimiter=",", skiprows=1)
+    assert len(table) >= 1000
+    np.testing.assert_allclose(np.diff(table[:, 0]), np.diff(table[:, 0])[0], rtol=1e-6)
+    assert table[-1, 0] == pytest.approx(summary["duration_s"])
+    # Torques in the file respect the limits (torque-only task) and velocities start at rest.
+    assert np.max(np.abs(table[:, 13:16])) <= 20.0 * 1.01
+    np.testing.assert_allclose(table[0, 7:10], 0.0, atol=1e-12)
+    joint_path = np.loadtxt(out / "joint_path.csv", delimiter=",", skiprows=1)
+    assert joint_path.shape == (1001, 4)
+    phase = np.loadtxt(out / "phase.csv", delimiter=",", skiprows=1)
+    assert phase.shape[1] == 4 and np.all(phase[:, 1] <= phase[:, 2] * 1.001 + 1e-9)
+
+
+def test_default_output_folder_is_under_the_task_output(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = run("plan", TASK_3R_LINE, "-m", "pgv", "-s", "planner.delta=0")
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "results" / "ch2_3r_line" / "pgv" / "summary.json").is_file()
+
+
+def test_validate_accepts_shipped_files():
+    for path in [TASK_3R_LINE, *sorted((ROOT / "robots").glob("*.yaml"))]:
+        result = run("validate", path)
+        assert result.exit_code == 0, result.output
+        assert "valid" in result.output
+
+
+def write_task(tmp_path, change=None, text=None):
+    data = yaml.safe_load(TASK_3R_LINE.read_text())
+    data["robot"] = str(ROOT / "robots" / "planar3r.yaml")
+    if change:
+        change(data)
+    path = tmp_path / "task.yaml"
+    path.write_text(text if text is not None else yaml.safe_dump(data))
+    return path
+
+
+def write_robot(tmp_path, change):
+    data = yaml.safe_load((ROOT / "robots" / "planar3r.yaml").read_text())
+    change(data)
+    path = tmp_path / "robot.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def expect_error(result, code, *fragments):
+    assert result.exit_code == code, result.output
+    assert "Traceback" not in result.output
+    text = " ".join(result.output.split())
+    for fragment in fragments:
+        assert fragment in text, text
+
+
+def test_malformed_yaml(tmp_path):
+    path = write_task(tmp_path, text="name: x\npath: [1, 2\n")
+    expect_error(run("plan", path), 2, "task.yaml", "malformed YAML", "line")
+
+
+def test_unknown_field(tmp_path):
+    path = write_task(tmp_path, lambda d: d["planner"].update(delat=0.1))
+    expect_error(run("plan", path), 2, "task.yaml", "'planner.delat'", "unknown field")
+
+
+def test_wrong_type(tmp_path):
+    path = write_task(tmp_path, lambda d: d["planner"].update(ds="fast"))
+    expect_error(run("plan", path), 2, "'planner.ds'", "'fast'")
+
+
+def test_bad_override_names_the_command_line(tmp_path):
+    expect_error(
+        run("plan", TASK_3R_LINE, "--set", "planner.gamma=-1"),
+        2,
+        "'planner.gamma' = -1 (set on the command line)",
+        "greater than or equal to 0",
+    )
+    expect_error(run("plan", TASK_3R_LINE, "--set", "planner.gamma"), 2, "expected KEY=VALUE")
+    expect_error(run("plan", TASK_3R_LINE, "--method", "fast"), 2, "'planner.method' = 'fast'")
+
+
+def test_negative_mass(tmp_path):
+    robot = write_robot(tmp_path, lambda d: d["links"][1]["rod"].update(mass=-1.0))
+    path = write_task(tmp_path, lambda d: d.update(robot=str(robot)))
+    expect_error(run("plan", path), 2, "robot.yaml", "'links.1.rod.mass' = -1.0", "greater than 0")
+
+
+def test_inverted_limits(tmp_path):
+    robot = write_robot(tmp_path, lambda d: d["joints"][0].update(position=[1.0, -1.0]))
+    expect_error(run("validate", robot), 2, "robot.yaml", "'joints.0'", "inverted")
+
+
+def test_missing_robot_file(tmp_path):
+    path = write_task(tmp_path, lambda d: d.update(robot="nowhere.yaml"))
+    expect_error(run("plan", path), 2, "'robot' = 'nowhere.yaml'", "no such robot file", "planar3r")
+
+
+def test_shipped_robot_by_name(tmp_path):
+    path = write_task(tmp_path, lambda d: d.update(robot="planar3r"))
+    assert run("validate", path).exit_code == 0
+
+
+def test_wrong_q0_length(tmp_path):
+    path = write_task(tmp_path, lambda d: d.update(q0=[0.1, 0.2]))
+    expect_error(run("plan", path), 2, "'q0' has 2 values", "3 active joints")
+
+
+def test_path_start_away_from_q0(tmp_path):
+    path = write_task(tmp_path, lambda d: d["path"].update(start=[0.0, 1.2]))
+    expect_error(run("plan", path), 2, "x(0)", "7.107 mm away", "at most 1 mm")
+
+
+def test_singular_path_exits_3_and_writes_a_complete_folder(tmp_path):
+    out = tmp_path / "out"
+    result = run("plan", TASK_3R_LINE, "-m", "pgv", "-s", "path.end=[1.5, 1.5]", "-o", out)
+    expect_error(result, 3, "s = 0.")
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["status"] in ("singular", "path_lost")
+    assert summary["duration_s"] is None
+    assert not (out / "trajectory.csv").exists()
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]  # no staging folder left behind
+
+
+def test_topp_failure_exits_3(tmp_path):
+    robot = write_robot(tmp_path, lambda d: d.update(gravity=[0, -9.81, 0]))
+    path = write_task(
+        tmp_path, lambda d: (d.update(robot=str(robot)), d["limits"].update(torque_scale=0.1))
+    )
+    result = run("plan", path, "-o", tmp_path / "out")
+    expect_error(result, 3, "Step 2 failed", "not controllable")
+    assert json.loads((tmp_path / "out" / "summary.json").read_text())["status"] == "infeasible"
+
+
+def test_debug_shows_the_traceback(tmp_path):
+    path = write_task(tmp_path, lambda d: d.update(q0=[0.1, 0.2]))
+    result = runner.invoke(app, ["--debug", "plan", str(path)])
+    assert result.exit_code != 0
+    assert result.exception is not None
+
+
+def test_input_error_leaves_no_result_folder(tmp_path):
+    out = tmp_path / "never"
+    path = write_task(tmp_path, lambda d: d.update(q0=[0.1, 0.2]))
+    assert run("plan", path, "-o", out).exit_code == 2
+    assert not out.exists()
+
+
+def test_expressions_in_numbers(tmp_path):
+    path = write_task(tmp_path, lambda d: d.update(q0=["pi/4", "2*pi/8", "sqrt(2)*pi/sqrt(32)"]))
+    assert run("validate", path).exit_code == 0
+    bad = write_task(tmp_path, lambda d: d.update(q0=["pi/4", "import os", 0]))
+    expect_error(run("validate", bad), 2, "'q0.1' = 'import os'", "not a number")
+
+
+def test_module_entry_point():
+    import subprocess
+    import sys
+
+    completed = subprocess.run(
+        [sys.executable, "-m", "redopt", "--version"],
+        capture_output=True,
+        text=True,
+        cwd=Path(ROOT),
+        check=False,
+    )
+    assert completed.returncode == 0 and __version__ in completed.stdout

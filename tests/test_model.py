@@ -1,0 +1,163 @@
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from redopt.model import (
+    DHRow,
+    JointLimits,
+    LinkInertia,
+    RobotDescription,
+    build_robot,
+)
+
+
+def planar_closed_form(q, length=0.5, mass=1.0):
+    """f(q), J(q) and M(q) of a planar 3R arm of uniform rods, by hand."""
+    angles = np.cumsum(q)
+    x = length * np.array([np.sum(np.cos(angles)), np.sum(np.sin(angles))])
+    J = np.zeros((2, 3))
+    for i in range(3):
+        J[0, i] = -length * np.sum(np.sin(angles[i:]))
+        J[1, i] = length * np.sum(np.cos(angles[i:]))
+    # M = sum_i m Jc_i^T Jc_i + I (omega_i), omega_i = sum_{j<=i} qd_j.
+    moment = mass * length**2 / 12.0
+    M = np.zeros((3, 3))
+    for i in range(3):
+        Jc = np.zeros((2, 3))
+        for j in range(i + 1):
+            lever = sum(
+                length * np.array([np.cos(angles[k]), np.sin(angles[k])]) for k in range(j, i)
+            ) + 0.5 * length * np.array([np.cos(angles[i]), np.sin(angles[i])])
+            Jc[:, j] = [-lever[1], lever[0]]
+        Jw = np.zeros(3)
+        Jw[: i + 1] = 1.0
+        M += mass * Jc.T @ Jc + moment * np.outer(Jw, Jw)
+    return x, J, M
+
+
+def test_planar3r_matches_closed_form(planar3r, rng):
+    for _ in range(50):
+        q = rng.uniform(-np.pi, np.pi, 3)
+        x, J, M = planar_closed_form(q)
+        np.testing.assert_allclose(planar3r.forward_kinematics(q), x, atol=1e-12)
+        np.testing.assert_allclose(planar3r.jacobian(q), J, atol=1e-12)
+        np.testing.assert_allclose(planar3r.mass_matrix(q), M, atol=1e-12)
+        # Horizontal plane: gravity acts along the joint axes and gives no torque.
+        np.testing.assert_allclose(planar3r.gravity_torque(q), 0.0, atol=1e-12)
+
+
+def test_jacobian_and_drift_against_finite_differences(planar3r, rng):
+    h = 1e-6
+    for _ in range(20):
+        q, v = rng.uniform(-np.pi, np.pi, 3), rng.normal(size=3)
+        J = planar3r.jacobian(q)
+        numeric = np.column_stack(
+            [
+                (planar3r.forward_kinematics(q + h * e) - planar3r.forward_kinematics(q - h * e))
+                / (2 * h)
+                for e in np.eye(3)
+            ]
+        )
+        np.testing.assert_allclose(J, numeric, atol=1e-8)
+        drift = (planar3r.jacobian(q + h * v) - planar3r.jacobian(q - h * v)) / (2 * h) @ v
+        np.testing.assert_allclose(planar3r.jacobian_drift(q, v), drift, atol=1e-7)
+
+
+def test_inverse_dynamics_decomposes(planar3r, rng):
+    for _ in range(20):
+        q, v, a = (rng.normal(size=3) for _ in range(3))
+        tau = planar3r.inverse_dynamics(q, v, a)
+        bias = planar3r.inverse_dynamics(q, v, np.zeros(3))
+        np.testing.assert_allclose(tau, planar3r.mass_matrix(q) @ a + bias, atol=1e-10)
+        np.testing.assert_allclose(
+            planar3r.inverse_dynamics_without_gravity(q, v, a),
+            tau - planar3r.gravity_torque(q),
+            atol=1e-12,
+        )
+
+
+def spatial_description(frozen=None):
+    rows = (DHRow(0.0, np.pi / 2, 0.3), DHRow(0.4, 0.0, 0.0), DHRow(0.35, -np.pi / 2, 0.1, 0.2))
+    links = tuple(
+        LinkInertia(1.0 + i, np.array([0.05, -0.02, 0.01 * i]), np.diag([0.02, 0.03, 0.025]))
+        for i in range(3)
+    )
+    limits = JointLimits(-np.pi * np.ones(3), np.pi * np.ones(3), np.ones(3), 50 * np.ones(3))
+    return RobotDescription(
+        "spatial3", limits, np.array([0, 0, -9.81]), "position", rows, links, frozen=frozen or {}
+    )
+
+
+def test_dh_convention_matches_explicit_product(rng):
+    robot = build_robot(spatial_description())
+
+    def rz(t):
+        return np.array(
+            [
+                [np.cos(t), -np.sin(t), 0, 0],
+                [np.sin(t), np.cos(t), 0, 0],
+                [0, 0, 1, 0],
+                [0, 0, 0, 1],
+            ]
+        )
+
+    def rx(t):
+        return np.array(
+            [
+                [1, 0, 0, 0],
+                [0, np.cos(t), -np.sin(t), 0],
+                [0, np.sin(t), np.cos(t), 0],
+                [0, 0, 0, 1],
+            ]
+        )
+
+    def trans(x, z):
+        T = np.eye(4)
+        T[0, 3], T[2, 3] = x, z
+        return T
+
+    rows = spatial_description().dh
+    for _ in range(20):
+        q = rng.uniform(-np.pi, np.pi, 3)
+        T = np.eye(4)
+        for row, angle in zip(rows, q, strict=True):
+            T = T @ rz(angle + row.offset) @ trans(0, row.d) @ trans(row.a, 0) @ rx(row.alpha)
+        np.testing.assert_allclose(robot.forward_kinematics(q), T[:3, 3], atol=1e-12)
+
+
+def test_gravity_and_mass_matrix_positive_definite(rng):
+    robot = build_robot(spatial_description())
+    for _ in range(100):
+        q = rng.uniform(-np.pi, np.pi, 3)
+        assert np.linalg.eigvalsh(robot.mass_matrix(q))[0] > 0
+        np.testing.assert_allclose(
+            robot.gravity_torque(q),
+            robot.inverse_dynamics(q, np.zeros(3), np.zeros(3)),
+            atol=1e-12,
+        )
+    assert np.linalg.norm(robot.gravity_torque(np.array([0.0, 0.3, 0.2]))) > 1.0
+
+
+def test_frozen_joint_gives_the_full_model_at_that_value(rng):
+    full = build_robot(spatial_description())
+    reduced = build_robot(spatial_description(frozen={2: 0.7}))
+    assert reduced.n == 2
+    for _ in range(10):
+        q = rng.uniform(-np.pi, np.pi, 2)
+        q_full = np.array([q[0], q[1], 0.7])
+        np.testing.assert_allclose(
+            reduced.forward_kinematics(q), full.forward_kinematics(q_full), atol=1e-12
+        )
+        np.testing.assert_allclose(
+            reduced.mass_matrix(q), full.mass_matrix(q_full)[:2, :2], atol=1e-12
+        )
+        np.testing.assert_allclose(reduced.jacobian(q), full.jacobian(q_full)[:, :2], atol=1e-12)
+
+
+def test_rod_inertia():
+    rod = LinkInertia.uniform_rod(0.5, 1.0)
+    np.testing.assert_allclose(rod.com, [-0.25, 0, 0])
+    assert rod.inertia[1, 1] == pytest.approx(1.0 * 0.25 / 12)
+    inertia = pin.Inertia(rod.mass, rod.com, rod.inertia)
+    # Moment about the joint (rod end): m l^2 / 3.
+    assert inertia.inertia[2, 2] + rod.mass * 0.25**2 == pytest.approx(0.25 / 3)

@@ -1,0 +1,126 @@
+"""Step 1 schemes and the Table 2.1 durations."""
+
+import numpy as np
+import pytest
+
+from redopt.config import load_task
+from redopt.planner import plan
+from redopt.redundancy.criteria import normalized_gradient
+from redopt.redundancy.linalg import (
+    inertia_weights,
+    null_space_projector,
+    weighted_pseudoinverse,
+)
+from tests.conftest import TASK_3R_LINE
+
+
+def on_path_error(problem, joint_path):
+    reached = np.array([problem.robot.forward_kinematics(q) for q in joint_path.q])
+    return np.max(np.linalg.norm(reached - problem.path.position(joint_path.s), axis=1))
+
+
+@pytest.mark.parametrize(
+    "method,overrides",
+    [
+        ("pgv", ["planner.delta=0"]),
+        ("pgv", ["planner.delta=0.005"]),
+        ("wpv", ["planner.gamma=1.3"]),
+        ("acc", []),
+    ],
+)
+def test_samples_follow_the_path(method, overrides):
+    _, problem = load_task(TASK_3R_LINE, overrides, method)
+    joint_path = problem_scheme(problem).resolve(problem.path, problem.q0, problem.ds)
+    assert len(joint_path.s) == 1001
+    np.testing.assert_allclose(joint_path.q[0], problem.q0)
+    limit = 1e-4 if method == "acc" else 1e-7
+    assert on_path_error(problem, joint_path) < limit
+
+
+def problem_scheme(problem):
+    from redopt.redundancy import SCHEMES
+
+    return SCHEMES[problem.method](problem.robot, problem.params)
+
+
+def test_pgv_without_gradient_is_the_pseudoinverse_ode():
+    """delta = 0: q' = J# x' (2.11); compare with a fine RK4 integration."""
+    _, problem = load_task(TASK_3R_LINE, ["planner.delta=0"], "pgv")
+    joint_path = problem_scheme(problem).resolve(problem.path, problem.q0, problem.ds)
+    robot, velocity = problem.robot, problem.path.velocity(0.0)
+
+    def rate(q):
+        return weighted_pseudoinverse(robot.jacobian(q)) @ velocity
+
+    q, h = problem.q0.copy(), 1e-4
+    for _ in range(10000):
+        k1 = rate(q)
+        k2 = rate(q + h / 2 * k1)
+        k3 = rate(q + h / 2 * k2)
+        k4 = rate(q + h * k3)
+        q = q + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    np.testing.assert_allclose(joint_path.q[-1], q, atol=2e-3)
+
+
+def test_acc_first_sample_satisfies_the_second_order_scheme():
+    """q''(0) of the spline agrees with eq. (2.28) at q0 and the scheme's q'(0)."""
+    _, problem = load_task(TASK_3R_LINE, [], "acc")
+    p = problem.params
+    robot = problem.robot
+    joint_path = problem_scheme(problem).resolve(problem.path, problem.q0, problem.ds)
+    q0 = problem.q0
+    J = robot.jacobian(q0)
+    _, W_inv = inertia_weights(robot.mass_matrix(q0), robot.limits.torque, p.gamma)
+    J_pinv = weighted_pseudoinverse(J, W_inv)
+    qp0 = np.array(joint_path.info["initial_pseudo_velocity"])
+    np.testing.assert_allclose(qp0, J_pinv @ problem.path.velocity(0.0), atol=1e-12)  # (2.30)
+    np.testing.assert_allclose(J @ qp0, problem.path.velocity(0.0), atol=1e-12)
+    projector = null_space_projector(J, J_pinv)
+    task = J_pinv @ (problem.path.acceleration(0.0) - robot.jacobian_drift(q0, qp0))
+    gradient = normalized_gradient(robot, q0, problem.path.tangent(0.0), p.gamma)
+    delta1 = min(
+        p.delta2 * np.linalg.norm(task) / np.linalg.norm(projector @ gradient), p.delta1_max
+    )
+    qpp0 = task + projector @ (-delta1 * gradient - p.damping * qp0)
+    # The first two samples hold q'' constant: q1 = q0 + ds q'0 + ds^2/2 q''0.
+    ds = problem.ds
+    np.testing.assert_allclose(joint_path.q[1], q0 + ds * qp0 + 0.5 * ds**2 * qpp0, atol=1e-13)
+
+
+@pytest.mark.parametrize("delta,expected,tolerance", [(0.0, 0.6082, 0.005), (0.005, 0.5535, 0.01)])
+def test_table_2_1_pgv_durations(delta, expected, tolerance):
+    _, problem = load_task(TASK_3R_LINE, [f"planner.delta={delta}"], "pgv")
+    result = plan(problem)
+    assert result.status == "ok"
+    assert result.duration_s == pytest.approx(expected, rel=tolerance)
+    assert result.check.max_torque_ratio <= 1.01
+    assert result.check.max_path_error_m <= 1e-4
+
+
+@pytest.mark.parametrize("method,overrides", [("wpv", ["planner.gamma=1.3"]), ("acc", [])])
+def test_wpv_and_acc_plans_pass_their_checks(method, overrides):
+    _, problem = load_task(TASK_3R_LINE, overrides, method)
+    result = plan(problem)
+    assert result.status == "ok", result.message
+    assert result.check.max_torque_ratio <= 1.01
+    assert result.check.max_path_error_m <= 1e-4
+    # Torque limits only (Table 2.1): at least one joint saturates along the path.
+    tau = result.trajectory.tau / problem.topp.torque_limits(problem.robot)
+    assert np.median(np.max(np.abs(tau), axis=1)) > 0.95
+
+
+@pytest.mark.parametrize("method", ["pgv", "wpv", "acc"])
+def test_path_out_of_reach_is_a_status(method):
+    """A line that leaves the workspace (reach 1.5 m): step 1 stops with a status."""
+    _, problem = load_task(TASK_3R_LINE, ["path.end=[1.5, 1.5]"], method)
+    result = plan(problem)
+    assert result.status in ("singular", "path_lost")
+    assert "s = 0." in result.message
+    assert result.timing is None
+
+
+def test_rank_loss_is_reported_as_singular():
+    _, problem = load_task(TASK_3R_LINE, ["planner.min_singular_value=10"], "pgv")
+    result = plan(problem)
+    assert result.status == "singular"
+    assert "loses rank at s = 0.0000" in result.message
