@@ -27,13 +27,16 @@ from redopt.timing import ToppSettings
 
 
 def shipped_robots() -> dict[str, Path]:
-    """Robot files that ship with redopt, by name."""
-    folder = resources.files("redopt.shipped_robots")
-    return {
-        Path(entry.name).stem: Path(str(entry))
-        for entry in folder.iterdir()
-        if entry.name.endswith(".yaml")
-    }
+    """Robot files that ship with redopt, by name.
+
+    An installed redopt carries the repository's ``robots/`` folder as the
+    package ``redopt.shipped_robots``; run from a source tree, it is read in place.
+    """
+    try:
+        folder = Path(str(resources.files("redopt.shipped_robots")))
+    except ModuleNotFoundError:
+        folder = Path(__file__).resolve().parents[2] / "robots"
+    return {path.stem: path for path in sorted(folder.glob("*.yaml"))}
 
 
 def read_yaml(path: Path | str) -> dict[str, Any]:
