@@ -17,7 +17,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from redopt import __version__
-from redopt.errors import InputError, PlanFailure, RedoptError
+from redopt.errors import PlanFailure, RedoptError
 
 app = typer.Typer(
     name="redopt",
@@ -172,6 +172,8 @@ def main() -> None:
     """Console-script entry point."""
     try:
         app()
-    except InputError as exc:  # raised by a callback before a command ran
-        error_console.print(f"[bold red]error:[/] {escape(str(exc))}")
-        sys.exit(exc.exit_code)
+    except Exception as exc:  # noqa: BLE001 - e.g. a broken install failing at import
+        try:
+            _fail(exc)
+        except typer.Exit as exit_:
+            sys.exit(exit_.exit_code)

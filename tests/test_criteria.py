@@ -11,8 +11,16 @@ import pytest
 from redopt.redundancy.criteria import (
     chiacchio_criterion,
     chiacchio_gradient,
+    normalized_at,
     normalized_criterion,
     normalized_gradient,
+    projected_gradient,
+)
+from redopt.redundancy.linalg import (
+    inertia_weights,
+    null_space_basis,
+    null_space_projector,
+    weighted_pseudoinverse,
 )
 
 LENGTH, MASS = 0.5, 1.0
@@ -114,3 +122,16 @@ def test_k1_reduces_to_k_scaled_at_gamma_zero(planar3r, rng):
         k = chiacchio_criterion(M, J, t)
         k1 = normalized_criterion(M, J, t, TORQUE_LIMITS, 0.0)
         assert k1 == pytest.approx(k / 400.0, rel=1e-12)
+
+
+@pytest.mark.parametrize("gamma", [0.0, 0.8, 1.0])
+def test_projected_gradient_is_the_projection_of_the_gradient(planar3r, rng, gamma):
+    """(I - J#_W J) grad k1 from n - m directional derivatives equals the full projection."""
+    for _ in range(10):
+        q, t = random_state(rng)
+        M, J = planar3r.mass_matrix(q), planar3r.jacobian(q)
+        W, W_inv = inertia_weights(M, TORQUE_LIMITS, gamma)
+        projector = null_space_projector(J, weighted_pseudoinverse(J, W_inv))
+        full = projector @ normalized_gradient(planar3r, q, t, gamma)
+        fast = projected_gradient(normalized_at(planar3r, t, gamma), q, null_space_basis(J), W)
+        np.testing.assert_allclose(fast, full, atol=1e-7 * np.linalg.norm(full) + 1e-14)

@@ -5,6 +5,7 @@ from scipy.linalg import expm, logm
 from redopt.redundancy.linalg import (
     inertia_weights,
     matrix_power_spd,
+    null_space_basis,
     null_space_projector,
     weighted_pseudoinverse,
 )
@@ -50,9 +51,18 @@ def test_batched_pseudoinverse_matches_single(rng):
 def test_q_gamma_is_expm_of_gamma_logm(rng, gamma):
     M = random_spd(rng, 4)
     limits = np.array([20.0, 10.0, 5.0, 2.0])
-    Q, Q_gamma_inv = inertia_weights(M, limits, gamma)
+    Q_gamma, Q_gamma_inv = inertia_weights(M, limits, gamma)
     L_inv_M = M / limits[:, None]
-    np.testing.assert_allclose(Q, L_inv_M.T @ L_inv_M, rtol=1e-12)
-    Q_gamma = expm(gamma * logm(Q)).real
-    np.testing.assert_allclose(Q_gamma_inv @ Q_gamma, np.eye(4), atol=1e-9)
-    np.testing.assert_allclose(matrix_power_spd(Q, gamma), Q_gamma, rtol=1e-8, atol=1e-12)
+    Q = L_inv_M.T @ L_inv_M
+    expected = expm(gamma * logm(Q)).real
+    np.testing.assert_allclose(Q_gamma, expected, rtol=1e-8, atol=1e-12)
+    np.testing.assert_allclose(Q_gamma_inv @ expected, np.eye(4), atol=1e-9)
+    np.testing.assert_allclose(matrix_power_spd(Q, gamma), expected, rtol=1e-8, atol=1e-12)
+
+
+def test_null_space_basis(rng):
+    J = rng.normal(size=(3, 6))
+    Z = null_space_basis(J)
+    assert Z.shape == (6, 3)
+    np.testing.assert_allclose(J @ Z, 0.0, atol=1e-12)
+    np.testing.assert_allclose(Z.T @ Z, np.eye(3), atol=1e-12)

@@ -70,7 +70,7 @@ def test_acc_first_sample_satisfies_the_second_order_scheme():
     joint_path = problem_scheme(problem).resolve(problem.path, problem.q0, problem.ds)
     q0 = problem.q0
     J = robot.jacobian(q0)
-    _, W_inv = inertia_weights(robot.mass_matrix(q0), robot.limits.torque, p.gamma)
+    W, W_inv = inertia_weights(robot.mass_matrix(q0), robot.limits.torque, p.gamma)
     J_pinv = weighted_pseudoinverse(J, W_inv)
     qp0 = np.array(joint_path.info["initial_pseudo_velocity"])
     np.testing.assert_allclose(qp0, J_pinv @ problem.path.velocity(0.0), atol=1e-12)  # (2.30)
@@ -84,7 +84,7 @@ def test_acc_first_sample_satisfies_the_second_order_scheme():
     qpp0 = task + projector @ (-delta1 * gradient - p.damping * qp0)
     # The first two samples hold q'' constant: q1 = q0 + ds q'0 + ds^2/2 q''0.
     ds = problem.ds
-    np.testing.assert_allclose(joint_path.q[1], q0 + ds * qp0 + 0.5 * ds**2 * qpp0, atol=1e-13)
+    np.testing.assert_allclose(joint_path.q[1], q0 + ds * qp0 + 0.5 * ds**2 * qpp0, atol=1e-12)
 
 
 @pytest.mark.parametrize("delta,expected,tolerance", [(0.0, 0.6082, 0.005), (0.005, 0.5535, 0.01)])

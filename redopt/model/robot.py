@@ -115,9 +115,8 @@ class Robot:
 
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
         """Joint-space inertia matrix M(q), eq. (1.32), shape (n, n) [kg m^2]."""
-        M = pin.crba(self.model, self.data, q)
-        # crba fills the upper triangle only.
-        return np.triu(M) + np.triu(M, 1).T
+        # Pinocchio's Python binding returns the symmetrized matrix.
+        return pin.crba(self.model, self.data, q).copy()
 
     def inverse_dynamics(self, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
         """Joint torques tau = M(q) a + c(q, v) + g(q), eq. (1.32) [Nm]."""

@@ -7,9 +7,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from redopt.paths import CartesianPath
-from redopt.redundancy.criteria import normalized_criterion, normalized_gradient
+from redopt.redundancy.criteria import (
+    normalized_at,
+    normalized_criterion,
+    projected_gradient,
+)
 from redopt.redundancy.linalg import (
     inertia_weights,
+    null_space_basis,
     null_space_projector,
     weighted_pseudoinverse,
 )
@@ -67,13 +72,14 @@ class ACC(RedundancyScheme):
 
         M0 = robot.mass_matrix(q0)
         J0 = robot.jacobian(q0)
-        _, Q_gamma_inv = inertia_weights(M0, torque_limits, p.gamma)
-        J_pinv = weighted_pseudoinverse(J0, Q_gamma_inv)
-        qp[0] = J_pinv @ xp_path[0]
+        Q_gamma, Q_gamma_inv = inertia_weights(M0, torque_limits, p.gamma)
+        qp[0] = weighted_pseudoinverse(J0, Q_gamma_inv) @ xp_path[0]
         if p.initial_delta:
-            gradient = normalized_gradient(robot, q0, tangents[0], p.gamma)
             # initial_delta is per sample, like PGV's delta: a gain of initial_delta / ds.
-            qp[0] -= (p.initial_delta / ds) * null_space_projector(J0, J_pinv) @ gradient
+            criterion = normalized_at(robot, tangents[0], p.gamma)
+            qp[0] -= (p.initial_delta / ds) * projected_gradient(
+                criterion, q0, null_space_basis(J0), Q_gamma
+            )
         k1_start = float(normalized_criterion(M0, J0, tangents[0], torque_limits, p.gamma))
 
         sigma_min = np.inf
@@ -81,22 +87,23 @@ class ACC(RedundancyScheme):
             x, J = robot.kinematics(q[k])
             error = x_path[k] - x
             sigma_min = min(sigma_min, self._check_sample(J, error, s[k]))
-            _, Q_gamma_inv = inertia_weights(robot.mass_matrix(q[k]), torque_limits, p.gamma)
+            Q_gamma, Q_gamma_inv = inertia_weights(robot.mass_matrix(q[k]), torque_limits, p.gamma)
             J_pinv = weighted_pseudoinverse(J, Q_gamma_inv)
-            projector = null_space_projector(J, J_pinv)
             task_acceleration = J_pinv @ (xpp_path[k] - robot.jacobian_drift(q[k], qp[k]))
             error_rate = xp_path[k] - J @ qp[k]
-            gradient = normalized_gradient(robot, q[k], tangents[k], p.gamma)
-            projected_norm = np.linalg.norm(projector @ gradient)
-            if projected_norm > 0.0:
+            criterion = normalized_at(robot, tangents[k], p.gamma)
+            # (I - J# J) grad k1, the only part of the gradient that eq. (2.28) uses.
+            gradient = projected_gradient(criterion, q[k], null_space_basis(J), Q_gamma)
+            gradient_norm = np.linalg.norm(gradient)
+            if gradient_norm > 0.0:
                 delta1[k] = min(
-                    p.delta2 * np.linalg.norm(task_acceleration) / projected_norm, p.delta1_max
+                    p.delta2 * np.linalg.norm(task_acceleration) / gradient_norm, p.delta1_max
                 )
-            preferred = -delta1[k] * gradient - p.damping * qp[k]
             qpp = (
                 task_acceleration
                 + J_pinv @ (p.kd * error_rate + p.kp * error)
-                + projector @ preferred
+                - delta1[k] * gradient
+                - null_space_projector(J, J_pinv) @ (p.damping * qp[k])
             )
             q[k + 1] = q[k] + ds * qp[k] + 0.5 * ds**2 * qpp
             qp[k + 1] = qp[k] + ds * qpp

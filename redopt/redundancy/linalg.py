@@ -39,14 +39,14 @@ def torque_normalized_inertia(M: np.ndarray, torque_limits: np.ndarray) -> np.nd
 def inertia_weights(
     M: np.ndarray, torque_limits: np.ndarray, gamma: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Weight Q of eq. (2.16) and the inverse of Q_gamma = exp(gamma ln Q), eq. (2.17).
+    """Q_gamma = exp(gamma ln Q), eq. (2.17), and its inverse, with Q of eq. (2.16).
 
     Q = (L^-1 M)^T L^-1 M is symmetric positive definite, so its principal
     logarithm and Q_gamma come from its eigendecomposition. With the singular
-    values sigma and right singular vectors V of L^-1 M, Q = V diag(sigma^2) V^T
-    and Q_gamma^-1 = V diag(sigma^(-2 gamma)) V^T; the SVD of L^-1 M keeps the
-    small eigenvalues of Q accurate, where an eigendecomposition of Q itself
-    would square the condition number first.
+    values sigma and right singular vectors V of L^-1 M, Q = V diag(sigma^2) V^T,
+    Q_gamma = V diag(sigma^(2 gamma)) V^T and Q_gamma^-1 = V diag(sigma^(-2 gamma)) V^T;
+    the SVD of L^-1 M keeps the small eigenvalues of Q accurate, where an
+    eigendecomposition of Q itself would square the condition number first.
 
     Args:
         M: Inertia matrix (matrices), shape (..., n, n) [kg m^2].
@@ -54,15 +54,22 @@ def inertia_weights(
         gamma: Exponent gamma >= 0; 0 gives the plain pseudoinverse, 1 gives Q.
 
     Returns:
-        Q and Q_gamma^-1, each of shape (..., n, n).
+        Q_gamma and Q_gamma^-1, each of shape (..., n, n).
     """
-    A = torque_normalized_inertia(M, torque_limits)
-    Q = np.swapaxes(A, -1, -2) @ A
     if gamma == 0.0:
-        return Q, np.broadcast_to(np.eye(M.shape[-1]), Q.shape)
-    _, sigma, VT = np.linalg.svd(A)
-    Q_gamma_inv = (np.swapaxes(VT, -1, -2) * sigma[..., None, :] ** (-2.0 * gamma)) @ VT
-    return Q, Q_gamma_inv
+        identity = np.broadcast_to(np.eye(M.shape[-1]), M.shape)
+        return identity, identity
+    _, sigma, VT = np.linalg.svd(torque_normalized_inertia(M, torque_limits))
+    V = np.swapaxes(VT, -1, -2)
+    power = sigma[..., None, :] ** (2.0 * gamma)
+    return (V * power) @ VT, (V / power) @ VT
+
+
+def null_space_basis(J: np.ndarray) -> np.ndarray:
+    """Orthonormal basis Z of the null space of a full-row-rank J, shape (n, n - m)."""
+    m = J.shape[0]
+    _, _, VT = np.linalg.svd(J)
+    return VT[m:].T
 
 
 def matrix_power_spd(Q: np.ndarray, gamma: float) -> np.ndarray:

@@ -7,8 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from redopt.paths import CartesianPath
-from redopt.redundancy.criteria import chiacchio_gradient
-from redopt.redundancy.linalg import null_space_projector, weighted_pseudoinverse
+from redopt.redundancy.criteria import chiacchio_at, projected_gradient
+from redopt.redundancy.linalg import null_space_basis, weighted_pseudoinverse
 from redopt.redundancy.scheme import RedundancyScheme, SchemeParams, path_grid
 from redopt.results import JointPath
 
@@ -51,7 +51,7 @@ class PGV(RedundancyScheme):
             J_pinv = weighted_pseudoinverse(J)
             step = J_pinv @ (targets[k + 1] - x)
             if self.params.delta:
-                gradient = chiacchio_gradient(self.robot, q[k], tangents[k])
-                step -= self.params.delta * null_space_projector(J, J_pinv) @ gradient
+                criterion = chiacchio_at(self.robot, tangents[k])
+                step -= self.params.delta * projected_gradient(criterion, q[k], null_space_basis(J))
             q[k + 1] = self._project_onto(q[k] + step, targets[k + 1])
         return JointPath(s, q, info={"min_singular_value": float(sigma_min)})
