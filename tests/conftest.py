@@ -1,9 +1,14 @@
+import os
+import tempfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from redopt.config import load_robot, load_task
+
+# Compiled scheme functions go to a cache of this test session, not the user's.
+os.environ["REDOPT_CACHE_DIR"] = tempfile.mkdtemp(prefix="redopt-test-cache-")
 
 ROOT = Path(__file__).resolve().parents[1]
 TASK_3R_LINE = ROOT / "tasks" / "thesis" / "ch2_3r_line.yaml"

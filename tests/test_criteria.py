@@ -8,20 +8,15 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from redopt.redundancy.criteria import (
+from redopt.redundancy import symbolic_robot
+from redopt.redundancy.symbolic import (
     chiacchio_criterion,
-    chiacchio_gradient,
-    normalized_at,
-    normalized_criterion,
-    normalized_gradient,
-    projected_gradient,
-)
-from redopt.redundancy.linalg import (
     inertia_weights,
-    null_space_basis,
+    normalized_criterion,
     null_space_projector,
     weighted_pseudoinverse,
 )
+from tests import reference
 
 LENGTH, MASS = 0.5, 1.0
 TORQUE_LIMITS = np.array([20.0, 20.0, 20.0])
@@ -73,65 +68,75 @@ def random_state(rng):
             return q, tangent / np.linalg.norm(tangent)
 
 
+def redopt_criteria(robot):
+    """redopt's k and k1 with their AD gradients and the ACC projection, as a Function."""
+    sym = symbolic_robot(robot)
+    t, gamma = ca.SX.sym("t", 2), ca.SX.sym("gamma")
+    k = chiacchio_criterion(sym.mass_matrix, sym.jacobian, t)
+    _, W_inv = inertia_weights(sym.mass_matrix, sym.torque_limits, gamma)
+    J_pinv = weighted_pseudoinverse(sym.jacobian, W_inv)
+    k1 = normalized_criterion(sym.mass_matrix, sym.jacobian, t, sym.torque_limits, J_pinv)
+    grad_k1 = ca.gradient(k1, sym.q)
+    projected = null_space_projector(sym.jacobian, J_pinv) @ grad_k1
+    function = ca.Function(
+        "criteria", [sym.q, t, gamma], [k, ca.gradient(k, sym.q), k1, grad_k1, projected]
+    )
+
+    def evaluate(q, tangent, g):
+        return [np.asarray(v).ravel() for v in function(q, tangent, g)]
+
+    return evaluate
+
+
 def test_k_and_gradient_match_ad(planar3r, rng):
     k_ad, _ = symbolic_criteria(1)
+    ours = redopt_criteria(planar3r)
     for _ in range(20):
         q, t = random_state(rng)
         value, gradient = (np.array(v).ravel() for v in k_ad(q, t))
+        k, grad_k, *_ = ours(q, t, 1.0)
+        assert k[0] == pytest.approx(value[0], rel=1e-10)
+        np.testing.assert_allclose(grad_k, gradient, atol=1e-9 * np.linalg.norm(gradient))
         M, J = planar3r.mass_matrix(q), planar3r.jacobian(q)
-        assert chiacchio_criterion(M, J, t) == pytest.approx(value[0], rel=1e-10)
-        np.testing.assert_allclose(
-            chiacchio_gradient(planar3r, q, t),
-            gradient,
-            rtol=0,
-            atol=1e-6 * np.linalg.norm(gradient),
-        )
+        assert k[0] == pytest.approx(reference.k_criterion(M, J, t), rel=1e-10)
 
 
 @pytest.mark.parametrize("gamma", [0, 1, 2])
 def test_k1_and_gradient_match_ad(planar3r, rng, gamma):
     _, k1_ad = symbolic_criteria(gamma)
+    ours = redopt_criteria(planar3r)
     for _ in range(20):
         q, t = random_state(rng)
         value, gradient = (np.array(v).ravel() for v in k1_ad(q, t))
+        _, _, k1, grad_k1, _ = ours(q, t, float(gamma))
+        assert k1[0] == pytest.approx(value[0], rel=1e-7)
+        np.testing.assert_allclose(grad_k1, gradient, atol=1e-6 * np.linalg.norm(gradient))
+
+
+@pytest.mark.parametrize("gamma", [0.0, 0.8, 1.3])
+def test_k1_gradient_and_projection_against_finite_differences(planar3r, rng, gamma):
+    """At fractional gamma (no closed-form AD reference): Pinocchio + scipy + differences."""
+    ours = redopt_criteria(planar3r)
+    for _ in range(10):
+        q, t = random_state(rng)
+        _, _, k1, grad_k1, projected = ours(q, t, gamma)
         M, J = planar3r.mass_matrix(q), planar3r.jacobian(q)
-        assert normalized_criterion(M, J, t, TORQUE_LIMITS, gamma) == pytest.approx(
-            value[0], rel=1e-7
+        assert k1[0] == pytest.approx(
+            reference.k1_criterion(M, J, t, planar3r.limits.torque, gamma), rel=1e-8
         )
+        numeric = reference.k1_gradient(planar3r, q, t, gamma)
+        np.testing.assert_allclose(grad_k1, numeric, atol=1e-5 * np.linalg.norm(numeric))
+        W = reference.q_gamma(M, planar3r.limits.torque, gamma)
+        projector = np.eye(3) - reference.weighted_pseudoinverse(J, W) @ J
         np.testing.assert_allclose(
-            normalized_gradient(planar3r, q, t, gamma),
-            gradient,
-            rtol=0,
-            atol=1e-5 * np.linalg.norm(gradient),
+            projected, projector @ numeric, atol=1e-5 * np.linalg.norm(numeric)
         )
 
 
-def test_k1_gradient_at_fractional_gamma_is_converged(planar3r, rng):
-    """At gamma = 0.8 (no AD of matrix powers), compare steps h and h/10."""
+def test_k_gradient_against_finite_differences(planar3r, rng):
+    ours = redopt_criteria(planar3r)
     for _ in range(10):
         q, t = random_state(rng)
-        coarse = normalized_gradient(planar3r, q, t, 0.8, step=1e-4)
-        fine = normalized_gradient(planar3r, q, t, 0.8, step=1e-5)
-        np.testing.assert_allclose(fine, coarse, rtol=1e-5, atol=1e-9)
-
-
-def test_k1_reduces_to_k_scaled_at_gamma_zero(planar3r, rng):
-    for _ in range(10):
-        q, t = random_state(rng)
-        M, J = planar3r.mass_matrix(q), planar3r.jacobian(q)
-        k = chiacchio_criterion(M, J, t)
-        k1 = normalized_criterion(M, J, t, TORQUE_LIMITS, 0.0)
-        assert k1 == pytest.approx(k / 400.0, rel=1e-12)
-
-
-@pytest.mark.parametrize("gamma", [0.0, 0.8, 1.0])
-def test_projected_gradient_is_the_projection_of_the_gradient(planar3r, rng, gamma):
-    """(I - J#_W J) grad k1 from n - m directional derivatives equals the full projection."""
-    for _ in range(10):
-        q, t = random_state(rng)
-        M, J = planar3r.mass_matrix(q), planar3r.jacobian(q)
-        W, W_inv = inertia_weights(M, TORQUE_LIMITS, gamma)
-        projector = null_space_projector(J, weighted_pseudoinverse(J, W_inv))
-        full = projector @ normalized_gradient(planar3r, q, t, gamma)
-        fast = projected_gradient(normalized_at(planar3r, t, gamma), q, null_space_basis(J), W)
-        np.testing.assert_allclose(fast, full, atol=1e-7 * np.linalg.norm(full) + 1e-14)
+        _, grad_k, *_ = ours(q, t, 1.0)
+        numeric = reference.k_gradient(planar3r, q, t)
+        np.testing.assert_allclose(grad_k, numeric, atol=1e-6 * np.linalg.norm(numeric))

@@ -161,3 +161,30 @@ def test_rod_inertia():
     inertia = pin.Inertia(rod.mass, rod.com, rod.inertia)
     # Moment about the joint (rod end): m l^2 / 3.
     assert inertia.inertia[2, 2] + rod.mass * 0.25**2 == pytest.approx(0.25 / 3)
+
+
+def symbolic_values(robot, q, v):
+    import casadi as ca
+
+    from redopt.redundancy import symbolic_robot
+
+    sym = symbolic_robot(robot)
+    velocity = ca.SX.sym("v", robot.n)
+    function = ca.Function(
+        "model",
+        [sym.q, velocity],
+        [sym.position, sym.jacobian, sym.mass_matrix, sym.drift(sym.q, velocity)],
+    )
+    return [np.asarray(value) for value in function(q, v)]
+
+
+@pytest.mark.parametrize("frozen", [None, {2: 0.7}])
+def test_symbolic_model_matches_pinocchio(rng, frozen, planar3r):
+    for robot in (build_robot(spatial_description(frozen)), planar3r):
+        for _ in range(20):
+            q, v = rng.uniform(-np.pi, np.pi, robot.n), rng.normal(size=robot.n)
+            x, J, M, drift = symbolic_values(robot, q, v)
+            np.testing.assert_allclose(x.ravel(), robot.forward_kinematics(q), atol=1e-12)
+            np.testing.assert_allclose(J, robot.jacobian(q), atol=1e-12)
+            np.testing.assert_allclose(M, robot.mass_matrix(q), atol=1e-12)
+            np.testing.assert_allclose(drift.ravel(), robot.jacobian_drift(q, v), atol=1e-12)

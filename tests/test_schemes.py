@@ -5,12 +5,7 @@ import pytest
 
 from redopt.config import load_task
 from redopt.planner import plan
-from redopt.redundancy.criteria import normalized_gradient
-from redopt.redundancy.linalg import (
-    inertia_weights,
-    null_space_projector,
-    weighted_pseudoinverse,
-)
+from tests import reference
 from tests.conftest import TASK_3R_LINE
 
 
@@ -50,7 +45,7 @@ def test_pgv_without_gradient_is_the_pseudoinverse_ode():
     robot, velocity = problem.robot, problem.path.velocity(0.0)
 
     def rate(q):
-        return weighted_pseudoinverse(robot.jacobian(q)) @ velocity
+        return np.linalg.pinv(robot.jacobian(q)) @ velocity
 
     q, h = problem.q0.copy(), 1e-4
     for _ in range(10000):
@@ -63,28 +58,26 @@ def test_pgv_without_gradient_is_the_pseudoinverse_ode():
 
 
 def test_acc_first_sample_satisfies_the_second_order_scheme():
-    """q''(0) of the spline agrees with eq. (2.28) at q0 and the scheme's q'(0)."""
+    """The first ACC step against eqs. (2.24)-(2.30), recomputed with numpy and Pinocchio."""
     _, problem = load_task(TASK_3R_LINE, [], "acc")
-    p = problem.params
-    robot = problem.robot
-    joint_path = problem_scheme(problem).resolve(problem.path, problem.q0, problem.ds)
-    q0 = problem.q0
-    J = robot.jacobian(q0)
-    W, W_inv = inertia_weights(robot.mass_matrix(q0), robot.limits.torque, p.gamma)
-    J_pinv = weighted_pseudoinverse(J, W_inv)
-    qp0 = np.array(joint_path.info["initial_pseudo_velocity"])
-    np.testing.assert_allclose(qp0, J_pinv @ problem.path.velocity(0.0), atol=1e-12)  # (2.30)
-    np.testing.assert_allclose(J @ qp0, problem.path.velocity(0.0), atol=1e-12)
-    projector = null_space_projector(J, J_pinv)
-    task = J_pinv @ (problem.path.acceleration(0.0) - robot.jacobian_drift(q0, qp0))
-    gradient = normalized_gradient(robot, q0, problem.path.tangent(0.0), p.gamma)
-    delta1 = min(
-        p.delta2 * np.linalg.norm(task) / np.linalg.norm(projector @ gradient), p.delta1_max
-    )
-    qpp0 = task + projector @ (-delta1 * gradient - p.damping * qp0)
-    # The first two samples hold q'' constant: q1 = q0 + ds q'0 + ds^2/2 q''0.
+    p, robot, path, q0 = problem.params, problem.robot, problem.path, problem.q0
+    joint_path = problem_scheme(problem).resolve(path, q0, problem.ds)
+    M, J = robot.mass_matrix(q0), robot.jacobian(q0)
+    W = reference.q_gamma(M, robot.limits.torque, p.gamma)
+    J_pinv = reference.weighted_pseudoinverse(J, W)
+    qp0 = J_pinv @ path.velocity(0.0)  # (2.30) with delta = 0
+    np.testing.assert_allclose(joint_path.info["initial_pseudo_velocity"], qp0, atol=1e-10)
+    projector = np.eye(3) - J_pinv @ J
+    h = 1e-7  # J' q' by differences of J along q'
+    drift = (robot.jacobian(q0 + h * qp0) - robot.jacobian(q0 - h * qp0)) / (2 * h) @ qp0
+    task = J_pinv @ (path.acceleration(0.0) - drift)
+    gradient = projector @ reference.k1_gradient(robot, q0, path.tangent(0.0), p.gamma)
+    delta1 = min(p.delta2 * np.linalg.norm(task) / np.linalg.norm(gradient), p.delta1_max)
+    qpp0 = task - delta1 * gradient - projector @ (p.damping * qp0)  # e = e' = 0 at s = 0
+    # The first step holds q'' constant: q1 = q0 + ds q'0 + ds^2/2 q''0.
     ds = problem.ds
-    np.testing.assert_allclose(joint_path.q[1], q0 + ds * qp0 + 0.5 * ds**2 * qpp0, atol=1e-12)
+    np.testing.assert_allclose(joint_path.q[1], q0 + ds * qp0 + 0.5 * ds**2 * qpp0, atol=1e-11)
+    assert joint_path.info["k1_end"] < joint_path.info["k1_start"]
 
 
 @pytest.mark.parametrize("delta,expected,tolerance", [(0.0, 0.6082, 0.005), (0.005, 0.5535, 0.01)])

@@ -10,6 +10,7 @@ from redopt.redundancy.scheme import (
     SchemeParams,
     SingularJacobianError,
     path_grid,
+    symbolic_robot,
 )
 from redopt.redundancy.wpv import WPV, WPVParams
 
@@ -17,14 +18,15 @@ __all__ = [
     "ACC",
     "PGV",
     "SCHEMES",
-    "PathLostError",
-    "ResolutionError",
     "WPV",
     "ACCParams",
     "PGVParams",
+    "PathLostError",
     "RedundancyScheme",
+    "ResolutionError",
     "SchemeParams",
     "SingularJacobianError",
     "WPVParams",
     "path_grid",
+    "symbolic_robot",
 ]

@@ -4,21 +4,24 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import casadi as ca
 import numpy as np
 
+from redopt.cache import cached_function
+from redopt.model.symbolic import SymbolicRobot, model_fingerprint
 from redopt.paths import CartesianPath
-from redopt.redundancy.criteria import (
-    normalized_at,
-    normalized_criterion,
-    projected_gradient,
+from redopt.redundancy.scheme import (
+    RedundancyScheme,
+    SchemeParams,
+    StepExpressions,
+    symbolic_robot,
 )
-from redopt.redundancy.linalg import (
+from redopt.redundancy.symbolic import (
     inertia_weights,
-    null_space_basis,
+    normalized_criterion,
     null_space_projector,
     weighted_pseudoinverse,
 )
-from redopt.redundancy.scheme import RedundancyScheme, SchemeParams, path_grid
 from redopt.results import JointPath
 
 
@@ -46,6 +49,19 @@ class ACCParams(SchemeParams):
     initial_delta: float = 0.0
 
 
+class _Terms:
+    """The quantities of eqs. (2.19)-(2.25) at the symbol q = ``sym.q``."""
+
+    def __init__(self, sym: SymbolicRobot, tangent: ca.SX, gamma: ca.SX) -> None:
+        J = sym.jacobian
+        _, Q_gamma_inv = inertia_weights(sym.mass_matrix, sym.torque_limits, gamma)
+        self.J_pinv = weighted_pseudoinverse(J, Q_gamma_inv)
+        self.projector = null_space_projector(J, self.J_pinv)
+        self.k1 = normalized_criterion(sym.mass_matrix, J, tangent, sym.torque_limits, self.J_pinv)
+        # (I - J# J) grad k1: the only part of the gradient that eq. (2.28) uses.
+        self.projected_gradient = self.projector @ ca.gradient(self.k1, sym.q)
+
+
 class ACC(RedundancyScheme):
     """q'' = J#(x'' - J'q' + Kd e' + Kp e) + (I - J# J) q0'', eq. (2.28).
 
@@ -56,66 +72,96 @@ class ACC(RedundancyScheme):
 
     name = "acc"
     Params = ACCParams
+    extra_names = ("delta1",)
 
-    def resolve(self, path: CartesianPath, q0: np.ndarray, ds: float) -> JointPath:
+    def step(self, sym: SymbolicRobot) -> StepExpressions:
+        n, m = sym.n, sym.m
+        q = sym.q
+        qp = ca.SX.sym("qp", n)
+        sample = ca.SX.sym("sample", 4 * m)  # x, x', x'', t at s_k
+        x, xp, xpp, tangent = (sample[i * m : (i + 1) * m] for i in range(4))
+        params = ca.SX.sym("params", 4 + n + 2 * m)
+        gamma, delta2, delta1_max, ds = params[0], params[1], params[2], params[3]
+        damping = params[4 : 4 + n]
+        kp, kd = params[4 + n : 4 + n + m], params[4 + n + m :]
+
+        terms = _Terms(sym, tangent, gamma)
+        J = sym.jacobian
+        task_acceleration = terms.J_pinv @ (xpp - sym.drift(q, qp))
+        gradient = terms.projected_gradient
+        gradient_norm = ca.norm_2(gradient)
+        delta1 = ca.if_else(
+            gradient_norm > 0.0,
+            ca.fmin(delta2 * ca.norm_2(task_acceleration) / gradient_norm, delta1_max),
+            0.0,
+        )
+        error, error_rate = x - sym.position, xp - J @ qp
+        qpp = (
+            task_acceleration
+            + terms.J_pinv @ (kd * error_rate + kp * error)
+            - delta1 * gradient
+            - terms.projector @ (damping * qp)
+        )
+        return StepExpressions(
+            state=ca.vertcat(q, qp),
+            sample=sample,
+            params=params,
+            next_state=ca.vertcat(q + ds * qp + 0.5 * ds**2 * qpp, qp + ds * qpp),
+            extras=delta1,
+        )
+
+    def sample_data(self, path: CartesianPath, s: np.ndarray, ds: float) -> np.ndarray:
+        head = s[:-1]
+        return np.vstack(
+            [
+                path.position(head).T,
+                path.velocity(head).T,
+                path.acceleration(head).T,
+                path.tangent(head).T,
+            ]
+        )
+
+    def param_vector(self, ds: float) -> np.ndarray:
         p = self.params
-        robot = self.robot
-        torque_limits = robot.limits.torque
-        s = path_grid(ds)
-        x_path, xp_path, xpp_path = path.position(s), path.velocity(s), path.acceleration(s)
-        tangents = path.tangent(s)
-        n = robot.n
-        q = np.empty((len(s), n))
-        qp = np.empty((len(s), n))
-        delta1 = np.zeros(len(s) - 1)
-        q[0] = q0
+        n, m = self.robot.n, self.robot.m
+        return np.concatenate(
+            [
+                [p.gamma, p.delta2, p.delta1_max, ds],
+                np.broadcast_to(p.damping, (n,)),
+                np.broadcast_to(p.kp, (m,)),
+                np.broadcast_to(p.kd, (m,)),
+            ]
+        )
 
-        M0 = robot.mass_matrix(q0)
-        J0 = robot.jacobian(q0)
-        Q_gamma, Q_gamma_inv = inertia_weights(M0, torque_limits, p.gamma)
-        qp[0] = weighted_pseudoinverse(J0, Q_gamma_inv) @ xp_path[0]
-        if p.initial_delta:
-            # initial_delta is per sample, like PGV's delta: a gain of initial_delta / ds.
-            criterion = normalized_at(robot, tangents[0], p.gamma)
-            qp[0] -= (p.initial_delta / ds) * projected_gradient(
-                criterion, q0, null_space_basis(J0), Q_gamma
+    def _evaluate(self, q: np.ndarray, tangent: np.ndarray) -> tuple[np.ndarray, float, np.ndarray]:
+        """J#_Qgamma, k1 and (I - J# J) grad k1 at a configuration."""
+
+        def build() -> ca.Function:
+            sym = symbolic_robot(self.robot)
+            tangent_sym, gamma = ca.SX.sym("t", sym.m), ca.SX.sym("gamma")
+            terms = _Terms(sym, tangent_sym, gamma)
+            return ca.Function(
+                "acc_terms",
+                [sym.q, tangent_sym, gamma],
+                [terms.J_pinv, terms.k1, terms.projected_gradient],
             )
-        k1_start = float(normalized_criterion(M0, J0, tangents[0], torque_limits, p.gamma))
 
-        sigma_min = np.inf
-        for k in range(len(s) - 1):
-            x, J = robot.kinematics(q[k])
-            error = x_path[k] - x
-            sigma_min = min(sigma_min, self._check_sample(J, error, s[k]))
-            Q_gamma, Q_gamma_inv = inertia_weights(robot.mass_matrix(q[k]), torque_limits, p.gamma)
-            J_pinv = weighted_pseudoinverse(J, Q_gamma_inv)
-            task_acceleration = J_pinv @ (xpp_path[k] - robot.jacobian_drift(q[k], qp[k]))
-            error_rate = xp_path[k] - J @ qp[k]
-            criterion = normalized_at(robot, tangents[k], p.gamma)
-            # (I - J# J) grad k1, the only part of the gradient that eq. (2.28) uses.
-            gradient = projected_gradient(criterion, q[k], null_space_basis(J), Q_gamma)
-            gradient_norm = np.linalg.norm(gradient)
-            if gradient_norm > 0.0:
-                delta1[k] = min(
-                    p.delta2 * np.linalg.norm(task_acceleration) / gradient_norm, p.delta1_max
-                )
-            qpp = (
-                task_acceleration
-                + J_pinv @ (p.kd * error_rate + p.kp * error)
-                - delta1[k] * gradient
-                - null_space_projector(J, J_pinv) @ (p.damping * qp[k])
-            )
-            q[k + 1] = q[k] + ds * qp[k] + 0.5 * ds**2 * qpp
-            qp[k + 1] = qp[k] + ds * qpp
+        function = cached_function(("acc_terms", model_fingerprint(self.robot)), build)
+        J_pinv, k1, gradient = function(q, tangent, self.params.gamma)
+        return np.asarray(J_pinv), float(k1), np.asarray(gradient).ravel()
 
-        M1, J1 = robot.mass_matrix(q[-1]), robot.jacobian(q[-1])
-        k1_end = float(normalized_criterion(M1, J1, tangents[-1], torque_limits, p.gamma))
-        info = {
-            "min_singular_value": float(sigma_min),
-            "k1_start": k1_start,
-            "k1_end": k1_end,
-            "delta1_mean": float(np.mean(delta1)),
-            "delta1_max_reached": float(np.max(delta1)),
-            "initial_pseudo_velocity": qp[0].tolist(),
-        }
-        return JointPath(s, q, info=info)
+    def initial_state(self, path: CartesianPath, q0: np.ndarray, ds: float) -> np.ndarray:
+        """q0 and q'(0) of eq. (2.30): J#(q0) x'(0) - delta (I - J# J) grad k1(q0)."""
+        J_pinv, _, gradient = self._evaluate(q0, path.tangent(0.0))
+        # initial_delta is per sample, like PGV's delta: a gain of initial_delta / ds.
+        qp0 = J_pinv @ path.velocity(0.0) - (self.params.initial_delta / ds) * gradient
+        return np.concatenate([q0, qp0])
+
+    def finish(self, joint_path: JointPath, path: CartesianPath, ds: float) -> None:
+        q0 = joint_path.q[0]
+        J_pinv, k1_start, gradient = self._evaluate(q0, path.tangent(0.0))
+        qp0 = J_pinv @ path.velocity(0.0) - (self.params.initial_delta / ds) * gradient
+        _, k1_end, _ = self._evaluate(joint_path.q[-1], path.tangent(1.0))
+        joint_path.info.update(
+            k1_start=k1_start, k1_end=k1_end, initial_pseudo_velocity=qp0.tolist()
+        )

@@ -4,13 +4,22 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import casadi as ca
 import numpy as np
 
+from redopt.model.symbolic import SymbolicRobot
 from redopt.paths import CartesianPath
-from redopt.redundancy.criteria import chiacchio_at, projected_gradient
-from redopt.redundancy.linalg import null_space_basis, weighted_pseudoinverse
-from redopt.redundancy.scheme import RedundancyScheme, SchemeParams, path_grid
-from redopt.results import JointPath
+from redopt.redundancy.scheme import (
+    RedundancyScheme,
+    SchemeParams,
+    StepExpressions,
+    project_onto_path,
+)
+from redopt.redundancy.symbolic import (
+    chiacchio_criterion,
+    null_space_projector,
+    weighted_pseudoinverse,
+)
 
 
 @dataclass(frozen=True)
@@ -31,27 +40,36 @@ class PGV(RedundancyScheme):
 
     Integrated by first-order steps that close the loop on the task error:
     q_k+1 = q_k + J#(q_k) (x(s_k+1) - f(q_k)) - delta (I - J# J) grad k(q_k),
-    then one Gauss-Newton step puts q_k+1 back on the path (see
-    ``_project_onto``), so that numerical drift does not accumulate.
+    then one Gauss-Newton step puts q_k+1 back on the path, so that numerical
+    drift does not accumulate. grad k is exact (automatic differentiation).
     """
 
     name = "pgv"
     Params = PGVParams
 
-    def resolve(self, path: CartesianPath, q0: np.ndarray, ds: float) -> JointPath:
-        s = path_grid(ds)
-        targets = path.position(s)
-        tangents = path.tangent(s)
-        q = np.empty((len(s), self.robot.n))
-        q[0] = q0
-        sigma_min = np.inf
-        for k in range(len(s) - 1):
-            x, J = self.robot.kinematics(q[k])
-            sigma_min = min(sigma_min, self._check_sample(J, targets[k] - x, s[k]))
-            J_pinv = weighted_pseudoinverse(J)
-            step = J_pinv @ (targets[k + 1] - x)
-            if self.params.delta:
-                criterion = chiacchio_at(self.robot, tangents[k])
-                step -= self.params.delta * projected_gradient(criterion, q[k], null_space_basis(J))
-            q[k + 1] = self._project_onto(q[k] + step, targets[k + 1])
-        return JointPath(s, q, info={"min_singular_value": float(sigma_min)})
+    def step(self, sym: SymbolicRobot) -> StepExpressions:
+        m = sym.m
+        sample = ca.SX.sym("sample", 2 * m)  # x(s_k+1), tangent t(s_k)
+        target, tangent = sample[:m], sample[m:]
+        delta = ca.SX.sym("delta")
+        J = sym.jacobian
+        J_pinv = weighted_pseudoinverse(J)
+        gradient = ca.gradient(chiacchio_criterion(sym.mass_matrix, J, tangent), sym.q)
+        moved = (
+            sym.q
+            + J_pinv @ (target - sym.position)
+            - delta * null_space_projector(J, J_pinv) @ gradient
+        )
+        return StepExpressions(
+            state=sym.q,
+            sample=sample,
+            params=delta,
+            next_state=project_onto_path(sym, moved, target),
+            extras=ca.SX.zeros(0, 1),
+        )
+
+    def sample_data(self, path: CartesianPath, s: np.ndarray, ds: float) -> np.ndarray:
+        return np.vstack([path.position(s[1:]).T, path.tangent(s[:-1]).T])
+
+    def param_vector(self, ds: float) -> np.ndarray:
+        return np.array([self.params.delta])

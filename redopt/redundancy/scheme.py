@@ -1,24 +1,36 @@
-"""Redundancy resolution along a path (step 1 of §2.3): base class and registry."""
+"""Redundancy resolution along a path (step 1 of §2.3): base class and registry.
+
+A scheme writes one integration step as a CasADi expression: from the state
+at sample s_k (q, and q' for second-order schemes) and the path data there,
+the state at s_k+1. The base class folds that step over all samples with
+``Function.mapaccum``, so the whole path is integrated in one compiled call;
+the functions are built once per robot and path length and cached.
+"""
 
 from __future__ import annotations
 
+import time
 from abc import ABC, abstractmethod
 from dataclasses import asdict, dataclass
 from typing import Any, ClassVar
 
+import casadi as ca
 import numpy as np
 
+from redopt.cache import cached_function
 from redopt.model import Robot
+from redopt.model.symbolic import SymbolicRobot, model_fingerprint
 from redopt.paths import CartesianPath
-from redopt.redundancy.linalg import weighted_pseudoinverse
+from redopt.redundancy.symbolic import smallest_singular_value, weighted_pseudoinverse
 from redopt.results import JointPath
 
 #: Schemes by the name a task file uses (``planner: {method: acc}``).
 SCHEMES: dict[str, type[RedundancyScheme]] = {}
 
-
 #: Task error at a sample beyond which the arm has lost the path [m].
 LOST_PATH_ERROR = 1e-3
+
+_SYMBOLIC_CACHE: dict[str, SymbolicRobot] = {}
 
 
 class ResolutionError(Exception):
@@ -64,11 +76,39 @@ class SchemeParams:
         }
 
 
+@dataclass
+class StepExpressions:
+    """One integration step of a scheme, as CasADi expressions.
+
+    Attributes:
+        state: State symbol at s_k (q, or q and q' stacked).
+        sample: Symbol of the path data the step reads (see ``sample_data``).
+        params: Symbol of the parameter vector (see ``param_vector``).
+        next_state: State at s_k+1.
+        extras: Per-step values to record (e.g. delta1), shape (e, 1).
+    """
+
+    state: ca.SX
+    sample: ca.SX
+    params: ca.SX
+    next_state: ca.SX
+    extras: ca.SX
+
+
+def symbolic_robot(robot: Robot) -> SymbolicRobot:
+    """The symbolic model of ``robot``, built once per distinct model."""
+    key = model_fingerprint(robot)
+    if key not in _SYMBOLIC_CACHE:
+        _SYMBOLIC_CACHE[key] = SymbolicRobot(robot)
+    return _SYMBOLIC_CACHE[key]
+
+
 class RedundancyScheme(ABC):
     """Turns a Cartesian path into a joint path from a start configuration.
 
-    Subclasses set ``name`` (their registry key) and ``Params``, and implement
-    :meth:`resolve`.
+    Subclasses set ``name`` (their registry key) and ``Params``, and define
+    the step (:meth:`step`), the path data it reads (:meth:`sample_data`),
+    its parameter vector and its initial state.
 
     Args:
         robot: The robot.
@@ -78,6 +118,8 @@ class RedundancyScheme(ABC):
 
     name: ClassVar[str]
     Params: ClassVar[type[SchemeParams]]
+    #: Names of the per-step extras, in order.
+    extra_names: ClassVar[tuple[str, ...]] = ()
 
     def __init_subclass__(cls, **kwargs: object) -> None:
         super().__init_subclass__(**kwargs)
@@ -90,32 +132,106 @@ class RedundancyScheme(ABC):
         self.min_singular_value = min_singular_value
 
     @abstractmethod
+    def step(self, sym: SymbolicRobot) -> StepExpressions:
+        """The integration step from s_k to s_k+1, with the state symbol q = ``sym.q``."""
+
+    @abstractmethod
+    def sample_data(self, path: CartesianPath, s: np.ndarray, ds: float) -> np.ndarray:
+        """Path data of every step, one column per step k = 0 .. N-1."""
+
+    @abstractmethod
+    def param_vector(self, ds: float) -> np.ndarray:
+        """Numeric values for the ``params`` symbol of :meth:`step`."""
+
+    def initial_state(self, path: CartesianPath, q0: np.ndarray, ds: float) -> np.ndarray:
+        """State at s = 0; first-order schemes start from q0 alone."""
+        return np.asarray(q0, dtype=float)
+
+    def finish(self, joint_path: JointPath, path: CartesianPath, ds: float) -> None:  # noqa: B027
+        """Add scheme-specific figures to ``joint_path.info``; nothing by default."""
+
+    def _functions(self, steps: int) -> tuple[ca.Function, ca.Function]:
+        """The step folded over ``steps`` samples, and the per-sample diagnostics."""
+        fingerprint = model_fingerprint(self.robot)
+
+        def build_integrator() -> ca.Function:
+            expressions = self.step(symbolic_robot(self.robot))
+            step = ca.Function(
+                f"{self.name}_step",
+                [expressions.state, expressions.sample, expressions.params],
+                [expressions.next_state, expressions.extras],
+            )
+            return step.mapaccum(steps)
+
+        def build_diagnostics() -> ca.Function:
+            sym = symbolic_robot(self.robot)
+            target = ca.SX.sym("target", sym.m)
+            errors = ca.vertcat(
+                smallest_singular_value(sym.jacobian), ca.norm_2(target - sym.position)
+            )
+            return ca.Function("diagnostics", [sym.q, target], [errors]).map(steps + 1)
+
+        return (
+            cached_function((self.name, fingerprint, steps), build_integrator),
+            cached_function(("diagnostics", fingerprint, steps), build_diagnostics),
+        )
+
     def resolve(self, path: CartesianPath, q0: np.ndarray, ds: float) -> JointPath:
         """Joint path through the samples s_k = k ds, starting at q0.
 
         Raises:
             ResolutionError: J loses rank at a sample, or the arm loses the path.
         """
+        s = path_grid(ds)
+        start = time.perf_counter()
+        integrate, diagnose = self._functions(len(s) - 1)
+        build_s = time.perf_counter() - start
+        state0 = self.initial_state(path, q0, ds)
+        states, extras = integrate(state0, self.sample_data(path, s, ds), self.param_vector(ds))
+        n = self.robot.n
+        q = np.vstack([np.asarray(q0, float)[None, :], np.asarray(states)[:n].T])
+        diagnostics = np.asarray(diagnose(q.T, path.position(s).T))
+        self._check(s, diagnostics[0], diagnostics[1])
+        info: dict[str, Any] = {
+            "min_singular_value": float(np.min(diagnostics[0])),
+            "max_sample_error_m": float(np.max(diagnostics[1])),
+            "build_wall_s": build_s,
+        }
+        extras = np.asarray(extras)
+        for row, name in enumerate(self.extra_names):
+            info[f"{name}_mean"] = float(np.mean(extras[row]))
+            info[f"{name}_max"] = float(np.max(extras[row]))
+        joint_path = JointPath(s, q, info=info)
+        self.finish(joint_path, path, ds)
+        return joint_path
 
-    def _project_onto(self, q: np.ndarray, target: np.ndarray) -> np.ndarray:
-        """One Gauss-Newton step q + J#(q) (target - f(q)) back onto the path.
+    def _check(self, s: np.ndarray, sigma_min: np.ndarray, error: np.ndarray) -> None:
+        """Raise at the first sample whose Jacobian is singular or that is off the path."""
+        bad = (
+            ~np.isfinite(sigma_min)
+            | ~np.isfinite(error)
+            | (sigma_min < self.min_singular_value)
+            | (error > LOST_PATH_ERROR)
+        )
+        if not bad.any():
+            return
+        k = int(np.argmax(bad))
+        if np.isfinite(sigma_min[k]) and sigma_min[k] < self.min_singular_value:
+            raise SingularJacobianError(s[k], float(sigma_min[k]), self.min_singular_value)
+        if not np.isfinite(error[k]):
+            raise SingularJacobianError(s[k], float("nan"), self.min_singular_value)
+        raise PathLostError(s[k], float(error[k]))
 
-        First-order steps leave a second-order task error that grows with the
-        joint step; this removes it at every sample, so that the samples (and
-        the spline through them) stay on the Cartesian path.
-        """
-        x, J = self.robot.kinematics(q)
-        return q + weighted_pseudoinverse(J) @ (target - x)
 
-    def _check_sample(self, J: np.ndarray, error: np.ndarray, s: float) -> float:
-        """Smallest singular value of J; raises if J is singular or the path is lost."""
-        distance = float(np.linalg.norm(error))
-        if distance > LOST_PATH_ERROR:
-            raise PathLostError(s, distance)
-        sigma_min = float(np.sqrt(max(np.linalg.eigvalsh(J @ J.T)[0], 0.0)))
-        if sigma_min < self.min_singular_value:
-            raise SingularJacobianError(s, sigma_min, self.min_singular_value)
-        return sigma_min
+def project_onto_path(sym: SymbolicRobot, q: ca.SX, target: ca.SX) -> ca.SX:
+    """One Gauss-Newton step q + J#(q) (target - f(q)) back onto the path.
+
+    First-order steps leave a second-order task error that grows with the
+    joint step; this removes it at every sample, so that the samples (and
+    the spline through them) stay on the Cartesian path.
+    """
+    position, jacobian, _ = sym.at(q)
+    return q + weighted_pseudoinverse(jacobian) @ (target - position)
 
 
 def path_grid(ds: float) -> np.ndarray:

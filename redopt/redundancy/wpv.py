@@ -4,12 +4,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import casadi as ca
 import numpy as np
 
+from redopt.model.symbolic import SymbolicRobot
 from redopt.paths import CartesianPath
-from redopt.redundancy.linalg import inertia_weights, weighted_pseudoinverse
-from redopt.redundancy.scheme import RedundancyScheme, SchemeParams, path_grid
-from redopt.results import JointPath
+from redopt.redundancy.scheme import (
+    RedundancyScheme,
+    SchemeParams,
+    StepExpressions,
+    project_onto_path,
+)
+from redopt.redundancy.symbolic import inertia_weights, weighted_pseudoinverse
 
 
 @dataclass(frozen=True)
@@ -34,19 +40,22 @@ class WPV(RedundancyScheme):
     name = "wpv"
     Params = WPVParams
 
-    def resolve(self, path: CartesianPath, q0: np.ndarray, ds: float) -> JointPath:
-        s = path_grid(ds)
-        targets = path.position(s)
-        torque_limits = self.robot.limits.torque
-        q = np.empty((len(s), self.robot.n))
-        q[0] = q0
-        sigma_min = np.inf
-        for k in range(len(s) - 1):
-            x, J = self.robot.kinematics(q[k])
-            sigma_min = min(sigma_min, self._check_sample(J, targets[k] - x, s[k]))
-            _, Q_gamma_inv = inertia_weights(
-                self.robot.mass_matrix(q[k]), torque_limits, self.params.gamma
-            )
-            step = weighted_pseudoinverse(J, Q_gamma_inv) @ (targets[k + 1] - x)
-            q[k + 1] = self._project_onto(q[k] + step, targets[k + 1])
-        return JointPath(s, q, info={"min_singular_value": float(sigma_min)})
+    def step(self, sym: SymbolicRobot) -> StepExpressions:
+        target = ca.SX.sym("target", sym.m)
+        gamma = ca.SX.sym("gamma")
+        _, Q_gamma_inv = inertia_weights(sym.mass_matrix, sym.torque_limits, gamma)
+        J_pinv = weighted_pseudoinverse(sym.jacobian, Q_gamma_inv)
+        moved = sym.q + J_pinv @ (target - sym.position)
+        return StepExpressions(
+            state=sym.q,
+            sample=target,
+            params=gamma,
+            next_state=project_onto_path(sym, moved, target),
+            extras=ca.SX.zeros(0, 1),
+        )
+
+    def sample_data(self, path: CartesianPath, s: np.ndarray, ds: float) -> np.ndarray:
+        return path.position(s[1:]).T
+
+    def param_vector(self, ds: float) -> np.ndarray:
+        return np.array([self.params.gamma])

@@ -1,0 +1,64 @@
+"""Cache of built CasADi functions, in memory and on disk.
+
+Building a scheme's integration function (symbolic model, Jacobi sweeps,
+automatic differentiation, mapaccum) takes tens of milliseconds, about as
+long as a whole TOPP-RA run; loading it back takes a few. Functions are kept
+in memory for the process, and saved under ``REDOPT_CACHE_DIR`` (default
+``~/.cache/redopt``) for later runs. Set ``REDOPT_CACHE_DIR=off`` to keep
+them in memory only. A file that cannot be read is rebuilt.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+
+import casadi as ca
+
+from redopt import __version__
+
+_MEMORY: dict[str, ca.Function] = {}
+
+
+def cache_folder() -> Path | None:
+    """Where functions are saved, or None when the disk cache is off."""
+    setting = os.environ.get("REDOPT_CACHE_DIR")
+    if setting is not None and setting.strip().lower() in ("", "off", "0", "none"):
+        return None
+    base = Path(setting) if setting else Path.home() / ".cache" / "redopt"
+    return base / f"casadi-{ca.__version__}-redopt-{__version__}"
+
+
+def cached_function(key: tuple, build: Callable[[], ca.Function]) -> ca.Function:
+    """The function for ``key``: from memory, from disk, or built (and saved)."""
+    digest = hashlib.sha1(repr(key).encode()).hexdigest()
+    if digest in _MEMORY:
+        return _MEMORY[digest]
+    folder = cache_folder()
+    path = None if folder is None else folder / f"{digest}.casadi"
+    function = None
+    if path is not None and path.is_file():
+        try:
+            function = ca.Function.load(str(path))
+        except Exception:  # noqa: BLE001 - a damaged or foreign file: rebuild it
+            function = None
+    if function is None:
+        function = build()
+        if path is not None:
+            _save(function, path)
+    _MEMORY[digest] = function
+    return function
+
+
+def _save(function: ca.Function, path: Path) -> None:
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        handle, temporary = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+        os.close(handle)
+        function.save(temporary)
+        os.replace(temporary, path)
+    except OSError:
+        pass  # a read-only home is no reason to fail a plan

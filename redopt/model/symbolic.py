@@ -1,0 +1,112 @@
+"""Symbolic (CasADi SX) kinematics and inertia of a robot's Pinocchio model.
+
+The redundancy schemes run their whole path integration inside CasADi (see
+:mod:`redopt.redundancy.scheme`), so they need f(q), J(q) and M(q) as
+expressions. These are built here from the same Pinocchio model that step 2
+and the checks use, and tested against Pinocchio at random configurations.
+Serial chains of revolute joints (RX, RY, RZ, or an unaligned axis) only.
+"""
+
+from __future__ import annotations
+
+import hashlib
+
+import casadi as ca
+import numpy as np
+
+from redopt.model.robot import Robot
+
+_AXES = {
+    "JointModelRX": (1.0, 0.0, 0.0),
+    "JointModelRY": (0.0, 1.0, 0.0),
+    "JointModelRZ": (0.0, 0.0, 1.0),
+}
+
+
+def _joint_axis(joint) -> np.ndarray:
+    name = joint.shortname()
+    if name in _AXES:
+        return np.array(_AXES[name])
+    if name == "JointModelRevoluteUnaligned":
+        return np.asarray(joint.axis, dtype=float)
+    raise ValueError(f"joint type {name} is not supported: serial revolute chains only")
+
+
+def _rotation(axis: np.ndarray, angle: ca.SX) -> ca.SX:
+    """Rotation by ``angle`` about a unit ``axis`` (Rodrigues)."""
+    K = ca.DM([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return ca.DM.eye(3) + ca.sin(angle) * K + (1.0 - ca.cos(angle)) * (K @ K)
+
+
+def model_fingerprint(robot: Robot) -> str:
+    """Hash of everything the symbolic model depends on, to cache compiled functions."""
+    model = robot.model
+    digest = hashlib.sha1()
+    for j in range(1, model.njoints):
+        digest.update(model.joints[j].shortname().encode())
+        digest.update(np.asarray(model.jointPlacements[j].homogeneous).tobytes())
+        digest.update(np.asarray(model.inertias[j].toDynamicParameters()).tobytes())
+        digest.update(str(model.parents[j]).encode())
+    frame = model.frames[robot.frame_id]
+    digest.update(np.asarray(frame.placement.homogeneous).tobytes())
+    digest.update(str((frame.parentJoint, robot.rows)).encode())
+    digest.update(np.asarray(robot.limits.torque).tobytes())
+    return digest.hexdigest()
+
+
+class SymbolicRobot:
+    """f(q), J(q) and M(q) of a robot as CasADi expressions in a symbol q.
+
+    Attributes:
+        q: Joint position symbol, shape (n, 1).
+        position: Task coordinates f(q), eq. (1.1), shape (m, 1).
+        jacobian: J(q), eq. (1.2), shape (m, n).
+        mass_matrix: M(q), eq. (1.32), shape (n, n).
+        torque_limits: Nominal torque bounds [Nm], shape (n,).
+    """
+
+    def __init__(self, robot: Robot) -> None:
+        model = robot.model
+        n = model.nv
+        if model.nq != n:
+            raise ValueError("symbolic models need one position per joint (revolute joints)")
+        q = ca.SX.sym("q", n)
+        rotations: list[ca.SX] = [ca.SX.eye(3)] + [None] * n
+        origins: list[ca.SX] = [ca.SX.zeros(3)] + [None] * n
+        angular: list[ca.SX] = [ca.SX.zeros(3, n)] + [None] * n
+        M = ca.SX.zeros(n, n)
+        for j in range(1, model.njoints):
+            parent = model.parents[j]
+            placement = model.jointPlacements[j]
+            axis = _joint_axis(model.joints[j])
+            index = model.joints[j].idx_v
+            rotation = rotations[parent] @ ca.DM(placement.rotation) @ _rotation(axis, q[index])
+            origin = origins[parent] + rotations[parent] @ ca.DM(placement.translation)
+            jac_angular = ca.SX(angular[parent])
+            jac_angular[:, index] = rotation @ ca.DM(axis)
+            rotations[j], origins[j], angular[j] = rotation, origin, jac_angular
+            inertia = model.inertias[j]
+            centre = origin + rotation @ ca.DM(inertia.lever)
+            jac_linear = ca.jacobian(centre, q)
+            rotated = rotation @ ca.DM(inertia.inertia) @ rotation.T
+            M += inertia.mass * (jac_linear.T @ jac_linear) + jac_angular.T @ rotated @ jac_angular
+        frame = model.frames[robot.frame_id]
+        joint = frame.parentJoint
+        tip = origins[joint] + rotations[joint] @ ca.DM(frame.placement.translation)
+        self.q = q
+        self.position = tip[robot.rows]
+        self.jacobian = ca.jacobian(self.position, q)
+        self.mass_matrix = M
+        self.torque_limits = np.asarray(robot.limits.torque, dtype=float)
+        self.n, self.m = n, robot.m
+
+    def at(self, q: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
+        """f, J and M at another expression q (e.g. after a step)."""
+        values = ca.substitute([self.position, self.jacobian, self.mass_matrix], [self.q], [q])
+        return values[0], values[1], values[2]
+
+    def drift(self, q: ca.SX, velocity: ca.SX) -> ca.SX:
+        """J'(q, v) v = (dJ/dq . v) v, eqs. (1.29)/(2.18), at expressions q and v."""
+        jacobian_times_v = self.jacobian @ velocity
+        term = ca.jacobian(jacobian_times_v, self.q) @ velocity
+        return ca.substitute(term, self.q, q)

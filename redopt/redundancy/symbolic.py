@@ -1,0 +1,109 @@
+"""CasADi expressions for the linear algebra and criteria of §2.3.
+
+Weighted pseudoinverses (1.12), null-space projectors, the weights Q (2.16)
+and Q_gamma (2.17) and the criteria k (2.14) and k1 (2.23). Gradients of the
+criteria come from CasADi's automatic differentiation. Q_gamma needs an
+eigendecomposition, written here as a fixed number of cyclic Jacobi sweeps so
+that it stays an expression (and can be differentiated).
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+
+def jacobi_sweeps(n: int) -> int:
+    """Cyclic Jacobi sweeps that take a symmetric n x n matrix to machine precision."""
+    return max(6, n + 3)
+
+
+def symmetric_eigen(A: ca.SX, sweeps: int | None = None) -> tuple[ca.SX, ca.SX]:
+    """Eigenvalues l and eigenvectors V (columns) of a symmetric A: A = V diag(l) V^T.
+
+    Cyclic Jacobi: each rotation in the (p, r) plane zeroes A[p, r]; the
+    off-diagonal part shrinks quadratically, so a few sweeps reach machine
+    precision for the small matrices of manipulators.
+    """
+    n = A.shape[0]
+    sweeps = jacobi_sweeps(n) if sweeps is None else sweeps
+    a = [[A[i, j] for j in range(n)] for i in range(n)]
+    v = [[ca.SX(1.0 if i == j else 0.0) for j in range(n)] for i in range(n)]
+    for _ in range(sweeps):
+        for p in range(n - 1):
+            for r in range(p + 1, n):
+                off, gap = a[p][r], a[r][r] - a[p][p]
+                # Skip a rotation that has nothing left to zero: atan2(0, 0) has no derivative.
+                negligible = ca.fabs(off) <= 1e-300
+                theta = ca.if_else(negligible, 0.0, 0.5 * ca.atan2(2.0 * off, gap))
+                c, s = ca.cos(theta), ca.sin(theta)
+                for k in range(n):
+                    a[k][p], a[k][r] = c * a[k][p] - s * a[k][r], s * a[k][p] + c * a[k][r]
+                for k in range(n):
+                    a[p][k], a[r][k] = c * a[p][k] - s * a[r][k], s * a[p][k] + c * a[r][k]
+                for k in range(n):
+                    v[k][p], v[k][r] = c * v[k][p] - s * v[k][r], s * v[k][p] + c * v[k][r]
+    eigenvalues = ca.vertcat(*[a[i][i] for i in range(n)])
+    vectors = ca.vertcat(*[ca.horzcat(*row) for row in v])
+    return eigenvalues, vectors
+
+
+def torque_normalized_inertia(M: ca.SX, torque_limits: np.ndarray) -> ca.SX:
+    """L^-1 M with L = diag(tau_max), the normalization of eq. (2.21)."""
+    return ca.diag(ca.DM(1.0 / np.asarray(torque_limits, dtype=float))) @ M
+
+
+def inertia_weights(M: ca.SX, torque_limits: np.ndarray, gamma: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """Q_gamma = exp(gamma ln Q) of eq. (2.17) and its inverse; Q = (L^-1 M)^T L^-1 M (2.16).
+
+    Q is symmetric positive definite, so with Q = V diag(l) V^T,
+    Q_gamma = V diag(l^gamma) V^T: the principal logarithm, scaled and exponentiated.
+    """
+    A = torque_normalized_inertia(M, torque_limits)
+    eigenvalues, V = symmetric_eigen(A.T @ A)
+    log_eigenvalues = ca.log(eigenvalues)
+    Q_gamma = V @ ca.diag(ca.exp(gamma * log_eigenvalues)) @ V.T
+    Q_gamma_inv = V @ ca.diag(ca.exp(-gamma * log_eigenvalues)) @ V.T
+    return Q_gamma, Q_gamma_inv
+
+
+def weighted_pseudoinverse(J: ca.SX, W_inv: ca.SX | None = None) -> ca.SX:
+    """J#_W = W^-1 J^T (J W^-1 J^T)^-1, eq. (1.12); W = I when ``W_inv`` is None."""
+    X = J.T if W_inv is None else W_inv @ J.T
+    return X @ ca.inv(J @ X)
+
+
+def null_space_projector(J: ca.SX, J_pinv: ca.SX) -> ca.SX:
+    """I - J#_W J, eqs. (1.13) and (2.20)."""
+    return ca.SX.eye(J.shape[1]) - J_pinv @ J
+
+
+def chiacchio_criterion(M: ca.SX, J: ca.SX, tangent: ca.SX) -> ca.SX:
+    """K = t^T (M J#)^T M J# t, eq. (2.14), with the plain pseudoinverse."""
+    w = M @ weighted_pseudoinverse(J) @ tangent
+    return ca.dot(w, w)
+
+
+def normalized_criterion(
+    M: ca.SX, J: ca.SX, tangent: ca.SX, torque_limits: np.ndarray, J_pinv: ca.SX
+) -> ca.SX:
+    """k1 = t^T J#^T Q J# t = ||L^-1 M J#_Qgamma t||^2, eq. (2.23).
+
+    Args:
+        M: Inertia matrix M(q).
+        J: Task Jacobian J(q).
+        tangent: Unit path tangent t.
+        torque_limits: Nominal torque bounds tau_max [Nm], the diagonal of L.
+        J_pinv: J#_Qgamma at the same configuration, eq. (2.19).
+    """
+    w = torque_normalized_inertia(M, torque_limits) @ J_pinv @ tangent
+    return ca.dot(w, w)
+
+
+def smallest_singular_value(J: ca.SX) -> ca.SX:
+    """Smallest singular value of J (its rank margin) [m/rad]."""
+    eigenvalues, _ = symmetric_eigen(J @ J.T)
+    smallest = eigenvalues[0]
+    for i in range(1, eigenvalues.shape[0]):
+        smallest = ca.fmin(smallest, eigenvalues[i])
+    return ca.sqrt(ca.fmax(smallest, 0.0))
