@@ -11,6 +11,7 @@ them in memory only. A file that cannot be read is rebuilt.
 from __future__ import annotations
 
 import hashlib
+import importlib.util
 import os
 import tempfile
 from collections.abc import Callable
@@ -32,8 +33,22 @@ def cache_folder() -> Path | None:
     return base / f"casadi-{ca.__version__}-redopt-{__version__}"
 
 
+def source_digest(*modules: str) -> str:
+    """Hash of the source of ``modules``: part of a cache key, so edits rebuild."""
+    digest = hashlib.sha1()
+    for name in modules:
+        spec = importlib.util.find_spec(name)
+        if spec is not None and spec.origin:
+            digest.update(Path(spec.origin).read_bytes())
+    return digest.hexdigest()
+
+
 def cached_function(key: tuple, build: Callable[[], ca.Function]) -> ca.Function:
-    """The function for ``key``: from memory, from disk, or built (and saved)."""
+    """The function for ``key``: from memory, from disk, or built (and saved).
+
+    The key must name everything the function depends on, including the
+    source of the code that builds it (see :func:`source_digest`).
+    """
     digest = hashlib.sha1(repr(key).encode()).hexdigest()
     if digest in _MEMORY:
         return _MEMORY[digest]

@@ -111,7 +111,12 @@ def plan(problem: PlanningProblem) -> PlanResult:
     result.check_wall_s = time.perf_counter() - start
     if not result.check.passed:
         result.status = PlanStatus.LIMIT_VIOLATION
-        result.message = (
-            "The plan fails its independent check: " + "; ".join(result.check.violations) + "."
-        )
+        hint = ""
+        if any("path error" not in v for v in result.check.violations):
+            hint = (
+                " Between grid points the joint path changes faster than the TOPP grid "
+                "resolves: try more topp.gridpoints (or a smoother joint path)."
+            )
+        violations = "; ".join(result.check.violations)
+        result.message = f"The plan fails its independent check: {violations}.{hint}"
     return result

@@ -28,7 +28,7 @@ def test_samples_follow_the_path(method, overrides):
     joint_path = problem_scheme(problem).resolve(problem.path, problem.q0, problem.ds)
     assert len(joint_path.s) == 1001
     np.testing.assert_allclose(joint_path.q[0], problem.q0)
-    limit = 1e-4 if method == "acc" else 1e-7
+    limit = 1e-7
     assert on_path_error(problem, joint_path) < limit
 
 
@@ -74,9 +74,12 @@ def test_acc_first_sample_satisfies_the_second_order_scheme():
     gradient = projector @ reference.k1_gradient(robot, q0, path.tangent(0.0), p.gamma)
     delta1 = min(p.delta2 * np.linalg.norm(task) / np.linalg.norm(gradient), p.delta1_max)
     qpp0 = task - delta1 * gradient - projector @ (p.damping * qp0)  # e = e' = 0 at s = 0
-    # The first step holds q'' constant: q1 = q0 + ds q'0 + ds^2/2 q''0.
+    # The first step holds q'' constant, q1 = q0 + ds q'0 + ds^2/2 q''0, then
+    # one Gauss-Newton step onto x(ds).
     ds = problem.ds
-    np.testing.assert_allclose(joint_path.q[1], q0 + ds * qp0 + 0.5 * ds**2 * qpp0, atol=1e-11)
+    q1 = q0 + ds * qp0 + 0.5 * ds**2 * qpp0
+    q1 += np.linalg.pinv(robot.jacobian(q1)) @ (path.position(ds) - robot.forward_kinematics(q1))
+    np.testing.assert_allclose(joint_path.q[1], q1, atol=1e-11)
     assert joint_path.info["k1_end"] < joint_path.info["k1_start"]
 
 

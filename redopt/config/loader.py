@@ -202,6 +202,7 @@ def _read_points_csv(path: Path, task_path: Path) -> np.ndarray:
     if not path.is_file():
         raise InputError(f"{task_path}: field 'path.csv': no such file {path}.")
     rows = []
+    first = True
     with path.open(newline="") as handle:
         for number, row in enumerate(csv.reader(handle), start=1):
             if not row or row[0].lstrip().startswith("#"):
@@ -209,10 +210,11 @@ def _read_points_csv(path: Path, task_path: Path) -> np.ndarray:
             try:
                 rows.append([float(cell) for cell in row])
             except ValueError:
-                if rows:  # only the first row may be a header
+                if not first:  # only the first row may be a header
                     raise InputError(
                         f"{path}: line {number} is not a row of numbers: {row!r}."
                     ) from None
+            first = False
     if len(rows) < 2 or len({len(r) for r in rows}) != 1:
         raise InputError(f"{path}: expected at least two rows of equal length (x, y[, z]).")
     return np.array(rows)

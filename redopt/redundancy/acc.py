@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from redopt.cache import cached_function
+from redopt.cache import cached_function, source_digest
 from redopt.model.symbolic import SymbolicRobot, model_fingerprint
 from redopt.paths import CartesianPath
 from redopt.redundancy.scheme import (
@@ -67,7 +67,9 @@ class ACC(RedundancyScheme):
 
     J# is weighted by Q_gamma; q0'' = -delta1 grad k1 - D q', eq. (2.24), with
     delta1 at the bound of eq. (2.25). Each step holds q'' constant:
-    q_k+1 = q_k + ds q'_k + ds^2/2 q''_k, q'_k+1 = q'_k + ds q''_k.
+    q_k+1 = q_k + ds q'_k + ds^2/2 q''_k, q'_k+1 = q'_k + ds q''_k, then one
+    Gauss-Newton step puts q_k+1 on x(s_k+1) and q'_k+1 on x'(s_k+1), as the
+    first-order schemes do; the PD term of eq. (2.27) acts on what remains.
     """
 
     name = "acc"
@@ -78,8 +80,8 @@ class ACC(RedundancyScheme):
         n, m = sym.n, sym.m
         q = sym.q
         qp = ca.SX.sym("qp", n)
-        sample = ca.SX.sym("sample", 4 * m)  # x, x', x'', t at s_k
-        x, xp, xpp, tangent = (sample[i * m : (i + 1) * m] for i in range(4))
+        sample = ca.SX.sym("sample", 6 * m)  # x, x', x'', t at s_k; x, x' at s_k+1
+        x, xp, xpp, tangent, x_next, xp_next = (sample[i * m : (i + 1) * m] for i in range(6))
         params = ca.SX.sym("params", 4 + n + 2 * m)
         gamma, delta2, delta1_max, ds = params[0], params[1], params[2], params[3]
         damping = params[4 : 4 + n]
@@ -102,22 +104,33 @@ class ACC(RedundancyScheme):
             - delta1 * gradient
             - terms.projector @ (damping * qp)
         )
+        q_next = q + ds * qp + 0.5 * ds**2 * qpp
+        qp_next = qp + ds * qpp
+        # Back onto x(s_k+1) and x'(s_k+1): the constant-q'' step leaves a task
+        # error of order ds^3 q''', large when the null-space motion is fast.
+        position, jacobian, _ = sym.at(q_next)
+        correction = weighted_pseudoinverse(jacobian)
         return StepExpressions(
             state=ca.vertcat(q, qp),
             sample=sample,
             params=params,
-            next_state=ca.vertcat(q + ds * qp + 0.5 * ds**2 * qpp, qp + ds * qpp),
+            next_state=ca.vertcat(
+                q_next + correction @ (x_next - position),
+                qp_next + correction @ (xp_next - jacobian @ qp_next),
+            ),
             extras=delta1,
         )
 
     def sample_data(self, path: CartesianPath, s: np.ndarray, ds: float) -> np.ndarray:
-        head = s[:-1]
+        head, tail = s[:-1], s[1:]
         return np.vstack(
             [
                 path.position(head).T,
                 path.velocity(head).T,
                 path.acceleration(head).T,
                 path.tangent(head).T,
+                path.position(tail).T,
+                path.velocity(tail).T,
             ]
         )
 
@@ -146,7 +159,8 @@ class ACC(RedundancyScheme):
                 [terms.J_pinv, terms.k1, terms.projected_gradient],
             )
 
-        function = cached_function(("acc_terms", model_fingerprint(self.robot)), build)
+        code = source_digest(__name__, "redopt.redundancy.symbolic", "redopt.model.symbolic")
+        function = cached_function(("acc_terms", model_fingerprint(self.robot), code), build)
         J_pinv, k1, gradient = function(q, tangent, self.params.gamma)
         return np.asarray(J_pinv), float(k1), np.asarray(gradient).ravel()
 

@@ -17,7 +17,7 @@ from typing import Any, ClassVar
 import casadi as ca
 import numpy as np
 
-from redopt.cache import cached_function
+from redopt.cache import cached_function, source_digest
 from redopt.model import Robot
 from redopt.model.symbolic import SymbolicRobot, model_fingerprint
 from redopt.paths import CartesianPath
@@ -31,6 +31,13 @@ SCHEMES: dict[str, type[RedundancyScheme]] = {}
 LOST_PATH_ERROR = 1e-3
 
 _SYMBOLIC_CACHE: dict[str, SymbolicRobot] = {}
+
+#: Modules whose code goes into every compiled step (their source keys the cache).
+_SYMBOLIC_MODULES = (
+    "redopt.redundancy.scheme",
+    "redopt.redundancy.symbolic",
+    "redopt.model.symbolic",
+)
 
 
 class ResolutionError(Exception):
@@ -60,7 +67,9 @@ class PathLostError(ResolutionError):
         super().__init__(
             s,
             f"the end effector is {error * 1e3:.3f} mm off the path at s = {s:.4f} (more than "
-            f"{LOST_PATH_ERROR * 1e3:g} mm): the path leaves the reachable workspace there",
+            f"{LOST_PATH_ERROR * 1e3:g} mm): the path leaves the reachable workspace there, "
+            "or the joints move too fast for the step ds (try a smaller planner.ds, or more "
+            "damping for ACC)",
         )
         self.error = error
 
@@ -171,9 +180,10 @@ class RedundancyScheme(ABC):
             )
             return ca.Function("diagnostics", [sym.q, target], [errors]).map(steps + 1)
 
+        code = source_digest(type(self).__module__, *_SYMBOLIC_MODULES)
         return (
-            cached_function((self.name, fingerprint, steps), build_integrator),
-            cached_function(("diagnostics", fingerprint, steps), build_diagnostics),
+            cached_function((self.name, fingerprint, steps, code), build_integrator),
+            cached_function(("diagnostics", fingerprint, steps, code), build_diagnostics),
         )
 
     def resolve(self, path: CartesianPath, q0: np.ndarray, ds: float) -> JointPath:
