@@ -41,9 +41,11 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=7)
     args = parser.parse_args()
     disk = tempfile.mkdtemp(prefix="redopt-bench-cache-")
-    print(f"{'task':<12} {'method':<6} {'params':<14} {'t_f [s]':>8} | {'step 1 [s]: build':>17} "
-          f"{'disk':>7} {'warm':>7} | {'step 2 [s]':>10} | {'ratio: build':>12} {'disk':>6} "
-          f"{'warm':>6} | warm <= 2")
+    print(
+        f"{'task':<12} {'method':<6} {'params':<14} {'t_f [s]':>8} | {'step 1 [s]: build':>17} "
+        f"{'disk':>7} {'warm':>7} | {'step 2 [s]':>10} | {'ratio: build':>12} {'disk':>6} "
+        f"{'warm':>6} | warm <= 2"
+    )
     for task, method, overrides in CASES:
         _, problem = load_task(ROOT / task, overrides, method)
         built = first_plan(problem, "off")
@@ -56,10 +58,12 @@ def main() -> None:
             step2.append(result.step2_wall_s)
         t1, t2 = statistics.median(step1), statistics.median(step2)
         label = ",".join(o.split(".", 1)[1] for o in overrides) or "task file"
-        print(f"{problem.name:<12} {method:<6} {label:<14} {result.duration_s:>8.4f} | "
-              f"{built.step1_wall_s:>17.4f} {loaded.step1_wall_s:>7.4f} {t1:>7.4f} | {t2:>10.4f} | "
-              f"{built.step1_wall_s / t2:>12.2f} {loaded.step1_wall_s / t2:>6.2f} {t1 / t2:>6.2f} | "
-              f"{'met' if t1 <= 2 * t2 else 'NOT met'}")
+        print(
+            f"{problem.name:<12} {method:<6} {label:<14} {result.duration_s:>8.4f} | "
+            f"{built.step1_wall_s:>17.4f} {loaded.step1_wall_s:>7.4f} {t1:>7.4f} | {t2:>10.4f} | "
+            f"{built.step1_wall_s / t2:>12.2f} {loaded.step1_wall_s / t2:>6.2f} {t1 / t2:>6.2f} | "
+            f"{'met' if t1 <= 2 * t2 else 'NOT met'}"
+        )
 
 
 if __name__ == "__main__":

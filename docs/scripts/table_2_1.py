@@ -33,25 +33,32 @@ def describe(result) -> str:
 
 
 def main() -> None:
-    print(f"{'method':<28} {'thesis':>8} {'redopt':>8} {'diff':>7} {'tau ratio':>10} "
-          f"{'path err [m]':>12} {'joint length':>12}")
+    print(
+        f"{'method':<28} {'thesis':>8} {'redopt':>8} {'diff':>7} {'tau ratio':>10} "
+        f"{'path err [m]':>12} {'joint length':>12}"
+    )
     for label, method, overrides, thesis in TABLE:
         result = run(method, overrides)
         check = result.check
-        print(f"{label:<28} {thesis:>8.4f} {result.duration_s:>8.4f} "
-              f"{100 * (result.duration_s / thesis - 1):>+6.1f}% {check.max_torque_ratio:>10.4f} "
-              f"{check.max_path_error_m:>12.1e} {result.joint_path.joint_length():>12.2f}")
+        print(
+            f"{label:<28} {thesis:>8.4f} {result.duration_s:>8.4f} "
+            f"{100 * (result.duration_s / thesis - 1):>+6.1f}% {check.max_torque_ratio:>10.4f} "
+            f"{check.max_path_error_m:>12.1e} {result.joint_path.joint_length():>12.2f}"
+        )
     print("\nWPV: t_f [s] against gamma")
     for gamma in (0, 0.25, 0.5, 0.65, 0.7, 0.75, 0.8, 1.0, 1.3, 1.5, 2.0):
         result = run("wpv", [f"planner.gamma={gamma}"])
-        print(f"  gamma = {gamma:<5} t_f = {describe(result):<24} "
-              f"joint length {result.joint_path.joint_length():.2f} rad")
+        print(
+            f"  gamma = {gamma:<5} t_f = {describe(result):<24} "
+            f"joint length {result.joint_path.joint_length():.2f} rad"
+        )
     print("\nACC: t_f [s] against D (rows) and gamma (columns), delta2 = 0.1, delta1_max = 100")
     gammas = (0.6, 0.8, 1.0)
     print("  D      " + "".join(f"gamma={g:<14}" for g in gammas))
     for damping in (0, 0.5, 2, 5, 20, 50, 100, 200, 500, 1000, 2000):
-        cells = [describe(run("acc", [f"planner.D={damping}", f"planner.gamma={g}"]))
-                 for g in gammas]
+        cells = [
+            describe(run("acc", [f"planner.D={damping}", f"planner.gamma={g}"])) for g in gammas
+        ]
         print(f"  {damping:<6} " + "".join(f"{c:<20}" for c in cells))
 
 

@@ -17,10 +17,10 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from redopt.config.robot import RobotFile
-from redopt.config.task import METHOD_FIELDS, CircleSpec, EllipseSpec, LineSpec, TaskFile
+from redopt.config.task import METHOD_FIELDS, SplineSpec, TaskFile
 from redopt.errors import InputError
 from redopt.model import Robot, build_robot
-from redopt.paths import CartesianPath, Circle, Ellipse, Line, SplinePath
+from redopt.paths import PATHS, CartesianPath, SplinePath
 from redopt.planner import PlanningProblem
 from redopt.redundancy import SCHEMES
 from redopt.timing import ToppSettings
@@ -170,24 +170,8 @@ def load_robot(path: Path | str) -> Robot:
 
 def build_path(spec, task_path: Path) -> CartesianPath:
     """Plain path object from a validated path spec."""
-    if isinstance(spec, LineSpec):
-        return Line(np.array(spec.start, float), spec.end_point())
-    if isinstance(spec, CircleSpec):
-        return Circle(
-            np.array(spec.centre, float),
-            spec.radius,
-            np.array(spec.axes, float),
-            spec.start_angle,
-            spec.sweep,
-        )
-    if isinstance(spec, EllipseSpec):
-        return Ellipse(
-            np.array(spec.centre, float),
-            spec.semi_axes,
-            np.array(spec.axes, float),
-            spec.start_angle,
-            spec.sweep,
-        )
+    if not isinstance(spec, SplineSpec):
+        return PATHS[spec.type](**spec.arguments())
     if spec.points is not None:
         points = np.array(spec.points, float)
     else:

@@ -67,12 +67,13 @@ class LineSpec(StrictModel):
             raise ValueError("direction must be non-zero")
         return self
 
-    def end_point(self) -> np.ndarray:
-        """The end of the line [m], from ``end`` or from ``direction`` and ``length``."""
+    def arguments(self) -> dict[str, np.ndarray]:
+        """Constructor arguments of :class:`redopt.paths.Line`."""
+        start = np.array(self.start, float)
         if self.end is not None:
-            return np.array(self.end, float)
+            return {"start": start, "end": np.array(self.end, float)}
         direction = np.array(self.direction, float)
-        return np.array(self.start, float) + self.length * direction / np.linalg.norm(direction)
+        return {"start": start, "end": start + self.length * direction / np.linalg.norm(direction)}
 
 
 class _PlanarCurveSpec(StrictModel):
@@ -93,6 +94,13 @@ class _PlanarCurveSpec(StrictModel):
         if self.sweep == 0:
             raise ValueError("sweep must be non-zero")
         return self
+
+    def arguments(self) -> dict:
+        """Constructor arguments of the path class, as plain values."""
+        values = self.model_dump(exclude={"type"})
+        values["centre"] = np.array(self.centre, float)
+        values["axes"] = np.array(self.axes, float)
+        return values
 
 
 class CircleSpec(_PlanarCurveSpec):

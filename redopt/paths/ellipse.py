@@ -72,6 +72,7 @@ class Circle(Ellipse):
     """Circular arc of ``radius`` [m]: an ellipse with equal semi-axes."""
 
     kind = "circle"
+    aliases = ("arc",)
 
     def __init__(
         self,

@@ -19,11 +19,14 @@ class CartesianPath(ABC):
     """
 
     kind: ClassVar[str]
+    #: Other names a task file may use for this kind.
+    aliases: ClassVar[tuple[str, ...]] = ()
 
     def __init_subclass__(cls, **kwargs: object) -> None:
         super().__init_subclass__(**kwargs)
         if "kind" in cls.__dict__:
-            PATHS[cls.kind] = cls
+            for name in (cls.kind, *cls.__dict__.get("aliases", ())):
+                PATHS[name] = cls
 
     @property
     @abstractmethod

@@ -13,7 +13,7 @@ from redopt.redundancy.scheme import (
     RedundancyScheme,
     SchemeParams,
     StepExpressions,
-    project_onto_path,
+    first_order_step,
 )
 from redopt.redundancy.symbolic import (
     chiacchio_criterion,
@@ -60,13 +60,7 @@ class PGV(RedundancyScheme):
             + J_pinv @ (target - sym.position)
             - delta * null_space_projector(J, J_pinv) @ gradient
         )
-        return StepExpressions(
-            state=sym.q,
-            sample=sample,
-            params=delta,
-            next_state=project_onto_path(sym, moved, target),
-            extras=ca.SX.zeros(0, 1),
-        )
+        return first_order_step(sym, sample, delta, moved, target)
 
     def sample_data(self, path: CartesianPath, s: np.ndarray, ds: float) -> np.ndarray:
         return np.vstack([path.position(s[1:]).T, path.tangent(s[:-1]).T])

@@ -233,6 +233,19 @@ class RedundancyScheme(ABC):
         raise PathLostError(s[k], float(error[k]))
 
 
+def first_order_step(
+    sym: SymbolicRobot, sample: ca.SX, params: ca.SX, moved: ca.SX, target: ca.SX
+) -> StepExpressions:
+    """A first-order step: the scheme's move to ``moved``, then back onto ``target``."""
+    return StepExpressions(
+        state=sym.q,
+        sample=sample,
+        params=params,
+        next_state=project_onto_path(sym, moved, target),
+        extras=ca.SX.zeros(0, 1),
+    )
+
+
 def project_onto_path(sym: SymbolicRobot, q: ca.SX, target: ca.SX) -> ca.SX:
     """One Gauss-Newton step q + J#(q) (target - f(q)) back onto the path.
 

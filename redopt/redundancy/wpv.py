@@ -13,7 +13,7 @@ from redopt.redundancy.scheme import (
     RedundancyScheme,
     SchemeParams,
     StepExpressions,
-    project_onto_path,
+    first_order_step,
 )
 from redopt.redundancy.symbolic import inertia_weights, weighted_pseudoinverse
 
@@ -46,13 +46,7 @@ class WPV(RedundancyScheme):
         _, Q_gamma_inv = inertia_weights(sym.mass_matrix, sym.torque_limits, gamma)
         J_pinv = weighted_pseudoinverse(sym.jacobian, Q_gamma_inv)
         moved = sym.q + J_pinv @ (target - sym.position)
-        return StepExpressions(
-            state=sym.q,
-            sample=target,
-            params=gamma,
-            next_state=project_onto_path(sym, moved, target),
-            extras=ca.SX.zeros(0, 1),
-        )
+        return first_order_step(sym, target, gamma, moved, target)
 
     def sample_data(self, path: CartesianPath, s: np.ndarray, ds: float) -> np.ndarray:
         return path.position(s[1:]).T
