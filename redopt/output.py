@@ -74,10 +74,12 @@ def summary(problem: PlanningProblem, result: PlanResult, task_file: Path | None
         "max_torque_ratio": None if check is None else check.max_torque_ratio,
         "max_velocity_ratio": None if check is None else check.max_velocity_ratio,
         "max_path_error_m": None if check is None else check.max_path_error_m,
+        "max_position_excess_rad": None if check is None else check.max_position_excess_rad,
         "check_samples": None if check is None else check.samples,
         "limits": {
             "torque": problem.topp.torque,
             "velocity": problem.topp.velocity,
+            "position": problem.topp.position,
             "torque_scale": problem.topp.torque_scale,
             "velocity_scale": problem.topp.velocity_scale,
             "torque_max_nm": problem.topp.torque_limits(problem.robot).tolist(),

@@ -145,6 +145,8 @@ class PlanCheck:
     """Independent check of a plan on a dense resampling (see :mod:`redopt.verify`).
 
     Ratios are to the applied (scaled) limits; a ratio above 1 + tolerance fails.
+    Joint ranges are checked as given (``max_position_excess_rad`` is how far the
+    worst joint goes past its range, beyond ``tolerance`` of the range's width).
     """
 
     samples: int
@@ -155,6 +157,9 @@ class PlanCheck:
     velocity_checked: bool
     tolerance: float = 0.01
     path_tolerance_m: float = 1e-4
+    max_position_excess_rad: float = 0.0
+    position_checked: bool = False
+    worst_position: str = ""
 
     @property
     def violations(self) -> list[str]:
@@ -164,6 +169,12 @@ class PlanCheck:
             found.append(f"torque reaches {self.max_torque_ratio:.4f} of its limit")
         if self.velocity_checked and self.max_velocity_ratio > 1.0 + self.tolerance:
             found.append(f"velocity reaches {self.max_velocity_ratio:.4f} of its limit")
+        if self.position_checked and self.max_position_excess_rad > 0.0:
+            found.append(
+                f"{self.worst_position} leaves its position range by "
+                f"{self.max_position_excess_rad:.4g} rad (step 2 cannot change the joint path: "
+                "change q0, the scheme's parameters, or set limits.position: false)"
+            )
         if self.max_path_error_m > self.path_tolerance_m:
             found.append(
                 f"path error {self.max_path_error_m:.3g} m exceeds {self.path_tolerance_m:g} m"

@@ -43,7 +43,7 @@ def check_plan(
     tolerance: float = 0.01,
     path_tolerance_m: float = 1e-4,
 ) -> PlanCheck:
-    """Torque and velocity ratios to the applied limits, and the path error [m]."""
+    """Torque and velocity ratios to the applied limits, joint range excess, path error [m]."""
     s = dense_path_positions(timing.grid, density)
     sd, sdd, _ = timing.locate(s)
     q, qd, _, tau = joint_motion(robot, joint_path, s, sd, sdd)
@@ -55,6 +55,10 @@ def check_plan(
     tau_all = np.vstack([tau, tau_end])
     torque_ratio = float(np.max(np.abs(tau_all) / settings.torque_limits(robot)))
     velocity_ratio = float(np.max(np.abs(qd) / settings.velocity_limits(robot)))
+    lower, upper = robot.limits.position_lower, robot.limits.position_upper
+    margin = tolerance * (upper - lower)
+    excess = np.maximum(lower - margin - q, q - upper - margin)
+    worst_sample, worst_joint = np.unravel_index(np.argmax(excess), excess.shape)
     reached = np.array([robot.forward_kinematics(qi) for qi in q])
     path_error = float(np.max(np.linalg.norm(reached - path.position(s), axis=1)))
     return PlanCheck(
@@ -66,6 +70,9 @@ def check_plan(
         velocity_checked=settings.velocity,
         tolerance=tolerance,
         path_tolerance_m=path_tolerance_m,
+        max_position_excess_rad=float(max(excess[worst_sample, worst_joint], 0.0)),
+        position_checked=settings.position,
+        worst_position=f"joint {worst_joint + 1} (at s = {s[worst_sample]:.3f})",
     )
 
 

@@ -219,3 +219,79 @@ def test_module_entry_point():
         check=False,
     )
     assert completed.returncode == 0 and __version__ in completed.stdout
+
+
+def test_joint_leaving_its_range_exits_3(tmp_path):
+    robot = write_robot(tmp_path, lambda d: d["joints"][2].update(position=[-0.5, 1.0]))
+    path = write_task(
+        tmp_path, lambda d: (d.update(robot=str(robot)), d["limits"].update(position=True))
+    )
+    result = run("plan", path, "-m", "pgv", "-s", "planner.delta=0", "-o", tmp_path / "out")
+    expect_error(result, 3, "joint 3", "leaves its position range")
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["status"] == "limit_violation"
+    assert summary["max_position_excess_rad"] > 0.1
+
+
+URDF_3R = """<?xml version="1.0"?>
+<robot name="planar3r_urdf">
+  <link name="base"/>
+{links}
+  <link name="tool"/>
+  <joint name="tool_joint" type="fixed">
+    <parent link="link3"/><child link="tool"/><origin xyz="0.5 0 0" rpy="0 0 0"/>
+  </joint>
+</robot>
+"""
+LINK = """  <link name="link{i}">
+    <inertial>
+      <origin xyz="0.25 0 0" rpy="0 0 0"/><mass value="1.0"/>
+      <inertia ixx="0" ixy="0" ixz="0" iyy="{moment}" iyz="0" izz="{moment}"/>
+    </inertial>
+  </link>
+  <joint name="joint{i}" type="revolute">
+    <parent link="{parent}"/><child link="link{i}"/>
+    <origin xyz="{offset} 0 0" rpy="0 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3.14" upper="3.14" effort="20" velocity="10"/>
+  </joint>"""
+
+
+def test_urdf_robot_plans_like_the_dh_robot(tmp_path):
+    links = "\n".join(
+        LINK.format(
+            i=i,
+            moment=0.25 / 12,
+            parent="base" if i == 1 else f"link{i - 1}",
+            offset=0.0 if i == 1 else 0.5,
+        )
+        for i in (1, 2, 3)
+    )
+    (tmp_path / "planar3r.urdf").write_text(URDF_3R.format(links=links))
+    robot = yaml.safe_load((ROOT / "robots" / "planar3r.yaml").read_text())
+    robot.pop("links")
+    robot["kinematics"] = {"urdf": {"file": "planar3r.urdf", "end_effector": "tool"}}
+    (tmp_path / "robot.yaml").write_text(yaml.safe_dump(robot))
+    path = write_task(tmp_path, lambda d: d.update(robot="robot.yaml"))
+    for method, expected in (("pgv", 0.5538), ("acc", None)):
+        out = tmp_path / method
+        assert run("plan", path, "-m", method, "-o", out).exit_code == 0
+        duration = json.loads((out / "summary.json").read_text())["duration_s"]
+        reference = json.loads(
+            (
+                run("plan", TASK_3R_LINE, "-m", method, "-o", tmp_path / f"dh_{method}"),
+                (tmp_path / f"dh_{method}" / "summary.json").read_text(),
+            )[1]
+        )["duration_s"]
+        assert duration == pytest.approx(reference, rel=1e-6)
+        if expected:
+            assert duration == pytest.approx(expected, rel=1e-3)
+    missing = write_robot(
+        tmp_path,
+        lambda d: (
+            d.pop("links"),
+            d.update(kinematics={"urdf": {"file": "nowhere.urdf", "end_effector": "tool"}}),
+        ),
+    )
+    expect_error(
+        run("validate", missing), 2, "'kinematics.urdf.file' = 'nowhere.urdf'", "no such file"
+    )

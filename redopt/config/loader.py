@@ -281,6 +281,7 @@ def load_task(
         gridpoints=task.topp.gridpoints,
         torque=limits.torque,
         velocity=limits.velocity,
+        position=limits.position,
         torque_scale=limits.torque_scale,
         velocity_scale=limits.velocity_scale,
         sd_start=task.topp.sd_start,

@@ -185,10 +185,15 @@ class ToppSpec(StrictModel):
 
 
 class LimitsSpec(StrictModel):
-    """Which limits apply in step 2, and what share of the nominal ones."""
+    """Which limits apply, and what share of the nominal ones.
+
+    Step 2 enforces torque and velocity limits; joint position ranges cannot be
+    changed by a time scaling, so the independent check reports them.
+    """
 
     torque: bool = True
     velocity: bool = True
+    position: bool = True
     torque_scale: float = Field(default=1.0, gt=0.0, le=10.0)
     velocity_scale: float = Field(default=1.0, gt=0.0, le=10.0)
 

@@ -41,6 +41,8 @@ class ToppSettings:
         gridpoints: Number of grid points on [0, 1]; None uses the step-1 samples.
         torque: Enforce the torque limits.
         velocity: Enforce the joint velocity limits.
+        position: Check the joint position ranges (step 2 cannot enforce them on a
+            given joint path; the independent check reports them).
         torque_scale: Fraction of the nominal torque limits applied.
         velocity_scale: Fraction of the nominal velocity limits applied.
         sd_start: Path velocity at s = 0 [1/s] (0 for a start at rest).
@@ -50,6 +52,7 @@ class ToppSettings:
     gridpoints: int | None = None
     torque: bool = True
     velocity: bool = True
+    position: bool = True
     torque_scale: float = 1.0
     velocity_scale: float = 1.0
     sd_start: float = 0.0

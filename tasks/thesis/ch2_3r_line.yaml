@@ -30,6 +30,7 @@ topp:
 limits:
   torque: true
   velocity: false         # Table 2.1 uses the torque limits only
+  position: false
   torque_scale: 1.0
   velocity_scale: 1.0
 output: results/ch2_3r_line
