@@ -10,6 +10,7 @@ them in memory only. A file that cannot be read is rebuilt.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import importlib.util
 import os
@@ -33,6 +34,7 @@ def cache_folder() -> Path | None:
     return base / f"casadi-{ca.__version__}-redopt-{__version__}"
 
 
+@functools.cache
 def source_digest(*modules: str) -> str:
     """Hash of the source of ``modules``: part of a cache key, so edits rebuild."""
     digest = hashlib.sha1()

@@ -14,7 +14,13 @@ import numpy as np
 
 from redopt.model import Robot
 from redopt.paths import CartesianPath
-from redopt.redundancy import SCHEMES, PathLostError, ResolutionError, SchemeParams
+from redopt.redundancy import (
+    SCHEMES,
+    PathLostError,
+    ResolutionError,
+    SchemeParams,
+    SingularJacobianError,
+)
 from redopt.results import PlanResult, PlanStatus
 from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize
 from redopt.verify import check_plan, sample_trajectory
@@ -74,16 +80,16 @@ def plan(problem: PlanningProblem) -> PlanResult:
     try:
         result.joint_path = scheme.resolve(problem.path, problem.q0, problem.ds)
     except ResolutionError as exc:
-        lost = isinstance(exc, PathLostError)
-        result.status = PlanStatus.PATH_LOST if lost else PlanStatus.SINGULAR
+        if isinstance(exc, SingularJacobianError):
+            result.status = PlanStatus.SINGULAR
+        elif isinstance(exc, PathLostError):
+            result.status = PlanStatus.PATH_LOST
+        else:
+            result.status = PlanStatus.DIVERGED
         result.message = f"Step 1 ({problem.method}) stopped: {exc}."
         return result
     finally:
         result.step1_wall_s = time.perf_counter() - start
-    if not np.all(np.isfinite(result.joint_path.q)):
-        result.status = PlanStatus.SINGULAR
-        result.message = f"Step 1 ({problem.method}) diverged: the joint path is not finite."
-        return result
 
     start = time.perf_counter()
     try:

@@ -16,6 +16,7 @@ class PlanStatus(StrEnum):
     OK = "ok"
     SINGULAR = "singular"  # the task Jacobian lost rank along the path (step 1)
     PATH_LOST = "path_lost"  # the arm cannot follow the path, e.g. out of reach (step 1)
+    DIVERGED = "diverged"  # the joint path of step 1 stopped being finite
     INFEASIBLE = "infeasible"  # no parameterization meets the limits (step 2)
     LIMIT_VIOLATION = "limit_violation"  # the plan fails its independent check
 

@@ -228,8 +228,10 @@ class RedundancyScheme(ABC):
         k = int(np.argmax(bad))
         if np.isfinite(sigma_min[k]) and sigma_min[k] < self.min_singular_value:
             raise SingularJacobianError(s[k], float(sigma_min[k]), self.min_singular_value)
-        if not np.isfinite(error[k]):
-            raise SingularJacobianError(s[k], float("nan"), self.min_singular_value)
+        if not (np.isfinite(error[k]) and np.isfinite(sigma_min[k])):
+            raise ResolutionError(
+                s[k], f"the joint path stops being finite at s = {s[k]:.4f} (the scheme diverged)"
+            )
         raise PathLostError(s[k], float(error[k]))
 
 
