@@ -70,6 +70,17 @@ def _format(value: float | None, spec: str) -> str:
     return "-" if value is None else format(value, spec)
 
 
+def _ratio(value: float | None, applied: bool) -> str:
+    return _format(value, ".4f") + ("" if applied or value is None else " (not applied)")
+
+
+def _compact(value) -> str:
+    """A parameter for the summary table: a list of equal values as one number."""
+    if isinstance(value, list) and value and all(v == value[0] for v in value):
+        value = value[0]
+    return format(value, "g") if isinstance(value, float) else str(value)
+
+
 @app.command()
 def plan(
     task: Annotated[Path, typer.Argument(help="Task file (YAML).")],
@@ -112,17 +123,22 @@ def plan(
     table = Table(title=f"{problem.name}: {problem.robot.name}, {problem.method}")
     table.add_column("figure")
     table.add_column("value", justify="right")
+    parameters = ", ".join(f"{key}={_compact(value)}" for key, value in result.params.items())
     rows = [
         ("status", str(result.status)),
+        ("parameters", parameters),
         ("minimum time t_f [s]", _format(result.duration_s, ".4f")),
         ("step 1 wall time [s]", f"{result.step1_wall_s:.3f}"),
         ("step 2 wall time [s]", f"{result.step2_wall_s:.3f}"),
-        ("max |tau_i| / tau_i,max", _format(check and check.max_torque_ratio, ".4f")),
-        ("max |qd_i| / qd_i,max", _format(check and check.max_velocity_ratio, ".4f")),
+        ("max |tau_i| / tau_i,max", _ratio(check and check.max_torque_ratio, problem.topp.torque)),
+        (
+            "max |qd_i| / qd_i,max",
+            _ratio(check and check.max_velocity_ratio, problem.topp.velocity),
+        ),
         ("max path error [m]", _format(check and check.max_path_error_m, ".2e")),
     ]
     for name, value in rows:
-        table.add_row(escape(name), value)
+        table.add_row(escape(name), escape(value))
     console.print(table)
     console.print(f"results in {escape(str(folder))}")
     if result.status is not PlanStatus.OK:
