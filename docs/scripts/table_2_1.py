@@ -1,12 +1,14 @@
 """Table 2.1 of the thesis, and the sweeps recorded in docs/reproduction.md.
 
-Run: python docs/scripts/table_2_1.py. Prints redopt's durations next to the
-thesis's, the independent-check figures of each plan, then t_f against
-WPV's gamma and against ACC's D and gamma.
+Run: python docs/scripts/table_2_1.py [--grid]. Prints redopt's durations
+next to the thesis's, the independent-check figures of each plan, then t_f
+against WPV's gamma and against ACC's D and gamma. With --grid, also a coarse
+ACC grid over gamma x D (204 plans, about 20 s) and its five best plans.
 """
 
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 
 from redopt.config import load_task
@@ -32,7 +34,28 @@ def describe(result) -> str:
     return text if result.status == "ok" else f"{text} ({result.status})"
 
 
+def acc_grid() -> None:
+    gammas = [round(0.1 * i, 1) for i in range(17)]
+    dampings = (0, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000)
+    found = []
+    for gamma in gammas:
+        for damping in dampings:
+            result = run("acc", [f"planner.gamma={gamma}", f"planner.D={damping}"])
+            if result.status == "ok":
+                found.append((result.duration_s, gamma, damping))
+    total = len(gammas) * len(dampings)
+    print(
+        f"\nACC grid: gamma in 0..1.6 step 0.1, D in {dampings}; delta2 = 0.1, "
+        f"delta1_max = 100; {len(found)} of {total} plans ok"
+    )
+    for duration, gamma, damping in sorted(found)[:5]:
+        print(f"  t_f = {duration:.4f} s at gamma = {gamma}, D = {damping}")
+
+
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--grid", action="store_true", help="also run the coarse ACC grid")
+    args = parser.parse_args()
     print(
         f"{'method':<28} {'thesis':>8} {'redopt':>8} {'diff':>7} {'tau ratio':>10} "
         f"{'path err [m]':>12} {'joint length':>12}"
@@ -60,6 +83,8 @@ def main() -> None:
             describe(run("acc", [f"planner.D={damping}", f"planner.gamma={g}"])) for g in gammas
         ]
         print(f"  {damping:<6} " + "".join(f"{c:<20}" for c in cells))
+    if args.grid:
+        acc_grid()
 
 
 if __name__ == "__main__":
