@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import copy
 import csv
+import importlib.metadata
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -152,16 +153,54 @@ def load_robot_file(path: Path | str) -> RobotFile:
     return validate(RobotFile, read_yaml(path), path)
 
 
+def example_robot_data_folder() -> Path | None:
+    """The robots folder of the example-robot-data package, if it is installed."""
+    try:
+        files = importlib.metadata.files("example-robot-data") or []
+    except importlib.metadata.PackageNotFoundError:
+        return None
+    marker = "share/example-robot-data/robots/"
+    for file in files:
+        location = str(file.locate())
+        if marker in location:
+            return Path(location[: location.index(marker) + len(marker)])
+    return None
+
+
+def resolve_urdf(spec: RobotFile, path: Path) -> Path | None:
+    """The URDF file of a URDF robot, or an InputError naming the field."""
+    urdf = spec.kinematics.urdf
+    if urdf is None:
+        return None
+    if urdf.file is not None:
+        candidate = (path.parent / urdf.file).resolve()
+        if not candidate.is_file():
+            raise InputError(
+                f"{path}: field 'kinematics.urdf.file' = {urdf.file!r}: no such file (looked "
+                f"for {candidate})."
+            )
+        return candidate
+    folder = example_robot_data_folder()
+    if folder is None:
+        raise InputError(
+            f"{path}: field 'kinematics.urdf.example_robot_data' = {urdf.example_robot_data!r}: "
+            "the example-robot-data package is not installed (pip install example-robot-data, "
+            "or pip install 'redopt[robots]')."
+        )
+    candidate = folder / urdf.example_robot_data
+    if not candidate.is_file():
+        raise InputError(
+            f"{path}: field 'kinematics.urdf.example_robot_data' = {urdf.example_robot_data!r}: "
+            f"no such file in example-robot-data (looked for {candidate})."
+        )
+    return candidate
+
+
 def load_robot(path: Path | str) -> Robot:
     """Robot built from a robot file."""
     path = Path(path)
     spec = load_robot_file(path)
-    description = spec.to_description(path)
-    if description.urdf is not None and not description.urdf.is_file():
-        raise InputError(
-            f"{path}: field 'kinematics.urdf.file' = {spec.kinematics.urdf.file!r}: no such "
-            f"file (looked for {description.urdf})."
-        )
+    description = spec.to_description(resolve_urdf(spec, path))
     try:
         return build_robot(description)
     except ValueError as exc:

@@ -21,7 +21,7 @@ Example::
       - rod: {length: 0.5, mass: 1.0}
       - {mass: 1.0, com: [-0.25, 0, 0], inertia: {ixx: 0, iyy: 0.0208, izz: 0.0208}}
       - rod: {length: 0.5, mass: 1.0}
-    joints:
+    joints:               # URDF robots may leave this out to use the URDF's limits
       - {position: [-pi, pi], velocity: 10, torque: 20}
       - ...
     gravity: [0, 0, -9.81]
@@ -51,10 +51,22 @@ class DHRowSpec(StrictModel):
 
 
 class URDFSpec(StrictModel):
-    """A URDF file (relative to the robot file) and the end-effector frame."""
+    """A URDF and the end-effector frame whose position is the task.
 
-    file: str
+    The URDF is ``file`` (relative to the robot file) or ``example_robot_data``,
+    a path inside the robots folder of the example-robot-data package
+    (``pip install example-robot-data``), e.g. ``panda_description/urdf/panda.urdf``.
+    """
+
+    file: str | None = None
+    example_robot_data: str | None = None
     end_effector: str
+
+    @model_validator(mode="after")
+    def _one_source(self) -> URDFSpec:
+        if (self.file is None) == (self.example_robot_data is None):
+            raise ValueError("give exactly one of 'file' and 'example_robot_data'")
+        return self
 
 
 class KinematicsSpec(StrictModel):
@@ -158,21 +170,25 @@ class RobotFile(StrictModel):
     description: str = ""
     kinematics: KinematicsSpec
     links: list[LinkSpec] | None = None
-    joints: list[JointSpec] = Field(min_length=1)
+    joints: list[JointSpec] | None = Field(default=None, min_length=1)
     gravity: tuple[Number, Number, Number] = (0.0, 0.0, -9.81)
     task: Literal["position_xy", "position"]
     frozen: dict[int, Number] = Field(default_factory=dict)
 
     @model_validator(mode="after")
     def _consistent(self) -> RobotFile:
-        n_joints = len(self.joints)
         if self.kinematics.dh is not None:
-            if self.links is None:
-                raise ValueError("a DH robot needs 'links' (one inertia per DH row)")
+            if self.links is None or self.joints is None:
+                raise ValueError("a DH robot needs 'links' and 'joints' (one per DH row)")
             if len(self.links) != len(self.kinematics.dh):
                 raise ValueError(f"{len(self.kinematics.dh)} DH rows but {len(self.links)} links")
-            if n_joints != len(self.kinematics.dh):
-                raise ValueError(f"{len(self.kinematics.dh)} DH rows but {n_joints} joints")
+            if len(self.joints) != len(self.kinematics.dh):
+                raise ValueError(f"{len(self.kinematics.dh)} DH rows but {len(self.joints)} joints")
+        elif self.links is not None:
+            raise ValueError("a URDF robot takes its inertias from the URDF: remove 'links'")
+        if self.joints is None:  # URDF limits; the builder checks the frozen joints
+            return self
+        n_joints = len(self.joints)
         for joint in self.frozen:
             if not 1 <= joint <= n_joints:
                 raise ValueError(f"frozen joint {joint} is not in 1..{n_joints}")
@@ -180,14 +196,16 @@ class RobotFile(StrictModel):
             raise ValueError("every joint is frozen; at least one must move")
         return self
 
-    def to_description(self, source: Path) -> RobotDescription:
-        """Plain description, with file paths resolved against ``source``'s folder."""
-        limits = JointLimits(
-            position_lower=np.array([j.position[0] for j in self.joints]),
-            position_upper=np.array([j.position[1] for j in self.joints]),
-            velocity=np.array([j.velocity for j in self.joints]),
-            torque=np.array([j.torque for j in self.joints]),
-        )
+    def to_description(self, urdf_path: Path | None = None) -> RobotDescription:
+        """Plain description; ``urdf_path`` is the resolved URDF of a URDF robot."""
+        limits = None
+        if self.joints is not None:
+            limits = JointLimits(
+                position_lower=np.array([j.position[0] for j in self.joints]),
+                position_upper=np.array([j.position[1] for j in self.joints]),
+                velocity=np.array([j.velocity for j in self.joints]),
+                torque=np.array([j.torque for j in self.joints]),
+            )
         common = dict(
             name=self.name,
             limits=limits,
@@ -201,7 +219,6 @@ class RobotFile(StrictModel):
                 links=tuple(link.to_inertia() for link in self.links),
                 **common,
             )
-        urdf = self.kinematics.urdf
         return RobotDescription(
-            urdf=(source.parent / urdf.file).resolve(), end_effector=urdf.end_effector, **common
+            urdf=urdf_path, end_effector=self.kinematics.urdf.end_effector, **common
         )

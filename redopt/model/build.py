@@ -20,7 +20,7 @@ class RobotDescription:
 
     Attributes:
         name: Robot name.
-        limits: Limits of all joints, frozen ones included.
+        limits: Limits of all joints, frozen ones included; None takes a URDF's limits.
         gravity: Gravity vector in the base frame [m/s^2].
         task: Kind of task coordinates (``position_xy`` or ``position``).
         dh: Standard DH table.
@@ -31,7 +31,7 @@ class RobotDescription:
     """
 
     name: str
-    limits: JointLimits
+    limits: JointLimits | None
     gravity: np.ndarray
     task: str
     dh: tuple[DHRow, ...] | None = None
@@ -54,9 +54,23 @@ def build_robot(description: RobotDescription) -> Robot:
     else:
         raise ValueError("a robot description needs a DH table or a URDF file")
     model.gravity.linear = np.asarray(description.gravity, dtype=float)
+    if model.nq != model.nv or model.nq != model.njoints - 1:
+        raise ValueError("only serial chains of one-degree-of-freedom joints are supported")
 
-    limits = description.limits
+    limits = description.limits or JointLimits(
+        position_lower=model.lowerPositionLimit.copy(),
+        position_upper=model.upperPositionLimit.copy(),
+        velocity=model.velocityLimit.copy(),
+        torque=model.effortLimit.copy(),
+    )
+    if len(limits.torque) != model.nq:
+        raise ValueError(f"{len(limits.torque)} joint limits for a model of {model.nq} joints")
     active = np.ones(model.nq, dtype=bool)
+    for index in description.frozen:
+        if not 0 <= index < model.nq:
+            raise ValueError(f"frozen joint {index + 1} is not in 1..{model.nq}")
+    if len(description.frozen) >= model.nq:
+        raise ValueError("every joint is frozen; at least one must move")
     if description.frozen:
         reference = pin.neutral(model)
         for index, value in description.frozen.items():
