@@ -65,7 +65,10 @@ def summary(problem: PlanningProblem, result: PlanResult, task_file: Path | None
         "status": str(result.status),
         "message": result.message,
         "duration_s": result.duration_s,
-        "q0": problem.q0.tolist(),
+        "q0": (problem.q0 if result.q0 is None else result.q0).tolist(),
+        "initial_configuration": (
+            None if result.initial_search is None else result.initial_search.as_dict()
+        ),
         "q_final": None if joint_path is None else joint_path.q[-1].tolist(),
         "joint_path_length_rad": None if joint_path is None else joint_path.joint_length(),
         "step1_wall_s": result.step1_wall_s,

@@ -21,6 +21,7 @@ from redopt.redundancy import (
     SchemeParams,
     SingularJacobianError,
 )
+from redopt.redundancy.initial import InitialSearchSettings, find_initial_configuration
 from redopt.results import PlanResult, PlanStatus
 from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize
 from redopt.verify import check_plan, sample_trajectory
@@ -47,6 +48,8 @@ class PlanningProblem:
         check_density: Dense samples per TOPP grid interval in the check (>= 10).
         limit_tolerance: Relative excess over a limit that fails the check.
         path_tolerance_m: Path error that fails the check [m].
+        initial_search: Search q0 from a seed with eq. (2.29) first (then ``q0``
+            is the seed).
     """
 
     name: str
@@ -61,6 +64,7 @@ class PlanningProblem:
     check_density: int = 10
     limit_tolerance: float = 0.01
     path_tolerance_m: float = 1e-4
+    initial_search: InitialSearchSettings | None = None
 
 
 def plan(problem: PlanningProblem) -> PlanResult:
@@ -76,9 +80,28 @@ def plan(problem: PlanningProblem) -> PlanResult:
         status=PlanStatus.OK, method=problem.method, params=problem.params.as_dict()
     )
 
+    q0 = problem.q0
+    if problem.initial_search is not None:
+        search = find_initial_configuration(
+            problem.robot,
+            problem.path.position(0.0),
+            problem.path.tangent(0.0),
+            problem.initial_search,
+        )
+        result.initial_search = search
+        if not search.converged:
+            result.status = PlanStatus.START_NOT_FOUND
+            result.message = (
+                f"The initial-configuration search (field 'q0.auto') from seed "
+                f"{np.round(problem.initial_search.seed, 4).tolist()} failed: {search.message}."
+            )
+            return result
+        q0 = search.q0
+    result.q0 = q0
+
     start = time.perf_counter()
     try:
-        result.joint_path = scheme.resolve(problem.path, problem.q0, problem.ds)
+        result.joint_path = scheme.resolve(problem.path, q0, problem.ds)
     except ResolutionError as exc:
         if isinstance(exc, SingularJacobianError):
             result.status = PlanStatus.SINGULAR

@@ -17,6 +17,7 @@ class PlanStatus(StrEnum):
     SINGULAR = "singular"  # the task Jacobian lost rank along the path (step 1)
     PATH_LOST = "path_lost"  # the arm cannot follow the path, e.g. out of reach (step 1)
     DIVERGED = "diverged"  # the joint path of step 1 stopped being finite
+    START_NOT_FOUND = "start_not_found"  # the initial-configuration search failed
     INFEASIBLE = "infeasible"  # no parameterization meets the limits (step 2)
     LIMIT_VIOLATION = "limit_violation"  # the plan fails its independent check
 
@@ -198,6 +199,8 @@ class PlanResult:
         method: Redundancy scheme name.
         params: Scheme parameters as used.
         step1_wall_s, step2_wall_s: Wall time of the two steps [s].
+        q0: Start configuration used [rad] (found by the search, or given).
+        initial_search: Result of the initial-configuration search, if any.
     """
 
     status: PlanStatus
@@ -211,6 +214,8 @@ class PlanResult:
     step1_wall_s: float = 0.0
     step2_wall_s: float = 0.0
     check_wall_s: float = 0.0
+    q0: np.ndarray | None = None
+    initial_search: Any = None
 
     @property
     def duration_s(self) -> float | None:

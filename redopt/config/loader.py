@@ -18,12 +18,13 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from redopt.config.robot import RobotFile
-from redopt.config.task import METHOD_FIELDS, SplineSpec, TaskFile
+from redopt.config.task import METHOD_FIELDS, AutoQ0Spec, SplineSpec, TaskFile
 from redopt.errors import InputError
 from redopt.model import Robot, build_robot
 from redopt.paths import PATHS, CartesianPath, SplinePath
 from redopt.planner import PlanningProblem
 from redopt.redundancy import SCHEMES
+from redopt.redundancy.initial import InitialSearchSettings
 from redopt.timing import ToppSettings
 
 
@@ -66,6 +67,9 @@ def read_yaml(path: Path | str) -> dict[str, Any]:
     return data
 
 
+_UNION_TAGS = {"q0 angles", "q0 search", "line", "circle", "arc", "ellipse", "spline"}
+
+
 def _describe(value: Any) -> str:
     text = repr(value)
     return text if len(text) <= 80 else text[:77] + "..."
@@ -75,7 +79,9 @@ def validation_message(path: Path, exc: ValidationError, overridden: set[str] | 
     """One paragraph listing each invalid field of ``path`` with its value."""
     parts = []
     for error in exc.errors(include_url=False):
-        location = ".".join(str(item) for item in error["loc"]) or "(top level)"
+        # Tags of tagged unions (q0, the path type) are not fields.
+        parts_of_loc = [str(item) for item in error["loc"] if item not in _UNION_TAGS]
+        location = ".".join(parts_of_loc) or "(top level)"
         message = error["msg"].removeprefix("Value error, ")
         if error["type"] == "extra_forbidden":
             message = "unknown field (check its spelling and the schema in docs/)"
@@ -243,18 +249,21 @@ def _read_points_csv(path: Path, task_path: Path) -> np.ndarray:
     return np.array(rows)
 
 
+def _diagonal(task_path: Path, field: str, value, size: int) -> np.ndarray:
+    """A diagonal gain: a number for all entries, or one value per entry."""
+    vector = np.full(size, float(value)) if np.isscalar(value) else np.array(value, float)
+    if vector.shape != (size,):
+        raise InputError(
+            f"{task_path}: field '{field}' = {value!r}: expected a number or {size} numbers."
+        )
+    return vector
+
+
 def scheme_params(planner, method: str, n: int, m: int, task_path: Path):
     """Parameters of ``method`` from the planner section, sized to the robot."""
 
     def diagonal(name: str, size: int) -> np.ndarray:
-        value = getattr(planner, name)
-        vector = np.full(size, float(value)) if np.isscalar(value) else np.array(value, float)
-        if vector.shape != (size,):
-            raise InputError(
-                f"{task_path}: field 'planner.{name}' = {value!r}: expected a number or "
-                f"{size} numbers (one per {'joint' if size == n else 'task coordinate'})."
-            )
-        return vector
+        return _diagonal(task_path, f"planner.{name}", getattr(planner, name), size)
 
     params_class = SCHEMES[method].Params
     values: dict[str, Any] = {}
@@ -293,10 +302,12 @@ def load_task(
     robot = load_robot(resolve_robot_reference(task.robot, path))
     cartesian_path = build_path(task.path, path)
 
-    q0 = np.array(task.q0, float)
+    auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
+    field = "q0.auto.seed" if auto else "q0"
+    q0 = np.array(auto.seed if auto else task.q0, float)
     if q0.shape != (robot.n,):
         raise InputError(
-            f"{path}: field 'q0' has {q0.size} values but robot {robot.name!r} has "
+            f"{path}: field '{field}' has {q0.size} values but robot {robot.name!r} has "
             f"{robot.n} active joints: give one angle [rad] per active joint."
         )
     if cartesian_path.dim != robot.m:
@@ -306,7 +317,7 @@ def load_task(
         )
     start, reached = cartesian_path.position(0.0), robot.forward_kinematics(q0)
     gap = float(np.linalg.norm(start - reached))
-    if gap > task.start_tolerance_m:
+    if auto is None and gap > task.start_tolerance_m:
         raise InputError(
             f"{path}: the path starts at x(0) = {np.round(start, 6).tolist()} m but q0 puts "
             f"the end effector at f(q0) = {np.round(reached, 6).tolist()} m, {gap * 1e3:.3f} mm "
@@ -326,6 +337,21 @@ def load_task(
         sd_start=task.topp.sd_start,
         sd_end=task.topp.sd_end,
     )
+    initial_search = None
+    if auto is not None:
+        initial_search = InitialSearchSettings(
+            seed=q0,
+            gamma=planner.gamma if auto.gamma is None else auto.gamma,
+            delta1=planner.delta1_max if auto.delta1 is None else auto.delta1,
+            damping=_diagonal(path, "q0.auto.D", auto.D, robot.n),
+            kp=_diagonal(path, "q0.auto.kp", auto.kp, robot.m),
+            kd=_diagonal(path, "q0.auto.kd", auto.kd, robot.m),
+            epsilon=auto.epsilon,
+            settle_time=auto.settle_time,
+            dt=auto.dt,
+            max_time=auto.max_time,
+            tolerance_m=auto.tolerance_m,
+        )
     problem = PlanningProblem(
         name=task.name,
         robot=robot,
@@ -339,5 +365,6 @@ def load_task(
         check_density=task.check.density,
         limit_tolerance=task.check.limit_tolerance,
         path_tolerance_m=task.check.path_tolerance_m,
+        initial_search=initial_search,
     )
     return task, problem

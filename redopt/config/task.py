@@ -33,10 +33,18 @@ Parameter conventions (so the thesis's tables can be typed in as printed):
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt, model_validator
+from pydantic import (
+    Discriminator,
+    Field,
+    NonNegativeFloat,
+    PositiveFloat,
+    PositiveInt,
+    Tag,
+    model_validator,
+)
 
 from redopt.config.common import Number, StrictModel
 
@@ -206,6 +214,45 @@ class CheckSpec(StrictModel):
     path_tolerance_m: PositiveFloat = 1e-4
 
 
+class AutoSearchSpec(StrictModel):
+    """Initial-configuration search of eq. (2.29), in the time domain (units of s).
+
+    ``gamma`` and ``delta1`` default to the planner's ``gamma`` and ``delta1_max``.
+    The damping ``D`` [1/s] and the task gains ``kp`` [1/s^2], ``kd`` [1/s] are
+    the search's own: the search stops when ||qd|| < ``epsilon`` [rad/s] holds
+    for ``settle_time`` [s], so it needs enough damping to come to rest.
+    """
+
+    seed: Vector = Field(min_length=1)
+    gamma: NonNegativeFloat | None = None
+    delta1: NonNegativeFloat | None = None
+    D: DiagonalGain = 5.0
+    kp: DiagonalGain = 100.0
+    kd: DiagonalGain = 20.0
+    epsilon: PositiveFloat = 1e-3
+    settle_time: PositiveFloat = 0.05
+    dt: PositiveFloat = Field(default=1e-3, le=0.1)
+    max_time: PositiveFloat = 100.0
+    tolerance_m: PositiveFloat = 1e-6
+
+
+class AutoQ0Spec(StrictModel):
+    """``q0: {auto: {seed: [...]}}``: find q0 from a seed with eq. (2.29)."""
+
+    auto: AutoSearchSpec
+
+
+def _q0_kind(value: Any) -> str:
+    return "q0 search" if isinstance(value, dict) else "q0 angles"
+
+
+#: ``q0``: joint angles, or ``{auto: {...}}`` for the search; tags keep errors readable.
+Q0 = Annotated[
+    Annotated[Vector, Tag("q0 angles")] | Annotated[AutoQ0Spec, Tag("q0 search")],
+    Discriminator(_q0_kind),
+]
+
+
 class TaskFile(StrictModel):
     """A planning task file."""
 
@@ -213,7 +260,7 @@ class TaskFile(StrictModel):
     description: str = ""
     robot: str
     path: PathSpec
-    q0: Vector = Field(min_length=1)
+    q0: Q0
     start_tolerance_m: PositiveFloat = 1e-3
     planner: PlannerSpec = PlannerSpec()
     topp: ToppSpec = ToppSpec()

@@ -16,12 +16,7 @@ from redopt.redundancy.scheme import (
     StepExpressions,
     symbolic_robot,
 )
-from redopt.redundancy.symbolic import (
-    inertia_weights,
-    normalized_criterion,
-    null_space_projector,
-    weighted_pseudoinverse,
-)
+from redopt.redundancy.symbolic import WeightedTerms, weighted_pseudoinverse
 from redopt.results import JointPath
 
 
@@ -49,19 +44,6 @@ class ACCParams(SchemeParams):
     initial_delta: float = 0.0
 
 
-class _Terms:
-    """The quantities of eqs. (2.19)-(2.25) at the symbol q = ``sym.q``."""
-
-    def __init__(self, sym: SymbolicRobot, tangent: ca.SX, gamma: ca.SX) -> None:
-        J = sym.jacobian
-        _, Q_gamma_inv = inertia_weights(sym.mass_matrix, sym.torque_limits, gamma)
-        self.J_pinv = weighted_pseudoinverse(J, Q_gamma_inv)
-        self.projector = null_space_projector(J, self.J_pinv)
-        self.k1 = normalized_criterion(sym.mass_matrix, J, tangent, sym.torque_limits, self.J_pinv)
-        # (I - J# J) grad k1: the only part of the gradient that eq. (2.28) uses.
-        self.projected_gradient = self.projector @ ca.gradient(self.k1, sym.q)
-
-
 class ACC(RedundancyScheme):
     """q'' = J#(x'' - J'q' + Kd e' + Kp e) + (I - J# J) q0'', eq. (2.28).
 
@@ -87,7 +69,7 @@ class ACC(RedundancyScheme):
         damping = params[4 : 4 + n]
         kp, kd = params[4 + n : 4 + n + m], params[4 + n + m :]
 
-        terms = _Terms(sym, tangent, gamma)
+        terms = WeightedTerms(sym, tangent, gamma)
         J = sym.jacobian
         task_acceleration = terms.J_pinv @ (xpp - sym.drift(q, qp))
         gradient = terms.projected_gradient
@@ -152,7 +134,7 @@ class ACC(RedundancyScheme):
         def build() -> ca.Function:
             sym = symbolic_robot(self.robot)
             tangent_sym, gamma = ca.SX.sym("t", sym.m), ca.SX.sym("gamma")
-            terms = _Terms(sym, tangent_sym, gamma)
+            terms = WeightedTerms(sym, tangent_sym, gamma)
             return ca.Function(
                 "acc_terms",
                 [sym.q, tangent_sym, gamma],

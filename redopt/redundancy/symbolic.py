@@ -107,3 +107,25 @@ def smallest_singular_value(J: ca.SX) -> ca.SX:
     for i in range(1, eigenvalues.shape[0]):
         smallest = ca.fmin(smallest, eigenvalues[i])
     return ca.sqrt(ca.fmax(smallest, 0.0))
+
+
+class WeightedTerms:
+    """The Q_gamma-weighted quantities of eqs. (2.19)-(2.25) at q = ``sym.q``.
+
+    Shared by ACC (2.28) and the initial-configuration search (2.29).
+
+    Attributes:
+        J_pinv: J#_Qgamma, eq. (2.19).
+        projector: I - J#_Qgamma J.
+        k1: The criterion of eq. (2.23) along ``tangent``.
+        projected_gradient: (I - J# J) grad k1, the only part of the gradient
+            that eqs. (2.28) and (2.29) use.
+    """
+
+    def __init__(self, sym, tangent: ca.SX, gamma: ca.SX) -> None:
+        J = sym.jacobian
+        _, Q_gamma_inv = inertia_weights(sym.mass_matrix, sym.torque_limits, gamma)
+        self.J_pinv = weighted_pseudoinverse(J, Q_gamma_inv)
+        self.projector = null_space_projector(J, self.J_pinv)
+        self.k1 = normalized_criterion(sym.mass_matrix, J, tangent, sym.torque_limits, self.J_pinv)
+        self.projected_gradient = self.projector @ ca.gradient(self.k1, sym.q)
