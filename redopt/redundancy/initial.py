@@ -167,9 +167,11 @@ def find_initial_configuration(
     steps, quiet, stopped = 0, 0, False
     while steps < max_steps and not stopped:
         states = np.asarray(search(state, sample, params))
-        speeds = np.linalg.norm(states[n:], axis=0)
-        if not np.all(np.isfinite(speeds)):
+        if not np.all(np.isfinite(states)):
+            state = states[:, -1]
             break
+        with np.errstate(over="ignore"):  # a diverging search is reported below
+            speeds = np.linalg.norm(states[n:], axis=0)
         stop = CHUNK - 1
         for k, slow in enumerate(speeds < settings.epsilon):
             quiet = quiet + 1 if slow else 0
