@@ -66,6 +66,7 @@ def summary(problem: PlanningProblem, result: PlanResult, task_file: Path | None
         "message": result.message,
         "duration_s": result.duration_s,
         "q0": (problem.q0 if result.q0 is None else result.q0).tolist(),
+        "q0_given": problem.q0.tolist(),
         "initial_configuration": (
             None if result.initial_search is None else result.initial_search.as_dict()
         ),

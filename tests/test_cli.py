@@ -295,3 +295,27 @@ def test_urdf_robot_plans_like_the_dh_robot(tmp_path):
     expect_error(
         run("validate", missing), 2, "'kinematics.urdf.file' = 'nowhere.urdf'", "no such file"
     )
+
+
+def test_task_extends_a_base_task(tmp_path):
+    variants = tmp_path / "variants"
+    variants.mkdir()
+    base = write_task(tmp_path, lambda d: d.update(robot="../../robots/planar3r.yaml"))
+    (tmp_path / "robots").mkdir(exist_ok=True)
+    data = yaml.safe_load(base.read_text())
+    data["robot"] = "robots/planar3r.yaml"
+    (tmp_path / "robots" / "planar3r.yaml").write_text(
+        (ROOT / "robots" / "planar3r.yaml").read_text()
+    )
+    base.write_text(yaml.safe_dump(data))
+    child = variants / "child.yaml"
+    child.write_text("extends: ../task.yaml\nname: child\nplanner: {method: pgv, delta: 0}\n")
+    from redopt.config import load_task
+
+    task, problem = load_task(child)
+    assert task.name == "child" and problem.method == "pgv"
+    assert problem.params.delta == 0.0
+    assert task.planner.gamma == 0.8  # kept from the base's planner section
+    cycle = tmp_path / "cycle.yaml"
+    cycle.write_text("extends: cycle.yaml\n")
+    expect_error(run("validate", cycle), 2, "'extends'", "cycle")

@@ -277,6 +277,49 @@ def scheme_params(planner, method: str, n: int, m: int, task_path: Path):
     return params_class(**values)
 
 
+def _deep_merge(base: dict[str, Any], child: dict[str, Any]) -> dict[str, Any]:
+    merged = dict(base)
+    for key, value in child.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = _deep_merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
+def read_task_data(path: Path, chain: tuple[Path, ...] = ()) -> dict[str, Any]:
+    """A task file's fields, with ``extends: base.yaml`` merged in.
+
+    A task may extend another: its fields override the base's, section by
+    section (lists are replaced whole). Relative file references of the base
+    (``robot``, ``path.csv``) stay relative to the base file.
+    """
+    path = path.resolve()
+    if path in chain:
+        cycle = " -> ".join(str(p) for p in (*chain, path))
+        raise InputError(f"{path}: field 'extends' makes a cycle: {cycle}.")
+    data = read_yaml(path)
+    reference = data.pop("extends", None)
+    if reference is None:
+        return data
+    if not isinstance(reference, str):
+        raise InputError(f"{path}: field 'extends' = {reference!r}: expected a task file path.")
+    base_path = path.parent / reference
+    if not base_path.is_file():
+        raise InputError(
+            f"{path}: field 'extends' = {reference!r}: no such task file (looked for "
+            f"{base_path.resolve()})."
+        )
+    base = read_task_data(base_path, (*chain, path))
+    robot = base.get("robot")
+    if isinstance(robot, str) and (base_path.parent / robot).is_file():
+        base["robot"] = str((base_path.parent / robot).resolve())
+    base_route = base.get("path")
+    if isinstance(base_route, dict) and isinstance(base_route.get("csv"), str):
+        base_route["csv"] = str((base_path.parent / base_route["csv"]).resolve())
+    return _deep_merge(base, data)
+
+
 def load_task(
     path: Path | str, overrides: list[str] | None = None, method: str | None = None
 ) -> tuple[TaskFile, PlanningProblem]:
@@ -291,7 +334,7 @@ def load_task(
         InputError: Anything in the task, its robot or the overrides is not acceptable.
     """
     path = Path(path)
-    data, overridden = apply_overrides(read_yaml(path), list(overrides or []))
+    data, overridden = apply_overrides(read_task_data(path), list(overrides or []))
     if method is not None:
         data.setdefault("planner", {})
         if not isinstance(data["planner"], dict):

@@ -1,0 +1,33 @@
+# Tables 2.4-2.5 of the thesis: UR10, 0.75 m line, torque and velocity limits
+# (Table A.1), joint 6 frozen (n = 5, m = 3), from q0(a) of Table 2.4.
+#
+# The thesis does not give the line's direction. We chose the unit direction
+# (0.6, 0, -0.8): forward and down, in reach along its whole length from all
+# three q0 of Table 2.4. Of 11 directions we tried, 4 left the workspace. The start is
+# x(0) = f(q0(a)) = (0.30791, 0.50560, 0.99718) m in our model. q0(b) and q0(c),
+# rounded to two decimals in the thesis, put the end effector up to 7 mm from
+# it (variants ch2_ur10_line_q0b.yaml, _q0c.yaml).
+#
+#   redopt plan tasks/thesis/ch2_ur10_line.yaml -m pgv|wpv|acc
+name: ch2_ur10_line
+description: Table 2.5, UR10 along a 0.75 m line from q0(a) of Table 2.4
+robot: ur10
+path:
+  type: line
+  start: [0.307948, 0.505570, 0.997181]
+  direction: [0.6, 0.0, -0.8]
+  length: 0.75
+q0: [0.87, -0.28, -1.29, -2.05, -2.49]
+start_tolerance_m: 0.01
+planner:
+  method: acc
+  ds: 0.001
+  # Table 2.5, linear task: PGV delta = 0.3, WPV gamma = 0.3,
+  # ACC gamma = 1, delta2 = 0.1, delta1_max = 1000, D = I.
+  delta: 0.3
+  gamma: 1.0
+  delta2: 0.1
+  delta1_max: 1000
+  D: 1.0
+limits: {torque: true, velocity: true, position: true}
+output: results/ch2_ur10_line
