@@ -40,8 +40,10 @@ def main() -> None:
         grid[key] = values.split(",")
     start = time.perf_counter()
     found, total = search(args.task, args.method, grid)
-    print(f"{args.task} {args.method}: {len(found)} of {total} plans ok "
-          f"({time.perf_counter() - start:.1f} s)")
+    print(
+        f"{args.task} {args.method}: {len(found)} of {total} plans ok "
+        f"({time.perf_counter() - start:.1f} s)"
+    )
     for duration, overrides in found[: args.top]:
         print(f"  t_f = {duration:.4f} s  {' '.join(overrides)}")
 
