@@ -231,7 +231,7 @@ class AutoSearchSpec(StrictModel):
     kd: DiagonalGain = 20.0
     epsilon: PositiveFloat = 1e-3
     settle_time: PositiveFloat = 0.05
-    dt: PositiveFloat = Field(default=1e-3, le=0.1)
+    dt: PositiveFloat = Field(default=5e-3, le=0.1)
     max_time: PositiveFloat = 100.0
     tolerance_m: PositiveFloat = 1e-6
 

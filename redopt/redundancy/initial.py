@@ -54,7 +54,7 @@ class InitialSearchSettings:
     kp: np.ndarray = field(default_factory=lambda: np.array([100.0]))
     kd: np.ndarray = field(default_factory=lambda: np.array([20.0]))
     epsilon: float = 1e-3
-    dt: float = 1e-3
+    dt: float = 5e-3
     max_time: float = 100.0
     tolerance_m: float = 1e-6
     settle_time: float = 0.05

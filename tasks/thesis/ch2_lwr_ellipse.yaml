@@ -5,16 +5,17 @@
 # The thesis gives x0 = (0.2, 0.6, 0.2) m for this q0; in our model
 # f(q0) = (0.20226, 0.59794, 0.20161) m, 3.5 mm away (q0 is rounded to two
 # decimals). The ellipse starts at f(q0). The thesis does not give its
-# plane: we put the major axis along y, toward the base, and the minor axis
-# along z. Centre f(q0) - 0.2 y, one full turn.
+# plane. We put it in the vertical plane y = 0.598 m, major axis along x,
+# minor axis along z, centre f(q0) - 0.2 x, one full turn. Of 12 placements
+# through f(q0) that we tried, 4 stay in reach and within the joint ranges.
 name: ch2_lwr_ellipse
 description: Table 2.7, LWR IV along an ellipse (0.2 m x 0.1 m)
 robot: lwr4
 path:
   type: ellipse
-  centre: [0.202257, 0.397941, 0.201614]
+  centre: [0.002257, 0.597941, 0.201614]
   semi_axes: [0.2, 0.1]
-  axes: [[0, 1, 0], [0, 0, 1]]
+  axes: [[1, 0, 0], [0, 0, 1]]
   start_angle: 0
   sweep: "2*pi"
 q0: [1.15, -0.54, 0.10, 1.47, -0.30, 0.76]

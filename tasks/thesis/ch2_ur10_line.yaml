@@ -22,12 +22,16 @@ start_tolerance_m: 0.01
 planner:
   method: acc
   ds: 0.001
-  # Table 2.5, linear task: PGV delta = 0.3, WPV gamma = 0.3,
-  # ACC gamma = 1, delta2 = 0.1, delta1_max = 1000, D = I.
-  delta: 0.3
-  gamma: 1.0
-  delta2: 0.1
-  delta1_max: 1000
-  D: 1.0
+  # Table 2.5, linear task: PGV delta = 0.3, WPV gamma = 0.3, ACC gamma = 1,
+  # delta2 = 0.1, delta1_max = 1000, D = I. On our model these fail: PGV's
+  # delta = 0.3 per sample throws the arm off the path at the first step, and
+  # ACC's path leaves joint 5's range. The values below are the best of the
+  # grids in docs/reproduction.md (python docs/scripts/grid.py ...).
+  delta: 1.0e-4
+  gamma: 0.2
+  delta2: 1.0
+  delta1_max: 10000
+  D: 200
+  initial_delta: 1.0e-3
 limits: {torque: true, velocity: true, position: true}
 output: results/ch2_ur10_line

@@ -1,0 +1,7 @@
+# Table 2.8 of the thesis: the LWR line (ch2_lwr_line.yaml) with ACC, 95 % of
+# the nominal velocity limits and 95 % of the nominal torque limits.
+extends: ../ch2_lwr_line.yaml
+name: ch2_lwr_torque_sweep_tau95
+planner: {method: acc}
+limits: {torque_scale: 0.95, velocity_scale: 0.95}
+output: results/ch2_lwr_torque_sweep/tau95
