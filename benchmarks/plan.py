@@ -27,6 +27,11 @@ CASES = [
     ("tasks/thesis/ch2_3r_line.yaml", "pgv", ["planner.delta=0.005"]),
     ("tasks/thesis/ch2_3r_line.yaml", "wpv", ["planner.gamma=1.3"]),
     ("tasks/thesis/ch2_3r_line.yaml", "acc", []),
+    *(
+        (f"tasks/thesis/{task}.yaml", method, [])
+        for task in ("ch2_ur10_line", "ch2_ur10_circle", "ch2_lwr_line", "ch2_lwr_ellipse")
+        for method in ("pgv", "wpv", "acc")
+    ),
 ]
 
 
@@ -38,7 +43,7 @@ def first_plan(problem, cache_dir: str):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
     disk = tempfile.mkdtemp(prefix="redopt-bench-cache-")
     print(

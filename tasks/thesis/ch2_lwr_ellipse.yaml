@@ -22,12 +22,15 @@ q0: [1.15, -0.54, 0.10, 1.47, -0.30, 0.76]
 planner:
   method: acc
   ds: 0.001
-  # Table 2.7, ellipse: PGV delta = 0.6, WPV gamma = 0.35,
-  # ACC gamma = 0.5, delta2 = 0.4, delta1_max = 100, D = 5 I.
-  delta: 0.6
-  gamma: 0.5
+  # Table 2.7, ellipse: PGV delta = 0.6, WPV gamma = 0.35, ACC gamma = 0.5,
+  # delta2 = 0.4, delta1_max = 100, D = 5 I. On our model PGV's delta = 0.6
+  # per sample throws the arm off the path, and the WPV and ACC paths leave
+  # the joint ranges. The values below are the best of the grids in
+  # docs/reproduction.md.
+  delta: 3.0e-4
+  gamma: 0.2
   delta2: 0.4
-  delta1_max: 100
-  D: 5.0
+  delta1_max: 10000
+  D: 50.0
 limits: {torque: true, velocity: true, position: true}
 output: results/ch2_lwr_ellipse
