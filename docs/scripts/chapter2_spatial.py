@@ -2,7 +2,7 @@
 
 Run: python docs/scripts/chapter2_spatial.py. Plans each shipped UR10 and LWR
 task with PGV, WPV and ACC (the task file's parameters, and WPV's best gamma
-where it differs), then the Table 2.8 torque sweep, and prints durations
+where it differs; none does now), then the Table 2.8 torque sweep, and prints durations
 with the independent-check figures.
 """
 
@@ -19,7 +19,7 @@ RUNS = [
     ("ch2_ur10_line_q0b", {}),
     ("ch2_ur10_line_q0c", {}),
     ("ch2_ur10_line_auto", {}),
-    ("ch2_ur10_circle", {"wpv": ["planner.gamma=0.2"]}),
+    ("ch2_ur10_circle", {}),
     ("ch2_lwr_line", {}),
     ("ch2_lwr_line_q0b", {}),
     ("ch2_lwr_line_q0c", {}),

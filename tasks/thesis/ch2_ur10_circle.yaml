@@ -16,7 +16,7 @@ path:
   axes: [[0, 0, 1], [1, 0, 0]]
   start_angle: 0
   sweep: "2*pi"
-q0: {auto: {seed: [0.87, -0.28, -1.29, -2.05, -2.49], gamma: 1.0, delta1: 1000}}
+q0: {auto: {seed: [0.87, -0.28, -1.29, -2.05, -2.49], gamma: 0.2, delta1: 10000}}
 planner:
   method: acc
   ds: 0.001
@@ -24,13 +24,12 @@ planner:
   # delta2 = 0.2, delta1_max = 1000, D = I. On our model PGV's delta = 0.2 per
   # sample throws the arm off the path at the first step, and ACC's path
   # leaves the path (path_lost). The values below are the best of the grids
-  # in docs/reproduction.md, for ACC; WPV's best is gamma = 0.2
-  # (--set planner.gamma=0.2). The search of q0 has its own gamma and delta1
-  # (the thesis's ACC values), so every method starts from the same q0.
+  # in docs/reproduction.md. The search of q0 has its own gamma and delta1
+  # (gamma 0.2, delta1 1e4), so every method starts from the same q0.
   delta: 1.0e-4
-  gamma: 0.0
+  gamma: 0.2
   delta2: 0.2
   delta1_max: 10000
-  D: 5.0
+  D: 500
 limits: {torque: true, velocity: true, position: true}
 output: results/ch2_ur10_circle
