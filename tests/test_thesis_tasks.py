@@ -42,3 +42,12 @@ def test_lwr_line_variants_share_the_path_and_differ_in_q0():
         other = load_task(ROOT / "tasks" / "thesis" / f"ch2_lwr_line_{variant}.yaml")[1]
         np.testing.assert_allclose(other.path.position(0.5), base.path.position(0.5))
         assert not np.allclose(other.q0, base.q0)
+
+
+def test_panda_example_plans_with_every_method():
+    for method in ("pgv", "wpv", "acc"):
+        _, problem = load_task(ROOT / "tasks" / "examples" / "panda_circle.yaml", [], method)
+        result = plan(problem)
+        assert result.status == "ok", result.message
+        assert result.check.max_velocity_ratio <= 1.01
+        assert result.check.max_path_error_m < 1e-6

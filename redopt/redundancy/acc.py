@@ -14,6 +14,7 @@ from redopt.redundancy.scheme import (
     RedundancyScheme,
     SchemeParams,
     StepExpressions,
+    inertia_eigenvectors,
     symbolic_robot,
 )
 from redopt.redundancy.symbolic import WeightedTerms, weighted_pseudoinverse
@@ -62,6 +63,7 @@ class ACC(RedundancyScheme):
         n, m = sym.n, sym.m
         q = sym.q
         qp = ca.SX.sym("qp", n)
+        previous_basis = ca.SX.sym("basis", n * n)  # eigenvectors of Q at s_k-1
         sample = ca.SX.sym("sample", 6 * m)  # x, x', x'', t at s_k; x, x' at s_k+1
         x, xp, xpp, tangent, x_next, xp_next = (sample[i * m : (i + 1) * m] for i in range(6))
         params = ca.SX.sym("params", 4 + n + 2 * m)
@@ -69,7 +71,7 @@ class ACC(RedundancyScheme):
         damping = params[4 : 4 + n]
         kp, kd = params[4 + n : 4 + n + m], params[4 + n + m :]
 
-        terms = WeightedTerms(sym, tangent, gamma)
+        terms = WeightedTerms(sym, tangent, gamma, ca.reshape(previous_basis, n, n))
         J = sym.jacobian
         task_acceleration = terms.J_pinv @ (xpp - sym.drift(q, qp))
         gradient = terms.projected_gradient
@@ -93,12 +95,13 @@ class ACC(RedundancyScheme):
         position, jacobian, _ = sym.at(q_next)
         correction = weighted_pseudoinverse(jacobian)
         return StepExpressions(
-            state=ca.vertcat(q, qp),
+            state=ca.vertcat(q, qp, previous_basis),
             sample=sample,
             params=params,
             next_state=ca.vertcat(
                 q_next + correction @ (x_next - position),
                 qp_next + correction @ (xp_next - jacobian @ qp_next),
+                ca.vec(terms.eigenvectors),
             ),
             extras=delta1,
         )
@@ -151,7 +154,8 @@ class ACC(RedundancyScheme):
         J_pinv, _, gradient = self._evaluate(q0, path.tangent(0.0))
         # initial_delta is per sample, like PGV's delta: a gain of initial_delta / ds.
         qp0 = J_pinv @ path.velocity(0.0) - (self.params.initial_delta / ds) * gradient
-        return np.concatenate([q0, qp0])
+        basis = inertia_eigenvectors(self.robot, q0)
+        return np.concatenate([q0, qp0, basis.ravel(order="F")])
 
     def finish(self, joint_path: JointPath, path: CartesianPath, ds: float) -> None:
         q0 = joint_path.q[0]

@@ -235,15 +235,39 @@ class RedundancyScheme(ABC):
         raise PathLostError(s[k], float(error[k]))
 
 
+def inertia_eigenvectors(robot: Robot, q: np.ndarray) -> np.ndarray:
+    """Eigenvectors of Q(q) of eq. (2.16), to warm-start a scheme's Jacobi sweeps."""
+    A = robot.mass_matrix(q) / robot.limits.torque[:, None]
+    return np.linalg.eigh(A.T @ A)[1]
+
+
 def first_order_step(
-    sym: SymbolicRobot, sample: ca.SX, params: ca.SX, moved: ca.SX, target: ca.SX
+    sym: SymbolicRobot,
+    sample: ca.SX,
+    params: ca.SX,
+    moved: ca.SX,
+    target: ca.SX,
+    carried: tuple[ca.SX, ca.SX] | None = None,
 ) -> StepExpressions:
-    """A first-order step: the scheme's move to ``moved``, then back onto ``target``."""
+    """A first-order step: the scheme's move to ``moved``, then back onto ``target``.
+
+    Args:
+        sym: Symbolic robot; its ``q`` is the state at s_k.
+        sample: Symbol of the path data the step reads.
+        params: Symbol of the scheme's parameters.
+        moved: The scheme's q at s_k+1, before the projection.
+        target: x(s_k+1) [m].
+        carried: Extra state (symbol at s_k, value for s_k+1) after q, e.g. the
+            eigenvectors that warm-start the next sample.
+    """
+    state, next_state = sym.q, project_onto_path(sym, moved, target)
+    if carried is not None:
+        state, next_state = ca.vertcat(state, carried[0]), ca.vertcat(next_state, carried[1])
     return StepExpressions(
-        state=sym.q,
+        state=state,
         sample=sample,
         params=params,
-        next_state=project_onto_path(sym, moved, target),
+        next_state=next_state,
         extras=ca.SX.zeros(0, 1),
     )
 

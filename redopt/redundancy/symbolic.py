@@ -15,20 +15,41 @@ import numpy as np
 
 def jacobi_sweeps(n: int) -> int:
     """Cyclic Jacobi sweeps that take a symmetric n x n matrix to machine precision."""
-    return max(6, n + 3)
+    return max(6, n + 1)
 
 
-def symmetric_eigen(A: ca.SX, sweeps: int | None = None) -> tuple[ca.SX, ca.SX]:
+#: Jacobi sweeps from a warm start. Started from the previous sample's
+#: eigenvectors, the off-diagonal part is already of the order of the change
+#: between samples, and quadratic convergence takes it to round-off in three.
+WARM_SWEEPS = 3
+
+
+def symmetric_eigen(
+    A: ca.SX, sweeps: int | None = None, start: ca.SX | None = None
+) -> tuple[ca.SX, ca.SX]:
     """Eigenvalues l and eigenvectors V (columns) of a symmetric A: A = V diag(l) V^T.
 
     Cyclic Jacobi: each rotation in the (p, r) plane zeroes A[p, r]; the
     off-diagonal part shrinks quadratically, so a few sweeps reach machine
     precision for the small matrices of manipulators.
+
+    Args:
+        A: Symmetric matrix.
+        sweeps: Number of sweeps; default :func:`jacobi_sweeps`, or
+            :data:`WARM_SWEEPS` with a ``start``.
+        start: Orthogonal matrix whose columns approximate the eigenvectors
+            (e.g. those of a nearby matrix); the sweeps begin from start^T A start.
     """
     n = A.shape[0]
-    sweeps = jacobi_sweeps(n) if sweeps is None else sweeps
+    if sweeps is None:
+        sweeps = jacobi_sweeps(n) if start is None else WARM_SWEEPS
+    if start is not None:
+        A = start.T @ A @ start
     a = [[A[i, j] for j in range(n)] for i in range(n)]
-    v = [[ca.SX(1.0 if i == j else 0.0) for j in range(n)] for i in range(n)]
+    if start is None:
+        v = [[ca.SX(1.0 if i == j else 0.0) for j in range(n)] for i in range(n)]
+    else:
+        v = [[start[i, j] for j in range(n)] for i in range(n)]
     for _ in range(sweeps):
         for p in range(n - 1):
             for r in range(p + 1, n):
@@ -53,18 +74,29 @@ def torque_normalized_inertia(M: ca.SX, torque_limits: np.ndarray) -> ca.SX:
     return ca.diag(ca.DM(1.0 / np.asarray(torque_limits, dtype=float))) @ M
 
 
-def inertia_weights(M: ca.SX, torque_limits: np.ndarray, gamma: ca.SX) -> tuple[ca.SX, ca.SX]:
+def inertia_weights(
+    M: ca.SX, torque_limits: np.ndarray, gamma: ca.SX, start: ca.SX | None = None
+) -> tuple[ca.SX, ca.SX]:
     """Q_gamma = exp(gamma ln Q) of eq. (2.17) and its inverse; Q = (L^-1 M)^T L^-1 M (2.16).
 
     Q is symmetric positive definite, so with Q = V diag(l) V^T,
     Q_gamma = V diag(l^gamma) V^T: the principal logarithm, scaled and exponentiated.
+    ``start`` warm-starts the eigendecomposition (see :func:`symmetric_eigen`).
     """
+    Q_gamma, Q_gamma_inv, _ = inertia_weights_and_basis(M, torque_limits, gamma, start)
+    return Q_gamma, Q_gamma_inv
+
+
+def inertia_weights_and_basis(
+    M: ca.SX, torque_limits: np.ndarray, gamma: ca.SX, start: ca.SX | None = None
+) -> tuple[ca.SX, ca.SX, ca.SX]:
+    """Q_gamma, its inverse, and the eigenvectors V of Q (to warm-start the next sample)."""
     A = torque_normalized_inertia(M, torque_limits)
-    eigenvalues, V = symmetric_eigen(A.T @ A)
+    eigenvalues, V = symmetric_eigen(A.T @ A, start=start)
     log_eigenvalues = ca.log(eigenvalues)
     Q_gamma = V @ ca.diag(ca.exp(gamma * log_eigenvalues)) @ V.T
     Q_gamma_inv = V @ ca.diag(ca.exp(-gamma * log_eigenvalues)) @ V.T
-    return Q_gamma, Q_gamma_inv
+    return Q_gamma, Q_gamma_inv, V
 
 
 def weighted_pseudoinverse(J: ca.SX, W_inv: ca.SX | None = None) -> ca.SX:
@@ -120,11 +152,14 @@ class WeightedTerms:
         k1: The criterion of eq. (2.23) along ``tangent``.
         projected_gradient: (I - J# J) grad k1, the only part of the gradient
             that eqs. (2.28) and (2.29) use.
+        eigenvectors: Eigenvectors of Q, to warm-start the next sample.
     """
 
-    def __init__(self, sym, tangent: ca.SX, gamma: ca.SX) -> None:
+    def __init__(self, sym, tangent: ca.SX, gamma: ca.SX, start: ca.SX | None = None) -> None:
         J = sym.jacobian
-        _, Q_gamma_inv = inertia_weights(sym.mass_matrix, sym.torque_limits, gamma)
+        _, Q_gamma_inv, self.eigenvectors = inertia_weights_and_basis(
+            sym.mass_matrix, sym.torque_limits, gamma, start
+        )
         self.J_pinv = weighted_pseudoinverse(J, Q_gamma_inv)
         self.projector = null_space_projector(J, self.J_pinv)
         self.k1 = normalized_criterion(sym.mass_matrix, J, tangent, sym.torque_limits, self.J_pinv)

@@ -14,8 +14,9 @@ from redopt.redundancy.scheme import (
     SchemeParams,
     StepExpressions,
     first_order_step,
+    inertia_eigenvectors,
 )
-from redopt.redundancy.symbolic import inertia_weights, weighted_pseudoinverse
+from redopt.redundancy.symbolic import inertia_weights_and_basis, weighted_pseudoinverse
 
 
 @dataclass(frozen=True)
@@ -41,12 +42,21 @@ class WPV(RedundancyScheme):
     Params = WPVParams
 
     def step(self, sym: SymbolicRobot) -> StepExpressions:
+        n = sym.n
         target = ca.SX.sym("target", sym.m)
         gamma = ca.SX.sym("gamma")
-        _, Q_gamma_inv = inertia_weights(sym.mass_matrix, sym.torque_limits, gamma)
+        previous_basis = ca.SX.sym("basis", n * n)  # eigenvectors of Q at s_k-1
+        _, Q_gamma_inv, basis = inertia_weights_and_basis(
+            sym.mass_matrix, sym.torque_limits, gamma, ca.reshape(previous_basis, n, n)
+        )
         J_pinv = weighted_pseudoinverse(sym.jacobian, Q_gamma_inv)
         moved = sym.q + J_pinv @ (target - sym.position)
-        return first_order_step(sym, target, gamma, moved, target)
+        carried = (previous_basis, ca.vec(basis))
+        return first_order_step(sym, target, gamma, moved, target, carried)
+
+    def initial_state(self, path: CartesianPath, q0: np.ndarray, ds: float) -> np.ndarray:
+        basis = inertia_eigenvectors(self.robot, q0)
+        return np.concatenate([q0, basis.ravel(order="F")])
 
     def sample_data(self, path: CartesianPath, s: np.ndarray, ds: float) -> np.ndarray:
         return path.position(s[1:]).T
