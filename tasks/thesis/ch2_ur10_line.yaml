@@ -3,10 +3,10 @@
 #
 # The thesis does not give the line's direction. We chose the unit direction
 # (0.6, 0, -0.8): forward and down, in reach along its whole length from all
-# three q0 of Table 2.4. Of 11 directions we tried, 4 left the workspace. The start is
-# x(0) = f(q0(a)) = (0.30791, 0.50560, 0.99718) m in our model. q0(b) and q0(c),
-# rounded to two decimals in the thesis, put the end effector up to 7 mm from
-# it (variants ch2_ur10_line_q0b.yaml, _q0c.yaml).
+# three q0 of Table 2.4. Of 11 directions we tried, 4 left the workspace.
+# The start is x(0) = f(q0(a)) = (0.30795, 0.50557, 0.99718) m in our model.
+# q0(b) and q0(c) are rounded to two decimals in the thesis and put the end
+# effector 8.4 and 4.3 mm from it (variants ch2_ur10_line_q0b.yaml, _q0c.yaml).
 #
 #   redopt plan tasks/thesis/ch2_ur10_line.yaml -m pgv|wpv|acc
 name: ch2_ur10_line
