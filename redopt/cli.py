@@ -149,12 +149,13 @@ def _unused_overrides(method: str, overrides: list[str]) -> list[str]:
     """Planner parameters set with --set that the chosen method ignores."""
     from redopt.config.task import METHOD_FIELDS
 
-    shared = {"method", "ds", "min_singular_value"}
+    shared = {"method", "ds", "min_singular_value", method}
     unused = []
     for text in overrides:
         key = text.partition("=")[0].strip()
         section, _, name = key.partition(".")
-        if section == "planner" and name not in shared and name not in METHOD_FIELDS[method]:
+        first = name.partition(".")[0]  # planner.gamma, or planner.acc.gamma
+        if section == "planner" and first not in shared and first not in METHOD_FIELDS[method]:
             unused.append(key)
     return unused
 

@@ -319,3 +319,15 @@ def test_task_extends_a_base_task(tmp_path):
     cycle = tmp_path / "cycle.yaml"
     cycle.write_text("extends: cycle.yaml\n")
     expect_error(run("validate", cycle), 2, "'extends'", "cycle")
+
+
+def test_method_sections_override_shared_parameters_but_not_the_command_line():
+    from redopt.config import load_task
+
+    assert load_task(TASK_3R_LINE, [], "wpv")[1].params.gamma == 1.3  # planner.wpv.gamma
+    assert load_task(TASK_3R_LINE, [], "acc")[1].params.gamma == 0.8  # shared gamma
+    assert load_task(TASK_3R_LINE, ["planner.gamma=0.5"], "wpv")[1].params.gamma == 0.5
+    assert load_task(TASK_3R_LINE, ["planner.wpv.gamma=0.7"], "wpv")[1].params.gamma == 0.7
+    expect_error(run("validate", TASK_3R_LINE), 0)
+    result = run("plan", TASK_3R_LINE, "-m", "pgv", "-s", "planner.wpv.delta=1")
+    expect_error(result, 2, "'planner.wpv.delta'", "unknown field")

@@ -259,11 +259,16 @@ def _diagonal(task_path: Path, field: str, value, size: int) -> np.ndarray:
     return vector
 
 
-def scheme_params(planner, method: str, n: int, m: int, task_path: Path):
+def scheme_params(
+    planner, method: str, n: int, m: int, task_path: Path, overridden: set[str] = frozenset()
+):
     """Parameters of ``method`` from the planner section, sized to the robot."""
 
+    def value(name: str) -> Any:
+        return planner.value(method, name, f"planner.{name}" in overridden)
+
     def diagonal(name: str, size: int) -> np.ndarray:
-        return _diagonal(task_path, f"planner.{name}", getattr(planner, name), size)
+        return _diagonal(task_path, f"planner.{name}", value(name), size)
 
     params_class = SCHEMES[method].Params
     values: dict[str, Any] = {}
@@ -273,7 +278,7 @@ def scheme_params(planner, method: str, n: int, m: int, task_path: Path):
         elif name in ("kp", "kd"):
             values[name] = diagonal(name, m)
         else:
-            values[name] = getattr(planner, name)
+            values[name] = value(name)
     return params_class(**values)
 
 
@@ -384,8 +389,8 @@ def load_task(
     if auto is not None:
         initial_search = InitialSearchSettings(
             seed=q0,
-            gamma=planner.gamma if auto.gamma is None else auto.gamma,
-            delta1=planner.delta1_max if auto.delta1 is None else auto.delta1,
+            gamma=planner.value("acc", "gamma") if auto.gamma is None else auto.gamma,
+            delta1=planner.value("acc", "delta1_max") if auto.delta1 is None else auto.delta1,
             damping=_diagonal(path, "q0.auto.D", auto.D, robot.n),
             kp=_diagonal(path, "q0.auto.kp", auto.kp, robot.m),
             kd=_diagonal(path, "q0.auto.kd", auto.kd, robot.m),
@@ -401,7 +406,7 @@ def load_task(
         path=cartesian_path,
         q0=q0,
         method=planner.method,
-        params=scheme_params(planner, planner.method, robot.n, robot.m, path),
+        params=scheme_params(planner, planner.method, robot.n, robot.m, path, overridden),
         ds=planner.ds,
         topp=topp,
         min_singular_value=planner.min_singular_value,

@@ -146,8 +146,39 @@ PathSpec = Annotated[LineSpec | CircleSpec | EllipseSpec | SplineSpec, Field(dis
 DiagonalGain = NonNegativeFloat | list[NonNegativeFloat]
 
 
+class PGVSection(StrictModel):
+    """PGV's own parameters, overriding the planner-level ones for PGV."""
+
+    delta: NonNegativeFloat | None = None
+
+
+class WPVSection(StrictModel):
+    """WPV's own parameters, overriding the planner-level ones for WPV."""
+
+    gamma: NonNegativeFloat | None = None
+
+
+class ACCSection(StrictModel):
+    """ACC's own parameters, overriding the planner-level ones for ACC."""
+
+    gamma: NonNegativeFloat | None = None
+    delta2: float | None = Field(default=None, ge=0.0, le=1.0)
+    delta1_max: NonNegativeFloat | None = None
+    D: DiagonalGain | None = None
+    kp: DiagonalGain | None = None
+    kd: DiagonalGain | None = None
+    initial_delta: NonNegativeFloat | None = None
+
+
 class PlannerSpec(StrictModel):
-    """Step 1: the redundancy scheme and its parameters (see the module docs)."""
+    """Step 1: the redundancy scheme and its parameters (see the module docs).
+
+    Parameters may be given at the planner level (shared by the methods that
+    use them) and in a section per method (``pgv:``, ``wpv:``, ``acc:``),
+    which overrides them for that method, so that a table with one parameter
+    set per method can be typed in as printed. A planner-level value set with
+    ``--set`` on the command line wins over the method's section.
+    """
 
     method: Literal["pgv", "wpv", "acc"] = "acc"
     ds: PositiveFloat = Field(default=0.001, le=0.5)
@@ -160,6 +191,15 @@ class PlannerSpec(StrictModel):
     kd: DiagonalGain = 1.0e3
     initial_delta: NonNegativeFloat = 0.0
     min_singular_value: PositiveFloat = 1e-4
+    pgv: PGVSection = PGVSection()
+    wpv: WPVSection = WPVSection()
+    acc: ACCSection = ACCSection()
+
+    def value(self, method: str, name: str, from_command_line: bool = False) -> Any:
+        """The value of parameter ``name`` for ``method``: its section's, else the shared one."""
+        section = getattr(self, method)
+        own = getattr(section, name, None)
+        return getattr(self, name) if own is None or from_command_line else own
 
     @model_validator(mode="after")
     def _whole_steps(self) -> PlannerSpec:

@@ -6,7 +6,7 @@
 #   redopt plan tasks/thesis/ch2_3r_line.yaml                       # ACC (Table 2.1 params)
 #   redopt plan tasks/thesis/ch2_3r_line.yaml -m pgv --set planner.delta=0
 #   redopt plan tasks/thesis/ch2_3r_line.yaml -m pgv --set planner.delta=0.005
-#   redopt plan tasks/thesis/ch2_3r_line.yaml -m wpv --set planner.gamma=1.3
+#   redopt plan tasks/thesis/ch2_3r_line.yaml -m wpv              # gamma = 1.3 (planner.wpv)
 name: ch2_3r_line
 description: Table 2.1, 3R planar arm along a 1.25 m line, torque limits only
 robot: ../../robots/planar3r.yaml
@@ -25,6 +25,8 @@ planner:
   D: 0.5
   # PGV, Table 2.1: delta = 0.005 (per path sample); delta = 0 is the plain pseudoinverse
   delta: 0.005
+  # WPV, Table 2.1: gamma = 1.3 (its own section: ACC's gamma above is 0.8)
+  wpv: {gamma: 1.3}
 topp:
   rest_to_rest: true      # grid: the 1001 step-1 samples
 limits:
