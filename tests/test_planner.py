@@ -89,7 +89,11 @@ def circle_task(tmp_path):
 def test_circle_task_plans(tmp_path):
     """A full circle in the plane, starting at f(q0)."""
     task = circle_task(tmp_path)
-    for method, overrides in (("pgv", []), ("wpv", []), ("acc", ["planner.D=5"])):
+    for method, overrides in (
+        ("pgv", []),
+        ("wpv", ["planner.gamma=0.8"]),
+        ("acc", ["planner.D=5"]),
+    ):
         result = plan(load_task(task, overrides, method)[1])
         assert result.status == "ok", result.message
         assert result.check.max_path_error_m < 1e-4
