@@ -5,7 +5,9 @@ automatic differentiation, mapaccum) takes tens of milliseconds, about as
 long as a whole TOPP-RA run; loading it back takes a few. Functions are kept
 in memory for the process, and saved under ``REDOPT_CACHE_DIR`` (default
 ``~/.cache/redopt``) for later runs. Set ``REDOPT_CACHE_DIR=off`` to keep
-them in memory only. A file that cannot be read is rebuilt.
+them in memory only. A file that cannot be read is rebuilt; the folder may
+be deleted at any time, and it is pruned (least recently used first) past
+256 MB.
 """
 
 from __future__ import annotations
@@ -70,6 +72,10 @@ def cached_function(key: tuple, build: Callable[[], ca.Function]) -> ca.Function
     return function
 
 
+#: The disk cache is pruned, oldest files first, when it grows past this [bytes].
+MAX_CACHE_BYTES = 256 * 2**20
+
+
 def _save(function: ca.Function, path: Path) -> None:
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -77,5 +83,20 @@ def _save(function: ca.Function, path: Path) -> None:
         os.close(handle)
         function.save(temporary)
         os.replace(temporary, path)
+        _prune(path.parent, keep=path)
     except OSError:
         pass  # a read-only home is no reason to fail a plan
+
+
+def _prune(folder: Path, keep: Path) -> None:
+    """Delete the least recently used files until the folder is under half the cap."""
+    files = [(p.stat(), p) for p in folder.glob("*.casadi")]
+    total = sum(stat.st_size for stat, _ in files)
+    if total <= MAX_CACHE_BYTES:
+        return
+    for stat, file in sorted(files, key=lambda item: max(item[0].st_atime, item[0].st_mtime)):
+        if total <= MAX_CACHE_BYTES // 2:
+            break
+        if file != keep:
+            file.unlink(missing_ok=True)
+            total -= stat.st_size

@@ -44,3 +44,15 @@ def test_plans_agree_with_and_without_the_disk_cache(tmp_path, monkeypatch, line
         results.append(scheme.resolve(problem.path, problem.q0, problem.ds).q)
     np.testing.assert_array_equal(results[0], results[1])
     np.testing.assert_array_equal(results[0], results[2])
+
+
+def test_disk_cache_is_pruned_past_its_cap(tmp_path, monkeypatch):
+    monkeypatch.setenv("REDOPT_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(cache, "_MEMORY", {})
+    monkeypatch.setattr(cache, "MAX_CACHE_BYTES", 3000)
+    x = ca.SX.sym("x")
+    for power in range(12):
+        cache.cached_function(("power", power), lambda p=power: ca.Function("f", [x], [x**p]))
+    files = list(cache.cache_folder().glob("*.casadi"))
+    assert 0 < len(files) < 12
+    assert sum(f.stat().st_size for f in files) <= 3000
