@@ -188,3 +188,24 @@ def test_symbolic_model_matches_pinocchio(rng, frozen, planar3r):
             np.testing.assert_allclose(J, robot.jacobian(q), atol=1e-12)
             np.testing.assert_allclose(M, robot.mass_matrix(q), atol=1e-12)
             np.testing.assert_allclose(drift.ravel(), robot.jacobian_drift(q, v), atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["planar3r", "ur10", "lwr4", "panda"])
+def test_symbolic_inverse_dynamics_matches_pinocchio(name, rng):
+    import casadi as ca
+
+    from redopt.config import load_robot
+    from redopt.redundancy import symbolic_robot
+    from tests.conftest import ROOT
+
+    robot = load_robot(ROOT / "robots" / f"{name}.yaml")
+    sym = symbolic_robot(robot)
+    v, a = ca.SX.sym("v", robot.n), ca.SX.sym("a", robot.n)
+    function = ca.Function(
+        "rnea", [sym.q, v, a], [sym.inverse_dynamics(sym.q, v, a), sym.gravity_torque]
+    )
+    for _ in range(20):
+        q, qd, qdd = (rng.uniform(-2, 2, robot.n) for _ in range(3))
+        tau, gravity = (np.asarray(x).ravel() for x in function(q, qd, qdd))
+        np.testing.assert_allclose(tau, robot.inverse_dynamics(q, qd, qdd), atol=1e-9)
+        np.testing.assert_allclose(gravity, robot.gravity_torque(q), atol=1e-9)

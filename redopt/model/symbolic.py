@@ -1,4 +1,4 @@
-"""Symbolic (CasADi SX) kinematics and inertia of a robot's Pinocchio model.
+"""Symbolic (CasADi SX) kinematics and dynamics of a robot's Pinocchio model.
 
 The redundancy schemes run their whole path integration inside CasADi (see
 :mod:`redopt.redundancy.scheme`), so they need f(q), J(q) and M(q) as
@@ -62,6 +62,7 @@ class SymbolicRobot:
         position: Task coordinates f(q), eq. (1.1), shape (m, 1).
         jacobian: J(q), eq. (1.2), shape (m, n).
         mass_matrix: M(q), eq. (1.32), shape (n, n).
+        gravity_torque: g(q), eq. (1.32), shape (n, 1).
         torque_limits: Nominal torque bounds [Nm], shape (n,).
     """
 
@@ -75,6 +76,7 @@ class SymbolicRobot:
         origins: list[ca.SX] = [ca.SX.zeros(3)] + [None] * n
         angular: list[ca.SX] = [ca.SX.zeros(3, n)] + [None] * n
         M = ca.SX.zeros(n, n)
+        potential = ca.SX(0.0)
         for j in range(1, model.njoints):
             parent = model.parents[j]
             placement = model.jointPlacements[j]
@@ -90,6 +92,7 @@ class SymbolicRobot:
             jac_linear = ca.jacobian(centre, q)
             rotated = rotation @ ca.DM(inertia.inertia) @ rotation.T
             M += inertia.mass * (jac_linear.T @ jac_linear) + jac_angular.T @ rotated @ jac_angular
+            potential -= inertia.mass * ca.dot(ca.DM(model.gravity.linear), centre)
         frame = model.frames[robot.frame_id]
         joint = frame.parentJoint
         tip = origins[joint] + rotations[joint] @ ca.DM(frame.placement.translation)
@@ -97,6 +100,8 @@ class SymbolicRobot:
         self.position = tip[robot.rows]
         self.jacobian = ca.jacobian(self.position, q)
         self.mass_matrix = M
+        #: Gravity torques g(q) = dU/dq, eq. (1.32) [Nm].
+        self.gravity_torque = ca.gradient(potential, q)
         self.torque_limits = np.asarray(robot.limits.torque, dtype=float)
         self.n, self.m = n, robot.m
 
@@ -104,6 +109,18 @@ class SymbolicRobot:
         """f, J and M at another expression q (e.g. after a step)."""
         values = ca.substitute([self.position, self.jacobian, self.mass_matrix], [self.q], [q])
         return values[0], values[1], values[2]
+
+    def inverse_dynamics(self, q: ca.SX, velocity: ca.SX, acceleration: ca.SX) -> ca.SX:
+        """tau = M(q) qdd + c(q, qd) + g(q), eq. (1.32), at expressions q, qd, qdd [Nm].
+
+        From the Lagrangian: c = Mdot qd - (1/2) d(qd^T M qd)/dq, with
+        Mdot qd = (dM/dq . qd) qd; the same torques as Newton-Euler.
+        """
+        v = ca.SX.sym("v", self.n)
+        M = self.mass_matrix
+        coriolis = ca.jacobian(M @ v, self.q) @ v - 0.5 * ca.gradient(v.T @ M @ v, self.q)
+        tau = M @ acceleration + coriolis + self.gravity_torque
+        return ca.substitute(ca.substitute(tau, v, velocity), self.q, q)
 
     def drift(self, q: ca.SX, velocity: ca.SX) -> ca.SX:
         """J'(q, v) v = (dJ/dq . v) v, eqs. (1.29)/(2.18), at expressions q and v."""
