@@ -111,7 +111,7 @@ class SymbolicRobot:
         return values[0], values[1], values[2]
 
     def inverse_dynamics(self, q: ca.SX, velocity: ca.SX, acceleration: ca.SX) -> ca.SX:
-        """tau = M(q) qdd + c(q, qd) + g(q), eq. (1.32), at expressions q, qd, qdd [Nm].
+        """Tau = M(q) qdd + c(q, qd) + g(q), eq. (1.32), at expressions q, qd, qdd [Nm].
 
         From the Lagrangian: c = Mdot qd - (1/2) d(qd^T M qd)/dq, with
         Mdot qd = (dM/dq . qd) qd; the same torques as Newton-Euler.
