@@ -85,7 +85,8 @@ def _compact(value) -> str:
 def plan(
     task: Annotated[Path, typer.Argument(help="Task file (YAML).")],
     method: Annotated[
-        str | None, typer.Option("--method", "-m", help="Scheme: pgv, wpv or acc.")
+        str | None,
+        typer.Option("--method", "-m", help="Method: pgv, wpv, acc, or collocation (goal tasks)."),
     ] = None,
     set_: Annotated[
         list[str] | None,
@@ -111,8 +112,8 @@ def plan(
                 f"{problem.method}.",
                 highlight=False,
             )
-        with console.status(f"planning {problem.name} with {problem.method} ..."):
-            result = make_plan(problem)
+        with console.status(f"planning {problem.name} with {problem.method} ...") as status:
+            result = make_plan(problem, lambda text: status.console.log(escape(text)))
         folder = out if out is not None else task_file.output_folder() / problem.method
         write_plan(folder, problem, result, task)
     except Exception as exc:  # noqa: BLE001 - every error is reported, never a traceback

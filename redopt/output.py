@@ -91,6 +91,7 @@ def summary(problem: PlanningProblem, result: PlanResult, task_file: Path | None
         },
         "topp_gridpoints": None if result.timing is None else len(result.timing.grid),
         "step1_info": {} if joint_path is None else joint_path.info,
+        "collocation": result.collocation,
         "redopt_version": __version__,
     }
     return data

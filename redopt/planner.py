@@ -8,10 +8,13 @@ or ACC); step 2 finds the time-optimal s(t) on it under the joint limits
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from redopt.collocation import CollocationSettings, Goal
+from redopt.collocation.plan import plan_point_to_point
 from redopt.model import Robot
 from redopt.paths import CartesianPath
 from redopt.redundancy import (
@@ -50,11 +53,13 @@ class PlanningProblem:
         path_tolerance_m: Path error that fails the check [m].
         initial_search: Search q0 from a seed with eq. (2.29) first (then ``q0``
             is the seed).
+        goal: Point-to-point goal of method ``collocation`` (then ``path`` is None).
+        collocation: Settings of method ``collocation``.
     """
 
     name: str
     robot: Robot
-    path: CartesianPath
+    path: CartesianPath | None
     q0: np.ndarray
     method: str
     params: SchemeParams
@@ -65,6 +70,8 @@ class PlanningProblem:
     limit_tolerance: float = 0.01
     path_tolerance_m: float = 1e-4
     initial_search: InitialSearchSettings | None = None
+    goal: Goal | None = None
+    collocation: CollocationSettings | None = None
 
 
 def snap_to_point(robot: Robot, q: np.ndarray, target: np.ndarray) -> np.ndarray:
@@ -84,13 +91,22 @@ def snap_to_point(robot: Robot, q: np.ndarray, target: np.ndarray) -> np.ndarray
     return q
 
 
-def plan(problem: PlanningProblem) -> PlanResult:
+def plan(problem: PlanningProblem, progress: Callable[[str], None] | None = None) -> PlanResult:
     """Plan the minimum-time motion of ``problem``; never raises for expected failures.
 
     Returns:
         A result whose status says whether step 1 or 2 failed, or whether the
         plan failed its independent check; the fields filled are those reached.
     """
+    if problem.method == "collocation":
+        return plan_point_to_point(
+            problem.robot,
+            problem.q0,
+            problem.goal,
+            problem.topp,
+            problem.collocation,
+            progress,
+        )
     scheme_class = SCHEMES[problem.method]
     scheme = scheme_class(problem.robot, problem.params, problem.min_singular_value)
     result = PlanResult(

@@ -216,8 +216,11 @@ class PlanResult:
     check_wall_s: float = 0.0
     q0: np.ndarray | None = None
     initial_search: Any = None
+    collocation: dict[str, Any] | None = None
 
     @property
     def duration_s(self) -> float | None:
-        """Motion time t_f [s], or None if step 2 was not reached."""
-        return None if self.timing is None else self.timing.duration
+        """Motion time t_f [s], or None if no motion was found."""
+        if self.timing is not None:
+            return self.timing.duration
+        return None if self.trajectory is None else float(self.trajectory.t[-1])

@@ -17,13 +17,14 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from redopt.collocation import CollocationSettings, Goal
 from redopt.config.robot import RobotFile
 from redopt.config.task import METHOD_FIELDS, AutoQ0Spec, SplineSpec, TaskFile
 from redopt.errors import InputError
 from redopt.model import Robot, build_robot
 from redopt.paths import PATHS, CartesianPath, SplinePath
 from redopt.planner import PlanningProblem
-from redopt.redundancy import SCHEMES
+from redopt.redundancy import SCHEMES, SchemeParams
 from redopt.redundancy.initial import InitialSearchSettings
 from redopt.timing import ToppSettings
 
@@ -282,6 +283,66 @@ def scheme_params(
     return params_class(**values)
 
 
+def _topp_settings(task: TaskFile) -> ToppSettings:
+    limits = task.limits
+    return ToppSettings(
+        gridpoints=task.topp.gridpoints,
+        torque=limits.torque,
+        velocity=limits.velocity,
+        position=limits.position,
+        torque_scale=limits.torque_scale,
+        velocity_scale=limits.velocity_scale,
+        sd_start=task.topp.sd_start,
+        sd_end=task.topp.sd_end,
+    )
+
+
+def _point_to_point_problem(task: TaskFile, robot: Robot, path: Path) -> PlanningProblem:
+    """The plain problem of a collocation task (a goal instead of a path)."""
+    q0 = np.array(task.q0, float)
+    if q0.shape != (robot.n,):
+        raise InputError(
+            f"{path}: field 'q0' has {q0.size} values but robot {robot.name!r} has "
+            f"{robot.n} active joints: give one angle [rad] per active joint."
+        )
+    spec = task.goal
+    if spec.position is not None and len(spec.position) != robot.m:
+        raise InputError(
+            f"{path}: field 'goal.position' has {len(spec.position)} coordinates but the task "
+            f"of robot {robot.name!r} ({robot.task}) has {robot.m}."
+        )
+    if spec.q is not None and len(spec.q) != robot.n:
+        raise InputError(
+            f"{path}: field 'goal.q' has {len(spec.q)} values but robot {robot.name!r} has "
+            f"{robot.n} active joints."
+        )
+    goal = Goal(
+        position=None if spec.position is None else np.array(spec.position, float),
+        q=None if spec.q is None else np.array(spec.q, float),
+    )
+    c = task.collocation
+    settings = CollocationSettings(
+        transcription=c.transcription,
+        intervals=c.intervals,
+        refine=tuple(c.refine),
+        starts=c.starts,
+        seed=c.seed,
+        max_wall_s=c.max_wall_s,
+        ipopt=dict(c.ipopt),
+    )
+    return PlanningProblem(
+        name=task.name,
+        robot=robot,
+        path=None,
+        q0=q0,
+        method="collocation",
+        params=SchemeParams(),
+        topp=_topp_settings(task),
+        goal=goal,
+        collocation=settings,
+    )
+
+
 def _deep_merge(base: dict[str, Any], child: dict[str, Any]) -> dict[str, Any]:
     merged = dict(base)
     for key, value in child.items():
@@ -348,6 +409,8 @@ def load_task(
         overridden.add("planner.method")
     task = validate(TaskFile, data, path, overridden)
     robot = load_robot(resolve_robot_reference(task.robot, path))
+    if task.planner.method == "collocation":
+        return task, _point_to_point_problem(task, robot, path)
     cartesian_path = build_path(task.path, path)
 
     auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
@@ -374,17 +437,7 @@ def load_task(
         )
 
     planner = task.planner
-    limits = task.limits
-    topp = ToppSettings(
-        gridpoints=task.topp.gridpoints,
-        torque=limits.torque,
-        velocity=limits.velocity,
-        position=limits.position,
-        torque_scale=limits.torque_scale,
-        velocity_scale=limits.velocity_scale,
-        sd_start=task.topp.sd_start,
-        sd_end=task.topp.sd_end,
-    )
+    topp = _topp_settings(task)
     initial_search = None
     if auto is not None:
         initial_search = InitialSearchSettings(

@@ -180,7 +180,7 @@ class PlannerSpec(StrictModel):
     ``--set`` on the command line wins over the method's section.
     """
 
-    method: Literal["pgv", "wpv", "acc"] = "acc"
+    method: Literal["pgv", "wpv", "acc", "collocation"] = "acc"
     ds: PositiveFloat = Field(default=0.001, le=0.5)
     delta: NonNegativeFloat = 0.0
     gamma: NonNegativeFloat = 1.0
@@ -214,6 +214,7 @@ METHOD_FIELDS: dict[str, tuple[str, ...]] = {
     "pgv": ("delta",),
     "wpv": ("gamma",),
     "acc": ("gamma", "delta2", "delta1_max", "D", "kp", "kd", "initial_delta"),
+    "collocation": (),
 }
 
 
@@ -293,13 +294,40 @@ Q0 = Annotated[
 ]
 
 
+class GoalSpec(StrictModel):
+    """Point-to-point goal (collocation): ``position`` x_f [m] (2.32) or ``q`` q_f [rad] (2.35)."""
+
+    position: Vector | None = None
+    q: Vector | None = None
+
+    @model_validator(mode="after")
+    def _one_goal(self) -> GoalSpec:
+        if (self.position is None) == (self.q is None):
+            raise ValueError("give exactly one of 'position' and 'q'")
+        return self
+
+
+class CollocationSpec(StrictModel):
+    """Direct collocation (``planner.method: collocation``), OptimTraj-style."""
+
+    transcription: Literal["trapezoid", "hermite_simpson"] = "trapezoid"
+    intervals: int = Field(default=50, ge=2, le=2000)
+    refine: list[Annotated[int, Field(ge=2, le=2000)]] = Field(default_factory=list)
+    starts: int = Field(default=3, ge=1, le=100)
+    seed: int = 0
+    max_wall_s: PositiveFloat = 60.0
+    ipopt: dict[str, float | int | str] = Field(default_factory=dict)
+
+
 class TaskFile(StrictModel):
     """A planning task file."""
 
     name: str
     description: str = ""
     robot: str
-    path: PathSpec
+    path: PathSpec | None = None
+    goal: GoalSpec | None = None
+    collocation: CollocationSpec = CollocationSpec()
     q0: Q0
     start_tolerance_m: PositiveFloat = 1e-3
     planner: PlannerSpec = PlannerSpec()
@@ -307,6 +335,17 @@ class TaskFile(StrictModel):
     limits: LimitsSpec = LimitsSpec()
     check: CheckSpec = CheckSpec()
     output: str | None = None
+
+    @model_validator(mode="after")
+    def _path_or_goal(self) -> TaskFile:
+        if self.planner.method == "collocation":
+            if self.goal is None:
+                raise ValueError("method collocation needs a 'goal' ({position: ...} or {q: ...})")
+            if isinstance(self.q0, AutoQ0Spec):
+                raise ValueError("method collocation needs q0 as joint angles, not a search")
+        elif self.path is None:
+            raise ValueError(f"method {self.planner.method} needs a 'path'")
+        return self
 
     def output_folder(self) -> Path:
         """Folder for results: ``output``, or ``results/<name>``, relative to the CWD."""

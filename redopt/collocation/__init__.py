@@ -1,0 +1,27 @@
+"""Global point-to-point minimum time by direct collocation (CasADi + IPOPT)."""
+
+from redopt.collocation.solver import (
+    CollocationSettings,
+    Goal,
+    PointToPoint,
+    Solution,
+    StartRecord,
+    goal_configuration,
+    straight_guess,
+    time_guess,
+)
+from redopt.collocation.transcription import TRANSCRIPTIONS, HermiteSimpson, Trapezoid
+
+__all__ = [
+    "TRANSCRIPTIONS",
+    "CollocationSettings",
+    "Goal",
+    "HermiteSimpson",
+    "PointToPoint",
+    "Solution",
+    "StartRecord",
+    "Trapezoid",
+    "goal_configuration",
+    "straight_guess",
+    "time_guess",
+]

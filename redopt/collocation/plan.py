@@ -1,0 +1,241 @@
+"""Plan a point-to-point task by collocation: multi-start, refine, verify."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from redopt.collocation.solver import (
+    CollocationSettings,
+    Goal,
+    PointToPoint,
+    Solution,
+    StartRecord,
+    goal_configuration,
+    straight_guess,
+    time_guess,
+)
+from redopt.model import Robot
+from redopt.results import JointPath, PlanCheck, PlanResult, PlanStatus, Trajectory
+from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize
+
+#: Spread of the random perturbations of q0 that seed the goal configurations [rad].
+PERTURBATION = 0.3
+#: Largest terminal error of a verified solution [m or rad].
+TERMINAL_TOLERANCE = 1e-3
+
+
+@dataclass
+class Verification:
+    """Checks of a collocation solution independent of its transcription.
+
+    Attributes:
+        max_torque_ratio: max |tau_i| / tau_i,max, tau from RNEA on the
+            transcription's interpolation of the states, 10 points per interval.
+        max_velocity_ratio: max |qd_i| / qd_i,max on the same samples.
+        terminal_error: ||f(q(t_f)) - x_f|| [m] or ||q(t_f) - q_f|| [rad].
+        simulation_deviation_rad: max ||q_sim - q|| at the nodes, q_sim from
+            Pinocchio's ABA driven by the node torques (piecewise linear, RK4).
+        simulation_terminal_error: the terminal error of the simulated motion.
+        topp_duration_s: TOPP-RA's minimum time on the optimal joint path
+            (parameterized by its length).
+    """
+
+    max_torque_ratio: float
+    max_velocity_ratio: float
+    terminal_error: float
+    simulation_deviation_rad: float
+    simulation_terminal_error: float
+    topp_duration_s: float | None
+    torque_checked: bool
+    velocity_checked: bool
+
+    @property
+    def passed(self) -> bool:
+        """Within 1 % of the limits and within TERMINAL_TOLERANCE of the goal."""
+        return (
+            (not self.torque_checked or self.max_torque_ratio <= 1.01)
+            and (not self.velocity_checked or self.max_velocity_ratio <= 1.01)
+            and self.terminal_error <= TERMINAL_TOLERANCE
+        )
+
+    def as_dict(self) -> dict:
+        """JSON-ready figures."""
+        return {**self.__dict__, "passed": self.passed}
+
+
+def _terminal_error(robot: Robot, q: np.ndarray, goal: Goal) -> float:
+    if goal.position is not None:
+        return float(np.linalg.norm(robot.forward_kinematics(q) - goal.position))
+    return float(np.linalg.norm(q - goal.q))
+
+
+def simulate(robot: Robot, solution: Solution, substeps: int = 20) -> np.ndarray:
+    """Q at the nodes from forward dynamics (ABA) under the node torques, RK4."""
+    model, data = robot.model, robot.model.createData()
+    q, qd = solution.q[0].copy(), solution.qd[0].copy()
+    positions = [q.copy()]
+
+    def acceleration(q, qd, tau):
+        return pin.aba(model, data, q, qd, tau).copy()
+
+    for k in range(len(solution.t) - 1):
+        h = (solution.t[k + 1] - solution.t[k]) / substeps
+        for j in range(substeps):
+            t0 = solution.t[k] + j * h
+            u0, u1, u2 = solution.torque(np.array([t0, t0 + 0.5 * h, t0 + h]))
+            k1v, k1a = qd, acceleration(q, qd, u0)
+            k2v, k2a = qd + 0.5 * h * k1a, acceleration(q + 0.5 * h * k1v, qd + 0.5 * h * k1a, u1)
+            k3v, k3a = qd + 0.5 * h * k2a, acceleration(q + 0.5 * h * k2v, qd + 0.5 * h * k2a, u1)
+            k4v, k4a = qd + h * k3a, acceleration(q + h * k3v, qd + h * k3a, u2)
+            q = q + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
+            qd = qd + h / 6 * (k1a + 2 * k2a + 2 * k3a + k4a)
+        positions.append(q.copy())
+    return np.array(positions)
+
+
+def dense_motion(robot: Robot, solution: Solution, rows: int) -> Trajectory:
+    """The solution at ``rows`` instants: the transcription's states, RNEA torques."""
+    t = np.linspace(0.0, solution.t_f, rows)
+    q, qd, qdd = solution.states(t)
+    tau = np.array([robot.inverse_dynamics(*row) for row in zip(q, qd, qdd, strict=True)])
+    return Trajectory(
+        t=t,
+        s=t / solution.t_f,
+        sd=np.full(rows, 1.0 / solution.t_f),
+        sdd=np.zeros(rows),
+        q=q,
+        qd=qd,
+        qdd=qdd,
+        tau=tau,
+    )
+
+
+def joint_path_by_length(q: np.ndarray) -> JointPath:
+    """The joint path through the nodes, parameterized by normalized joint-space length.
+
+    Rest-to-rest motions have q' = 0 at both ends when parameterized by time;
+    by length the tangent never vanishes, which TOPP needs at the ends.
+    """
+    lengths = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(q, axis=0), axis=1))])
+    keep = np.concatenate([[True], np.diff(lengths) > 1e-12])
+    return JointPath(lengths[keep] / lengths[-1], q[keep])
+
+
+def verify(robot: Robot, solution: Solution, goal: Goal, limits: ToppSettings) -> Verification:
+    """The checks of :class:`Verification` for one solution."""
+    dense = dense_motion(robot, solution, 10 * (len(solution.t) - 1) + 1)
+    simulated = simulate(robot, solution)
+    try:
+        topp = parameterize(robot, joint_path_by_length(solution.q), limits).duration
+    except InfeasibleParameterization:
+        topp = None
+    return Verification(
+        max_torque_ratio=float(np.max(np.abs(dense.tau) / limits.torque_limits(robot))),
+        max_velocity_ratio=float(np.max(np.abs(dense.qd) / limits.velocity_limits(robot))),
+        terminal_error=_terminal_error(robot, solution.q[-1], goal),
+        simulation_deviation_rad=float(np.max(np.linalg.norm(simulated - solution.q, axis=1))),
+        simulation_terminal_error=_terminal_error(robot, simulated[-1], goal),
+        topp_duration_s=topp,
+        torque_checked=limits.torque,
+        velocity_checked=limits.velocity,
+    )
+
+
+def plan_point_to_point(
+    robot: Robot,
+    q0: np.ndarray,
+    goal: Goal,
+    limits: ToppSettings,
+    settings: CollocationSettings,
+    progress: Callable[[str], None] | None = None,
+) -> PlanResult:
+    """Minimum-time motion from rest at q0 to rest at the goal, eq. (2.31).
+
+    Start 0 interpolates toward the goal configuration reached from q0; the
+    others toward goal configurations reached from random perturbations of q0.
+    Each start is solved on ``settings.intervals`` intervals, then refined.
+    """
+    problem = PointToPoint(robot, q0, goal, limits, settings)
+    rng = np.random.default_rng(settings.seed)
+    result = PlanResult(
+        status=PlanStatus.INFEASIBLE,
+        method="collocation",
+        params={
+            "transcription": settings.transcription,
+            "intervals": [settings.intervals, *settings.refine],
+            "starts": settings.starts,
+        },
+    )
+    result.q0 = np.asarray(q0, float)
+    records, best = [], None
+    start_time = time.perf_counter()
+    for index in range(settings.starts):
+        seed = q0 if index == 0 else q0 + rng.normal(scale=PERTURBATION, size=robot.n)
+        kind = (
+            "interpolation toward the goal from q0"
+            if index == 0
+            else "interpolation toward the goal from a perturbed q0"
+        )
+        target = goal_configuration(robot, seed, goal)
+        if target is None:
+            records.append(StartRecord(index, kind, "goal out of reach", False, None, 0, 0.0))
+            continue
+        guess = straight_guess(
+            robot, q0, target, time_guess(robot, q0, target, limits), settings.intervals + 1
+        )
+        solution = problem.solve(settings.intervals, guess)
+        iterations, wall = solution.iterations, solution.wall_s
+        for intervals in settings.refine:
+            solution = problem.solve(intervals, solution)
+            iterations, wall = iterations + solution.iterations, wall + solution.wall_s
+        record = StartRecord(
+            index,
+            kind,
+            solution.status,
+            solution.success,
+            solution.t_f if solution.success else None,
+            iterations,
+            wall,
+        )
+        records.append(record)
+        if solution.success:
+            verification = verify(robot, solution, goal, limits)
+            record.verified = verification.passed
+            if verification.passed and (best is None or solution.t_f < best[0].t_f):
+                best = (solution, verification)
+        if progress is not None:
+            progress(
+                f"start {index + 1}/{settings.starts}: {solution.status}, "
+                f"t_f = {solution.t_f:.4f} s, {iterations} iterations, {wall:.2f} s"
+            )
+    result.step2_wall_s = time.perf_counter() - start_time
+    result.collocation = {"starts": [r.as_dict() for r in records]}
+    if best is None:
+        result.message = (
+            f"Collocation found no verified solution in {settings.starts} starts: "
+            + "; ".join(f"start {r.index}: {r.status}" for r in records)
+            + "."
+        )
+        return result
+    solution, verification = best
+    result.status = PlanStatus.OK
+    rows = max(1000, int(np.ceil(solution.t_f * 1000.0)) + 1)
+    result.trajectory = dense_motion(robot, solution, rows)
+    result.joint_path = joint_path_by_length(solution.q)
+    result.collocation.update(
+        verification=verification.as_dict(), t_f=solution.t_f, intervals=solution.intervals
+    )
+    result.check = PlanCheck(
+        samples=10 * (len(solution.t) - 1) + 1,
+        max_torque_ratio=verification.max_torque_ratio,
+        max_velocity_ratio=verification.max_velocity_ratio,
+        max_path_error_m=0.0,
+        torque_checked=limits.torque,
+        velocity_checked=limits.velocity,
+    )
+    return result

@@ -1,0 +1,91 @@
+"""Direct collocation (2.31): known answers and verification."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from redopt.collocation import (
+    CollocationSettings,
+    Goal,
+    PointToPoint,
+    goal_configuration,
+    straight_guess,
+    time_guess,
+)
+from redopt.collocation.plan import plan_point_to_point, verify
+from redopt.config import load_robot_file
+from redopt.model import build_robot
+from redopt.timing import ToppSettings
+from tests.conftest import ROOT
+
+TORQUE_ONLY = ToppSettings(torque=True, velocity=False, position=False)
+
+
+@pytest.fixture(scope="module")
+def single_joint():
+    """The 3R arm with joints 2 and 3 frozen straight: one joint, inertia 2.25 kg m^2."""
+    spec = load_robot_file(ROOT / "robots" / "planar3r.yaml")
+    return build_robot(replace(spec.to_description(None), frozen={1: 0.0, 2: 0.0}))
+
+
+@pytest.mark.parametrize(
+    "transcription,tolerance", [("trapezoid", 5e-3), ("hermite_simpson", 1e-4)]
+)
+def test_bang_bang_time_of_a_single_joint(single_joint, transcription, tolerance):
+    """Rest to rest over d = 1 rad under |tau| <= 20 Nm: t_f = 2 sqrt(d I / tau_max)."""
+    assert single_joint.mass_matrix(np.zeros(1))[0, 0] == pytest.approx(2.25)
+    settings = CollocationSettings(transcription=transcription, intervals=40, starts=1)
+    result = plan_point_to_point(
+        single_joint, np.zeros(1), Goal(q=np.ones(1)), TORQUE_ONLY, settings
+    )
+    assert result.status == "ok", result.message
+    assert result.duration_s == pytest.approx(2 * np.sqrt(2.25 / 20), rel=tolerance)
+    verification = result.collocation["verification"]
+    assert verification["max_torque_ratio"] <= 1.01
+    assert verification["terminal_error"] < 1e-8
+    assert verification["simulation_deviation_rad"] < 1e-3
+    # TOPP on the optimal joint path finds the same time (the thesis's observation).
+    assert verification["topp_duration_s"] == pytest.approx(result.duration_s, rel=0.01)
+    trajectory = result.trajectory
+    assert len(trajectory.t) >= 1000
+    np.testing.assert_allclose(trajectory.q[-1], 1.0, atol=1e-8)
+
+
+def test_refinement_is_warm_started_and_keeps_the_answer(single_joint):
+    settings = CollocationSettings(intervals=20, refine=(60,), starts=1)
+    result = plan_point_to_point(
+        single_joint, np.zeros(1), Goal(q=np.ones(1)), TORQUE_ONLY, settings
+    )
+    assert result.status == "ok"
+    assert result.collocation["intervals"] == 60
+    assert result.duration_s == pytest.approx(2 * np.sqrt(2.25 / 20), rel=2e-3)
+
+
+def test_cartesian_goal_is_reached(planar3r):
+    goal = Goal(position=np.array([-0.4, 0.8]))
+    q0 = np.array([3 * np.pi / 8, np.pi / 4, -np.pi / 4])
+    target = goal_configuration(planar3r, q0, goal)
+    np.testing.assert_allclose(planar3r.forward_kinematics(target), goal.position, atol=1e-9)
+    limits = ToppSettings(torque=True, velocity=True, position=False)
+    problem = PointToPoint(planar3r, q0, goal, limits, CollocationSettings(intervals=30))
+    guess = straight_guess(planar3r, q0, target, time_guess(planar3r, q0, target, limits), 31)
+    solution = problem.solve(30, guess)
+    assert solution.success
+    check = verify(planar3r, solution, goal, limits)
+    assert check.terminal_error < 1e-6
+    assert check.simulation_deviation_rad < 0.05
+    # A global optimum cannot be slower than TOPP on the straight joint path.
+    assert solution.t_f <= time_guess(planar3r, q0, target, limits)
+
+
+def test_unreachable_goal_is_a_status(planar3r):
+    result = plan_point_to_point(
+        planar3r,
+        np.array([0.3, 0.3, 0.3]),
+        Goal(position=np.array([2.0, 0.0])),
+        ToppSettings(),
+        CollocationSettings(intervals=10, starts=2),
+    )
+    assert result.status == "infeasible"
+    assert "goal out of reach" in result.message
