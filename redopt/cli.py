@@ -113,7 +113,7 @@ def plan(
                 highlight=False,
             )
         with console.status(f"planning {problem.name} with {problem.method} ...") as status:
-            result = make_plan(problem, lambda text: status.console.log(escape(text)))
+            result = make_plan(problem, lambda text: status.console.print(escape(text)))
         folder = out if out is not None else task_file.output_folder() / problem.method
         write_plan(folder, problem, result, task)
     except Exception as exc:  # noqa: BLE001 - every error is reported, never a traceback
@@ -138,6 +138,14 @@ def plan(
         ),
         ("max path error [m]", _format(check and check.max_path_error_m, ".2e")),
     ]
+    if problem.method == "collocation":
+        verification = (result.collocation or {}).get("verification", {})
+        rows[3] = ("solve wall time [s]", f"{result.step2_wall_s:.3f}")
+        rows[4] = (
+            "TOPP on the optimal path [s]",
+            _format(verification.get("topp_duration_s"), ".4f"),
+        )
+        rows[7] = ("terminal error", _format(verification.get("terminal_error"), ".2e"))
     for name, value in rows:
         table.add_row(escape(name), escape(value))
     console.print(table)

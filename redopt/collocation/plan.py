@@ -172,7 +172,7 @@ def plan_point_to_point(
         },
     )
     result.q0 = np.asarray(q0, float)
-    records, best = [], None
+    records, best, unverified = [], None, None
     start_time = time.perf_counter()
     for index in range(settings.starts):
         seed = q0 if index == 0 else q0 + rng.normal(scale=PERTURBATION, size=robot.n)
@@ -206,8 +206,11 @@ def plan_point_to_point(
         if solution.success:
             verification = verify(robot, solution, goal, limits)
             record.verified = verification.passed
+            record.verification = verification.as_dict()
             if verification.passed and (best is None or solution.t_f < best[0].t_f):
                 best = (solution, verification)
+            if not verification.passed and (unverified is None or solution.t_f < unverified[0].t_f):
+                unverified = (solution, verification)
         if progress is not None:
             progress(
                 f"start {index + 1}/{settings.starts}: {solution.status}, "
@@ -215,15 +218,26 @@ def plan_point_to_point(
             )
     result.step2_wall_s = time.perf_counter() - start_time
     result.collocation = {"starts": [r.as_dict() for r in records]}
-    if best is None:
+    if best is None and unverified is None:
         result.message = (
-            f"Collocation found no verified solution in {settings.starts} starts: "
+            f"Collocation found no solution in {settings.starts} starts: "
             + "; ".join(f"start {r.index}: {r.status}" for r in records)
             + "."
         )
         return result
-    solution, verification = best
+    solution, verification = best or unverified
     result.status = PlanStatus.OK
+    if best is None:
+        # The fastest solution that failed its verification is still written.
+        result.status = PlanStatus.LIMIT_VIOLATION
+        result.message = (
+            f"No collocation solution passed its verification (the best, t_f = "
+            f"{solution.t_f:.4f} s on {solution.intervals} intervals, reaches "
+            f"{verification.max_torque_ratio:.4f} of the torque and "
+            f"{verification.max_velocity_ratio:.4f} of the velocity limits between nodes, "
+            f"terminal error {verification.terminal_error:.2e}). Try more intervals "
+            "(collocation.intervals or collocation.refine)."
+        )
     rows = max(1000, int(np.ceil(solution.t_f * 1000.0)) + 1)
     result.trajectory = dense_motion(robot, solution, rows)
     result.joint_path = joint_path_by_length(solution.q)

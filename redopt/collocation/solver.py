@@ -136,6 +136,7 @@ class StartRecord:
     iterations: int
     wall_s: float
     verified: bool = False
+    verification: dict[str, Any] | None = None
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready record."""
