@@ -43,13 +43,16 @@ def test_bang_bang_time_of_a_single_joint(single_joint, transcription, tolerance
     assert result.duration_s == pytest.approx(2 * np.sqrt(2.25 / 20), rel=tolerance)
     verification = result.collocation["verification"]
     assert verification["max_torque_ratio"] <= 1.01
-    assert verification["terminal_error"] < 1e-8
+    # The solution's nodes end on the goal; its simulated motion within 1 mrad.
+    np.testing.assert_allclose(result.joint_path.q[-1], 1.0, atol=1e-8)
+    assert verification["terminal_error"] < 1e-3
     assert verification["simulation_deviation_rad"] < 1e-3
     # TOPP on the optimal joint path finds the same time (the thesis's observation).
     assert verification["topp_duration_s"] == pytest.approx(result.duration_s, rel=0.01)
     trajectory = result.trajectory
     assert len(trajectory.t) >= 1000
-    np.testing.assert_allclose(trajectory.q[-1], 1.0, atol=1e-8)
+    np.testing.assert_allclose(trajectory.q[-1], 1.0, atol=1e-3)
+    assert np.max(np.abs(trajectory.tau)) <= 20.0 * (1 + 1e-6)
 
 
 def test_refinement_is_warm_started_and_keeps_the_answer(single_joint):
@@ -72,9 +75,10 @@ def test_cartesian_goal_is_reached(planar3r):
     guess = straight_guess(planar3r, q0, target, time_guess(planar3r, q0, target, limits), 31)
     solution = problem.solve(30, guess)
     assert solution.success
-    check = verify(planar3r, solution, goal, limits)
-    assert check.terminal_error < 1e-6
+    check, motion = verify(planar3r, solution, goal, limits)
     assert check.simulation_deviation_rad < 0.05
+    assert check.terminal_error < 0.05
+    assert np.max(np.abs(motion.tau)) <= 20.0 + 1e-9  # the controls respect the bound
     # A global optimum cannot be slower than TOPP on the straight joint path.
     assert solution.t_f <= time_guess(planar3r, q0, target, limits)
 

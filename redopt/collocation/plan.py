@@ -33,14 +33,21 @@ TERMINAL_TOLERANCE = 1e-3
 class Verification:
     """Checks of a collocation solution independent of its transcription.
 
+    The solution's controls (linear between nodes, and midpoints for
+    Hermite-Simpson) drive Pinocchio's forward dynamics (ABA, RK4, 20 steps
+    per interval); the limits and the goal are checked on that simulated
+    motion, which is also the motion redopt writes out.
+
     Attributes:
-        max_torque_ratio: max |tau_i| / tau_i,max, tau from RNEA on the
-            transcription's interpolation of the states, 10 points per interval.
-        max_velocity_ratio: max |qd_i| / qd_i,max on the same samples.
-        terminal_error: ||f(q(t_f)) - x_f|| [m] or ||q(t_f) - q_f|| [rad].
-        simulation_deviation_rad: max ||q_sim - q|| at the nodes, q_sim from
-            Pinocchio's ABA driven by the node torques (piecewise linear, RK4).
-        simulation_terminal_error: the terminal error of the simulated motion.
+        max_torque_ratio: max |tau_i| / tau_i,max of the controls, dense.
+        max_velocity_ratio: max |qd_i| / qd_i,max of the simulated motion.
+        terminal_error: ||f(q(t_f)) - x_f|| [m] or ||q(t_f) - q_f|| [rad], simulated.
+        terminal_velocity: ||qd(t_f)|| of the simulated motion [rad/s].
+        simulation_deviation_rad: max ||q_sim - q|| at the nodes.
+        interpolation_torque_ratio, interpolation_velocity_ratio: the same
+            ratios with tau from RNEA along the transcription's own
+            interpolation of the states, 10 points per interval (how far the
+            transcription is from continuous-time feasibility between nodes).
         topp_duration_s: TOPP-RA's minimum time on the optimal joint path
             (parameterized by its length).
     """
@@ -48,8 +55,10 @@ class Verification:
     max_torque_ratio: float
     max_velocity_ratio: float
     terminal_error: float
+    terminal_velocity: float
     simulation_deviation_rad: float
-    simulation_terminal_error: float
+    interpolation_torque_ratio: float
+    interpolation_velocity_ratio: float
     topp_duration_s: float | None
     torque_checked: bool
     velocity_checked: bool
@@ -74,44 +83,64 @@ def _terminal_error(robot: Robot, q: np.ndarray, goal: Goal) -> float:
     return float(np.linalg.norm(q - goal.q))
 
 
-def simulate(robot: Robot, solution: Solution, substeps: int = 20) -> np.ndarray:
-    """Q at the nodes from forward dynamics (ABA) under the node torques, RK4."""
+def simulate(robot: Robot, solution: Solution, substeps: int = 20) -> Trajectory:
+    """The motion that the solution's controls produce: ABA, RK4, ``substeps`` per interval."""
     model, data = robot.model, robot.model.createData()
     q, qd = solution.q[0].copy(), solution.qd[0].copy()
-    positions = [q.copy()]
 
     def acceleration(q, qd, tau):
         return pin.aba(model, data, q, qd, tau).copy()
 
+    times = [0.0]
+    rows_q, rows_qd, rows_qdd, rows_tau = [q.copy()], [qd.copy()], [], []
     for k in range(len(solution.t) - 1):
         h = (solution.t[k + 1] - solution.t[k]) / substeps
         for j in range(substeps):
             t0 = solution.t[k] + j * h
             u0, u1, u2 = solution.torque(np.array([t0, t0 + 0.5 * h, t0 + h]))
             k1v, k1a = qd, acceleration(q, qd, u0)
+            rows_qdd.append(k1a)
+            rows_tau.append(u0)
             k2v, k2a = qd + 0.5 * h * k1a, acceleration(q + 0.5 * h * k1v, qd + 0.5 * h * k1a, u1)
             k3v, k3a = qd + 0.5 * h * k2a, acceleration(q + 0.5 * h * k2v, qd + 0.5 * h * k2a, u1)
             k4v, k4a = qd + h * k3a, acceleration(q + h * k3v, qd + h * k3a, u2)
             q = q + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
             qd = qd + h / 6 * (k1a + 2 * k2a + 2 * k3a + k4a)
-        positions.append(q.copy())
-    return np.array(positions)
-
-
-def dense_motion(robot: Robot, solution: Solution, rows: int) -> Trajectory:
-    """The solution at ``rows`` instants: the transcription's states, RNEA torques."""
-    t = np.linspace(0.0, solution.t_f, rows)
-    q, qd, qdd = solution.states(t)
-    tau = np.array([robot.inverse_dynamics(*row) for row in zip(q, qd, qdd, strict=True)])
+            times.append(t0 + h)
+            rows_q.append(q.copy())
+            rows_qd.append(qd.copy())
+    u_end = solution.tau[-1]
+    rows_tau.append(u_end)
+    rows_qdd.append(acceleration(q, qd, u_end))
+    t = np.array(times)
     return Trajectory(
         t=t,
         s=t / solution.t_f,
-        sd=np.full(rows, 1.0 / solution.t_f),
-        sdd=np.zeros(rows),
-        q=q,
-        qd=qd,
-        qdd=qdd,
-        tau=tau,
+        sd=np.full(len(t), 1.0 / solution.t_f),
+        sdd=np.zeros(len(t)),
+        q=np.array(rows_q),
+        qd=np.array(rows_qd),
+        qdd=np.array(rows_qdd),
+        tau=np.array(rows_tau),
+    )
+
+
+def resample(trajectory: Trajectory, rows: int) -> Trajectory:
+    """A trajectory at ``rows`` instants uniform in time (linear interpolation)."""
+    t = np.linspace(trajectory.t[0], trajectory.t[-1], rows)
+
+    def columns(values):
+        return np.array([np.interp(t, trajectory.t, column) for column in values.T]).T
+
+    return Trajectory(
+        t=t,
+        s=np.interp(t, trajectory.t, trajectory.s),
+        sd=np.interp(t, trajectory.t, trajectory.sd),
+        sdd=np.interp(t, trajectory.t, trajectory.sdd),
+        q=columns(trajectory.q),
+        qd=columns(trajectory.qd),
+        qdd=columns(trajectory.qdd),
+        tau=columns(trajectory.tau),
     )
 
 
@@ -126,24 +155,35 @@ def joint_path_by_length(q: np.ndarray) -> JointPath:
     return JointPath(lengths[keep] / lengths[-1], q[keep])
 
 
-def verify(robot: Robot, solution: Solution, goal: Goal, limits: ToppSettings) -> Verification:
-    """The checks of :class:`Verification` for one solution."""
-    dense = dense_motion(robot, solution, 10 * (len(solution.t) - 1) + 1)
+def verify(
+    robot: Robot, solution: Solution, goal: Goal, limits: ToppSettings
+) -> tuple[Verification, Trajectory]:
+    """The checks of :class:`Verification`, and the simulated motion."""
     simulated = simulate(robot, solution)
+    nodes = np.searchsorted(simulated.t, solution.t - 1e-12)
+    times = np.linspace(0.0, solution.t_f, 10 * (len(solution.t) - 1) + 1)
+    q, qd, qdd = solution.states(times)
+    tau = np.array([robot.inverse_dynamics(*row) for row in zip(q, qd, qdd, strict=True)])
+    torque_limits, velocity_limits = limits.torque_limits(robot), limits.velocity_limits(robot)
     try:
         topp = parameterize(robot, joint_path_by_length(solution.q), limits).duration
     except InfeasibleParameterization:
         topp = None
-    return Verification(
-        max_torque_ratio=float(np.max(np.abs(dense.tau) / limits.torque_limits(robot))),
-        max_velocity_ratio=float(np.max(np.abs(dense.qd) / limits.velocity_limits(robot))),
-        terminal_error=_terminal_error(robot, solution.q[-1], goal),
-        simulation_deviation_rad=float(np.max(np.linalg.norm(simulated - solution.q, axis=1))),
-        simulation_terminal_error=_terminal_error(robot, simulated[-1], goal),
+    verification = Verification(
+        max_torque_ratio=float(np.max(np.abs(solution.torque(times)) / torque_limits)),
+        max_velocity_ratio=float(np.max(np.abs(simulated.qd) / velocity_limits)),
+        terminal_error=_terminal_error(robot, simulated.q[-1], goal),
+        terminal_velocity=float(np.linalg.norm(simulated.qd[-1])),
+        simulation_deviation_rad=float(
+            np.max(np.linalg.norm(simulated.q[nodes] - solution.q, axis=1))
+        ),
+        interpolation_torque_ratio=float(np.max(np.abs(tau) / torque_limits)),
+        interpolation_velocity_ratio=float(np.max(np.abs(qd) / velocity_limits)),
         topp_duration_s=topp,
         torque_checked=limits.torque,
         velocity_checked=limits.velocity,
     )
+    return verification, simulated
 
 
 def plan_point_to_point(
@@ -204,13 +244,14 @@ def plan_point_to_point(
         )
         records.append(record)
         if solution.success:
-            verification = verify(robot, solution, goal, limits)
+            verification, motion = verify(robot, solution, goal, limits)
             record.verified = verification.passed
             record.verification = verification.as_dict()
+            candidate = (solution, verification, motion)
             if verification.passed and (best is None or solution.t_f < best[0].t_f):
-                best = (solution, verification)
+                best = candidate
             if not verification.passed and (unverified is None or solution.t_f < unverified[0].t_f):
-                unverified = (solution, verification)
+                unverified = candidate
         if progress is not None:
             progress(
                 f"start {index + 1}/{settings.starts}: {solution.status}, "
@@ -225,27 +266,27 @@ def plan_point_to_point(
             + "."
         )
         return result
-    solution, verification = best or unverified
+    solution, verification, motion = best or unverified
     result.status = PlanStatus.OK
     if best is None:
         # The fastest solution that failed its verification is still written.
         result.status = PlanStatus.LIMIT_VIOLATION
         result.message = (
             f"No collocation solution passed its verification (the best, t_f = "
-            f"{solution.t_f:.4f} s on {solution.intervals} intervals, reaches "
-            f"{verification.max_torque_ratio:.4f} of the torque and "
-            f"{verification.max_velocity_ratio:.4f} of the velocity limits between nodes, "
-            f"terminal error {verification.terminal_error:.2e}). Try more intervals "
-            "(collocation.intervals or collocation.refine)."
+            f"{solution.t_f:.4f} s on {solution.intervals} intervals: simulated with its "
+            f"controls, it reaches {verification.max_torque_ratio:.4f} of the torque and "
+            f"{verification.max_velocity_ratio:.4f} of the velocity limits, and ends "
+            f"{verification.terminal_error:.2e} from the goal). Try more intervals "
+            "(collocation.intervals or collocation.refine), or the trapezoid."
         )
     rows = max(1000, int(np.ceil(solution.t_f * 1000.0)) + 1)
-    result.trajectory = dense_motion(robot, solution, rows)
+    result.trajectory = resample(motion, rows)
     result.joint_path = joint_path_by_length(solution.q)
     result.collocation.update(
         verification=verification.as_dict(), t_f=solution.t_f, intervals=solution.intervals
     )
     result.check = PlanCheck(
-        samples=10 * (len(solution.t) - 1) + 1,
+        samples=len(motion.t),
         max_torque_ratio=verification.max_torque_ratio,
         max_velocity_ratio=verification.max_velocity_ratio,
         max_path_error_m=0.0,

@@ -1,0 +1,25 @@
+# Table 2.2, task 1, of the thesis: global point-to-point minimum time (2.31)
+# for the 3R planar arm by direct collocation, with torque (+-20 Nm) and
+# velocity (+-10 rad/s) bounds, from rest at q0 to rest with the end effector
+# at x_f (2.34). The method sections keep Table 2.3's parameters of the
+# two-step methods, for the comparison procedure of Fig. 2.3. The thesis
+# gives no joint ranges for this arm, so none are imposed.
+#
+#   redopt plan tasks/thesis/ch2_3r_ptp_task1.yaml
+name: ch2_3r_ptp_task1
+description: Table 2.2 task 1, 3R planar arm, point to point by collocation
+robot: planar3r
+q0: ["3*pi/8", "pi/4", "-pi/4"]
+goal: {position: [-0.4, 0.8]}
+planner:
+  method: collocation
+  pgv: {delta: 0}
+  wpv: {gamma: 0.5}
+  acc: {gamma: 0.655, delta2: 1, delta1_max: 210, D: 2}
+collocation:
+  transcription: trapezoid
+  intervals: 40
+  refine: [160]
+  starts: 3
+limits: {torque: true, velocity: true, position: false}
+output: results/ch2_3r_ptp_task1
