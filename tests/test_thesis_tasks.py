@@ -14,7 +14,9 @@ TASKS = sorted((ROOT / "tasks").rglob("*.yaml"))
 def test_shipped_task_loads(path):
     task, problem = load_task(path)
     assert problem.robot.n > problem.robot.m
-    if problem.initial_search is None:
+    if problem.method == "collocation":
+        assert problem.goal is not None and problem.path is None
+    elif problem.initial_search is None:
         gap = np.linalg.norm(
             problem.robot.forward_kinematics(problem.q0) - problem.path.position(0.0)
         )
