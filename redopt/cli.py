@@ -170,6 +170,65 @@ def _unused_overrides(method: str, overrides: list[str]) -> list[str]:
 
 
 @app.command()
+def compare(
+    task: Annotated[Path, typer.Argument(help="Point-to-point task (goal, collocation).")],
+    set_: Annotated[
+        list[str] | None,
+        typer.Option("--set", "-s", help="Override a task field: KEY=VALUE."),
+    ] = None,
+    out: Annotated[
+        Path | None,
+        typer.Option("--out", "-o", help="Result folder [default: <task output>/compare]."),
+    ] = None,
+) -> None:
+    """Fig. 2.3: global minimum time by collocation vs PGV, WPV, ACC on its path."""
+    import json
+
+    from redopt.compare import compare as run_compare
+    from redopt.config import load_task
+    from redopt.output import atomic_folder, write_plan
+
+    try:
+        task_file, _ = load_task(task, set_ or [], "collocation")
+        folder = out if out is not None else task_file.output_folder() / "compare"
+        with atomic_folder(folder) as staging:
+            with console.status(f"comparing {task_file.name} ...") as status:
+                comparison = run_compare(
+                    task, set_ or [], staging, lambda text: status.console.print(escape(text))
+                )
+            rows = comparison.rows()
+            (staging / "compare.json").write_text(json.dumps(rows, indent=2) + "\n")
+            lines = ["method,status,duration_s,above_optimum_percent"] + [
+                f"{r['method']},{r['status']},{r['duration_s']},{r['above_optimum_percent']}"
+                for r in rows
+            ]
+            (staging / "compare.csv").write_text("\n".join(lines) + "\n")
+            _, problem = load_task(task, set_ or [], "collocation")
+            write_plan(staging / "collocation", problem, comparison.collocation, task)
+            for method, result in comparison.two_step.items():
+                _, two_step = load_task(staging / "task.yaml", [], method)
+                write_plan(staging / method, two_step, result, staging / "task.yaml")
+    except Exception as exc:  # noqa: BLE001
+        _fail(exc)
+        return
+    table = Table(title=f"{task_file.name}: global optimum vs two-step methods (Fig. 2.3)")
+    for column in ("method", "status", "t_f [s]", "above optimum [%]"):
+        table.add_column(escape(column), justify="right")
+    for row in rows:
+        above = row["above_optimum_percent"]
+        table.add_row(
+            row["method"],
+            row["status"],
+            _format(row["duration_s"], ".4f"),
+            "-" if above is None else f"{above:+.1f}",
+        )
+    console.print(table)
+    console.print(f"results in {escape(str(folder))}")
+    if comparison.collocation.status != "ok":
+        _fail(PlanFailure(comparison.collocation.message))
+
+
+@app.command()
 def validate(
     file: Annotated[Path, typer.Argument(help="Task or robot file (YAML).")],
 ) -> None:

@@ -93,3 +93,42 @@ def test_unreachable_goal_is_a_status(planar3r):
     )
     assert result.status == "infeasible"
     assert "goal out of reach" in result.message
+
+
+def test_comparison_procedure_of_fig_2_3(tmp_path):
+    """Collocation, its traced path, then PGV, WPV and ACC on that path from the same q0."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from redopt.cli import app
+
+    task = tmp_path / "ptp.yaml"
+    task.write_text(
+        f"name: ptp\nrobot: {ROOT / 'robots' / 'planar3r.yaml'}\n"
+        "q0: ['3*pi/8', 'pi/4', '-pi/4']\ngoal: {position: [-0.4, 0.8]}\n"
+        "planner: {method: collocation, acc: {gamma: 0.655, delta2: 1, delta1_max: 210, D: 2}}\n"
+        "collocation: {intervals: 40, refine: [160], starts: 1}\n"
+        "limits: {torque: true, velocity: true, position: false}\n"
+    )
+    out = tmp_path / "out"
+    result = CliRunner().invoke(app, ["compare", str(task), "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    rows = {row["method"]: row for row in json.loads((out / "compare.json").read_text())}
+    assert set(rows) == {"collocation", "pgv", "wpv", "acc"}
+    optimum = rows["collocation"]["duration_s"]
+    for method in ("pgv", "wpv", "acc"):
+        if rows[method]["duration_s"] is not None:
+            # Two-step methods cannot beat the global optimum on its own path (2 % slack
+            # for the collocation's inter-node excess).
+            assert rows[method]["duration_s"] >= 0.98 * optimum
+    # The derived path passes through the points the optimum traced.
+    points = np.loadtxt(out / "points.csv", delimiter=",", skiprows=1)
+    from redopt.config import load_task
+
+    _, derived = load_task(out / "task.yaml", [], "acc")
+    np.testing.assert_allclose(derived.path.position(derived.path.knots), points, atol=1e-12)
+    np.testing.assert_allclose(derived.q0, [3 * np.pi / 8, np.pi / 4, -np.pi / 4])
+    assert (out / "acc" / "summary.json").is_file() and (
+        out / "collocation" / "trajectory.csv"
+    ).is_file()
