@@ -71,7 +71,7 @@ DERIVED_POINTS = 200
 
 
 def traced_points(problem: PlanningProblem, result: PlanResult) -> np.ndarray:
-    """x = f(q*) along the optimum, thinned to points evenly spread along the path.
+    """X = f(q*) along the optimum, thinned to points evenly spread along the path.
 
     Sampled uniformly in time, the points crowd where the arm starts and
     stops at rest; a spline through such uneven points wiggles. Keeping one
