@@ -21,5 +21,6 @@ collocation:
   intervals: 40
   refine: [160, 320]
   starts: 3
+topp: {gridpoints: 4001}   # for the two-step plans of `redopt compare` on the traced path
 limits: {torque: true, velocity: true, position: false}
 output: results/ch2_3r_ptp_task2
