@@ -77,7 +77,10 @@ def summary(problem: PlanningProblem, result: PlanResult, task_file: Path | None
         "check_wall_s": result.check_wall_s,
         "max_torque_ratio": None if check is None else check.max_torque_ratio,
         "max_velocity_ratio": None if check is None else check.max_velocity_ratio,
-        "max_path_error_m": None if check is None else check.max_path_error_m,
+        # A point-to-point plan has no path; its terminal error is under "collocation".
+        "max_path_error_m": (
+            None if check is None or result.method == "collocation" else check.max_path_error_m
+        ),
         "max_position_excess_rad": None if check is None else check.max_position_excess_rad,
         "check_samples": None if check is None else check.samples,
         "limits": {
