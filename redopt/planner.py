@@ -74,23 +74,6 @@ class PlanningProblem:
     collocation: CollocationSettings | None = None
 
 
-def snap_to_point(robot: Robot, q: np.ndarray, target: np.ndarray) -> np.ndarray:
-    """Q moved by minimum-norm Gauss-Newton steps until f(q) = target.
-
-    Configurations printed to two decimals (as in the thesis's tables) miss
-    the path start by millimetres; the loader accepts a gap up to
-    ``start_tolerance_m`` and this closes it, so that step 1 starts on the path.
-    """
-    q = np.array(q, dtype=float)
-    for _ in range(10):
-        x, J = robot.kinematics(q)
-        error = target - x
-        if np.linalg.norm(error) < 1e-13:
-            break
-        q = q + np.linalg.lstsq(J, error, rcond=None)[0]
-    return q
-
-
 def plan(problem: PlanningProblem, progress: Callable[[str], None] | None = None) -> PlanResult:
     """Plan the minimum-time motion of ``problem``; never raises for expected failures.
 
@@ -131,7 +114,10 @@ def plan(problem: PlanningProblem, progress: Callable[[str], None] | None = None
             return result
         q0 = search.q0
     else:
-        q0 = snap_to_point(problem.robot, q0, problem.path.position(0.0))
+        # Configurations printed to two decimals (as in the thesis's tables) miss
+        # the path start by millimetres; the loader accepts a gap up to
+        # start_tolerance_m, closed here so that step 1 starts on the path.
+        q0 = problem.robot.move_to(q0, problem.path.position(0.0))
     result.q0 = q0
 
     start = time.perf_counter()

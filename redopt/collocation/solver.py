@@ -282,13 +282,7 @@ def goal_configuration(robot: Robot, q_start: np.ndarray, goal: Goal) -> np.ndar
     q = np.asarray(q_start, float).copy()
     start = robot.forward_kinematics(q)
     for fraction in np.linspace(0.0, 1.0, 21)[1:]:
-        target = start + fraction * (goal.position - start)
-        for _ in range(20):
-            x, J = robot.kinematics(q)
-            error = target - x
-            if np.linalg.norm(error) < 1e-10:
-                break
-            q = q + np.linalg.lstsq(J, error, rcond=None)[0]
+        q = robot.move_to(q, start + fraction * (goal.position - start), 20, 1e-10)
     if np.linalg.norm(robot.forward_kinematics(q) - goal.position) > 1e-6:
         return None
     return q

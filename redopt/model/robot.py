@@ -113,6 +113,19 @@ class Robot:
         )
         return acc.linear[self.rows].copy()
 
+    def move_to(
+        self, q: np.ndarray, target: np.ndarray, iterations: int = 10, tolerance: float = 1e-13
+    ) -> np.ndarray:
+        """Q moved by minimum-norm Gauss-Newton steps toward f(q) = target [rad]."""
+        q = np.array(q, dtype=float)
+        for _ in range(iterations):
+            x, J = self.kinematics(q)
+            error = target - x
+            if np.linalg.norm(error) < tolerance:
+                break
+            q = q + np.linalg.lstsq(J, error, rcond=None)[0]
+        return q
+
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
         """Joint-space inertia matrix M(q), eq. (1.32), shape (n, n) [kg m^2]."""
         # Pinocchio's Python binding returns the symmetrized matrix.

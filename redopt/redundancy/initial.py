@@ -183,12 +183,8 @@ def find_initial_configuration(
     q = state[:n].copy()
     finite = bool(np.all(np.isfinite(state)))
     speed = float(np.linalg.norm(state[n:])) if finite else float("inf")
-    for _ in range(5 if finite else 0):  # Gauss-Newton onto x(0), minimum-norm steps
-        _, position, jacobian = (np.asarray(v) for v in terms(q, tangent, settings.gamma))
-        error = x0 - position.ravel()
-        if np.linalg.norm(error) < 1e-12:
-            break
-        q = q + np.linalg.lstsq(jacobian, error, rcond=None)[0]
+    if finite:  # the remaining task error, by minimum-norm Gauss-Newton steps
+        q = robot.move_to(q, x0, 5, 1e-12)
     k1_after, position, _ = (np.asarray(v) for v in terms(q, tangent, settings.gamma))
     error_m = float(np.linalg.norm(x0 - position.ravel())) if finite else float("inf")
     message = ""
