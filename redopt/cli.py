@@ -182,11 +182,9 @@ def compare(
     ] = None,
 ) -> None:
     """Fig. 2.3: global minimum time by collocation vs PGV, WPV, ACC on its path."""
-    import json
-
     from redopt.compare import compare as run_compare
     from redopt.config import load_task
-    from redopt.output import atomic_folder, write_plan
+    from redopt.output import atomic_folder, write_comparison
 
     try:
         task_file, _ = load_task(task, set_ or [], "collocation")
@@ -196,18 +194,8 @@ def compare(
                 comparison = run_compare(
                     task, set_ or [], staging, lambda text: status.console.print(escape(text))
                 )
-            rows = comparison.rows()
-            (staging / "compare.json").write_text(json.dumps(rows, indent=2) + "\n")
-            lines = ["method,status,duration_s,above_optimum_percent"] + [
-                f"{r['method']},{r['status']},{r['duration_s']},{r['above_optimum_percent']}"
-                for r in rows
-            ]
-            (staging / "compare.csv").write_text("\n".join(lines) + "\n")
-            _, problem = load_task(task, set_ or [], "collocation")
-            write_plan(staging / "collocation", problem, comparison.collocation, task)
-            for method, result in comparison.two_step.items():
-                _, two_step = load_task(staging / "task.yaml", [], method)
-                write_plan(staging / method, two_step, result, staging / "task.yaml")
+            write_comparison(staging, comparison, task)
+        rows = comparison.rows()
     except Exception as exc:  # noqa: BLE001
         _fail(exc)
         return

@@ -29,17 +29,23 @@ class Comparison:
     """Durations of the global optimum and of the two-step methods on its path.
 
     Attributes:
+        problem: The point-to-point problem.
         collocation: The point-to-point result.
         points: Cartesian points traced by the optimum, shape (K, m) [m].
         derived_task: The task file data of the derived path (path points in
             ``points.csv`` next to it).
+        derived_task_file: Where that task file was written.
         two_step: Results by method on the derived path.
+        two_step_problems: The problems of those results, by method.
     """
 
+    problem: PlanningProblem
     collocation: PlanResult
     points: np.ndarray | None = None
     derived_task: dict[str, Any] | None = None
+    derived_task_file: Path | None = None
     two_step: dict[str, PlanResult] = field(default_factory=dict)
+    two_step_problems: dict[str, PlanningProblem] = field(default_factory=dict)
 
     def rows(self) -> list[dict[str, Any]]:
         """One row per method: duration and percentage above the global optimum."""
@@ -123,7 +129,7 @@ def compare(
     two_step_overrides = [o for o in overrides if not o.startswith(first_only)]
     _, problem = load_task(task_path, overrides, "collocation")
     collocation = plan(problem, progress)
-    comparison = Comparison(collocation=collocation)
+    comparison = Comparison(problem=problem, collocation=collocation)
     if collocation.trajectory is None or folder is None:
         return comparison
     comparison.points = traced_points(problem, collocation)
@@ -139,9 +145,10 @@ def compare(
         data["robot"] = str((Path(task_path).parent / robot).resolve())
     derived_path = folder / "task.yaml"
     derived_path.write_text(yaml.safe_dump(data, sort_keys=False))
-    comparison.derived_task = data
+    comparison.derived_task, comparison.derived_task_file = data, derived_path
     for method in METHODS:
         _, two_step = load_task(derived_path, two_step_overrides, method)
+        comparison.two_step_problems[method] = two_step
         comparison.two_step[method] = plan(two_step)
         if progress is not None:
             result = comparison.two_step[method]

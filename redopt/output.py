@@ -141,3 +141,26 @@ def write_plan(
                 [tr.t, tr.s, tr.sd, tr.sdd, tr.q, tr.qd, tr.qdd, tr.tau],
             )
     return folder
+
+
+def write_comparison(folder: Path, comparison, task_file: Path | None = None) -> None:
+    """compare.json, compare.csv and one plan folder per method, inside ``folder``.
+
+    ``folder`` is the staging folder that the comparison already wrote its
+    derived path (points.csv) and task (task.yaml) into.
+    """
+    rows = comparison.rows()
+    with (folder / "compare.json").open("w") as handle:
+        json.dump(rows, handle, indent=2)
+        handle.write("\n")
+    columns = ["method", "status", "duration_s", "above_optimum_percent"]
+    lines = [",".join(columns)] + [",".join(str(row[c]) for c in columns) for row in rows]
+    (folder / "compare.csv").write_text("\n".join(lines) + "\n")
+    write_plan(folder / "collocation", comparison.problem, comparison.collocation, task_file)
+    for method, result in comparison.two_step.items():
+        write_plan(
+            folder / method,
+            comparison.two_step_problems[method],
+            result,
+            comparison.derived_task_file,
+        )
