@@ -152,5 +152,6 @@ def compare(
         comparison.two_step[method] = plan(two_step)
         if progress is not None:
             result = comparison.two_step[method]
-            progress(f"{method}: {result.status}, t_f = {result.duration_s}")
+            duration = "-" if result.duration_s is None else f"{result.duration_s:.4f} s"
+            progress(f"{method}: {result.status}, t_f = {duration}")
     return comparison

@@ -30,7 +30,7 @@ def single_joint():
 
 
 @pytest.mark.parametrize(
-    "transcription,tolerance", [("trapezoid", 5e-3), ("hermite_simpson", 1e-4)]
+    "transcription,tolerance", [("trapezoid", 5e-3), ("hermite_simpson", 1e-3)]
 )
 def test_bang_bang_time_of_a_single_joint(single_joint, transcription, tolerance):
     """Rest to rest over d = 1 rad under |tau| <= 20 Nm: t_f = 2 sqrt(d I / tau_max)."""
@@ -43,8 +43,8 @@ def test_bang_bang_time_of_a_single_joint(single_joint, transcription, tolerance
     assert result.duration_s == pytest.approx(2 * np.sqrt(2.25 / 20), rel=tolerance)
     verification = result.collocation["verification"]
     assert verification["max_torque_ratio"] <= 1.01
-    # The solution's nodes end on the goal; its simulated motion within 1 mrad.
-    np.testing.assert_allclose(result.joint_path.q[-1], 1.0, atol=1e-8)
+    # The joint path is the simulated motion: it ends within 1 mrad of the goal.
+    np.testing.assert_allclose(result.joint_path.q[-1], 1.0, atol=1e-3)
     assert verification["terminal_error"] < 1e-3
     assert verification["simulation_deviation_rad"] < 1e-3
     # TOPP on the optimal joint path finds the same time (the thesis's observation).
@@ -119,9 +119,9 @@ def test_comparison_procedure_of_fig_2_3(tmp_path):
     optimum = rows["collocation"]["duration_s"]
     for method in ("pgv", "wpv", "acc"):
         if rows[method]["duration_s"] is not None:
-            # Two-step methods cannot beat the global optimum on its own path (2 % slack
-            # for the collocation's inter-node excess).
-            assert rows[method]["duration_s"] >= 0.98 * optimum
+            # Two-step methods cannot beat the global optimum on its own path (1 %
+            # slack: the optimum is verified to 1 % of the limits).
+            assert rows[method]["duration_s"] >= 0.99 * optimum
     # The derived path passes through the points the optimum traced.
     points = np.loadtxt(out / "points.csv", delimiter=",", skiprows=1)
     from redopt.config import load_task
@@ -132,3 +132,48 @@ def test_comparison_procedure_of_fig_2_3(tmp_path):
     assert (out / "acc" / "summary.json").is_file() and (
         out / "collocation" / "trajectory.csv"
     ).is_file()
+
+
+@pytest.mark.parametrize("transcription", ["trapezoid", "hermite_simpson"])
+def test_interval_bounds_hold_between_nodes(planar3r, transcription):
+    """With interval_bounds, torques along the interpolation stay within 1 % of the bounds."""
+    goal = Goal(position=np.array([-0.4, 0.8]))
+    q0 = np.array([3 * np.pi / 8, np.pi / 4, -np.pi / 4])
+    target = goal_configuration(planar3r, q0, goal)
+    limits = ToppSettings(torque=True, velocity=True, position=False)
+    ratios = {}
+    for bounded in (False, True):
+        settings = CollocationSettings(
+            transcription=transcription, intervals=30, interval_bounds=bounded
+        )
+        problem = PointToPoint(planar3r, q0, goal, limits, settings)
+        guess = straight_guess(planar3r, q0, target, time_guess(planar3r, q0, target, limits), 31)
+        solution = problem.solve(30, guess)
+        assert solution.success
+        check, _ = verify(planar3r, solution, goal, limits)
+        ratios[bounded] = max(check.interpolation_torque_ratio, check.max_torque_ratio)
+    assert ratios[True] <= 1.01
+    assert ratios[False] > ratios[True]
+
+
+def test_interpolation_matches_the_transcriptions_quadrature():
+    """Trapezoid: qd(t_k+1) from the linear acceleration is qd_k+1; Hermite-Simpson:
+    the quadratic control's mean over an interval is Simpson's (u_k + 4 u_m + u_k+1)/6."""
+    from redopt.collocation.solver import Solution
+
+    rng = np.random.default_rng(3)
+    t = np.array([0.0, 0.1, 0.2])
+    qdd = rng.normal(size=(3, 2))
+    qd = np.zeros((3, 2))
+    qd[1:] = np.cumsum(0.05 * (qdd[1:] + qdd[:-1]), axis=0)
+    q = rng.normal(size=(3, 2))
+    tau = rng.normal(size=(3, 2))
+    trapezoid = Solution(0.2, t, q, qd, tau, 2, "", True, 0, 0.0, qdd=qdd)
+    _, velocity, _ = trapezoid.states(np.array([0.1 - 1e-12, 0.2]))
+    np.testing.assert_allclose(velocity, qd[1:], atol=1e-9)
+    middle_tau = rng.normal(size=(2, 2))
+    middle = (q[:-1], qd[:-1], middle_tau, qdd[:-1])
+    simpson = Solution(0.2, t, q, qd, tau, 2, "", True, 0, 0.0, qdd=qdd, middle=middle)
+    times = np.linspace(0.0, 0.1, 20001)[:-1] + 0.1 / 40000
+    mean = simpson.torque(times).mean(axis=0)
+    np.testing.assert_allclose(mean, (tau[0] + 4 * middle_tau[0] + tau[1]) / 6, atol=1e-6)

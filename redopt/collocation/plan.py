@@ -25,6 +25,8 @@ from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize
 
 #: Spread of the random perturbations of q0 that seed the goal configurations [rad].
 PERTURBATION = 0.3
+#: Largest ratio to a limit of a verified solution (1 % over).
+LIMIT_TOLERANCE = 1.01
 #: Largest terminal error of a verified solution [m or rad].
 TERMINAL_TOLERANCE = 1e-3
 
@@ -33,10 +35,12 @@ TERMINAL_TOLERANCE = 1e-3
 class Verification:
     """Checks of a collocation solution independent of its transcription.
 
-    The solution's controls (linear between nodes, and midpoints for
-    Hermite-Simpson) drive Pinocchio's forward dynamics (ABA, RK4, 20 steps
-    per interval); the limits and the goal are checked on that simulated
-    motion, which is also the motion redopt writes out.
+    The solution's controls (linear on each interval for the trapezoid,
+    quadratic through the midpoint for Hermite-Simpson) drive Pinocchio's
+    forward dynamics (ABA, RK4, 20 steps per interval); the limits and the
+    goal are checked on that simulated motion, which is also the motion redopt
+    writes out. The limits are checked as well along the transcription's own
+    interpolation of the states, 10 points per interval.
 
     Attributes:
         max_torque_ratio: max |tau_i| / tau_i,max of the controls, dense.
@@ -49,7 +53,7 @@ class Verification:
             interpolation of the states, 10 points per interval (how far the
             transcription is from continuous-time feasibility between nodes).
         topp_duration_s: TOPP-RA's minimum time on the optimal joint path
-            (parameterized by its length).
+            (the simulated motion's, parameterized by its length).
     """
 
     max_torque_ratio: float
@@ -65,10 +69,12 @@ class Verification:
 
     @property
     def passed(self) -> bool:
-        """Within 1 % of the limits and within TERMINAL_TOLERANCE of the goal."""
+        """Within 1 % of the limits (simulated and interpolated) and near the goal."""
+        torque = max(self.max_torque_ratio, self.interpolation_torque_ratio)
+        velocity = max(self.max_velocity_ratio, self.interpolation_velocity_ratio)
         return (
-            (not self.torque_checked or self.max_torque_ratio <= 1.01)
-            and (not self.velocity_checked or self.max_velocity_ratio <= 1.01)
+            (not self.torque_checked or torque <= LIMIT_TOLERANCE)
+            and (not self.velocity_checked or velocity <= LIMIT_TOLERANCE)
             and self.terminal_error <= TERMINAL_TOLERANCE
         )
 
@@ -166,7 +172,7 @@ def verify(
     tau = np.array([robot.inverse_dynamics(*row) for row in zip(q, qd, qdd, strict=True)])
     torque_limits, velocity_limits = limits.torque_limits(robot), limits.velocity_limits(robot)
     try:
-        topp = parameterize(robot, joint_path_by_length(solution.q), limits).duration
+        topp = parameterize(robot, joint_path_by_length(simulated.q), limits).duration
     except InfeasibleParameterization:
         topp = None
     verification = Verification(
@@ -276,12 +282,15 @@ def plan_point_to_point(
             f"{solution.t_f:.4f} s on {solution.intervals} intervals: simulated with its "
             f"controls, it reaches {verification.max_torque_ratio:.4f} of the torque and "
             f"{verification.max_velocity_ratio:.4f} of the velocity limits, and ends "
-            f"{verification.terminal_error:.2e} from the goal). Try more intervals "
-            "(collocation.intervals or collocation.refine), or the trapezoid."
+            f"{verification.terminal_error:.2e} from the goal; along its interpolation, "
+            f"{verification.interpolation_torque_ratio:.4f} and "
+            f"{verification.interpolation_velocity_ratio:.4f}). Try more intervals "
+            "(collocation.intervals or collocation.refine), collocation.interval_bounds: "
+            "true, or the other transcription."
         )
     rows = max(1000, int(np.ceil(solution.t_f * 1000.0)) + 1)
     result.trajectory = resample(motion, rows)
-    result.joint_path = joint_path_by_length(solution.q)
+    result.joint_path = joint_path_by_length(motion.q)
     result.collocation.update(
         verification=verification.as_dict(), t_f=solution.t_f, intervals=solution.intervals
     )

@@ -17,7 +17,13 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from redopt.collocation.transcription import TRANSCRIPTIONS, hermite_states
+from redopt.collocation.transcription import (
+    TRANSCRIPTIONS,
+    Transcription,
+    hermite_states,
+    integrate_acceleration,
+    interval_coefficients,
+)
 from redopt.model import Robot
 from redopt.redundancy.scheme import symbolic_robot
 from redopt.timing import ToppSettings
@@ -43,6 +49,10 @@ class CollocationSettings:
         seed: Seed of the random perturbations of the guesses.
         max_wall_s: Wall-clock limit of one IPOPT solve [s].
         ipopt: Options passed to IPOPT (e.g. {"tol": 1e-8}).
+        interval_bounds: Also bound torque and velocity at each interval's
+            middle, along the transcription's own interpolation (trapezoid);
+            without it the motion between nodes can exceed the torque bounds
+            by several percent next to control switches.
     """
 
     transcription: str = "trapezoid"
@@ -52,6 +62,7 @@ class CollocationSettings:
     seed: int = 0
     max_wall_s: float = 60.0
     ipopt: dict[str, Any] = field(default_factory=dict)
+    interval_bounds: bool = True
 
 
 @dataclass
@@ -78,50 +89,36 @@ class Solution:
     def states(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """q, qd, qdd at ``times``, integrating the collocation's own acceleration.
 
-        The acceleration is linear between nodes (trapezoid) or quadratic
-        through the midpoint (Hermite-Simpson), as the transcription assumes;
-        without node accelerations (a guess), a cubic Hermite interpolation.
+        The acceleration is linear on each interval (trapezoid) or quadratic
+        through the midpoint (Hermite-Simpson), as the transcription assumes,
+        and is integrated from the interval's first node; without node
+        accelerations (a guess), a cubic Hermite interpolation.
         """
         if self.qdd is None:
             return hermite_states(times, self.t, self.q, self.qd)
-        t, q, qd, qdd = self._knots()
-        k = np.clip(np.searchsorted(t, times, side="right") - 1, 0, len(t) - 2)
-        h = (t[k + 1] - t[k])[:, None]
-        tau = (times - t[k])[:, None]
-        a0, slope = qdd[k], (qdd[k + 1] - qdd[k]) / h
-        velocity = qd[k] + a0 * tau + slope * tau**2 / 2
-        position = q[k] + qd[k] * tau + a0 * tau**2 / 2 + slope * tau**3 / 6
-        return position, velocity, a0 + slope * tau
-
-    def _knots(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Times, q, qd and qdd of the nodes, and of the midpoints if there are any.
-
-        Between knots the acceleration and the control are linear: for
-        Hermite-Simpson that avoids the overshoot of a quadratic through a
-        control that switches inside an interval (bang-bang).
-        """
-        if self.middle is None:
-            return self.t, self.q, self.qd, self.qdd
-        t = np.empty(2 * len(self.t) - 1)
-        t[0::2], t[1::2] = self.t, 0.5 * (self.t[1:] + self.t[:-1])
-
-        def merge(nodes, middles):
-            merged = np.empty((len(t), nodes.shape[1]))
-            merged[0::2], merged[1::2] = nodes, middles
-            return merged
-
-        mq, mqd, _, mqdd = self.middle
-        return t, merge(self.q, mq), merge(self.qd, mqd), merge(self.qdd, mqdd)
+        k, h, sigma = self._locate(times)
+        middles = None if self.middle is None else self.middle[3][k]
+        coefficients = interval_coefficients(self.qdd[k], self.qdd[k + 1], middles)
+        return integrate_acceleration(self.q[k], self.qd[k], coefficients, h, sigma)
 
     def torque(self, times: np.ndarray) -> np.ndarray:
-        """The control at ``times``: linear between nodes (and midpoints)."""
-        t, controls = self.t, self.tau
-        if self.middle is not None:
-            t = np.empty(2 * len(self.t) - 1)
-            t[0::2], t[1::2] = self.t, 0.5 * (self.t[1:] + self.t[:-1])
-            controls = np.empty((len(t), self.tau.shape[1]))
-            controls[0::2], controls[1::2] = self.tau, self.middle[2]
-        return np.array([np.interp(times, t, column) for column in controls.T]).T
+        """The control at ``times``.
+
+        Linear on each interval (trapezoid), or quadratic through the midpoint
+        (Hermite-Simpson): its mean over an interval is then the Simpson
+        quadrature the defects use.
+        """
+        k, _, sigma = self._locate(times)
+        middles = None if self.middle is None else self.middle[2][k]
+        c0, c1, c2 = interval_coefficients(self.tau[k], self.tau[k + 1], middles)
+        return c0 + c1 * sigma + c2 * sigma**2
+
+    def _locate(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Interval index, interval length and local phase sigma in [0, 1] of ``times``."""
+        times = np.asarray(times, float)
+        k = np.clip(np.searchsorted(self.t, times, side="right") - 1, 0, len(self.t) - 2)
+        h = (self.t[k + 1] - self.t[k])[:, None]
+        return k, h, (times - self.t[k])[:, None] / h
 
 
 @dataclass
@@ -158,12 +155,37 @@ class PointToPoint:
         self.limits, self.settings = limits, settings
         sym = symbolic_robot(robot)
         n = robot.n
-        x, u = ca.SX.sym("x", 2 * n), ca.SX.sym("u", n)
-        q, qd = x[:n], x[n:]
-        bias = sym.inverse_dynamics(q, qd, ca.SX.zeros(n))
-        M = ca.substitute(sym.mass_matrix, sym.q, q)
-        self.dynamics = ca.Function("f", [x, u], [ca.vertcat(qd, ca.solve(M, u - bias))])
+        q, qd, qdd = ca.SX.sym("q", n), ca.SX.sym("qd", n), ca.SX.sym("qdd", n)
+        self.inverse_dynamics = ca.Function(
+            "rnea", [q, qd, qdd], [sym.inverse_dynamics(q, qd, qdd)]
+        )
         self.position = ca.Function("fk", [sym.q], [sym.position])
+
+    def _interior(self, transcription: Transcription) -> ca.Function | None:
+        """Velocities and torques inside one interval, at the transcription's interior phases.
+
+        Inputs (x_k, a_k, x_k+1, a_k+1, h) and, with midpoints, a_m; outputs
+        qd and the torque by inverse dynamics along the interpolated states,
+        one column per phase. One SX
+        function, mapped over the intervals: its derivatives stay inside SX.
+        """
+        if not transcription.interior_phases:
+            return None
+        n = self.robot.n
+        x0, x1 = ca.SX.sym("x0", 2 * n), ca.SX.sym("x1", 2 * n)
+        a0, a1, h = ca.SX.sym("a0", n), ca.SX.sym("a1", n), ca.SX.sym("h")
+        inputs, accelerations = [x0, a0, x1, a1, h], interval_coefficients(a0, a1)
+        rnea = self.inverse_dynamics
+        if transcription.has_midpoints:
+            am = ca.SX.sym("am", n)
+            inputs.append(am)
+            accelerations = interval_coefficients(a0, a1, am)
+        velocity, torque = [], []
+        for sigma in transcription.interior_phases:
+            q, qd, qdd = integrate_acceleration(x0[:n], x0[n:], accelerations, h, sigma)
+            velocity.append(qd)
+            torque.append(rnea(q, qd, qdd))
+        return ca.Function("interior", inputs, [ca.horzcat(*velocity), ca.horzcat(*torque)])
 
     def solve(self, intervals: int, guess: Solution) -> Solution:
         """One IPOPT solve on ``intervals`` intervals from ``guess``."""
@@ -171,20 +193,26 @@ class PointToPoint:
         transcription = TRANSCRIPTIONS[self.settings.transcription](intervals)
         opti = ca.Opti()
         t_f = opti.variable()
+        # Accelerations are decision variables and torques are expressions of
+        # them (inverse dynamics): cheaper derivatives than forward dynamics,
+        # and the interpolated torques between nodes stay low-order.
         X = opti.variable(2 * n, intervals + 1)
-        U = opti.variable(n, intervals + 1)
+        A = opti.variable(n, intervals + 1)
         Xm = opti.variable(2 * n, intervals) if transcription.has_midpoints else None
-        Um = opti.variable(n, intervals) if transcription.has_midpoints else None
-        dynamics = self.dynamics.map(intervals + 1)
-        mid_dynamics = self.dynamics.map(intervals)
+        Am = opti.variable(n, intervals) if transcription.has_midpoints else None
 
-        def f(states, controls):
-            return (dynamics if states.shape[1] == intervals + 1 else mid_dynamics)(
-                states, controls
-            )
+        def torques(states, accelerations):
+            rnea = self.inverse_dynamics.map(states.shape[1])
+            return rnea(states[:n, :], states[n:, :], accelerations)
+
+        def f(states, accelerations):
+            return ca.vertcat(states[n:, :], accelerations)
+
+        U = torques(X, A)
+        Um = torques(Xm, Am) if Xm is not None else None
 
         opti.minimize(t_f)
-        opti.subject_to(transcription.defects(f, X, U, t_f / intervals, Xm, Um) == 0)
+        opti.subject_to(transcription.defects(f, X, A, t_f / intervals, Xm, Am) == 0)
         opti.subject_to(X[:n, 0] == self.q0)
         opti.subject_to(X[n:, 0] == 0)
         opti.subject_to(X[n:, -1] == 0)
@@ -211,17 +239,36 @@ class PointToPoint:
             if torque is not None:
                 opti.subject_to(opti.bounded(spread(-torque), controls, spread(torque)))
 
+        interior = self._interior(transcription)
+        if self.settings.interval_bounds and interior is not None:
+            arguments = [X[:, :-1], A[:, :-1], X[:, 1:], A[:, 1:], t_f / intervals]
+            if Am is not None:
+                arguments.append(Am)
+            inside_qd, inside_tau = interior.map(intervals)(*arguments)
+            if velocity is not None:
+                bound = ca.repmat(ca.DM(velocity), 1, inside_qd.shape[1])
+                opti.subject_to(opti.bounded(-bound, inside_qd, bound))
+            if torque is not None:
+                bound = ca.repmat(ca.DM(torque), 1, inside_tau.shape[1])
+                opti.subject_to(opti.bounded(-bound, inside_tau, bound))
+            if torque is not None and Um is not None:
+                # The quadratic control through (u_k, u_m, u_k+1) lies in the
+                # hull of its Bezier points u_k, 2 u_m - (u_k + u_k+1)/2, u_k+1:
+                # bounding the middle one keeps it within bounds everywhere.
+                bezier = 2.0 * Um - 0.5 * (U[:, :-1] + U[:, 1:])
+                bound = ca.repmat(ca.DM(torque), 1, intervals)
+                opti.subject_to(opti.bounded(-bound, bezier, bound))
+
         nodes = np.linspace(0.0, 1.0, intervals + 1)
-        guess_q, guess_qd, _ = guess.states(nodes * guess.t_f)
-        guess_tau = guess.torque(nodes * guess.t_f)
+        guess_q, guess_qd, guess_qdd = guess.states(nodes * guess.t_f)
         opti.set_initial(t_f, guess.t_f)
         opti.set_initial(X, np.vstack([guess_q.T, guess_qd.T]))
-        opti.set_initial(U, guess_tau.T)
+        opti.set_initial(A, guess_qdd.T)
         if Xm is not None:
             middle = (nodes[:-1] + 0.5 / intervals) * guess.t_f
-            mq, mqd, _ = guess.states(middle)
+            mq, mqd, mqdd = guess.states(middle)
             opti.set_initial(Xm, np.vstack([mq.T, mqd.T]))
-            opti.set_initial(Um, guess.torque(middle).T)
+            opti.set_initial(Am, mqdd.T)
         options = {
             "print_level": 0,
             "sb": "yes",
@@ -243,17 +290,15 @@ class PointToPoint:
         # opti returns 1-D arrays for single-row variables: keep (rows, nodes).
         states = np.asarray(values(X)).reshape(2 * n, -1)
         controls = np.asarray(values(U)).reshape(n, -1)
-        rates = np.asarray(dynamics(states, controls))
+        accelerations = np.asarray(values(A)).reshape(n, -1)
         middle = None
         if Xm is not None:
             mid_states = np.asarray(values(Xm)).reshape(2 * n, -1)
-            mid_controls = np.asarray(values(Um)).reshape(n, -1)
-            mid_rates = np.asarray(mid_dynamics(mid_states, mid_controls))
             middle = (
                 mid_states[:n].T.copy(),
                 mid_states[n:].T.copy(),
-                mid_controls.T.copy(),
-                mid_rates[n:].T.copy(),
+                np.asarray(values(Um)).reshape(n, -1).T.copy(),
+                np.asarray(values(Am)).reshape(n, -1).T.copy(),
             )
         return Solution(
             t_f=t_final,
@@ -266,7 +311,7 @@ class PointToPoint:
             success=success and bool(stats.get("success", False)),
             iterations=int(stats.get("iter_count", 0)),
             wall_s=time.perf_counter() - start,
-            qdd=rates[n:].T.copy(),
+            qdd=accelerations.T.copy(),
             middle=middle,
         )
 

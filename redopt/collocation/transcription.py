@@ -51,6 +51,10 @@ class Transcription(ABC):
         """Whether the scheme has midpoint states and controls."""
         return False
 
+    #: Phases sigma in (0, 1) inside each interval where the bounds are
+    #: imposed too, on the scheme's own interpolation (``interval_bounds``).
+    interior_phases: ClassVar[tuple[float, ...]] = ()
+
 
 class Trapezoid(Transcription):
     """x_k+1 - x_k = h/2 (f_k + f_k+1); controls linear between nodes."""
@@ -61,6 +65,8 @@ class Trapezoid(Transcription):
         F = dynamics(X, U)
         return X[:, 1:] - X[:, :-1] - 0.5 * step * (F[:, 1:] + F[:, :-1])
 
+    interior_phases = (0.5,)
+
 
 class HermiteSimpson(Transcription):
     """Separated Hermite-Simpson: midpoint interpolation and Simpson quadrature.
@@ -70,6 +76,7 @@ class HermiteSimpson(Transcription):
     """
 
     name = "hermite_simpson"
+    interior_phases = (0.25, 0.75)
 
     @property
     def has_midpoints(self) -> bool:
@@ -81,6 +88,31 @@ class HermiteSimpson(Transcription):
         interpolation = Xm - 0.5 * (X[:, 1:] + X[:, :-1]) - step / 8.0 * (F[:, :-1] - F[:, 1:])
         quadrature = X[:, 1:] - X[:, :-1] - step / 6.0 * (F[:, :-1] + 4.0 * Fm + F[:, 1:])
         return ca.vertcat(interpolation, quadrature)
+
+
+def interval_coefficients(start, end, middle=None):
+    """c0, c1, c2 of c0 + c1 sigma + c2 sigma^2 on an interval, sigma in [0, 1].
+
+    Linear from ``start`` to ``end`` (trapezoid), or the quadratic through the
+    midpoint value too (Hermite-Simpson). Plain arithmetic: works on numpy
+    arrays and CasADi expressions alike.
+    """
+    if middle is None:
+        return start, end - start, 0.0 * start
+    return start, 4 * middle - 3 * start - end, 2 * (start + end) - 4 * middle
+
+
+def integrate_acceleration(q, qd, coefficients, h, sigma):
+    """q, qd, qdd at phase sigma of an interval of length h [s] that starts at (q, qd).
+
+    The acceleration is the polynomial of ``interval_coefficients``.
+    """
+    c0, c1, c2 = coefficients
+    acceleration = c0 + c1 * sigma + c2 * sigma**2
+    velocity = qd + h * (c0 * sigma + c1 * sigma**2 / 2 + c2 * sigma**3 / 3)
+    position = q + h * qd * sigma
+    position = position + h**2 * (c0 * sigma**2 / 2 + c1 * sigma**3 / 6 + c2 * sigma**4 / 12)
+    return position, velocity, acceleration
 
 
 def hermite_states(

@@ -329,6 +329,7 @@ def _point_to_point_problem(task: TaskFile, robot: Robot, path: Path) -> Plannin
         seed=c.seed,
         max_wall_s=c.max_wall_s,
         ipopt=dict(c.ipopt),
+        interval_bounds=c.interval_bounds,
     )
     return PlanningProblem(
         name=task.name,

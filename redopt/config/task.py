@@ -317,6 +317,8 @@ class CollocationSpec(StrictModel):
     seed: int = 0
     max_wall_s: PositiveFloat = 60.0
     ipopt: dict[str, float | int | str] = Field(default_factory=dict)
+    interval_bounds: bool = True
+    """Bound torque and velocity also at interval middles (trapezoid's interpolation)."""
 
 
 class TaskFile(StrictModel):

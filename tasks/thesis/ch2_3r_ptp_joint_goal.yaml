@@ -18,9 +18,8 @@ planner:
   wpv: {gamma: 1}
   acc: {gamma: 1, delta2: 0.1, delta1_max: 100, D: 1}
 collocation:
-  transcription: trapezoid
+  transcription: hermite_simpson
   intervals: 40
-  refine: [160]
   starts: 1
 topp: {gridpoints: 4001}   # for the two-step plans of `redopt compare` on the traced path
 limits: {torque: true, velocity: true, position: false}

@@ -17,9 +17,8 @@ planner:
   wpv: {gamma: 1}
   acc: {gamma: 1, delta2: 0.8, delta1_max: 3500, D: 160}
 collocation:
-  transcription: trapezoid
+  transcription: hermite_simpson
   intervals: 40
-  refine: [160, 320]
   starts: 3
 topp: {gridpoints: 4001}   # for the two-step plans of `redopt compare` on the traced path
 limits: {torque: true, velocity: true, position: false}

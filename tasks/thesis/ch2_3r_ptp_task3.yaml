@@ -17,9 +17,8 @@ planner:
   wpv: {gamma: 0.1}
   acc: {gamma: 0, delta2: 0.6, delta1_max: 300, D: 16}
 collocation:
-  transcription: trapezoid
+  transcription: hermite_simpson
   intervals: 40
-  refine: [160]
   starts: 3
 topp: {gridpoints: 4001}   # for the two-step plans of `redopt compare` on the traced path
 limits: {torque: true, velocity: true, position: false}
