@@ -1,7 +1,8 @@
 """Command-line interface: load, call one library function, write.
 
 Exit codes: 0 success; 2 bad input (files, fields, values, options);
-3 the plan is infeasible, singular, or fails its independent check;
+3 the plan is infeasible, singular, or fails its independent check, or a
+simulation diverged or lost rank;
 1 an unexpected internal error (run with --debug for the traceback).
 """
 
@@ -17,12 +18,13 @@ from rich.markup import escape
 from rich.table import Table
 
 from redopt import __version__
-from redopt.errors import PlanFailure, RedoptError
+from redopt.errors import InputError, PlanFailure, RedoptError
 
 app = typer.Typer(
     name="redopt",
     help="Optimal redundancy control of robot manipulators: minimum-time planning "
-    "along Cartesian paths (PGV, WPV, ACC + TOPP-RA).",
+    "along Cartesian paths (PGV, WPV, ACC + TOPP-RA), global point-to-point minimum "
+    "time (collocation), and torque-control simulation (MTN, MTND, MBP, MBPD).",
     add_completion=False,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
@@ -216,12 +218,113 @@ def compare(
         _fail(PlanFailure(comparison.collocation.message))
 
 
+def _simulation_table(title: str, results: dict) -> Table:
+    table = Table(
+        title=title,
+        caption="tau: torque norm ||tau|| [Nm]; qd: joint velocity norm ||qd|| [rad/s]; "
+        "error: Cartesian error [m]; RTF: simulated s per wall s",
+    )
+    columns = (
+        "method",
+        "status",
+        "mean tau",
+        "peak tau",
+        "final qd",
+        "max qd",
+        "max error",
+        "RTF",
+    )
+    for column in columns:
+        table.add_column(escape(column), justify="right")
+    for method, result in results.items():
+        figures = result.indices()
+        table.add_row(
+            method,
+            str(result.status),
+            f"{figures['mean_torque_norm']:.4f}",
+            f"{figures['peak_torque_norm']:.4f}",
+            f"{figures['final_velocity_norm']:.4f}",
+            f"{figures['max_velocity_norm']:.4f}",
+            f"{figures['max_cartesian_error_m']:.2e}",
+            f"{figures['real_time_factor']:.1f}",
+        )
+    return table
+
+
+@app.command()
+def simulate(
+    task: Annotated[Path, typer.Argument(help="Simulation task file (YAML, with 'simulation').")],
+    method: Annotated[
+        str | None,
+        typer.Option("--method", "-m", help="Controller: mtn, mtnd, mbp or mbpd."),
+    ] = None,
+    set_: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--set", "-s", help="Override a task field: KEY=VALUE, e.g. simulation.mbp.T=0.05."
+        ),
+    ] = None,
+    out: Annotated[
+        Path | None,
+        typer.Option(
+            "--out", "-o", help="Result folder [default: <task output>/<method> or /compare]."
+        ),
+    ] = None,
+    compare_all: Annotated[
+        bool, typer.Option("--compare", help="Run MTN, MTND, MBP and MBPD and print one table.")
+    ] = False,
+) -> None:
+    """Simulate torque control along the task's timed Cartesian path (Chapter 3)."""
+    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from redopt.config import load_simulation
+    from redopt.output import write_simulation, write_simulation_comparison
+    from redopt.results import SimStatus
+    from redopt.simulation import METHODS, run_simulation
+
+    try:
+        if compare_all and method is not None:
+            raise InputError("--compare runs every method: leave out --method.")
+        task_file, problem = load_simulation(task, set_ or [], method)
+        methods = METHODS if compare_all else (problem.method,)
+        results = {}
+        with Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            TextColumn("{task.percentage:>3.0f} %"),
+            TimeRemainingColumn(),
+            console=error_console,
+            transient=True,
+        ) as bar:
+            for name in methods:
+                job = bar.add_task(f"{problem.name}: {name}", total=1.0)
+                results[name] = run_simulation(
+                    problem, name, lambda done, job=job: bar.update(job, completed=done)
+                )
+                bar.update(job, completed=1.0)
+        if compare_all:
+            folder = out if out is not None else task_file.output_folder() / "compare"
+            write_simulation_comparison(folder, problem, results, task)
+        else:
+            folder = out if out is not None else task_file.output_folder() / problem.method
+            write_simulation(folder, problem, results[problem.method], task)
+    except Exception as exc:  # noqa: BLE001
+        _fail(exc)
+        return
+    title = f"{problem.name}: {problem.robot.name}, t_f = {problem.law.duration:.4f} s"
+    console.print(_simulation_table(title, results))
+    console.print(f"results in {escape(str(folder))}")
+    failed = [(name, r) for name, r in results.items() if r.status is not SimStatus.OK]
+    if failed:
+        _fail(PlanFailure("; ".join(f"{name} {r.status}: {r.message}" for name, r in failed) + "."))
+
+
 @app.command()
 def validate(
     file: Annotated[Path, typer.Argument(help="Task or robot file (YAML).")],
 ) -> None:
     """Check a task or robot file against its schema, and its robot and start point."""
-    from redopt.config import load_robot, load_task
+    from redopt.config import load_robot, load_simulation, load_task, task_kind
     from redopt.config.loader import read_yaml
 
     try:
@@ -230,6 +333,13 @@ def validate(
             console.print(
                 f"{file}: valid robot file: {robot.name}, {robot.n} active joints, "
                 f"task {robot.task} (m = {robot.m})."
+            )
+        elif task_kind(file) == "simulate":
+            _, sim = load_simulation(file)
+            console.print(
+                f"{file}: valid simulation task file: {sim.name} on {sim.robot.name} "
+                f"(n = {sim.robot.n}, m = {sim.robot.m}), method {sim.method}, "
+                f"t_f = {sim.law.duration:.4f} s."
             )
         else:
             _, problem = load_task(file)

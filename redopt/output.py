@@ -1,4 +1,4 @@
-"""Write plan results: summary.json and CSV files, atomically.
+"""Write plan and simulation results: summary.json and CSV files, atomically.
 
 A result folder is written in a temporary sibling folder and renamed into
 place at the end, so an interrupted run never leaves a half-written folder.
@@ -19,7 +19,7 @@ import numpy as np
 
 from redopt import __version__
 from redopt.planner import PlanningProblem
-from redopt.results import PlanResult
+from redopt.results import PlanResult, SimResult
 
 
 @contextmanager
@@ -164,3 +164,71 @@ def write_comparison(folder: Path, comparison, task_file: Path | None = None) ->
             result,
             comparison.derived_task_file,
         )
+
+
+def simulation_summary(problem, result: SimResult, task_file: Path | None) -> dict[str, Any]:
+    """The summary.json content of a simulation."""
+    return {
+        "task": problem.name,
+        "task_file": str(task_file) if task_file else None,
+        "kind": "simulate",
+        "robot": problem.robot.name,
+        "method": result.method,
+        "status": str(result.status),
+        "message": result.message,
+        "stopped_at_s": result.stopped_at_s,
+        "duration_s": result.duration_s,
+        "params": result.params,
+        **result.indices(),
+        "redopt_version": __version__,
+    }
+
+
+def write_simulation(
+    folder: Path, problem, result: SimResult, task_file: Path | None = None
+) -> Path:
+    """summary.json and timeseries.csv of a simulation in ``folder`` (replaced atomically).
+
+    timeseries.csv columns: t, q1..qn, dq1..dqn, ddq1..ddqn, tau1..taun,
+    x1..xm, x_d1..x_dm, error, dq_norm, tau_norm.
+    """
+    n, m = problem.robot.n, problem.robot.m
+    with atomic_folder(folder) as staging:
+        with (staging / "summary.json").open("w") as handle:
+            json.dump(simulation_summary(problem, result, task_file), handle, indent=2)
+            handle.write("\n")
+        header = [
+            "t",
+            *_joint_names("q", n),
+            *_joint_names("dq", n),
+            *_joint_names("ddq", n),
+            *_joint_names("tau", n),
+            *_joint_names("x", m),
+            *_joint_names("x_d", m),
+            "error",
+            "dq_norm",
+            "tau_norm",
+        ]
+        columns = [result.t, result.q, result.qd, result.qdd, result.tau, result.x, result.x_d]
+        columns += [result.error, result.velocity_norm, result.torque_norm]
+        _write_csv(staging / "timeseries.csv", header, columns)
+    return folder
+
+
+def write_simulation_comparison(
+    folder: Path, problem, results: dict[str, SimResult], task_file: Path | None = None
+) -> Path:
+    """compare.json and compare.csv of `simulate --compare`, and one folder per method."""
+    rows = [
+        {"method": method, "status": str(r.status), **r.indices()} for method, r in results.items()
+    ]
+    with atomic_folder(folder) as staging:
+        with (staging / "compare.json").open("w") as handle:
+            json.dump(rows, handle, indent=2)
+            handle.write("\n")
+        columns = list(rows[0])
+        lines = [",".join(columns)] + [",".join(str(row[c]) for c in columns) for row in rows]
+        (staging / "compare.csv").write_text("\n".join(lines) + "\n")
+        for method, result in results.items():
+            write_simulation(staging / method, problem, result, task_file)
+    return folder

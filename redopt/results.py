@@ -224,3 +224,99 @@ class PlanResult:
         if self.timing is not None:
             return self.timing.duration
         return None if self.trajectory is None else float(self.trajectory.t[-1])
+
+
+class SimStatus(StrEnum):
+    """Outcome of a torque-control simulation."""
+
+    OK = "ok"
+    DIVERGED = "diverged"
+    SINGULAR = "singular"
+
+
+@dataclass
+class SimResult:
+    """A simulated torque-controlled motion, sampled at the control instants t_k.
+
+    Attributes:
+        status: Outcome; on divergence the data stop at the last finite sample.
+        method: Controller name.
+        params: Controller and simulation parameters as used.
+        message: Why the run stopped early, or "".
+        t: Times [s], shape (K,).
+        q, qd, qdd: Joint positions [rad], velocities [rad/s], accelerations [rad/s^2].
+        tau: Joint torques [Nm] (commanded; with the kinematic integrator, those
+            of the plant for qdd).
+        x, x_d: Task positions, actual and desired [m], shape (K, m).
+        duration_s: The task's t_f [s].
+        wall_s: Wall time of the simulation loop [s].
+    """
+
+    status: SimStatus
+    method: str
+    params: dict[str, Any]
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    tau: np.ndarray
+    x: np.ndarray
+    x_d: np.ndarray
+    duration_s: float
+    wall_s: float = 0.0
+    message: str = ""
+    stopped_at_s: float | None = None
+
+    @property
+    def error(self) -> np.ndarray:
+        """Cartesian error norm ||x_d - x|| [m] per sample."""
+        return np.linalg.norm(self.x_d - self.x, axis=1)
+
+    @property
+    def velocity_norm(self) -> np.ndarray:
+        """||qd|| [rad/s] per sample."""
+        return np.linalg.norm(self.qd, axis=1)
+
+    @property
+    def torque_norm(self) -> np.ndarray:
+        """||tau|| [Nm] per sample."""
+        return np.linalg.norm(self.tau, axis=1)
+
+    def indices(self) -> dict[str, float]:
+        """The performance indices of Tables 3.1-3.3 and the stability figures.
+
+        ``mean_torque_norm`` is (1/t) integral ||tau|| dt over the simulated
+        span (trapezoidal rule); ``real_time_factor`` is simulated seconds per
+        wall second.
+        """
+        if len(self.t) == 0:
+            return dict.fromkeys(
+                (
+                    "mean_torque_norm",
+                    "peak_torque_norm",
+                    "final_velocity_norm",
+                    "max_velocity_norm",
+                    "max_cartesian_error_m",
+                    "final_cartesian_error_m",
+                    "simulated_s",
+                ),
+                float("nan"),
+            ) | {"wall_s": self.wall_s, "real_time_factor": 0.0}
+        span = float(self.t[-1] - self.t[0]) if len(self.t) > 1 else 0.0
+        torque, velocity, error = self.torque_norm, self.velocity_norm, self.error
+        mean = (
+            float(np.sum(0.5 * (torque[1:] + torque[:-1]) * np.diff(self.t)) / span)
+            if span > 0
+            else float(torque[0])
+        )
+        return {
+            "mean_torque_norm": mean,
+            "peak_torque_norm": float(torque.max()),
+            "final_velocity_norm": float(velocity[-1]),
+            "max_velocity_norm": float(velocity.max()),
+            "max_cartesian_error_m": float(error.max()),
+            "final_cartesian_error_m": float(error[-1]),
+            "simulated_s": span,
+            "wall_s": self.wall_s,
+            "real_time_factor": span / self.wall_s if self.wall_s > 0 else float("inf"),
+        }

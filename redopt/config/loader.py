@@ -19,14 +19,18 @@ from pydantic import BaseModel, ValidationError
 
 from redopt.collocation import CollocationSettings, Goal
 from redopt.config.robot import RobotFile
+from redopt.config.simulation import SimulationTaskFile
 from redopt.config.task import METHOD_FIELDS, AutoQ0Spec, SplineSpec, TaskFile
+from redopt.control import ControlParams, MBPParams, MTNDParams
 from redopt.errors import InputError
 from redopt.model import Robot, build_robot
 from redopt.paths import PATHS, CartesianPath, SplinePath
 from redopt.planner import PlanningProblem
 from redopt.redundancy import SCHEMES, SchemeParams
 from redopt.redundancy.initial import InitialSearchSettings
+from redopt.simulation import SimulationProblem, SimulationSettings
 from redopt.timing import ToppSettings
+from redopt.timing.law import ArcLengthPath, TimingLawError, TrapezoidalSpeed
 
 
 def shipped_robots() -> dict[str, Path]:
@@ -387,6 +391,41 @@ def read_task_data(path: Path, chain: tuple[Path, ...] = ()) -> dict[str, Any]:
     return _deep_merge(base, data)
 
 
+def check_start(
+    path: Path,
+    field: str,
+    q0: np.ndarray,
+    robot: Robot,
+    cartesian_path: CartesianPath,
+    tolerance_m: float,
+    on_path: bool = True,
+) -> None:
+    """Q0's size, the path's dimension, and (``on_path``) f(q0) = x(0) within tolerance.
+
+    Raises:
+        InputError: One of them does not hold.
+    """
+    if q0.shape != (robot.n,):
+        raise InputError(
+            f"{path}: field '{field}' has {q0.size} values but robot {robot.name!r} has "
+            f"{robot.n} active joints: give one angle [rad] per active joint."
+        )
+    if cartesian_path.dim != robot.m:
+        raise InputError(
+            f"{path}: field 'path' is {cartesian_path.dim}-dimensional but the task of robot "
+            f"{robot.name!r} ({robot.task}) has {robot.m} coordinates."
+        )
+    start, reached = cartesian_path.position(0.0), robot.forward_kinematics(q0)
+    gap = float(np.linalg.norm(start - reached))
+    if on_path and gap > tolerance_m:
+        raise InputError(
+            f"{path}: the path starts at x(0) = {np.round(start, 6).tolist()} m but q0 puts "
+            f"the end effector at f(q0) = {np.round(reached, 6).tolist()} m, {gap * 1e3:.3f} mm "
+            f"away; expected at most {tolerance_m * 1e3:g} mm (fields 'path' and "
+            "'q0', or 'start_tolerance_m')."
+        )
+
+
 def load_task(
     path: Path | str, overrides: list[str] | None = None, method: str | None = None
 ) -> tuple[TaskFile, PlanningProblem]:
@@ -417,25 +456,7 @@ def load_task(
     auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
     field = "q0.auto.seed" if auto else "q0"
     q0 = np.array(auto.seed if auto else task.q0, float)
-    if q0.shape != (robot.n,):
-        raise InputError(
-            f"{path}: field '{field}' has {q0.size} values but robot {robot.name!r} has "
-            f"{robot.n} active joints: give one angle [rad] per active joint."
-        )
-    if cartesian_path.dim != robot.m:
-        raise InputError(
-            f"{path}: field 'path' is {cartesian_path.dim}-dimensional but the task of robot "
-            f"{robot.name!r} ({robot.task}) has {robot.m} coordinates."
-        )
-    start, reached = cartesian_path.position(0.0), robot.forward_kinematics(q0)
-    gap = float(np.linalg.norm(start - reached))
-    if auto is None and gap > task.start_tolerance_m:
-        raise InputError(
-            f"{path}: the path starts at x(0) = {np.round(start, 6).tolist()} m but q0 puts "
-            f"the end effector at f(q0) = {np.round(reached, 6).tolist()} m, {gap * 1e3:.3f} mm "
-            f"away; expected at most {task.start_tolerance_m * 1e3:g} mm (fields 'path' and "
-            "'q0', or 'start_tolerance_m')."
-        )
+    check_start(path, field, q0, robot, cartesian_path, task.start_tolerance_m, auto is None)
 
     planner = task.planner
     topp = _topp_settings(task)
@@ -470,3 +491,103 @@ def load_task(
         initial_search=initial_search,
     )
     return task, problem
+
+
+def load_simulation(
+    path: Path | str, overrides: list[str] | None = None, method: str | None = None
+) -> tuple[SimulationTaskFile, SimulationProblem]:
+    """Validated simulation task file and its plain problem.
+
+    Args:
+        path: Task file (with a ``simulation`` section).
+        overrides: ``key.sub=value`` strings, applied before validation.
+        method: Controller overriding ``simulation.method``.
+
+    Raises:
+        InputError: Anything in the task, its robot or the overrides is not acceptable.
+    """
+    path = Path(path)
+    data, overridden = apply_overrides(read_task_data(path), list(overrides or []))
+    if method is not None:
+        if not isinstance(data.get("simulation"), dict):
+            raise InputError(f"{path}: field 'simulation' must be a section with fields.")
+        data["simulation"]["method"] = method
+        overridden.add("simulation.method")
+    task = validate(SimulationTaskFile, data, path, overridden)
+    robot = load_robot(resolve_robot_reference(task.robot, path))
+    cartesian_path = build_path(task.path, path)
+    q0 = np.array(task.q0, float)
+    check_start(path, "q0", q0, robot, cartesian_path, task.start_tolerance_m)
+    sim = task.simulation
+    try:
+        length = ArcLengthPath(cartesian_path).length
+        law = TrapezoidalSpeed.from_limits(
+            length, v_max=task.timing.v_max, a_max=task.timing.a_max, t_f=task.timing.t_f
+        )
+    except TimingLawError as exc:
+        raise InputError(f"{path}: field 'timing': {exc}.") from None
+    n, m = robot.n, robot.m
+
+    def diagonal(field: str, value, size: int) -> np.ndarray:
+        vector = _diagonal(path, f"simulation.{field}", value, size)
+        if np.any(vector < 0):
+            raise InputError(
+                f"{path}: field 'simulation.{field}' = {value!r}: expected values >= 0."
+            )
+        return vector
+
+    shared = {
+        "kp": diagonal("kp", sim.kp, m),
+        "kd": diagonal("kd", sim.kd, m),
+        "min_singular_value": sim.min_singular_value,
+    }
+
+    def window(section) -> float:
+        if section.T is not None:
+            return float(section.T)
+        return (section.preview_steps or 1) * sim.ts
+
+    params = {
+        "mtn": ControlParams(**shared),
+        "mtnd": MTNDParams(**shared, damping=diagonal("mtnd.D", sim.mtnd.D, n)),
+        "mbp": MBPParams(
+            **shared,
+            preview=window(sim.mbp),
+            omega_k=sim.mbp.omega_k,
+            omega_next=sim.mbp.omega_next,
+        ),
+        "mbpd": MBPParams(
+            **shared,
+            preview=window(sim.mbpd),
+            omega_k=sim.mbpd.omega_k,
+            omega_next=sim.mbpd.omega_next,
+            damping=diagonal("mbpd.D", sim.mbpd.D, n),
+            damping_next=diagonal("mbpd.D_next", sim.mbpd.D_next, n),
+        ),
+    }
+    mismatch = (sim.model_mismatch.mass_scale, sim.model_mismatch.inertia_scale)
+    model = robot if mismatch == (1.0, 1.0) else robot.with_scaled_inertia(*mismatch)
+    problem = SimulationProblem(
+        name=task.name,
+        robot=robot,
+        model=model,
+        path=cartesian_path,
+        law=law,
+        q0=q0,
+        method=sim.method,
+        params=params,
+        settings=SimulationSettings(
+            ts=sim.ts,
+            integrator=sim.integrator,
+            substeps=sim.substeps,
+            max_velocity_norm=sim.max_velocity_norm,
+        ),
+        mismatch=mismatch,
+    )
+    return task, problem
+
+
+def task_kind(path: Path | str) -> str:
+    """'simulate' for a file with a ``simulation`` section, else 'plan'."""
+    data = read_task_data(Path(path))
+    return "simulate" if "simulation" in data else "plan"

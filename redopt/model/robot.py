@@ -145,5 +145,32 @@ class Robot:
         """Gravity torques g(q), eq. (1.32) [Nm]."""
         return pin.computeGeneralizedGravity(self.model, self.data, q).copy()
 
+    def nonlinear_effects(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """n(q, v) = c(q, v) + g(q), eq. (1.32) [Nm]."""
+        return pin.nonLinearEffects(self.model, self.data, q, v).copy()
+
+    def coriolis_matrix(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """A factorization S(q, v) with c(q, v) = S v and M' = S + S^T, eq. (1.34)."""
+        return pin.computeCoriolisMatrix(self.model, self.data, q, v).copy()
+
+    def forward_dynamics(self, q: np.ndarray, v: np.ndarray, tau: np.ndarray) -> np.ndarray:
+        """Joint accelerations qdd = M^-1 (tau - n(q, v)) (Pinocchio's ABA) [rad/s^2]."""
+        return pin.aba(self.model, self.data, q, v, tau).copy()
+
+    def with_scaled_inertia(self, mass_scale: float = 1.0, inertia_scale: float = 1.0) -> Robot:
+        """A perturbed copy: link masses x mass_scale, inertias x mass_scale x inertia_scale.
+
+        The rotational inertias are about the links' centres of mass.
+        """
+        model = self.model.copy()
+        for joint in range(1, model.njoints):
+            link = model.inertias[joint]
+            model.inertias[joint] = pin.Inertia(
+                link.mass * mass_scale,
+                link.lever.copy(),
+                link.inertia * (mass_scale * inertia_scale),
+            )
+        return Robot(self.name, model, self.end_effector_frame, self.task, self.limits)
+
     def __repr__(self) -> str:
         return f"Robot({self.name!r}, n={self.n}, m={self.m}, task={self.task!r})"

@@ -105,6 +105,18 @@ class SymbolicRobot:
         self.torque_limits = np.asarray(robot.limits.torque, dtype=float)
         self.n, self.m = n, robot.m
 
+    def coriolis_matrix(self, velocity: ca.SX) -> ca.SX:
+        """S(q, v) from the Christoffel symbols: S v = c(q, v) and M' = S + S^T, eq. (1.34).
+
+        With Mdot = sum_k dM/dq_k v_k and N = d(M v)/dq at fixed v,
+        S = (Mdot + N - N^T) / 2; an expression in ``self.q`` and ``velocity``.
+        """
+        n, M = self.n, self.mass_matrix
+        v = ca.SX.sym("v", n)
+        rate = ca.reshape(ca.jacobian(ca.vec(M), self.q) @ v, n, n)
+        coupling = ca.jacobian(M @ v, self.q)
+        return ca.substitute(0.5 * (rate + coupling - coupling.T), v, velocity)
+
     def at(self, q: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
         """f, J and M at another expression q (e.g. after a step)."""
         values = ca.substitute([self.position, self.jacobian, self.mass_matrix], [self.q], [q])

@@ -1,0 +1,138 @@
+"""Schema of simulation task files: torque control along a timed path (Chapter 3).
+
+A simulation task names a robot, a path, a start configuration at rest, a
+timing law along the path, and the controller with its parameters. Example
+(the 3R long path of §3.5)::
+
+    name: ch3_3r_long
+    robot: planar3r_heavy
+    q0: ["-pi/4", "3*pi/4", "-3*pi/4"]
+    path: {type: line, start: ["sqrt(2)", "1 - sqrt(2)"], direction: [1, 1], length: 1.1738}
+    timing: {a_max: "sqrt(2)"}          # bang-bang; or v_max + a_max, or t_f + one of them
+    simulation:
+      method: mbp                       # mtn | mtnd | mbp | mbpd
+      ts: 0.001
+      kp: 10
+      kd: 1
+      mtnd: {D: 10}
+      mbp: {preview_steps: 100}
+      mbpd: {preview_steps: 100, D: 10, D_next: 10}
+
+Gains and dampings are a number (times the identity) or one value per task
+coordinate (kp, kd) or per joint (D, D_next).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Literal
+
+from pydantic import Field, PositiveInt, model_validator
+
+from redopt.config.common import Number, StrictModel
+from redopt.config.task import PathSpec, Vector
+
+Diagonal = Number | Vector
+#: A positive number, possibly written as an expression ("sqrt(2)").
+Positive = Annotated[Number, Field(gt=0)]
+
+
+class TimingSpec(StrictModel):
+    """Rest-to-rest trapezoidal speed along the path's arc length, eqs. (3.30)-(3.33).
+
+    Give two of v_max, a_max, t_f, or a_max alone (bang-bang, no cruise).
+    """
+
+    v_max: Positive | None = None
+    a_max: Positive | None = None
+    t_f: Positive | None = None
+
+    @model_validator(mode="after")
+    def _enough(self) -> TimingSpec:
+        given = [name for name in ("v_max", "a_max", "t_f") if getattr(self, name) is not None]
+        if given not in (["a_max"], ["v_max", "a_max"], ["v_max", "t_f"], ["a_max", "t_f"]):
+            raise ValueError(
+                f"got {given or 'none'}; give two of v_max, a_max and t_f, or a_max alone"
+            )
+        return self
+
+
+class MTNDSection(StrictModel):
+    """MTND: the damping D_k of eq. (3.23) [1/s]."""
+
+    D: Diagonal = 10.0
+
+
+class _PreviewSection(StrictModel):
+    preview_steps: PositiveInt | None = None
+    T: Positive | None = None
+    omega_k: Positive = 1.0
+    omega_next: Positive = 1.0
+
+    @model_validator(mode="after")
+    def _one_window(self) -> _PreviewSection:
+        if self.preview_steps is not None and self.T is not None:
+            raise ValueError(
+                "give the preview window as preview_steps (T = p Ts) or T [s], not both"
+            )
+        return self
+
+
+class MBPSection(_PreviewSection):
+    """MBP: preview window and the weights omega_k, omega_k+1 > 0 of eq. (3.14).
+
+    The window is preview_steps p >= 1 (T = p Ts) or T [s]; by default p = 1.
+    """
+
+
+class MBPDSection(_PreviewSection):
+    """MBPD: MBP's fields and the dampings D_k, D_k+1 of eq. (3.27) [1/s]."""
+
+    D: Diagonal = 1.0
+    D_next: Diagonal = 1.0
+
+
+class MismatchSpec(StrictModel):
+    """A controller model that differs from the simulated robot.
+
+    Each link's mass is multiplied by ``mass_scale`` and its rotational inertia
+    about its centre of mass by ``mass_scale * inertia_scale``.
+    """
+
+    mass_scale: Positive = 1.0
+    inertia_scale: Positive = 1.0
+
+
+class SimulationSpec(StrictModel):
+    """The controller and the simulation loop."""
+
+    method: Literal["mtn", "mtnd", "mbp", "mbpd"] = "mtn"
+    ts: Annotated[Number, Field(gt=0, le=1.0)]
+    integrator: Literal["kinematic", "dynamic"] = "kinematic"
+    substeps: PositiveInt = Field(default=10, le=1000)
+    kp: Diagonal = 10.0
+    kd: Diagonal = 1.0
+    max_velocity_norm: Positive = 100.0
+    min_singular_value: Positive = 1e-4
+    model_mismatch: MismatchSpec = MismatchSpec()
+    mtnd: MTNDSection = MTNDSection()
+    mbp: MBPSection = MBPSection()
+    mbpd: MBPDSection = MBPDSection()
+
+
+class SimulationTaskFile(StrictModel):
+    """A simulation task file (it has a ``simulation`` section)."""
+
+    name: str
+    description: str = ""
+    robot: str
+    path: PathSpec
+    q0: Vector = Field(min_length=1)
+    start_tolerance_m: Positive = 1e-3
+    timing: TimingSpec
+    simulation: SimulationSpec
+    output: str | None = None
+
+    def output_folder(self) -> Path:
+        """Folder for results: ``output``, or ``results/<name>``, relative to the CWD."""
+        return Path(self.output) if self.output else Path("results") / self.name

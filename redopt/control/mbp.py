@@ -1,0 +1,88 @@
+"""MBP: model-based preview of the torque at t_k + T, eqs. (3.13)-(3.22)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from redopt.control.controller import ControlParams, SymbolicTerms, Symbols, TorqueController
+
+
+@dataclass(frozen=True)
+class MBPParams(ControlParams):
+    """Parameters of MBP and MBPD.
+
+    Attributes:
+        preview: Preview window T > 0 [s] (T = p Ts).
+        omega_k: Weight of ||tau_k||^2, > 0.
+        omega_next: Weight of ||tau_k+1||^2, > 0.
+        damping: Diagonal of D_k of eq. (3.27) [1/s] (MBPD only).
+        damping_next: Diagonal of D_k+1 of eq. (3.27) [1/s] (MBPD only).
+    """
+
+    preview: float = 1e-3
+    omega_k: float = 1.0
+    omega_next: float = 1.0
+    damping: np.ndarray | None = None
+    damping_next: np.ndarray | None = None
+
+
+class MBP(TorqueController):
+    """Joint LQ problem in (qdd_k, qdd_k+1) with the preview approximations (3.15)-(3.16).
+
+    The model terms of the preview instant are taken at q_k+ = q_k + qd_k T:
+    J_k+, M_k+, g_k+ and S_k+ = S(q_k+, qd_k). Only qdd_k is applied; the task
+    feedback (3.12) enters the current instant only, the preview instant keeps
+    x''_d(t_k + T).
+    """
+
+    name = "mbp"
+    Params = MBPParams
+    extra_size = (0, 3)
+
+    @property
+    def preview(self) -> float:
+        return float(self.params.preview)
+
+    def extra_parameters(self) -> np.ndarray:
+        p = self.params
+        return np.array([p.preview, p.omega_k, p.omega_next], float)
+
+    def dampings(self, s: Symbols) -> tuple[ca.SX, ca.SX]:
+        """D_k and D_k+1 (diagonals); zero for MBP."""
+        n = s.q.shape[0]
+        return ca.SX.zeros(n), ca.SX.zeros(n)
+
+    def rank_checked_jacobians(self, s: Symbols, terms: SymbolicTerms):
+        T = s.extra[0]
+        return [terms(s.q, s.qd).J, terms(s.q + s.qd * T, s.qd).J]
+
+    def problem(self, s: Symbols, terms: SymbolicTerms):
+        n = s.q.shape[0]
+        T, omega_k, omega_next = s.extra[0], s.extra[1], s.extra[2]
+        at_k, ahead = terms(s.q, s.qd), terms(s.q + s.qd * T, s.qd)
+        damping, damping_next = self.dampings(s)
+        # tau - tau_D written as G (qdd_k, qdd_k+1) + c; Q = G^T G and r = G^T c
+        # are (3.19), and (3.27) once S_k and S_k+ carry their damping terms.
+        S_ahead = ahead.S + ca.diag(damping_next) @ ahead.M
+        root_k, root_next = ca.sqrt(omega_k), ca.sqrt(omega_next)
+        G = ca.vertcat(
+            ca.horzcat(root_k * at_k.M, ca.SX(n, n)),
+            ca.horzcat(root_next * T * S_ahead, root_next * ahead.M),
+        )
+        c = ca.vertcat(
+            root_k * ((at_k.S + ca.diag(damping) @ at_k.M) @ s.qd + at_k.g),
+            root_next * (S_ahead @ s.qd + ahead.g),
+        )
+        jacobian_change = ahead.J - at_k.J
+        A = ca.vertcat(
+            ca.horzcat(at_k.J, ca.SX(*at_k.J.shape)),
+            ca.horzcat(jacobian_change, ahead.J),
+        )
+        b = ca.vertcat(
+            self.task_acceleration(s, at_k) - at_k.h,
+            s.xdd_preview - jacobian_change @ s.qd / T,
+        )
+        return G.T @ G, G.T @ c, A, b

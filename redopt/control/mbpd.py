@@ -1,0 +1,28 @@
+"""MBPD: model-based preview with damping, eq. (3.27)."""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+from redopt.control.controller import Symbols
+from redopt.control.mbp import MBP
+
+
+class MBPD(MBP):
+    """MBP minimizing ||tau_k - tau_D,k||^2 and ||tau_k+1 - tau_D,k+||^2, eq. (3.27).
+
+    tau_D,k+ = -D_k+1 M_k+ (qd_k + T qdd_k): S_k becomes S_k + D_k M_k in r and
+    every S_k+ becomes S_k+ + D_k+1 M_k+ in Q and r.
+    """
+
+    name = "mbpd"
+    extra_size = (2, 3)
+
+    def extra_parameters(self) -> np.ndarray:
+        p = self.params
+        return np.concatenate([super().extra_parameters(), p.damping, p.damping_next])
+
+    def dampings(self, s: Symbols) -> tuple[ca.SX, ca.SX]:
+        n = s.q.shape[0]
+        return s.extra[3 : 3 + n], s.extra[3 + n : 3 + 2 * n]

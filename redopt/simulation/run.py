@@ -1,0 +1,83 @@
+"""A simulation task as plain values, and running it."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from redopt.control import CONTROLLERS, ControlParams
+from redopt.model import Robot
+from redopt.paths import CartesianPath
+from redopt.results import SimResult
+from redopt.simulation.simulator import SimulationSettings, simulate
+from redopt.timing.law import ArcLengthPath, DesiredTrajectory, TrapezoidalSpeed
+
+#: The order `simulate --compare` runs and prints the schemes in.
+METHODS = ("mtn", "mtnd", "mbp", "mbpd")
+
+
+@dataclass(frozen=True)
+class SimulationProblem:
+    """A validated simulation task, as plain values.
+
+    Attributes:
+        name: Task name.
+        robot: The simulated robot (the plant).
+        model: The controller's model of it (the plant itself without mismatch).
+        path: Cartesian path x(s), s in [0, 1].
+        law: Timing law along the path's arc length.
+        q0: Start configuration at rest [rad].
+        method: Controller name, a key of ``CONTROLLERS``.
+        params: The controller's parameters, one set per method.
+        settings: Loop settings.
+        mismatch: (mass_scale, inertia_scale) of the controller's model.
+    """
+
+    name: str
+    robot: Robot
+    model: Robot
+    path: CartesianPath
+    law: TrapezoidalSpeed
+    q0: np.ndarray
+    method: str
+    params: dict[str, ControlParams]
+    settings: SimulationSettings
+    mismatch: tuple[float, float] = (1.0, 1.0)
+
+    def recorded_params(self, method: str) -> dict:
+        """The parameters of a run, for summary.json."""
+        return {
+            **self.params[method].as_dict(),
+            "ts": self.settings.ts,
+            "integrator": self.settings.integrator,
+            "substeps": self.settings.substeps,
+            "max_velocity_norm": self.settings.max_velocity_norm,
+            "mass_scale": self.mismatch[0],
+            "inertia_scale": self.mismatch[1],
+            "t_f": self.law.duration,
+            "v_peak": self.law.v_peak,
+            "a_max": self.law.a_max,
+            "path_length_m": self.law.length,
+        }
+
+
+def run_simulation(
+    problem: SimulationProblem,
+    method: str | None = None,
+    progress: Callable[[float], None] | None = None,
+) -> SimResult:
+    """Simulate ``problem`` with its method (or ``method``) from rest at q0."""
+    method = method or problem.method
+    controller = CONTROLLERS[method](problem.model, problem.params[method])
+    desired = DesiredTrajectory(ArcLengthPath(problem.path), problem.law)
+    return simulate(
+        problem.robot,
+        controller,
+        desired,
+        problem.q0,
+        problem.settings,
+        problem.recorded_params(method),
+        progress,
+    )

@@ -1,0 +1,165 @@
+"""The fixed-step simulation loop: a controller against a plant.
+
+Integrators:
+    kinematic: qdd_k is applied constant over [t_k, t_k+1), eq. (3.13), as in
+        the thesis's simulations.
+    dynamic: tau_k is held (zero-order hold) and the plant's forward dynamics
+        (Pinocchio's ABA) are integrated by RK4 with ``substeps`` per step, so
+        the model-based controller runs against a simulated robot.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from redopt.control import RankLoss, TorqueController
+from redopt.model import Robot
+from redopt.results import SimResult, SimStatus
+from redopt.timing.law import DesiredTrajectory
+
+#: Names of the integrators a task file may give (``simulation.integrator``).
+INTEGRATORS = ("kinematic", "dynamic")
+
+
+@dataclass(frozen=True)
+class SimulationSettings:
+    """How the loop runs.
+
+    Attributes:
+        ts: Control period Ts [s].
+        integrator: One of INTEGRATORS.
+        substeps: RK4 steps per control period (dynamic integrator).
+        max_velocity_norm: ||qd|| above which the run is declared diverged [rad/s].
+    """
+
+    ts: float
+    integrator: str = "kinematic"
+    substeps: int = 10
+    max_velocity_norm: float = 100.0
+
+
+def _rk4(plant: Robot, q, qd, tau, h, substeps):
+    step = h / substeps
+    for _ in range(substeps):
+        a1 = plant.forward_dynamics(q, qd, tau)
+        v2, a2 = (
+            qd + 0.5 * step * a1,
+            plant.forward_dynamics(q + 0.5 * step * qd, qd + 0.5 * step * a1, tau),
+        )
+        v3, a3 = (
+            qd + 0.5 * step * a2,
+            plant.forward_dynamics(q + 0.5 * step * v2, qd + 0.5 * step * a2, tau),
+        )
+        v4, a4 = qd + step * a3, plant.forward_dynamics(q + step * v3, qd + step * a3, tau)
+        q = q + step / 6.0 * (qd + 2.0 * v2 + 2.0 * v3 + v4)
+        qd = qd + step / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+    return q, qd
+
+
+def simulate(
+    plant: Robot,
+    controller: TorqueController,
+    desired: DesiredTrajectory,
+    q0: np.ndarray,
+    settings: SimulationSettings,
+    params: dict | None = None,
+    progress: Callable[[float], None] | None = None,
+) -> SimResult:
+    """Run ``controller`` on ``plant`` along ``desired`` from rest at q0.
+
+    The loop samples t_k = k Ts up to t_f (the last period shortened to end at
+    t_f) and stops early, with the data so far, when ||qd|| exceeds
+    ``max_velocity_norm``, a value becomes non-finite, or the task loses rank.
+
+    Args:
+        plant: The simulated robot.
+        controller: The scheme, with its own (possibly perturbed) model.
+        desired: x_d(t) with its timing law.
+        q0: Start configuration [rad] (at rest).
+        settings: Loop settings.
+        params: Parameters to record in the result.
+        progress: Called with the fraction done, about every 2 % of the run.
+    """
+    if settings.integrator not in INTEGRATORS:
+        raise ValueError(f"unknown integrator {settings.integrator!r}")
+    t_f, ts = desired.duration, settings.ts
+    steps = max(1, math.ceil(t_f / ts - 1e-9))
+    times = np.minimum(np.arange(steps + 1) * ts, t_f)
+    n = plant.n
+    q, qd = np.array(q0, float), np.zeros(n)
+    # The reference at every instant, and its acceleration T ahead, in one pass.
+    reference = desired.sample(times)
+    preview = desired.sample(times + controller.preview).acceleration
+    references = controller.pack_references(reference, preview)
+    # Without model mismatch the commanded torque is the plant's own.
+    same_model = controller.model is plant
+    rows: dict[str, list[np.ndarray]] = {k: [] for k in ("q", "qd", "qdd", "tau", "x")}
+    status, message, stopped = SimStatus.OK, "", None
+    report_every = max(1, steps // 50)
+    start = time.perf_counter()
+    kinematic = settings.integrator == "kinematic"
+    spans = np.diff(times).tolist()
+    for k, t in enumerate(times.tolist()):
+        try:
+            command = controller.command(q, qd, references[k])
+        except RankLoss as exc:
+            status, message, stopped = SimStatus.SINGULAR, f"at t = {t:.4f} s, {exc}", float(t)
+            break
+        tau = (
+            plant.inverse_dynamics(q, qd, command.qdd)
+            if kinematic and not same_model
+            else command.tau
+        )
+        # A sum is finite only if every term is.
+        if not math.isfinite(command.qdd.sum() + tau.sum()):
+            status, stopped = SimStatus.DIVERGED, float(t)
+            message = f"at t = {t:.4f} s the command became non-finite"
+            break
+        rows["q"].append(q)
+        rows["qd"].append(qd)
+        rows["qdd"].append(command.qdd)
+        rows["tau"].append(tau)
+        rows["x"].append(command.x)
+        if k == steps:
+            break
+        h = spans[k]
+        if kinematic:
+            q, qd = q + (qd + (0.5 * h) * command.qdd) * h, qd + h * command.qdd
+        else:
+            q, qd = _rk4(plant, q, qd, tau, h, settings.substeps)
+        # Finite qdd (checked above) keeps q finite when qd is.
+        speed = math.sqrt(qd @ qd)
+        if not math.isfinite(speed):
+            status, stopped = SimStatus.DIVERGED, float(times[k + 1])
+            message = f"at t = {stopped:.4f} s the state became non-finite"
+            break
+        if speed > settings.max_velocity_norm:
+            status, stopped = SimStatus.DIVERGED, float(times[k + 1])
+            message = (
+                f"at t = {stopped:.4f} s the joint velocity norm reached {speed:.4g} rad/s, "
+                f"above simulation.max_velocity_norm = {settings.max_velocity_norm:g} rad/s"
+            )
+            break
+        if progress is not None and k % report_every == 0:
+            progress(k / steps)
+    wall = time.perf_counter() - start
+    count = len(rows["q"])
+    width = {"x": plant.m}
+    arrays = {k: np.array(v, float).reshape(count, width.get(k, n)) for k, v in rows.items()}
+    arrays["x_d"] = reference.position[:count].copy()
+    return SimResult(
+        status=status,
+        method=controller.name,
+        params=dict(params or {}),
+        t=times[:count].copy(),
+        duration_s=t_f,
+        wall_s=wall,
+        message=message,
+        stopped_at_s=stopped,
+        **arrays,
+    )
