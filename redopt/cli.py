@@ -221,8 +221,10 @@ def compare(
 def _simulation_table(title: str, results: dict) -> Table:
     table = Table(
         title=title,
-        caption="tau: torque norm ||tau|| [Nm]; qd: joint velocity norm ||qd|| [rad/s]; "
-        "error: Cartesian error [m]; RTF: simulated s per wall s",
+        caption=escape(
+            "tau: torque norm ||tau|| [Nm]; qd: joint velocity norm ||qd|| [rad/s]; "
+            "error: Cartesian error [m]; RTF: simulated s per wall s"
+        ),
     )
     columns = (
         "method",

@@ -14,6 +14,7 @@ from redopt.cli import app
 from tests.conftest import ROOT, TASK_3R_LINE
 
 runner = CliRunner()
+SIM_LONG = ROOT / "tasks" / "thesis" / "ch3_3r_long.yaml"
 
 
 def run(*args):
@@ -76,7 +77,7 @@ def test_default_output_folder_is_under_the_task_output(tmp_path, monkeypatch):
 
 
 def test_validate_accepts_shipped_files():
-    for path in [TASK_3R_LINE, *sorted((ROOT / "robots").glob("*.yaml"))]:
+    for path in [TASK_3R_LINE, SIM_LONG, *sorted((ROOT / "robots").glob("*.yaml"))]:
         result = run("validate", path)
         assert result.exit_code == 0, result.output
         assert "valid" in result.output
@@ -331,3 +332,76 @@ def test_method_sections_override_shared_parameters_but_not_the_command_line():
     expect_error(run("validate", TASK_3R_LINE), 0)
     result = run("plan", TASK_3R_LINE, "-m", "pgv", "-s", "planner.wpv.delta=1")
     expect_error(result, 2, "'planner.wpv.delta'", "unknown field")
+
+
+def test_simulate_writes_timeseries_and_summary(tmp_path):
+    out = tmp_path / "mtnd"
+    result = run("simulate", SIM_LONG, "--method", "mtnd", "--out", out)
+    assert result.exit_code == 0, result.output
+    summary = json.loads((out / "summary.json").read_text())
+    for key in (
+        "method",
+        "params",
+        "status",
+        "mean_torque_norm",
+        "peak_torque_norm",
+        "final_velocity_norm",
+        "max_velocity_norm",
+        "max_cartesian_error_m",
+        "final_cartesian_error_m",
+        "wall_s",
+        "real_time_factor",
+    ):
+        assert key in summary, key
+    assert summary["method"] == "mtnd" and summary["status"] == "ok"
+    assert summary["params"]["damping"] == [10.0, 10.0, 10.0]
+    with (out / "timeseries.csv").open() as handle:
+        rows = list(csv.reader(handle))
+    header = rows[0]
+    assert header[:4] == ["t", "q1", "q2", "q3"]
+    assert header[-3:] == ["error", "dq_norm", "tau_norm"]
+    assert {"tau3", "x2", "x_d2", "ddq1"} <= set(header)
+    assert len(rows) - 1 == 1824  # t = 0, 1 ms, ..., 1.822 s, and t_f = 1.82209 s
+    last = dict(zip(header, map(float, rows[-1]), strict=True))
+    assert last["t"] == pytest.approx(summary["duration_s"])
+    assert last["dq_norm"] == pytest.approx(summary["final_velocity_norm"])
+
+
+def test_simulate_compare_prints_and_writes_the_four_methods(tmp_path):
+    result = run("simulate", SIM_LONG, "--compare", "--out", tmp_path / "all")
+    assert result.exit_code == 0, result.output
+    rows = json.loads((tmp_path / "all" / "compare.json").read_text())
+    assert [row["method"] for row in rows] == ["mtn", "mtnd", "mbp", "mbpd"]
+    for method in ("mtn", "mtnd", "mbp", "mbpd"):
+        assert method in result.output
+        assert (tmp_path / "all" / method / "timeseries.csv").is_file()
+
+
+def test_simulate_divergence_exits_3_and_keeps_the_data(tmp_path):
+    out = tmp_path / "mtn"
+    result = run(
+        "simulate", SIM_LONG, "-m", "mtn", "--set", "simulation.max_velocity_norm=3", "-o", out
+    )
+    assert result.exit_code == 3
+    assert "diverged" in result.output and "max_velocity_norm" in result.output
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["status"] == "diverged" and 0 < summary["stopped_at_s"] < 1.83
+    assert (out / "timeseries.csv").is_file()
+
+
+@pytest.mark.parametrize(
+    "args,text",
+    [
+        (["--compare", "--method", "mtn"], "--compare runs every method"),
+        (["--set", "timing.t_f=0.5"], "too short"),
+        (["--set", "simulation.mbp.T=0.1", "--set", "simulation.mbp.preview_steps=3"], "not both"),
+        (["--set", "simulation.mtnd.D=[1, 2]"], "expected a number or 3 numbers"),
+        (["--method", "mpc"], "simulation.method"),
+    ],
+)
+def test_simulate_bad_input_exits_2(tmp_path, args, text):
+    result = run("simulate", SIM_LONG, *args, "--out", tmp_path / "x")
+    assert result.exit_code == 2, result.output
+    assert text in " ".join(result.output.split())
+    assert "Traceback" not in result.output
+    assert not (tmp_path / "x").exists()

@@ -28,7 +28,7 @@ from redopt.timing.law import Reference
 #: Torque controllers by the name a task file uses.
 CONTROLLERS: dict[str, type[TorqueController]] = {}
 
-_COMPILED: dict[tuple[str, str], ca.Function] = {}
+_COMPILED: dict[tuple[str, str, str], ca.Function] = {}
 
 
 class TaskRankLoss(RankLoss):
@@ -157,7 +157,7 @@ class TorqueController(ABC):
     def __init__(self, model: Robot, params: ControlParams) -> None:
         self.model, self.params = model, params
         self._function = self._compiled()
-        fixed = np.concatenate(
+        self._fixed = fixed = np.concatenate(
             [np.asarray(params.kp, float), np.asarray(params.kd, float), self.extra_parameters()]
         )
         n, m = model.n, model.m
@@ -194,6 +194,34 @@ class TorqueController(ABC):
         velocity = at_k.J @ s.qd
         return s.xdd_d + s.kd * (s.xd_d - velocity) + s.kp * (s.x_d - at_k.x)
 
+    def _symbols(self) -> tuple[ca.SX, Symbols, SymbolicTerms]:
+        """The packed input symbol, its named parts, and the model's terms."""
+        sym = symbolic_robot(self.model)
+        n, m = sym.n, sym.m
+        per_joint, constant = self.extra_size
+        sizes = [n, n, m, m, m, m, m, m, per_joint * n + constant]
+        packed = ca.SX.sym("inputs", sum(sizes))
+        parts = ca.vertsplit(packed, np.cumsum([0, *sizes]).tolist())
+        return packed, Symbols(*parts), SymbolicTerms(sym)
+
+    def lq_problem(
+        self, q: np.ndarray, qd: np.ndarray, references: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The numbers Q, r, A, b of (3.1) at a state (for checks and studies).
+
+        Args:
+            q: Joint positions [rad].
+            qd: Joint velocities [rad/s].
+            references: One row of :meth:`pack_references`.
+        """
+        key = (model_fingerprint(self.model), self.name, "problem")
+        if key not in _COMPILED:
+            packed, s, terms = self._symbols()
+            _COMPILED[key] = ca.Function("lq_problem", [packed], list(self.problem(s, terms)))
+        values = _COMPILED[key](np.concatenate([q, qd, references, self._fixed]))
+        Q, r, A, b = (np.asarray(v) for v in values)
+        return Q, r.ravel(), A, b.ravel()
+
     def _compiled(self) -> ca.Function:
         """The command as one function of one packed input vector, built once.
 
@@ -202,15 +230,11 @@ class TorqueController(ABC):
         vectors, and common-subexpression elimination, cut a call to a few
         tens of microseconds: most of a call's cost is argument conversion.
         """
-        key = (model_fingerprint(self.model), self.name)
+        key = (model_fingerprint(self.model), self.name, "command")
         if key not in _COMPILED:
             sym = symbolic_robot(self.model)
-            n, m = sym.n, sym.m
-            per_joint, constant = self.extra_size
-            sizes = [n, n, m, m, m, m, m, m, per_joint * n + constant]
-            packed = ca.SX.sym("inputs", sum(sizes))
-            s = Symbols(*ca.vertsplit(packed, np.cumsum([0, *sizes]).tolist()))
-            terms = SymbolicTerms(sym)
+            n = sym.n
+            packed, s, terms = self._symbols()
             Q, r, A, b = self.problem(s, terms)
             qdd = solve_lq(Q, r, A, b)[:n]
             at_k = terms(s.q, s.qd)
