@@ -1,0 +1,9 @@
+# Fig. 3.4: MBP on the 3R long path with the preview window T = 1 Ts.
+#   redopt simulate tasks/thesis/ch3_3r_preview/T1.yaml
+extends: ../ch3_3r_long.yaml
+name: ch3_3r_preview_T1
+description: Fig. 3.4, 3R long path, MBP with T = 1 Ts
+simulation:
+  method: mbp
+  mbp: {preview_steps: 1}
+output: results/ch3_3r_preview/T1

@@ -1,0 +1,36 @@
+# Chapter 3, §3.5, UR10 (joint 6 frozen, n = 5, m = 3) along a half circle of
+# radius R = 0.6 m (arc 1.885 m) with a trapezoidal speed profile,
+# v_max = a_max = 0.2 (t_f = 10.425 s, the thesis's 10.4 s), Ts = 10 ms,
+# omega_k = omega_k+1 = 1, T = 50 Ts for MBP and MBPD, D_k = 10 I for MTND,
+# D_k = D_k+1 = I for MBPD (Table 3.1, Figs. 3.5-3.9).
+# Not in the thesis, chosen here: the half circle lies in the horizontal plane
+# z = 0.4 m, centred at (0, 0.4, 0.4) m, from (0.6, 0.4, 0.4) m through
+# (0, 1.0, 0.4) m; q0 puts the end effector on its start with the smallest
+# gravity torque norm ||g(q)|| on that start's self-motion manifold (SLSQP
+# from the Chapter 2 circle's seed), so that the arm does not start by
+# falling in the null space; the task gains are the LWR's, Kp = 300 I and
+# Kd = 50 I (the thesis gives none for the UR10).
+#
+#   redopt simulate tasks/thesis/ch3_ur10_halfcircle.yaml --compare
+name: ch3_ur10_halfcircle
+description: Chapter 3, UR10 half circle R = 0.6 m in 10.4 s (Table 3.1)
+robot: ur10
+q0: [0.313039, 0.672674, -2.062125, -1.50582, -1.218095]
+path:
+  type: arc
+  centre: [0, 0.4, 0.4]
+  radius: 0.6
+  axes: [[1, 0, 0], [0, 1, 0]]
+  start_angle: 0
+  sweep: pi
+timing: {v_max: 0.2, a_max: 0.2}
+simulation:
+  method: mbp
+  ts: 0.01
+  integrator: kinematic
+  kp: 300
+  kd: 50
+  mtnd: {D: 10}
+  mbp: {preview_steps: 50}
+  mbpd: {preview_steps: 50, D: 1, D_next: 1}
+output: results/ch3_ur10_halfcircle
