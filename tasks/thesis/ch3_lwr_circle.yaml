@@ -5,15 +5,14 @@
 # (Table 3.3, Figs. 3.14-3.16).
 # Not in the thesis, chosen here: the circle in the xz plane centred at the
 # Chapter 2 LWR ellipse's centre, (0.002257, 0.597941, 0.201614) m, starting
-# at centre + (0.2, 0, 0) m, and q0 on that start with the smallest gravity
-# torque norm ||g(q)|| on its self-motion manifold (SLSQP from the Chapter 2
-# configuration).
+# at centre + (0.2, 0, 0) m, and q0 on that start: the Chapter 2 ellipse's
+# start configuration (the same point).
 #
 #   redopt simulate tasks/thesis/ch3_lwr_circle.yaml --compare
 name: ch3_lwr_circle
 description: Chapter 3, LWR IV circle R = 0.2 m in 7.28 s (Table 3.3)
 robot: lwr4
-q0: [0.803572, -0.569225, 0.637256, 1.444138, 0.252038, 0.251884]
+q0: [1.15, -0.54, 0.1, 1.470001, -0.3, 0.76]
 path:
   type: circle
   centre: [0.002257, 0.597941, 0.201614]

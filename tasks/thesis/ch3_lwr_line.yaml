@@ -3,15 +3,14 @@
 # Ts = 10 ms, Kp = 300 I, Kd = 50 I, omega_k = omega_k+1 = 1, T = Ts,
 # D_k = 5 I (MTND, MBPD), D_k+1 = I (MBPD) (Table 3.2, Figs. 3.10-3.13).
 # Not in the thesis, chosen here: the line of the Chapter 2 LWR task, from
-# (-0.4, 0.25, 0.3) m along (0.8, 0, 0.6), and q0 on its start with the smallest gravity
-# torque norm ||g(q)|| on the start's self-motion manifold (SLSQP from the
-# Chapter 2 configuration).
+# (-0.4, 0.25, 0.3) m along (0.8, 0, 0.6), and q0 on its start, reached by
+# minimum-norm Gauss-Newton from that task's configuration.
 #
 #   redopt simulate tasks/thesis/ch3_lwr_line.yaml --compare
 name: ch3_lwr_line
 description: Chapter 3, LWR IV line of 0.5 m in 3.5 s (Table 3.2)
 robot: lwr4
-q0: [-1.805422, 0.130621, -1.812191, 1.759838, -0.054981, 0.064332]
+q0: [-1.121263, 1.800978, -0.549387, 1.707377, 2.42994, 0.289575]
 path:
   type: line
   start: [-0.4, 0.25, 0.3]
