@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from redopt.config import load_task
+from redopt.config import load_simulation, load_task, task_kind
 from redopt.planner import plan
 from tests.conftest import ROOT
 
@@ -12,6 +12,11 @@ TASKS = sorted((ROOT / "tasks").rglob("*.yaml"))
 
 @pytest.mark.parametrize("path", TASKS, ids=[str(p.relative_to(ROOT / "tasks")) for p in TASKS])
 def test_shipped_task_loads(path):
+    if task_kind(path) == "simulate":
+        task, simulation = load_simulation(path)
+        assert simulation.robot.n > simulation.robot.m
+        assert simulation.law.duration > 0 and simulation.settings.ts < simulation.law.duration
+        return
     task, problem = load_task(path)
     assert problem.robot.n > problem.robot.m
     if problem.method == "collocation":
