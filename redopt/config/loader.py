@@ -391,6 +391,24 @@ def read_task_data(path: Path, chain: tuple[Path, ...] = ()) -> dict[str, Any]:
     return _deep_merge(base, data)
 
 
+def _task_data(
+    path: Path, overrides: list[str] | None, section: str, method: str | None
+) -> tuple[dict[str, Any], set[str]]:
+    """A task file's data and its overridden keys.
+
+    ``extends`` is resolved, the overrides applied, and ``--method`` set as
+    ``<section>.method``.
+    """
+    data, overridden = apply_overrides(read_task_data(path), list(overrides or []))
+    if method is not None:
+        data.setdefault(section, {})
+        if not isinstance(data[section], dict):
+            raise InputError(f"{path}: field '{section}' must be a section with fields.")
+        data[section]["method"] = method
+        overridden.add(f"{section}.method")
+    return data, overridden
+
+
 def check_start(
     path: Path,
     field: str,
@@ -440,13 +458,7 @@ def load_task(
         InputError: Anything in the task, its robot or the overrides is not acceptable.
     """
     path = Path(path)
-    data, overridden = apply_overrides(read_task_data(path), list(overrides or []))
-    if method is not None:
-        data.setdefault("planner", {})
-        if not isinstance(data["planner"], dict):
-            raise InputError(f"{path}: field 'planner' must be a section with fields.")
-        data["planner"]["method"] = method
-        overridden.add("planner.method")
+    data, overridden = _task_data(path, overrides, "planner", method)
     task = validate(TaskFile, data, path, overridden)
     robot = load_robot(resolve_robot_reference(task.robot, path))
     if task.planner.method == "collocation":
@@ -507,12 +519,7 @@ def load_simulation(
         InputError: Anything in the task, its robot or the overrides is not acceptable.
     """
     path = Path(path)
-    data, overridden = apply_overrides(read_task_data(path), list(overrides or []))
-    if method is not None:
-        if not isinstance(data.get("simulation"), dict):
-            raise InputError(f"{path}: field 'simulation' must be a section with fields.")
-        data["simulation"]["method"] = method
-        overridden.add("simulation.method")
+    data, overridden = _task_data(path, overrides, "simulation", method)
     task = validate(SimulationTaskFile, data, path, overridden)
     robot = load_robot(resolve_robot_reference(task.robot, path))
     cartesian_path = build_path(task.path, path)
