@@ -322,6 +322,258 @@ def simulate(
 
 
 @app.command()
+def tune(
+    task: Annotated[Path, typer.Argument(help="Task file (plan or simulation).")],
+    grid: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--grid",
+            "-g",
+            help="KEY=SPEC: a task field and its values: a,b,c | start:stop:step | "
+            "log:start:stop:count. Several --grid make one stage (their product).",
+        ),
+    ] = None,
+    stage: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--stage",
+            help='One stage as "KEY=SPEC KEY=SPEC"; stages run in order, each fixing '
+            "the best values of the ones before.",
+        ),
+    ] = None,
+    method: Annotated[
+        str | None, typer.Option("--method", "-m", help="Method or controller.")
+    ] = None,
+    objective: Annotated[
+        str | None,
+        typer.Option(
+            "--objective",
+            help="Numeric summary field to minimize [default: duration_s for plans, "
+            "mean_torque_norm for simulations].",
+        ),
+    ] = None,
+    jobs: Annotated[
+        int | None,
+        typer.Option("--jobs", "-j", min=1, help="Parallel evaluations [default: cores]."),
+    ] = None,
+    set_: Annotated[
+        list[str] | None, typer.Option("--set", "-s", help="Override a task field: KEY=VALUE.")
+    ] = None,
+    out: Annotated[
+        Path | None, typer.Option("--out", "-o", help="Folder [default: <task output>/tune].")
+    ] = None,
+    backend: Annotated[
+        str, typer.Option("--backend", help="local (processes) or dask (an existing cluster).")
+    ] = "local",
+    scheduler: Annotated[
+        str | None,
+        typer.Option("--scheduler", help="Dask scheduler address (with --backend dask)."),
+    ] = None,
+) -> None:
+    """Grid search over task fields (§2.4): parallel, resumable, staged."""
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    from redopt.config.loader import read_task_data
+    from redopt.tuning import Backend, default_jobs, parse_grid_option, stages_from_task
+    from redopt.tuning import tune as run_tune
+
+    try:
+        stages = []
+        if grid:
+            stages.append([parse_grid_option(text) for text in grid])
+        for text in stage or []:
+            stages.append([parse_grid_option(item) for item in text.split()])
+        task_method, task_objective = None, None
+        if not stages:
+            stages, task_method, task_objective = stages_from_task(task)
+        data = read_task_data(task)
+        name = data.get("name", task.stem)
+        folder = out if out is not None else Path(data.get("output") or f"results/{name}") / "tune"
+        settings = Backend(backend, jobs or default_jobs(), scheduler)
+        with Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.fields[rate]}"),
+            TimeElapsedColumn(),
+            TextColumn("ETA"),
+            TimeRemainingColumn(),
+            TextColumn("best {task.fields[best]}"),
+            console=error_console,
+        ) as bar:
+            jobs_bar = {}
+            started = {}
+
+            def show(state) -> None:
+                import time
+
+                if state.stage not in jobs_bar:
+                    jobs_bar[state.stage] = bar.add_task(
+                        f"stage {state.stage}/{state.stages}", total=state.total, rate="", best="-"
+                    )
+                    started[state.stage] = (time.perf_counter(), state.done)
+                clock, first = started[state.stage]
+                elapsed = time.perf_counter() - clock
+                rate = (state.done - first) / elapsed if elapsed > 0 else 0.0
+                best = "-" if state.best is None else f"{state.best:.6g}"
+                bar.update(
+                    jobs_bar[state.stage], completed=state.done, rate=f"{rate:.1f}/s", best=best
+                )
+
+            result = run_tune(
+                task,
+                stages,
+                folder,
+                settings,
+                method or task_method,
+                objective or task_objective,
+                set_ or [],
+                show,
+            )
+    except KeyboardInterrupt:
+        error_console.print(
+            f"interrupted: the finished evaluations are in {escape(str(folder))}/grid.csv; "
+            "run the same command again to resume."
+        )
+        raise typer.Exit(130) from None
+    except Exception as exc:  # noqa: BLE001
+        _fail(exc)
+        return
+    table = Table(title=f"{name}: best {result.objective}")
+    table.add_column("stage", justify="right")
+    table.add_column("values")
+    table.add_column(escape(result.objective), justify="right")
+    for number, row in enumerate(result.stage_best, start=1):
+        values = (
+            "-"
+            if row is None
+            else ", ".join(
+                f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
+                for k, v in row["values"].items()
+            )
+        )
+        table.add_row(str(number), escape(values), "-" if row is None else f"{row['value']:.6g}")
+    console.print(table)
+    console.print(
+        f"{result.evaluated} evaluated, {result.skipped} already in grid.csv; "
+        f"results in {escape(str(result.folder))}"
+    )
+    if result.best is None:
+        _fail(PlanFailure("No evaluation of the grid was feasible; see grid.csv for each status."))
+
+
+@app.command()
+def batch(
+    paths: Annotated[
+        list[Path], typer.Argument(help="Task files or folders (searched recursively).")
+    ],
+    expect: Annotated[
+        Path | None,
+        typer.Option(
+            "--expect", help="JSON of expected figures per task name; exit 1 on a regression."
+        ),
+    ] = None,
+    out: Annotated[
+        Path, typer.Option("--out", "-o", help="Folder for batch.csv and batch.json.")
+    ] = Path("results/batch"),
+    jobs: Annotated[
+        int | None, typer.Option("--jobs", "-j", min=1, help="Parallel tasks [default: cores].")
+    ] = None,
+    write_expected: Annotated[
+        Path | None,
+        typer.Option(
+            "--write-expected", help="Write the figures measured as an expectations file."
+        ),
+    ] = None,
+) -> None:
+    """Run every task found (plan or simulate, by its kind) and check regressions."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from redopt.tuning import Backend, default_jobs
+    from redopt.tuning.batch import (
+        expectations_from,
+        find_tasks,
+        read_expected,
+        run_batch,
+        write_batch,
+    )
+
+    try:
+        tasks = find_tasks(paths)
+        if not tasks:
+            raise InputError(f"no task files in {', '.join(str(p) for p in paths)}.")
+        expected = read_expected(expect) if expect is not None else None
+        with Progress(
+            TextColumn("batch"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TimeElapsedColumn(),
+            TextColumn("{task.fields[last]}"),
+            console=error_console,
+        ) as bar:
+            job = bar.add_task("batch", total=len(tasks), last="")
+            rows = run_batch(
+                tasks,
+                Backend("local", jobs or default_jobs()),
+                expected,
+                lambda row: bar.update(job, advance=1, last=f"{row.name}: {row.status}"),
+            )
+        write_batch(out, rows)
+        if write_expected is not None:
+            import json
+
+            from redopt.output import atomic_file
+
+            atomic_file(write_expected, json.dumps(expectations_from(rows), indent=2) + "\n")
+    except Exception as exc:  # noqa: BLE001
+        _fail(exc)
+        return
+    table = Table(title=f"batch: {len(rows)} tasks")
+    for column in ("task", "status", "figure", "wall [s]", "check"):
+        table.add_column(column, justify="right" if column in ("figure", "wall [s]") else "left")
+    for row in rows:
+        key = "duration_s" if row.kind == "plan" else "mean_torque_norm"
+        value = row.figures.get(key)
+        if expected is None:
+            check = ""
+        elif row.name not in expected:
+            check = "no expectation"
+        else:
+            check = (
+                "REGRESSION: " + "; ".join(row.regressions) if row.regressions else "as expected"
+            )
+        table.add_row(
+            escape(row.name),
+            row.status,
+            "-" if value is None else f"{key}={value:.6g}",
+            f"{row.wall_s:.2f}",
+            escape(check),
+        )
+    console.print(table)
+    console.print(f"results in {escape(str(out))}")
+    if expected is not None:
+        failed = [row for row in rows if row.regressions]
+        if failed:
+            error_console.print(
+                "[bold red]regression:[/] "
+                + escape("; ".join(f"{r.name}: {', '.join(r.regressions)}" for r in failed)),
+                highlight=False,
+                soft_wrap=True,
+            )
+            raise typer.Exit(1)
+    elif any(row.status != "ok" for row in rows):
+        bad = ", ".join(f"{r.name} ({r.status})" for r in rows if r.status != "ok")
+        _fail(PlanFailure(f"not every task succeeded: {bad}."))
+
+
+@app.command()
 def validate(
     file: Annotated[Path, typer.Argument(help="Task or robot file (YAML).")],
 ) -> None:

@@ -42,6 +42,20 @@ def atomic_folder(target: Path) -> Iterator[Path]:
         shutil.rmtree(old, ignore_errors=True)
 
 
+def atomic_file(target: Path, text: str) -> None:
+    """Write ``text`` to ``target`` through a temporary sibling and a rename."""
+    target = Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    handle, staging = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
+    try:
+        with os.fdopen(handle, "w") as stream:
+            stream.write(text)
+        os.replace(staging, target)
+    except BaseException:
+        Path(staging).unlink(missing_ok=True)
+        raise
+
+
 def _write_csv(path: Path, header: list[str], columns: list[np.ndarray]) -> None:
     table = np.column_stack([np.asarray(c, float).reshape(len(columns[0]), -1) for c in columns])
     np.savetxt(path, table, delimiter=",", header=",".join(header), comments="", fmt="%.10g")

@@ -381,17 +381,26 @@ def read_task_data(path: Path, chain: tuple[Path, ...] = ()) -> dict[str, Any]:
             f"{path}: field 'extends' = {reference!r}: no such task file (looked for "
             f"{base_path.resolve()})."
         )
-    base = read_task_data(base_path, (*chain, path))
-    robot = base.get("robot")
-    if isinstance(robot, str) and (base_path.parent / robot).is_file():
-        base["robot"] = str((base_path.parent / robot).resolve())
-    base_route = base.get("path")
-    if isinstance(base_route, dict) and isinstance(base_route.get("csv"), str):
-        base_route["csv"] = str((base_path.parent / base_route["csv"]).resolve())
+    base = absolute_references(read_task_data(base_path, (*chain, path)), base_path.parent)
     return _deep_merge(base, data)
 
 
-def _task_data(
+def absolute_references(data: dict[str, Any], folder: Path) -> dict[str, Any]:
+    """``data`` with its relative file references (``robot``, ``path.csv``) made absolute.
+
+    References are relative to ``folder``, the task file's; a robot given by a
+    shipped name stays a name.
+    """
+    robot = data.get("robot")
+    if isinstance(robot, str) and (folder / robot).is_file():
+        data["robot"] = str((folder / robot).resolve())
+    route = data.get("path")
+    if isinstance(route, dict) and isinstance(route.get("csv"), str):
+        route["csv"] = str((folder / route["csv"]).resolve())
+    return data
+
+
+def task_data(
     path: Path, overrides: list[str] | None, section: str, method: str | None
 ) -> tuple[dict[str, Any], set[str]]:
     """A task file's data and its overridden keys.
@@ -458,7 +467,7 @@ def load_task(
         InputError: Anything in the task, its robot or the overrides is not acceptable.
     """
     path = Path(path)
-    data, overridden = _task_data(path, overrides, "planner", method)
+    data, overridden = task_data(path, overrides, "planner", method)
     task = validate(TaskFile, data, path, overridden)
     robot = load_robot(resolve_robot_reference(task.robot, path))
     if task.planner.method == "collocation":
@@ -519,7 +528,7 @@ def load_simulation(
         InputError: Anything in the task, its robot or the overrides is not acceptable.
     """
     path = Path(path)
-    data, overridden = _task_data(path, overrides, "simulation", method)
+    data, overridden = task_data(path, overrides, "simulation", method)
     task = validate(SimulationTaskFile, data, path, overridden)
     robot = load_robot(resolve_robot_reference(task.robot, path))
     cartesian_path = build_path(task.path, path)
@@ -596,5 +605,9 @@ def load_simulation(
 
 def task_kind(path: Path | str) -> str:
     """'simulate' for a file with a ``simulation`` section, else 'plan'."""
-    data = read_task_data(Path(path))
+    return kind_of(read_task_data(Path(path)))
+
+
+def kind_of(data: dict[str, Any]) -> str:
+    """'simulate' for task data with a ``simulation`` section, else 'plan'."""
     return "simulate" if "simulation" in data else "plan"

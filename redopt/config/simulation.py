@@ -30,7 +30,7 @@ from typing import Annotated, Literal
 from pydantic import Field, PositiveInt, model_validator
 
 from redopt.config.common import Number, StrictModel
-from redopt.config.task import PathSpec, Vector
+from redopt.config.task import PathSpec, TuneSpec, Vector
 
 Diagonal = Number | Vector
 #: A positive number, possibly written as an expression ("sqrt(2)").
@@ -131,6 +131,7 @@ class SimulationTaskFile(StrictModel):
     start_tolerance_m: Positive = 1e-3
     timing: TimingSpec
     simulation: SimulationSpec
+    tune: TuneSpec | None = None
     output: str | None = None
 
     def output_folder(self) -> Path:

@@ -321,6 +321,22 @@ class CollocationSpec(StrictModel):
     """Bound torque and velocity also at interval middles (trapezoid's interpolation)."""
 
 
+GridValues = list[Number | str] | str
+
+
+class TuneSpec(StrictModel):
+    """Defaults of `redopt tune` for this task: method, objective, and stages.
+
+    Each stage maps dotted task fields to a grid SPEC (a list, or a string
+    ``a,b,c``, ``start:stop:step`` or ``log:start:stop:count``); stages run in
+    order, each fixing the best values of the ones before (§2.4).
+    """
+
+    method: str | None = None
+    objective: str | None = None
+    stages: list[dict[str, GridValues]] = Field(default_factory=list)
+
+
 class TaskFile(StrictModel):
     """A planning task file."""
 
@@ -336,6 +352,7 @@ class TaskFile(StrictModel):
     topp: ToppSpec = ToppSpec()
     limits: LimitsSpec = LimitsSpec()
     check: CheckSpec = CheckSpec()
+    tune: TuneSpec | None = None
     output: str | None = None
 
     @model_validator(mode="after")

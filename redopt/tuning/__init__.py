@@ -1,0 +1,17 @@
+"""Parameter grids (`redopt tune`) and batch runs (`redopt batch`)."""
+
+from redopt.tuning.executor import BACKENDS, Backend, default_jobs
+from redopt.tuning.spec import parse_grid_option, parse_values
+from redopt.tuning.tune import Progress, TuneResult, stages_from_task, tune
+
+__all__ = [
+    "BACKENDS",
+    "Backend",
+    "Progress",
+    "TuneResult",
+    "default_jobs",
+    "parse_grid_option",
+    "parse_values",
+    "stages_from_task",
+    "tune",
+]

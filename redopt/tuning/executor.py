@@ -1,0 +1,138 @@
+"""Where evaluations run: local worker processes, or an existing Dask cluster.
+
+Both are ``concurrent.futures`` executors (Dask's ``Client.get_executor()``
+implements the interface), so the grid and the batch share one code path.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import sys
+from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures import FIRST_COMPLETED, Executor, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Any
+
+from redopt.errors import InputError
+
+#: Backends by the name --backend takes.
+BACKENDS = ("local", "dask")
+#: Times an evaluation may be in flight when a worker process dies before it
+#: is recorded as the one that crashed.
+CRASH_SUSPICIONS = 2
+
+
+def default_jobs() -> int:
+    """The number of cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+@dataclass(frozen=True)
+class Backend:
+    """How to run evaluations.
+
+    Attributes:
+        name: One of BACKENDS.
+        jobs: Worker processes (local) or evaluations in flight (dask).
+        scheduler: Address of the Dask scheduler (dask only).
+    """
+
+    name: str = "local"
+    jobs: int = 1
+    scheduler: str | None = None
+
+    @contextmanager
+    def executor(self) -> Iterator[Executor]:
+        """A fresh executor, shut down when the block ends."""
+        if self.name == "local":
+            # fork keeps the parent's imports: workers start in milliseconds.
+            method = "fork" if sys.platform.startswith("linux") else None
+            context = multiprocessing.get_context(method)
+            pool = ProcessPoolExecutor(max_workers=self.jobs, mp_context=context)
+            try:
+                yield pool
+            finally:
+                pool.shutdown(wait=False, cancel_futures=True)
+            return
+        if self.name != "dask":
+            raise InputError(f"--backend {self.name!r}: expected one of {', '.join(BACKENDS)}.")
+        try:
+            from distributed import Client
+        except ImportError:
+            raise InputError(
+                "--backend dask needs Dask distributed: pip install 'redopt[distributed]'."
+            ) from None
+        if not self.scheduler:
+            raise InputError("--backend dask needs --scheduler ADDRESS (e.g. tcp://10.0.0.5:8786).")
+        try:
+            client = Client(self.scheduler, timeout=10)
+        except OSError as exc:
+            raise InputError(
+                f"--scheduler {self.scheduler!r}: cannot reach the Dask scheduler ({exc})."
+            ) from None
+        try:
+            yield client.get_executor()
+        finally:
+            client.close()
+
+
+def run_all(
+    backend: Backend,
+    function: Callable[..., Any],
+    work: Iterable[tuple[Any, tuple]],
+    on_result: Callable[[Any, Any], None],
+    on_crash: Callable[[Any, str], None],
+) -> None:
+    """Run ``function(*arguments)`` for every ``(key, arguments)``; report each result.
+
+    At most ``backend.jobs`` evaluations are in flight. If a local worker
+    process dies, the pool is rebuilt and the evaluations that were in
+    flight run again; one that was in flight at CRASH_SUSPICIONS deaths is
+    reported through ``on_crash`` instead of being run again.
+    KeyboardInterrupt propagates after the executor is shut down; results
+    already reported stay reported.
+    """
+    queue = list(work)
+    queue.reverse()
+    suspicion: dict[Any, int] = {}
+    while queue:
+        with backend.executor() as executor:
+            running: dict[Future, tuple[Any, tuple]] = {}
+            broken = False
+            while (queue or running) and not broken:
+                while queue and len(running) < max(1, backend.jobs):
+                    key, arguments = queue.pop()
+                    try:
+                        running[executor.submit(function, *arguments)] = (key, arguments)
+                    except BrokenProcessPool:
+                        queue.append((key, arguments))
+                        broken = True
+                        break
+                if broken or not running:
+                    break
+                done, _ = wait(running, return_when=FIRST_COMPLETED)
+                for future in done:
+                    key, arguments = running.pop(future)
+                    try:
+                        result = future.result()
+                    except BrokenProcessPool:
+                        running[future] = (key, arguments)
+                        broken = True
+                        continue
+                    except Exception as exc:  # noqa: BLE001 - e.g. a Dask worker that died
+                        on_crash(key, f"{type(exc).__name__}: {exc}")
+                        continue
+                    on_result(key, result)
+            if broken:
+                for key, arguments in running.values():
+                    suspicion[key] = suspicion.get(key, 0) + 1
+                    if suspicion[key] >= CRASH_SUSPICIONS:
+                        on_crash(key, "the worker process died (crashed) while evaluating it")
+                    else:
+                        queue.append((key, arguments))

@@ -1,0 +1,94 @@
+"""grid.csv: one row per finished evaluation, appended at once, read back to resume."""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+from pathlib import Path
+from typing import Any
+
+from redopt.errors import InputError
+
+#: Columns after the parameter columns.
+TAIL = ("status", "wall_s", "task_hash", "message")
+
+
+class GridStore:
+    """The rows of a grid in ``folder/grid.csv``.
+
+    Every row is written whole, flushed and synced before the next one, so a
+    killed run loses at most the row being written; a torn last line is
+    dropped when the file is opened again.
+
+    Args:
+        folder: The tuning folder.
+        keys: The parameter columns (dotted task fields).
+        objective: The objective's name (its column).
+    """
+
+    def __init__(self, folder: Path, keys: list[str], objective: str) -> None:
+        self.path = Path(folder) / "grid.csv"
+        self.header = ["stage", *keys, objective, *TAIL]
+        self.keys, self.objective = keys, objective
+        self.rows: list[dict[str, str]] = []
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        if self.path.exists():
+            self._load()
+        else:
+            self._write_text(",".join(self.header) + "\n")
+        self._handle = self.path.open("a", newline="")
+        self._writer = csv.writer(self._handle)
+
+    def _write_text(self, text: str) -> None:
+        with self.path.open("w", newline="") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+
+    def _load(self) -> None:
+        raw = self.path.read_bytes()
+        if raw and not raw.endswith(b"\n"):
+            # A run killed while writing a row: keep the complete lines only.
+            raw = raw[: raw.rfind(b"\n") + 1]
+            with self.path.open("r+b") as handle:
+                handle.truncate(len(raw))
+        lines = list(csv.reader(io.StringIO(raw.decode())))
+        if not lines:
+            self._write_text(",".join(self.header) + "\n")
+            return
+        if lines[0] != self.header:
+            raise InputError(
+                f"{self.path}: written for another grid or objective (columns "
+                f"{', '.join(lines[0])}; this run has {', '.join(self.header)}). Give "
+                "another --out, or remove the file to start again."
+            )
+        self.rows = [
+            dict(zip(self.header, line, strict=True))
+            for line in lines[1:]
+            if len(line) == len(self.header)
+        ]
+
+    def finished(self) -> set[str]:
+        """Task hashes of the rows already there."""
+        return {row["task_hash"] for row in self.rows}
+
+    def append(self, row: dict[str, Any]) -> None:
+        """Write one row now (flushed and synced)."""
+        text_row = {key: _text(row.get(key)) for key in self.header}
+        self._writer.writerow([text_row[key] for key in self.header])
+        self._handle.flush()
+        os.fsync(self._handle.fileno())
+        self.rows.append(text_row)
+
+    def close(self) -> None:
+        """Close the file."""
+        self._handle.close()
+
+
+def _text(value: Any) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, float):
+        return repr(value)
+    return str(value).replace("\n", " ")

@@ -1,0 +1,11 @@
+# The Table 2.1 task, tuned for WPV: its one parameter gamma.
+#   redopt tune tasks/thesis/ch2_3r_line_tune_wpv.yaml
+extends: ch2_3r_line.yaml
+name: ch2_3r_line_tune_wpv
+planner: {method: wpv}
+tune:
+  method: wpv
+  objective: duration_s
+  stages:
+    - {planner.gamma: "0:2:0.05"}
+output: results/ch2_3r_line_tune_wpv

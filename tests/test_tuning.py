@@ -1,0 +1,254 @@
+"""Parameter grids and batch runs: SPECs, resume, kills, best.yaml, Dask, regressions."""
+
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from redopt.cli import app
+from redopt.config import load_task
+from redopt.errors import InputError
+from redopt.planner import plan
+from redopt.tuning import Backend, parse_grid_option, parse_values, tune
+from redopt.tuning.executor import run_all
+from tests.conftest import ROOT, TASK_3R_LINE
+
+runner = CliRunner()
+PGV_GRID = [[("planner.delta", [0.0, 0.001, 0.002, 0.005])]]
+
+
+def read_rows(folder):
+    with (folder / "grid.csv").open() as handle:
+        return list(csv.DictReader(handle))
+
+
+@pytest.mark.parametrize(
+    "spec,values",
+    [
+        ("0.5,1,5", [0.5, 1.0, 5.0]),
+        ("0:1:0.25", [0.0, 0.25, 0.5, 0.75, 1.0]),
+        ("0:1:0.3", [0.0, 0.3, 0.6, 0.9]),  # 1 is not on the grid
+        ("0:0.3:0.1", [0.0, 0.1, 0.2, 0.3]),  # stop included despite rounding
+        ("1:0:-0.5", [1.0, 0.5, 0.0]),
+        ("log:10:1000:3", [10.0, 100.0, 1000.0]),
+        ("pi/4,pi/2", [np.pi / 4, np.pi / 2]),
+        ("pgv,wpv", ["pgv", "wpv"]),
+        ([0, 2, 5], [0, 2, 5]),
+    ],
+)
+def test_grid_specs(spec, values):
+    np.testing.assert_allclose(
+        [v for v in parse_values(spec) if not isinstance(v, str)],
+        [v for v in values if not isinstance(v, str)],
+        rtol=1e-12,
+    )
+    assert [v for v in parse_values(spec) if isinstance(v, str)] == [
+        v for v in values if isinstance(v, str)
+    ]
+
+
+@pytest.mark.parametrize(
+    "text,message",
+    [
+        ("planner.gamma", "expected KEY=SPEC"),
+        ("planner.gamma=", "expected KEY=SPEC"),
+        ("planner.gamma=0:1", "expected start:stop:step"),
+        ("planner.gamma=0:1:0", "step must be non-zero"),
+        ("planner.gamma=0:1:-0.1", "step must be non-zero"),
+        ("planner.gamma=log:0:10:3", "needs start and stop > 0"),
+        ("planner.gamma=log:1:10:x", "is not an integer"),
+        ("planner.gamma=log:1:10", "expected log:start:stop:count"),
+        ("planner.gamma=1,,2", "empty item"),
+        ("planner.gamma=0:1e9:1e-3", "more than"),
+    ],
+)
+def test_bad_grid_specs_are_input_errors(text, message):
+    with pytest.raises(InputError, match=message):
+        parse_grid_option(text)
+
+
+def test_resume_skips_every_finished_evaluation(tmp_path):
+    folder = tmp_path / "tune"
+    first = tune(TASK_3R_LINE, PGV_GRID, folder, Backend("local", 2), "pgv")
+    assert (first.evaluated, first.skipped) == (4, 0)
+    again = tune(TASK_3R_LINE, PGV_GRID, folder, Backend("local", 2), "pgv")
+    assert (again.evaluated, again.skipped) == (0, 4)
+    wider = [[("planner.delta", [0.0, 0.001, 0.002, 0.005, 0.01])]]
+    more = tune(TASK_3R_LINE, wider, folder, Backend("local", 1), "pgv")
+    assert (more.evaluated, more.skipped) == (1, 4)
+    assert len(read_rows(folder)) == 5
+    assert again.best == first.best
+    # Of the first four, Table 2.1's delta = 0.005 is best (0.5538 s); 0.01 beats it.
+    assert first.best["values"] == {"planner.delta": 0.005}
+    assert first.best["value"] == pytest.approx(0.5538, abs=1e-4)
+    assert more.best["values"] == {"planner.delta": 0.01}
+    assert more.best["value"] < first.best["value"]
+
+
+def test_best_yaml_reproduces_the_best_row_exactly(tmp_path):
+    folder = tmp_path / "tune"
+    stages = [
+        [("planner.gamma", [1.1, 1.3]), ("planner.D", [0.0, 0.5])],
+        [("planner.delta2", [0.1, 0.5])],
+    ]
+    result = tune(TASK_3R_LINE, stages, folder, Backend("local", 2), "acc")
+    # Stage 2's delta2 = 0.1 is the task's own value: that evaluation is stage 1's best,
+    # found by its task hash and not run again.
+    assert (result.evaluated, result.skipped) == (5, 1)
+    best = json.loads((folder / "best.json").read_text())["best"]
+    assert best["values"]["planner.gamma"] == 1.3 and best["values"]["planner.D"] == 0.0
+    _, problem = load_task(folder / "best.yaml")
+    assert problem.method == "acc"
+    assert plan(problem).duration_s == best["value"]  # exactly
+    rows = read_rows(folder)
+    assert {row["stage"] for row in rows} == {"1", "2"}
+    # Stage 2 ran with stage 1's best fixed.
+    assert all(row["planner.gamma"] == "1.3" for row in rows if row["stage"] == "2")
+    png = folder / "heatmap_stage1.png"
+    assert png.is_file() and png.stat().st_size > 10_000
+    assert (folder / "line_stage2.png").is_file()
+
+
+def test_infeasible_evaluations_are_recorded_and_never_win(tmp_path):
+    folder = tmp_path / "tune"
+    # delta = 0.5 per sample throws the arm off the path: status path_lost, no duration.
+    grid = [[("planner.delta", [0.5, 0.0])]]
+    result = tune(TASK_3R_LINE, grid, folder, Backend("local", 1), "pgv")
+    rows = {row["planner.delta"]: row for row in read_rows(folder)}
+    assert rows["0.5"]["status"] == "path_lost" and rows["0.5"]["duration_s"] == ""
+    assert rows["0.0"]["status"] == "ok"
+    assert result.best["values"] == {"planner.delta": 0.0}
+
+
+def test_a_killed_run_leaves_a_csv_that_parses_and_resumes(tmp_path):
+    folder = tmp_path / "tune"
+    command = [
+        sys.executable, "-m", "redopt", "tune", str(TASK_3R_LINE), "-m", "pgv",
+        "--grid", "planner.delta=0:0.01:0.0005", "--jobs", "1", "--out", str(folder),
+    ]  # fmt: skip
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        if (folder / "grid.csv").is_file() and len(read_rows(folder)) >= 3:
+            break
+        time.sleep(0.05)
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    # A torn last line, as a kill in the middle of a write would leave.
+    with (folder / "grid.csv").open("a") as handle:
+        handle.write("1,0.0095,0.5")
+    done = read_rows(folder)
+    assert 3 <= len(done) < 21
+    result = tune(
+        TASK_3R_LINE,
+        [[("planner.delta", parse_values("0:0.01:0.0005"))]],
+        folder,
+        Backend("local", 2),
+        "pgv",
+    )
+    complete = [row for row in done if row["task_hash"]]
+    assert result.skipped == len(complete) - (1 if complete[-1]["wall_s"] == "" else 0)
+    assert result.evaluated + result.skipped == 21
+    assert len(read_rows(folder)) == 21
+
+
+def _crash_on_three(value):
+    if value == 3:
+        os._exit(7)
+    return value * 10
+
+
+def test_a_crashing_evaluation_is_recorded_and_the_others_go_on():
+    results, crashes = {}, {}
+    run_all(
+        Backend("local", 2),
+        _crash_on_three,
+        [(k, (k,)) for k in range(6)],
+        results.__setitem__,
+        crashes.__setitem__,
+    )
+    assert set(crashes) == {3}
+    assert results == {k: 10 * k for k in range(6) if k != 3}
+
+
+def test_dask_cluster_gives_the_rows_of_the_local_pool(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+        dashboard_address=None,
+    ) as cluster:  # fmt: skip
+        remote = tune(
+            TASK_3R_LINE, PGV_GRID, tmp_path / "dask",
+            Backend("dask", 2, cluster.scheduler_address), "pgv",
+        )  # fmt: skip
+    local = tune(TASK_3R_LINE, PGV_GRID, tmp_path / "local", Backend("local", 2), "pgv")
+    assert remote.evaluated == local.evaluated == 4
+
+    def comparable(folder):
+        return sorted(
+            tuple(v for k, v in row.items() if k != "wall_s") for row in read_rows(folder)
+        )
+
+    assert comparable(tmp_path / "dask") == comparable(tmp_path / "local")
+
+
+def test_tune_command_uses_the_task_tune_block(tmp_path):
+    task = tmp_path / "task.yaml"
+    task.write_text(
+        f"extends: {TASK_3R_LINE}\nname: t\ntune:\n  method: pgv\n"
+        "  stages:\n    - {planner.delta: [0, 0.005]}\n"
+    )
+    result = runner.invoke(app, ["tune", str(task), "--jobs", "1", "--out", str(tmp_path / "o")])
+    assert result.exit_code == 0, result.output
+    assert "planner.delta=0.005" in result.output
+    assert len(read_rows(tmp_path / "o")) == 2
+
+
+@pytest.mark.parametrize(
+    "args,message",
+    [
+        (["--grid", "planner.nope=1,2"], "nope"),
+        (["--grid", "planner.delta=0:1"], "start:stop:step"),
+        ([], "nothing to tune"),
+        (["--grid", "planner.delta=0,1", "--backend", "dask"], "--scheduler"),
+    ],
+)
+def test_tune_bad_input_exits_2(tmp_path, args, message):
+    result = runner.invoke(
+        app, ["tune", str(TASK_3R_LINE), "-m", "pgv", *args, "--out", str(tmp_path / "o")]
+    )
+    assert result.exit_code == 2, result.output
+    assert message in " ".join(result.output.split())
+    assert "Traceback" not in result.output
+
+
+def test_batch_exits_1_on_a_regression_and_0_otherwise(tmp_path):
+    tasks = [str(TASK_3R_LINE), str(ROOT / "tasks" / "thesis" / "ch3_3r_short.yaml")]
+    expected = json.loads((ROOT / "tasks" / "thesis" / "expected.json").read_text())
+    subset = {name: expected[name] for name in ("ch2_3r_line", "ch3_3r_short")}
+    good = tmp_path / "good.json"
+    good.write_text(json.dumps(subset))
+    result = runner.invoke(
+        app, ["batch", *tasks, "--expect", str(good), "--out", str(tmp_path / "a"), "-j", "2"]
+    )
+    assert result.exit_code == 0, result.output
+    assert "as expected" in result.output
+    rows = json.loads((tmp_path / "a" / "batch.json").read_text())
+    assert [row["name"] for row in rows] == ["ch2_3r_line", "ch3_3r_short"]
+    subset["ch3_3r_short"]["mean_torque_norm"]["value"] *= 1.01
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(subset))
+    result = runner.invoke(
+        app, ["batch", *tasks, "--expect", str(bad), "--out", str(tmp_path / "b"), "-j", "2"]
+    )
+    assert result.exit_code == 1
+    text = " ".join(result.output.split())
+    assert "regression" in text and "ch3_3r_short" in text and "mean_torque_norm" in text
+    assert "ch2_3r_line:" not in text.split("regression:")[-1]
