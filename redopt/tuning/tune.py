@@ -117,25 +117,12 @@ def tune(
     result = TuneResult(folder=Path(folder), objective=objective, best=None)
     known = {row["task_hash"]: row for row in store.rows}
     fixed: dict[str, Any] = {}
+    run = _Run(
+        task, base, method, kind, section, objective, store, known, backend, result, progress
+    )
     try:
         for number, stage in enumerate(stages, start=1):
-            stage_rows = _run_stage(
-                task,
-                base,
-                method,
-                kind,
-                section,
-                objective,
-                number,
-                len(stages),
-                stage,
-                fixed,
-                store,
-                known,
-                backend,
-                result,
-                progress,
-            )
+            stage_rows = run.stage(number, len(stages), stage, fixed)
             winner = _best(stage_rows, objective)
             result.stage_best.append(winner)
             if winner is None:
@@ -159,77 +146,80 @@ def _check(task, base, section, method, kind, stages) -> None:
     load(task, base + first, method)
 
 
-def _run_stage(
-    task,
-    base,
-    method,
-    kind,
-    section,
-    objective,
-    number,
-    count,
-    stage,
-    fixed,
-    store,
-    known,
-    backend,
-    result,
-    progress,
-) -> list[dict[str, Any]]:
-    keys = [key for key, _ in stage]
-    work, rows = [], []
-    for combination in itertools.product(*(values for _, values in stage)):
-        values = {**fixed, **dict(zip(keys, combination, strict=True))}
-        overrides = base + [override_text(key, value) for key, value in values.items()]
-        data, _ = task_data(task, overrides, section, method)
-        digest = task_hash(data)
-        if digest in known:
-            rows.append(_parsed(known[digest], objective, values))
-            result.skipped += 1
-            continue
-        work.append((digest, (str(task), overrides, method, kind, objective)))
-        rows.append({"values": values, "task_hash": digest, "pending": True})
-    by_hash = {row["task_hash"]: row for row in rows}
-    state = Progress(
-        number, count, len(rows) - len(work), len(rows), _value(_best(rows, objective))
-    )
-    if progress is not None:
-        progress(state)
+@dataclass
+class _Run:
+    """What every stage of one tuning run shares."""
 
-    def record(digest: str, outcome: Outcome) -> None:
-        row = by_hash[digest]
-        row.pop("pending", None)
-        row.update(
-            value=outcome.value,
-            status=outcome.status,
-            wall_s=outcome.wall_s,
-            message=outcome.message[:300],
-            stage=number,
-        )
-        store.append(
-            {
-                "stage": number,
-                **row["values"],
-                objective: outcome.value,
-                "status": outcome.status,
-                "wall_s": round(outcome.wall_s, 4),
-                "task_hash": digest,
-                "message": row["message"],
-            }
-        )
-        known[digest] = store.rows[-1]
-        result.evaluated += 1
-        state.done += 1
-        if outcome.status == "ok" and outcome.value is not None:
-            state.best = outcome.value if state.best is None else min(state.best, outcome.value)
-        if progress is not None:
-            progress(state)
+    task: Path
+    base: list[str]
+    method: str | None
+    kind: str
+    section: str
+    objective: str
+    store: GridStore
+    known: dict[str, dict[str, str]]
+    backend: Backend
+    result: TuneResult
+    progress: Callable[[Progress], None] | None
 
-    def crashed(digest: str, message: str) -> None:
-        record(digest, Outcome(None, "crashed", 0.0, message))
+    def stage(
+        self, number: int, count: int, stage: Stage, fixed: dict[str, Any]
+    ) -> list[dict[str, Any]]:
+        """Evaluate one stage's product (with ``fixed`` set); its rows."""
+        keys = [key for key, _ in stage]
+        work, rows = [], []
+        for combination in itertools.product(*(values for _, values in stage)):
+            values = {**fixed, **dict(zip(keys, combination, strict=True))}
+            overrides = self.base + [override_text(key, value) for key, value in values.items()]
+            data, _ = task_data(self.task, overrides, self.section, self.method)
+            digest = task_hash(data)
+            if digest in self.known:
+                rows.append(_parsed(self.known[digest], self.objective, values))
+                self.result.skipped += 1
+                continue
+            arguments = (str(self.task), overrides, self.method, self.kind, self.objective)
+            work.append((digest, arguments))
+            rows.append({"values": values, "task_hash": digest, "pending": True})
+        by_hash = {row["task_hash"]: row for row in rows}
+        best = _value(_best(rows, self.objective))
+        state = Progress(number, count, len(rows) - len(work), len(rows), best)
+        if self.progress is not None:
+            self.progress(state)
 
-    run_all(backend, evaluate, work, record, crashed)
-    return [row for row in rows if not row.get("pending")]
+        def record(digest: str, outcome: Outcome) -> None:
+            row = by_hash[digest]
+            row.pop("pending", None)
+            row.update(
+                value=outcome.value,
+                status=outcome.status,
+                wall_s=outcome.wall_s,
+                message=outcome.message[:300],
+                stage=number,
+            )
+            self.store.append(
+                {
+                    "stage": number,
+                    **row["values"],
+                    self.objective: outcome.value,
+                    "status": outcome.status,
+                    "wall_s": round(outcome.wall_s, 4),
+                    "task_hash": digest,
+                    "message": row["message"],
+                }
+            )
+            self.known[digest] = self.store.rows[-1]
+            self.result.evaluated += 1
+            state.done += 1
+            if outcome.status == "ok" and outcome.value is not None:
+                state.best = outcome.value if state.best is None else min(state.best, outcome.value)
+            if self.progress is not None:
+                self.progress(state)
+
+        def crashed(digest: str, message: str) -> None:
+            record(digest, Outcome(None, "crashed", 0.0, message))
+
+        run_all(self.backend, evaluate, work, record, crashed)
+        return [row for row in rows if not row.get("pending")]
 
 
 def _parsed(row: dict[str, str], objective: str, values: dict[str, Any] | None = None) -> dict:
