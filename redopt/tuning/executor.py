@@ -13,16 +13,13 @@ from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Executor, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from redopt.errors import InputError
 
 #: Backends by the name --backend takes.
 BACKENDS = ("local", "dask")
-#: Times an evaluation may be in flight when a worker process dies before it
-#: is recorded as the one that crashed.
-CRASH_SUSPICIONS = 2
 
 
 def default_jobs() -> int:
@@ -92,16 +89,30 @@ def run_all(
     """Run ``function(*arguments)`` for every ``(key, arguments)``; report each result.
 
     At most ``backend.jobs`` evaluations are in flight. If a local worker
-    process dies, the pool is rebuilt and the evaluations that were in
-    flight run again; one that was in flight at CRASH_SUSPICIONS deaths is
-    reported through ``on_crash`` instead of being run again.
+    process dies, the pool is rebuilt; the evaluations that were in flight
+    then run again one at a time, each alone in a fresh one-worker pool, so
+    that the one that crashes is known for certain and reported through
+    ``on_crash`` while the others are reported as usual.
     KeyboardInterrupt propagates after the executor is shut down; results
     already reported stay reported.
     """
     queue = list(work)
     queue.reverse()
-    suspicion: dict[Any, int] = {}
-    while queue:
+    suspects: list[tuple[Any, tuple]] = []
+    while queue or suspects:
+        if suspects:
+            key, arguments = suspects.pop()
+            with replace(backend, jobs=1).executor() as alone:
+                try:
+                    result = alone.submit(function, *arguments).result()
+                except BrokenProcessPool:
+                    on_crash(key, "the worker process died (crashed) while evaluating it")
+                    continue
+                except Exception as exc:  # noqa: BLE001 - e.g. a Dask worker that died
+                    on_crash(key, f"{type(exc).__name__}: {exc}")
+                    continue
+            on_result(key, result)
+            continue
         with backend.executor() as executor:
             running: dict[Future, tuple[Any, tuple]] = {}
             broken = False
@@ -118,21 +129,17 @@ def run_all(
                     break
                 done, _ = wait(running, return_when=FIRST_COMPLETED)
                 for future in done:
-                    key, arguments = running.pop(future)
+                    key, arguments = running[future]
                     try:
                         result = future.result()
                     except BrokenProcessPool:
-                        running[future] = (key, arguments)
                         broken = True
                         continue
                     except Exception as exc:  # noqa: BLE001 - e.g. a Dask worker that died
+                        del running[future]
                         on_crash(key, f"{type(exc).__name__}: {exc}")
                         continue
+                    del running[future]
                     on_result(key, result)
             if broken:
-                for key, arguments in running.values():
-                    suspicion[key] = suspicion.get(key, 0) + 1
-                    if suspicion[key] >= CRASH_SUSPICIONS:
-                        on_crash(key, "the worker process died (crashed) while evaluating it")
-                    else:
-                        queue.append((key, arguments))
+                suspects.extend(running.values())
