@@ -98,6 +98,10 @@ def plan(
         Path | None,
         typer.Option("--out", "-o", help="Result folder [default: <task output>/<method>]."),
     ] = None,
+    plot_figures: Annotated[
+        bool,
+        typer.Option("--plot", help="Also draw the figures and index.html in the result folder."),
+    ] = False,
 ) -> None:
     """Plan the minimum-time motion along the task's Cartesian path."""
     from redopt.config import load_task
@@ -118,6 +122,8 @@ def plan(
             result = make_plan(problem, lambda text: status.console.print(escape(text)))
         folder = out if out is not None else task_file.output_folder() / problem.method
         write_plan(folder, problem, result, task)
+        if plot_figures:
+            _plot(folder)
     except Exception as exc:  # noqa: BLE001 - every error is reported, never a traceback
         _fail(exc)
         return
@@ -182,6 +188,10 @@ def compare(
         Path | None,
         typer.Option("--out", "-o", help="Result folder [default: <task output>/compare]."),
     ] = None,
+    plot_figures: Annotated[
+        bool,
+        typer.Option("--plot", help="Also draw the figures and index.html in the result folder."),
+    ] = False,
 ) -> None:
     """Fig. 2.3: global minimum time by collocation vs PGV, WPV, ACC on its path."""
     from redopt.compare import compare as run_compare
@@ -198,6 +208,8 @@ def compare(
                 )
             write_comparison(staging, comparison, task)
         rows = comparison.rows()
+        if plot_figures:
+            _plot(folder)
     except Exception as exc:  # noqa: BLE001
         _fail(exc)
         return
@@ -275,6 +287,10 @@ def simulate(
     compare_all: Annotated[
         bool, typer.Option("--compare", help="Run MTN, MTND, MBP and MBPD and print one table.")
     ] = False,
+    plot_figures: Annotated[
+        bool,
+        typer.Option("--plot", help="Also draw the figures and index.html in the result folder."),
+    ] = False,
 ) -> None:
     """Simulate torque control along the task's timed Cartesian path (Chapter 3)."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -310,6 +326,8 @@ def simulate(
         else:
             folder = out if out is not None else task_file.output_folder() / problem.method
             write_simulation(folder, problem, results[problem.method], task)
+        if plot_figures:
+            _plot(folder)
     except Exception as exc:  # noqa: BLE001
         _fail(exc)
         return
@@ -369,6 +387,10 @@ def tune(
         str | None,
         typer.Option("--scheduler", help="Dask scheduler address (with --backend dask)."),
     ] = None,
+    plot_figures: Annotated[
+        bool,
+        typer.Option("--plot", help="Also draw the figures and index.html in the result folder."),
+    ] = False,
 ) -> None:
     """Grid search over task fields (§2.4): parallel, resumable, staged."""
     from rich.progress import (
@@ -437,6 +459,8 @@ def tune(
                 set_ or [],
                 show,
             )
+        if plot_figures:
+            _plot(result.folder)
     except KeyboardInterrupt:
         error_console.print(
             f"interrupted: the finished evaluations are in {escape(str(folder))}/grid.csv; "
@@ -571,6 +595,24 @@ def batch(
     elif any(row.status != "ok" for row in rows):
         bad = ", ".join(f"{r.name} ({r.status})" for r in rows if r.status != "ok")
         _fail(PlanFailure(f"not every task succeeded: {bad}."))
+
+
+def _plot(folder: Path) -> None:
+    from redopt.figures import plot_folder
+
+    written = plot_folder(folder)
+    console.print(f"{len(written) - 1} figures and {escape(str(folder))}/index.html")
+
+
+@app.command()
+def plot(
+    folder: Annotated[Path, typer.Argument(help="A result folder written by redopt.")],
+) -> None:
+    """Draw the figures of a result folder (PNG) and its index.html."""
+    try:
+        _plot(folder)
+    except Exception as exc:  # noqa: BLE001
+        _fail(exc)
 
 
 @app.command()

@@ -213,9 +213,11 @@ def load_robot(path: Path | str) -> Robot:
     spec = load_robot_file(path)
     description = spec.to_description(resolve_urdf(spec, path))
     try:
-        return build_robot(description)
+        robot = build_robot(description)
     except ValueError as exc:
         raise InputError(f"{path}: the model cannot be built: {exc}.") from None
+    robot.source = str(path.resolve())
+    return robot
 
 
 def build_path(spec, task_path: Path) -> CartesianPath:

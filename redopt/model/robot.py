@@ -70,6 +70,8 @@ class Robot:
         self.task = task
         self.rows = list(TASK_ROWS[task])
         self.limits = limits
+        #: The robot file the robot was loaded from, if any (for figures and records).
+        self.source: str | None = None
         # A copy without gravity gives the velocity- and acceleration-dependent
         # torques alone, as needed by the time-scaling coefficients of eq. (2.4).
         self._model_no_gravity = model.copy()
@@ -170,7 +172,9 @@ class Robot:
                 link.lever.copy(),
                 link.inertia * (mass_scale * inertia_scale),
             )
-        return Robot(self.name, model, self.end_effector_frame, self.task, self.limits)
+        copy = Robot(self.name, model, self.end_effector_frame, self.task, self.limits)
+        copy.source = self.source
+        return copy
 
     def __repr__(self) -> str:
         return f"Robot({self.name!r}, n={self.n}, m={self.m}, task={self.task!r})"

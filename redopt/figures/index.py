@@ -1,0 +1,77 @@
+"""index.html: a result folder's figures and summary, to open in a browser."""
+
+from __future__ import annotations
+
+import html
+import json
+from pathlib import Path
+
+from redopt.output import atomic_file
+
+_FIGURES_FIRST = ("phase_plane", "profiles", "stroboscopic", "norms", "joints", "error")
+
+
+def _table(rows: list[dict]) -> str:
+    if not rows:
+        return ""
+    columns = list(rows[0])
+    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in columns)
+    body = "".join(
+        "<tr>" + "".join(f"<td>{html.escape(_cell(row.get(c)))}</td>" for c in columns) + "</tr>"
+        for row in rows
+    )
+    return f"<table><tr>{head}</tr>{body}</table>"
+
+
+def _cell(value) -> str:
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    if isinstance(value, (list, dict)):
+        return json.dumps(value)[:120]
+    return "" if value is None else str(value)
+
+
+def summary_rows(folder: Path) -> list[dict]:
+    """The table shown: compare.json's rows, or summary.json's scalar fields, or best.json."""
+    for name in ("compare.json", "batch.json"):
+        if (folder / name).is_file():
+            return json.loads((folder / name).read_text())
+    if (folder / "summary.json").is_file():
+        data = json.loads((folder / "summary.json").read_text())
+        return [{"field": k, "value": v} for k, v in data.items() if not isinstance(v, dict)]
+    if (folder / "best.json").is_file():
+        best = json.loads((folder / "best.json").read_text()).get("best") or {}
+        return [{"field": k, "value": v} for k, v in best.items()]
+    return []
+
+
+def write_index(folder: Path, title: str) -> Path:
+    """index.html in ``folder``, showing its PNGs, its summary, and links to sub-results."""
+    folder = Path(folder)
+    pngs = sorted(
+        folder.glob("*.png"),
+        key=lambda p: (_FIGURES_FIRST.index(p.stem) if p.stem in _FIGURES_FIRST else 99, p.name),
+    )
+    subfolders = sorted(p for p in folder.iterdir() if p.is_dir() and (p / "index.html").is_file())
+    parts = [
+        "<!DOCTYPE html><html><head><meta charset='utf-8'>",
+        f"<title>{html.escape(title)}</title>",
+        "<style>body{font-family:sans-serif;margin:2em;max-width:1000px}"
+        "img{max-width:100%;border:1px solid #ddd;margin:0.5em 0}"
+        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;"
+        "font-size:90%}</style></head><body>",
+        f"<h1>{html.escape(title)}</h1>",
+        _table(summary_rows(folder)),
+    ]
+    if subfolders:
+        links = "".join(
+            f"<li><a href='{html.escape(p.name)}/index.html'>{html.escape(p.name)}</a></li>"
+            for p in subfolders
+        )
+        parts.append(f"<h2>Results</h2><ul>{links}</ul>")
+    for png in pngs:
+        parts.append(f"<h2>{html.escape(png.stem)}</h2><img src='{html.escape(png.name)}'>")
+    parts.append("</body></html>")
+    path = folder / "index.html"
+    atomic_file(path, "\n".join(parts) + "\n")
+    return path

@@ -1,0 +1,198 @@
+"""The figures of each kind of result folder."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from redopt.figures import style
+from redopt.figures.arm import draw
+from redopt.figures.data import read_csv, read_summary, robot_of, stacked
+
+
+def _title(summary: dict, what: str) -> str:
+    robot, method = summary.get("robot", "?"), summary.get("method", "?")
+    return f"{summary.get('task', '?')}: {what} ({robot}, {method})"
+
+
+def phase_plane(folder: Path, summary: dict) -> Path | None:
+    """(s, sd) with MVC_t solid, MVC_v dotted and the optimal profile (Figs. 2.1, 2.4, 2.8)."""
+    path = folder / "phase.csv"
+    if not path.is_file():
+        return None
+    phase = read_csv(path)
+    fig, ax = style.new()
+    finite = np.concatenate([phase["sd"], phase["mvc_t"][np.isfinite(phase["mvc_t"])]])
+    top = 1.3 * np.max(finite) if finite.size else 1.0
+    ax.plot(
+        phase["s"],
+        np.minimum(phase["mvc_t"], top),
+        "-",
+        color="tab:red",
+        lw=1.5,
+        label="MVC_t (torque limits)",
+    )
+    if np.isfinite(phase["mvc_v"]).any():
+        ax.plot(
+            phase["s"],
+            np.minimum(phase["mvc_v"], top),
+            ":",
+            color="tab:purple",
+            lw=2.0,
+            label="MVC_v (velocity limits)",
+        )
+    ax.plot(phase["s"], phase["sd"], "-", color="black", lw=2.0, label="optimal s'(s)")
+    ax.set_ylim(0.0, top)
+    ax.set_xlabel("path parameter s [-]")
+    ax.set_ylabel("path speed ds/dt [1/s]")
+    ax.set_title(_title(summary, f"phase plane, t_f = {summary.get('duration_s', 0):.4f} s"))
+    ax.legend()
+    return style.save(fig, folder / "phase_plane.png")
+
+
+def normalized_profiles(folder: Path, summary: dict, file: str = "trajectory.csv") -> Path | None:
+    """qd_i / qd_i,max and tau_i / tau_i,max against t, with the +-1 limits (Figs. 2.5, 2.14)."""
+    path = folder / file
+    limits = summary.get("limits") or {}
+    if not path.is_file() or not limits.get("torque_max_nm"):
+        return None
+    columns = read_csv(path)
+    t = columns["t"]
+    velocity = stacked(columns, "dq") / np.asarray(limits["velocity_max_rad_s"])
+    torque = stacked(columns, "tau") / np.asarray(limits["torque_max_nm"])
+    fig, (top, bottom) = style.new(2, 1, sharex=True)
+    for ax, values, name, applied in (
+        (top, velocity, "qd_i / qd_i,max", limits.get("velocity")),
+        (bottom, torque, "tau_i / tau_i,max", limits.get("torque")),
+    ):
+        for i in range(values.shape[1]):
+            ax.plot(t, values[:, i], lw=1.4, label=f"joint {i + 1}")
+        ax.axhline(1.0, color="black", ls="--", lw=1.0)
+        ax.axhline(
+            -1.0,
+            color="black",
+            ls="--",
+            lw=1.0,
+            label="limit" if applied else "limit (not applied)",
+        )
+        ax.set_ylabel(f"{name} [-]")
+        ax.legend(loc="best", fontsize=8, ncol=4, framealpha=0.9)
+    bottom.set_xlabel("time t [s]")
+    top.set_title(_title(summary, "normalized joint velocities and torques"))
+    return style.save(fig, folder / "profiles.png")
+
+
+def stroboscopic(folder: Path, summary: dict, file: str) -> Path | None:
+    """The arm along the motion; 2-D for planar robots, 3-D otherwise."""
+    path = folder / file
+    robot = robot_of(summary)
+    if robot is None or not path.is_file():
+        return None
+    q = stacked(read_csv(path), "q")
+    planar = robot.task == "position_xy"
+    if planar:
+        fig, ax = style.new()
+    else:
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=style.SIZE, dpi=style.DPI)
+        ax = fig.add_subplot(projection="3d")
+    draw(ax, robot, q, planar=planar)
+    ax.set_title(_title(summary, "stroboscopic view"))
+    return style.save(fig, folder / "stroboscopic.png")
+
+
+def simulation_norms(folder: Path, summary: dict) -> list[Path]:
+    """||qd|| and ||tau|| against t; joint positions; Cartesian error (Figs. 3.2-3.4, 3.9, 3.17)."""
+    columns = read_csv(folder / "timeseries.csv")
+    t = columns["t"]
+    color = style.color(summary.get("method", ""))
+    written = []
+    fig, (top, bottom) = style.new(2, 1, sharex=True)
+    top.plot(t, columns["dq_norm"], color=color)
+    top.set_ylabel("||qd|| [rad/s]")
+    bottom.plot(t, columns["tau_norm"], color=color)
+    bottom.set_ylabel("||tau|| [Nm]")
+    bottom.set_xlabel("time t [s]")
+    top.set_title(_title(summary, f"joint velocity and torque norms ({summary.get('status')})"))
+    written.append(style.save(fig, folder / "norms.png"))
+    fig, ax = style.new()
+    q = stacked(columns, "q")
+    for i in range(q.shape[1]):
+        ax.plot(t, q[:, i], label=f"q{i + 1}")
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("joint position [rad]")
+    ax.legend(ncol=4, fontsize=8)
+    ax.set_title(_title(summary, "joint positions"))
+    written.append(style.save(fig, folder / "joints.png"))
+    fig, ax = style.new()
+    ax.semilogy(t, np.maximum(columns["error"], 1e-12), color=color)
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("Cartesian error ||x_d - x|| [m]")
+    ax.set_title(_title(summary, "Cartesian error"))
+    written.append(style.save(fig, folder / "error.png"))
+    return written
+
+
+def simulation_comparison(folder: Path, methods: list[str]) -> Path:
+    """The norms of several simulations on one figure (Figs. 3.3, 3.7, 3.8)."""
+    fig, (top, bottom) = style.new(2, 1, sharex=True)
+    task = "?"
+    for method in methods:
+        columns = read_csv(folder / method / "timeseries.csv")
+        summary = read_summary(folder / method)
+        task = summary.get("task", task)
+        label = method.upper() + ("" if summary["status"] == "ok" else f" ({summary['status']})")
+        top.plot(columns["t"], columns["dq_norm"], color=style.color(method), label=label)
+        bottom.plot(columns["t"], columns["tau_norm"], color=style.color(method), label=label)
+    top.set_ylabel("||qd|| [rad/s]")
+    bottom.set_ylabel("||tau|| [Nm]")
+    bottom.set_xlabel("time t [s]")
+    top.legend()
+    top.set_title(f"{task}: joint velocity and torque norms by method")
+    return style.save(fig, folder / "norms_compare.png")
+
+
+def plan_comparison(folder: Path, methods: list[str]) -> list[Path]:
+    """Collocation and the two-step methods: phase planes and normalized speed (Fig. 2.3)."""
+    written = []
+    task = read_summary(folder / methods[0]).get("task", "?") if methods else "?"
+    fig, ax = style.new()
+    for method in methods:
+        phase = folder / method / "phase.csv"
+        if phase.is_file():
+            columns = read_csv(phase)
+            ax.plot(columns["s"], columns["sd"], color=style.color(method), label=method.upper())
+    ax.set_xlabel("path parameter s [-]")
+    ax.set_ylabel("path speed ds/dt [1/s]")
+    ax.set_title(f"{task}: two-step methods on the path of the global optimum, phase planes")
+    ax.legend()
+    written.append(style.save(fig, folder / "phase_compare.png"))
+    fig, ax = style.new()
+    for method in methods:
+        trajectory = folder / method / "trajectory.csv"
+        if not trajectory.is_file():
+            continue
+        columns = read_csv(trajectory)
+        speed = np.linalg.norm(stacked(columns, "dq"), axis=1)
+        duration = columns["t"][-1]
+        ax.plot(
+            columns["t"],
+            speed,
+            color=style.color(method),
+            label=f"{method.upper()} (t_f = {duration:.4f} s)",
+        )
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("||qd|| [rad/s]")
+    ax.set_title(f"{task}: global optimum vs two-step methods, joint velocity norm")
+    ax.legend()
+    written.append(style.save(fig, folder / "speed_compare.png"))
+    return written
+
+
+def comparison_methods(folder: Path) -> list[str]:
+    """Methods of a comparison folder (compare.json), in its order."""
+    rows = json.loads((folder / "compare.json").read_text())
+    return [row["method"] for row in rows if (folder / row["method"]).is_dir()]

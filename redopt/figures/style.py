@@ -1,0 +1,52 @@
+"""One look for every figure: headless (Agg), labelled axes with units, atomic files."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+#: Colours per method, the same in every figure.
+METHOD_COLORS = {
+    "collocation": "black",
+    "pgv": "tab:orange",
+    "wpv": "tab:green",
+    "acc": "tab:blue",
+    "mtn": "tab:red",
+    "mtnd": "tab:purple",
+    "mbp": "tab:blue",
+    "mbpd": "tab:green",
+}
+#: Figure size [in] and resolution [dpi]: 960 x 640 pixels.
+SIZE, DPI = (9.6, 6.4), 100
+
+
+def new(rows: int = 1, columns: int = 1, **kwargs):
+    """A figure of the standard size, and its axes."""
+    plt.rcParams.update({"axes.grid": True, "grid.alpha": 0.3, "figure.autolayout": False})
+    return plt.subplots(rows, columns, figsize=SIZE, dpi=DPI, **kwargs)
+
+
+def save(fig, path: Path) -> Path:
+    """Write ``fig`` to ``path`` (PNG) through a temporary file and a rename."""
+    path = Path(path)
+    fig.tight_layout()
+    handle, staging = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".png", dir=path.parent)
+    os.close(handle)
+    try:
+        fig.savefig(staging, dpi=DPI)
+        os.replace(staging, path)
+    finally:
+        plt.close(fig)
+        Path(staging).unlink(missing_ok=True)
+    return path
+
+
+def color(method: str) -> str:
+    """The colour of a method."""
+    return METHOD_COLORS.get(method, "tab:gray")

@@ -1,0 +1,77 @@
+"""Figures: every shipped thesis task draws its PNGs, none blank, index.html consistent."""
+
+import re
+
+import matplotlib.image
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from redopt.cli import app
+from redopt.config import load_simulation, load_task, task_kind
+from redopt.figures import plot_folder
+from redopt.output import write_plan, write_simulation
+from redopt.planner import plan
+from redopt.simulation import run_simulation
+from tests.conftest import ROOT
+
+TASKS = sorted((ROOT / "tasks" / "thesis").rglob("*.yaml"))
+#: Collocation tasks run coarse here: the figures, not the optimum, are under test.
+COARSE = ["collocation.intervals=12", "collocation.starts=1", "collocation.refine=[]"]
+PLAN_FIGURES = {"profiles.png", "stroboscopic.png"}
+SIMULATION_FIGURES = {"norms.png", "joints.png", "error.png", "stroboscopic.png"}
+
+
+def check_folder(folder, expected):
+    written = {path.name for path in plot_folder(folder)}
+    assert expected <= written, expected - written
+    for png in folder.glob("*.png"):
+        image = matplotlib.image.imread(png)
+        assert image.shape[:2] == (640, 960), png.name
+        assert float(np.var(image[..., :3])) > 1e-3, f"{png.name} is blank"
+    index = (folder / "index.html").read_text()
+    references = re.findall(r"(?:src|href)='([^']+)'", index)
+    assert {p for p in references if p.endswith(".png")} == {p.name for p in folder.glob("*.png")}
+    for reference in references:
+        assert (folder / reference).is_file(), reference
+
+
+@pytest.mark.parametrize("path", TASKS, ids=[p.stem for p in TASKS])
+def test_every_shipped_thesis_task_draws_its_figures(path, tmp_path):
+    folder = tmp_path / "result"
+    if task_kind(path) == "simulate":
+        _, problem = load_simulation(path)
+        write_simulation(folder, problem, run_simulation(problem), path)
+        check_folder(folder, SIMULATION_FIGURES)
+        return
+    _, problem = load_task(path)
+    if problem.method == "collocation":
+        _, problem = load_task(path, COARSE)
+    result = plan(problem)
+    write_plan(folder, problem, result, path)
+    expected = set(PLAN_FIGURES)
+    if result.timing is not None:
+        expected.add("phase_plane.png")
+    check_folder(folder, expected)
+
+
+def test_simulate_compare_and_plot_command(tmp_path):
+    runner = CliRunner()
+    task = ROOT / "tasks" / "thesis" / "ch3_3r_short.yaml"
+    out = tmp_path / "all"
+    result = runner.invoke(app, ["simulate", str(task), "--compare", "--plot", "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    assert (out / "norms_compare.png").is_file()
+    index = (out / "index.html").read_text()
+    for method in ("mtn", "mtnd", "mbp", "mbpd"):
+        assert f"{method}/index.html" in index
+        assert (out / method / "norms.png").is_file()
+    # `redopt plot` on a folder already written draws the same files again.
+    again = runner.invoke(app, ["plot", str(out)])
+    assert again.exit_code == 0, again.output
+
+
+def test_plot_rejects_a_folder_that_is_no_result(tmp_path):
+    result = CliRunner().invoke(app, ["plot", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "not a redopt result folder" in result.output
