@@ -29,6 +29,15 @@ app = typer.Typer(
     no_args_is_help=True,
     pretty_exceptions_enable=False,
 )
+#: Options several commands share.
+PlotOption = Annotated[
+    bool, typer.Option("--plot", help="Also draw the figures and index.html in the result folder.")
+]
+SetOption = Annotated[
+    list[str] | None,
+    typer.Option("--set", "-s", help="Override a task field: KEY=VALUE (read as YAML)."),
+]
+
 console = Console()
 error_console = Console(stderr=True)
 _state = {"debug": False}
@@ -98,10 +107,7 @@ def plan(
         Path | None,
         typer.Option("--out", "-o", help="Result folder [default: <task output>/<method>]."),
     ] = None,
-    plot_figures: Annotated[
-        bool,
-        typer.Option("--plot", help="Also draw the figures and index.html in the result folder."),
-    ] = False,
+    plot_figures: PlotOption = False,
 ) -> None:
     """Plan the minimum-time motion along the task's Cartesian path."""
     from redopt.config import load_task
@@ -180,18 +186,12 @@ def _unused_overrides(method: str, overrides: list[str]) -> list[str]:
 @app.command()
 def compare(
     task: Annotated[Path, typer.Argument(help="Point-to-point task (goal, collocation).")],
-    set_: Annotated[
-        list[str] | None,
-        typer.Option("--set", "-s", help="Override a task field: KEY=VALUE."),
-    ] = None,
+    set_: SetOption = None,
     out: Annotated[
         Path | None,
         typer.Option("--out", "-o", help="Result folder [default: <task output>/compare]."),
     ] = None,
-    plot_figures: Annotated[
-        bool,
-        typer.Option("--plot", help="Also draw the figures and index.html in the result folder."),
-    ] = False,
+    plot_figures: PlotOption = False,
 ) -> None:
     """Fig. 2.3: global minimum time by collocation vs PGV, WPV, ACC on its path."""
     from redopt.compare import compare as run_compare
@@ -287,10 +287,7 @@ def simulate(
     compare_all: Annotated[
         bool, typer.Option("--compare", help="Run MTN, MTND, MBP and MBPD and print one table.")
     ] = False,
-    plot_figures: Annotated[
-        bool,
-        typer.Option("--plot", help="Also draw the figures and index.html in the result folder."),
-    ] = False,
+    plot_figures: PlotOption = False,
 ) -> None:
     """Simulate torque control along the task's timed Cartesian path (Chapter 3)."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -374,9 +371,7 @@ def tune(
         int | None,
         typer.Option("--jobs", "-j", min=1, help="Parallel evaluations [default: cores]."),
     ] = None,
-    set_: Annotated[
-        list[str] | None, typer.Option("--set", "-s", help="Override a task field: KEY=VALUE.")
-    ] = None,
+    set_: SetOption = None,
     out: Annotated[
         Path | None, typer.Option("--out", "-o", help="Folder [default: <task output>/tune].")
     ] = None,
@@ -387,10 +382,7 @@ def tune(
         str | None,
         typer.Option("--scheduler", help="Dask scheduler address (with --backend dask)."),
     ] = None,
-    plot_figures: Annotated[
-        bool,
-        typer.Option("--plot", help="Also draw the figures and index.html in the result folder."),
-    ] = False,
+    plot_figures: PlotOption = False,
 ) -> None:
     """Grid search over task fields (§2.4): parallel, resumable, staged."""
     from rich.progress import (

@@ -26,23 +26,15 @@ def phase_plane(folder: Path, summary: dict) -> Path | None:
     fig, ax = style.new()
     finite = np.concatenate([phase["sd"], phase["mvc_t"][np.isfinite(phase["mvc_t"])]])
     top = 1.3 * np.max(finite) if finite.size else 1.0
-    ax.plot(
-        phase["s"],
-        np.minimum(phase["mvc_t"], top),
-        "-",
-        color="tab:red",
-        lw=1.5,
-        label="MVC_t (torque limits)",
-    )
-    if np.isfinite(phase["mvc_v"]).any():
-        ax.plot(
-            phase["s"],
-            np.minimum(phase["mvc_v"], top),
-            ":",
-            color="tab:purple",
-            lw=2.0,
-            label="MVC_v (velocity limits)",
-        )
+    limits = summary.get("limits") or {}
+    for column, line, color, width, name, applied in (
+        ("mvc_t", "-", "tab:red", 1.5, "MVC_t (torque limits", limits.get("torque", True)),
+        ("mvc_v", ":", "tab:purple", 2.0, "MVC_v (velocity limits", limits.get("velocity", True)),
+    ):
+        if np.isfinite(phase[column]).any():
+            label = name + ("" if applied else ", not applied") + ")"
+            curve = np.minimum(phase[column], top)
+            ax.plot(phase["s"], curve, line, color=color, lw=width, label=label)
     ax.plot(phase["s"], phase["sd"], "-", color="black", lw=2.0, label="optimal s'(s)")
     ax.set_ylim(0.0, top)
     ax.set_xlabel("path parameter s [-]")
