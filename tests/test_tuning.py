@@ -252,3 +252,26 @@ def test_batch_exits_1_on_a_regression_and_0_otherwise(tmp_path):
     text = " ".join(result.output.split())
     assert "regression" in text and "ch3_3r_short" in text and "mean_torque_norm" in text
     assert "ch2_3r_line:" not in text.split("regression:")[-1]
+
+
+def test_ctrl_c_exits_130_and_keeps_every_finished_row(tmp_path):
+    folder = tmp_path / "tune"
+    command = [
+        sys.executable, "-m", "redopt", "tune", str(TASK_3R_LINE), "-m", "pgv",
+        "--grid", "planner.delta=0:0.01:0.0002", "--jobs", "2", "--out", str(folder),
+    ]  # fmt: skip
+    process = subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        if (folder / "grid.csv").is_file() and len(read_rows(folder)) >= 3:
+            break
+        time.sleep(0.05)
+    os.killpg(process.pid, signal.SIGINT)  # Ctrl-C reaches the whole foreground group
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 130
+    assert "run the same command again to resume" in " ".join(err.split())
+    assert "Traceback" not in err
+    rows = read_rows(folder)
+    assert 3 <= len(rows) < 51 and all(row["task_hash"] for row in rows)
