@@ -592,8 +592,9 @@ def batch(
 def _plot(folder: Path) -> None:
     from redopt.figures import plot_folder
 
-    written = plot_folder(folder)
-    console.print(f"{len(written) - 1} figures and {escape(str(folder))}/index.html")
+    plot_folder(folder)
+    figures = len(list(Path(folder).rglob("*.png")))
+    console.print(f"{figures} figures, shown by {escape(str(folder))}/index.html")
 
 
 @app.command()
