@@ -594,7 +594,8 @@ def _plot(folder: Path) -> None:
 
     plot_folder(folder)
     figures = len(list(Path(folder).rglob("*.png")))
-    console.print(f"{figures} figures, shown by {escape(str(folder))}/index.html")
+    noun = "figure" if figures == 1 else "figures"
+    console.print(f"{figures} {noun}, shown by {escape(str(folder))}/index.html")
 
 
 @app.command()
