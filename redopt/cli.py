@@ -482,7 +482,25 @@ def tune(
         f"results in {escape(str(result.folder))}"
     )
     if result.best is None:
-        _fail(PlanFailure("No evaluation of the grid was feasible; see grid.csv for each status."))
+        from collections import Counter
+
+        counts = Counter(row["status"] for row in _grid_rows(result.folder))
+        sample = next((row["message"] for row in _grid_rows(result.folder) if row["message"]), "")
+        _fail(
+            PlanFailure(
+                "No evaluation of the grid was feasible ("
+                + ", ".join(f"{n} {status}" for status, n in counts.most_common())
+                + (f"; for example: {sample}" if sample else "")
+                + "); see grid.csv for each row."
+            )
+        )
+
+
+def _grid_rows(folder: Path) -> list[dict[str, str]]:
+    import csv
+
+    with (Path(folder) / "grid.csv").open() as handle:
+        return list(csv.DictReader(handle))
 
 
 @app.command()
