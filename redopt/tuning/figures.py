@@ -32,13 +32,26 @@ def _label(value: Any) -> str:
 
 
 def stage_figures(
-    folder: Path, store: GridStore, stages: list[list[tuple[str, list[Any]]]], objective: str
+    folder: Path,
+    store: GridStore,
+    stages: list[list[tuple[str, list[Any]]]],
+    objective: str,
+    name: str = "",
+    fixed: list[dict[str, Any]] | None = None,
 ) -> list[Path]:
-    """heatmap_stage<k>.png for two-axis stages, line_stage<k>.png for one-axis ones."""
+    """heatmap_stage<k>.png for two-axis stages, line_stage<k>.png for one-axis ones.
+
+    Args:
+        folder: The tuning folder.
+        store: Its grid.csv.
+        stages: The stages, as run.
+        objective: The minimized field.
+        name: The task's name, for the titles.
+        fixed: Per stage, the values fixed by the stages before it.
+    """
     import matplotlib
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from redopt.figures import style
 
     written = []
     for number, stage in enumerate(stages, start=1):
@@ -48,7 +61,7 @@ def stage_figures(
         if len(stage) == 1:
             ((key, values),) = stage
             points = [(_label(v), _cell(rows, objective, {key: _text(v)})) for v in values]
-            fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
+            fig, ax = style.new()
             x = np.arange(len(points))
             y = np.array([np.nan if v is None else v for _, v in points], float)
             ax.plot(x, y, "o-", color="tab:blue", label="feasible")
@@ -64,7 +77,7 @@ def stage_figures(
             ax.set_xticks(x, [p for p, _ in points], rotation=45, ha="right")
             ax.set_xlabel(key)
             ax.set_ylabel(objective)
-            ax.set_title(f"stage {number}: {objective} against {key}")
+            ax.set_title(f"{name} stage {number}: {objective} against {key}{_fixed(fixed, number)}")
             ax.legend()
             ax.grid(alpha=0.3)
             path = Path(folder) / f"line_stage{number}.png"
@@ -79,7 +92,8 @@ def stage_figures(
                         missing[j, i] = True
                     else:
                         grid[j, i] = value
-            fig, ax = plt.subplots(figsize=(7.0, 5.0), dpi=100)
+            fig, ax = style.new()
+            ax.grid(False)
             masked = np.ma.masked_invalid(grid)
             cmap = matplotlib.colormaps["viridis"].with_extremes(bad="lightgray")
             mesh = ax.pcolormesh(masked, cmap=cmap, shading="flat")
@@ -107,10 +121,17 @@ def stage_figures(
             ax.set_yticks(np.arange(len(values_y)) + 0.5, [_label(v) for v in values_y])
             ax.set_xlabel(key_x)
             ax.set_ylabel(key_y)
-            ax.set_title(f"stage {number}: {objective} (x: infeasible or failed; gray: not run)")
+            ax.set_title(
+                f"{name} stage {number}: {objective}{_fixed(fixed, number)}\n"
+                "x: infeasible or failed; gray: not run"
+            )
             path = Path(folder) / f"heatmap_stage{number}.png"
-        fig.tight_layout()
-        fig.savefig(path)
-        plt.close(fig)
-        written.append(path)
+        written.append(style.save(fig, path))
     return written
+
+
+def _fixed(fixed: list[dict[str, Any]] | None, number: int) -> str:
+    values = (fixed or [])[number - 1] if fixed and len(fixed) >= number else {}
+    if not values:
+        return ""
+    return " (" + ", ".join(f"{k} = {_label(v)}" for k, v in values.items()) + " fixed)"

@@ -117,11 +117,13 @@ def tune(
     result = TuneResult(folder=Path(folder), objective=objective, best=None)
     known = {row["task_hash"]: row for row in store.rows}
     fixed: dict[str, Any] = {}
+    fixed_per_stage: list[dict[str, Any]] = []
     run = _Run(
         task, base, method, kind, section, objective, store, known, backend, result, progress
     )
     try:
         for number, stage in enumerate(stages, start=1):
+            fixed_per_stage.append(dict(fixed))
             stage_rows = run.stage(number, len(stages), stage, fixed)
             winner = _best(stage_rows, objective)
             result.stage_best.append(winner)
@@ -134,7 +136,8 @@ def tune(
     _write_best(task, base, method, section, objective, result, stages)
     from redopt.tuning.figures import stage_figures
 
-    result.figures = stage_figures(folder, store, stages, objective)
+    name = str(data.get("name", task.stem))
+    result.figures = stage_figures(folder, store, stages, objective, name, fixed_per_stage)
     return result
 
 
