@@ -571,7 +571,9 @@ def batch(
         return
     table = Table(title=f"batch: {len(rows)} tasks")
     for column in ("task", "status", "figure", "wall [s]", "check"):
-        table.add_column(column, justify="right" if column in ("figure", "wall [s]") else "left")
+        justify = "right" if column in ("figure", "wall [s]") else "left"
+        # Fold long names and figures onto two lines rather than cut them.
+        table.add_column(escape(column), justify=justify, overflow="fold")
     for row in rows:
         key = "duration_s" if row.kind == "plan" else "mean_torque_norm"
         value = row.figures.get(key)
