@@ -209,3 +209,42 @@ def test_symbolic_inverse_dynamics_matches_pinocchio(name, rng):
         tau, gravity = (np.asarray(x).ravel() for x in function(q, qd, qdd))
         np.testing.assert_allclose(tau, robot.inverse_dynamics(q, qd, qdd), atol=1e-9)
         np.testing.assert_allclose(gravity, robot.gravity_torque(q), atol=1e-9)
+
+
+def test_armature_adds_reflected_rotor_inertia_to_the_mass_matrix(tmp_path, rng):
+    """`armature` (one value per joint, frozen ones included) lands on M's diagonal,
+    in Pinocchio's dynamics and in the symbolic model alike."""
+    import casadi as ca
+    import yaml
+
+    from redopt.config import load_robot
+    from redopt.model.symbolic import SymbolicRobot, model_fingerprint
+    from tests.conftest import ROOT
+
+    data = yaml.safe_load((ROOT / "robots" / "ur10.yaml").read_text())
+    plain = load_robot(ROOT / "robots" / "ur10.yaml")
+    data["armature"] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]  # joint 6 is frozen
+    path = tmp_path / "ur10_armature.yaml"
+    path.write_text(yaml.safe_dump(data))
+    robot = load_robot(path)
+    np.testing.assert_allclose(robot.model.armature, [0.1, 0.2, 0.3, 0.4, 0.5])
+    assert model_fingerprint(robot) != model_fingerprint(plain)
+    sym = SymbolicRobot(robot)
+    mass = ca.Function("M", [sym.q], [sym.mass_matrix])
+    for _ in range(5):
+        q = rng.uniform(-np.pi, np.pi, robot.n)
+        expected = plain.mass_matrix(q) + np.diag([0.1, 0.2, 0.3, 0.4, 0.5])
+        np.testing.assert_allclose(robot.mass_matrix(q), expected, atol=1e-12)
+        np.testing.assert_allclose(np.asarray(mass(q)), expected, atol=1e-9)
+        qdd = rng.normal(size=robot.n)
+        np.testing.assert_allclose(
+            robot.inverse_dynamics(q, np.zeros(robot.n), qdd),
+            plain.inverse_dynamics(q, np.zeros(robot.n), qdd) + [0.1, 0.2, 0.3, 0.4, 0.5] * qdd,
+            atol=1e-9,
+        )
+    data["armature"] = [0.1, 0.2]
+    path.write_text(yaml.safe_dump(data))
+    from redopt.errors import InputError
+
+    with pytest.raises(InputError, match="armature has 2 values for 6 joints"):
+        load_robot(path)

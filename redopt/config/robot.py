@@ -174,6 +174,9 @@ class RobotFile(StrictModel):
     gravity: tuple[Number, Number, Number] = (0.0, 0.0, -9.81)
     task: Literal["position_xy", "position"]
     frozen: dict[int, Number] = Field(default_factory=dict)
+    #: Reflected rotor inertia per joint [kg m^2] (gear ratio^2 x motor inertia),
+    #: added to M(q)'s diagonal: one number for all joints, or one per joint.
+    armature: Number | list[Number] | None = None
 
     @model_validator(mode="after")
     def _consistent(self) -> RobotFile:
@@ -192,9 +195,27 @@ class RobotFile(StrictModel):
         for joint in self.frozen:
             if not 1 <= joint <= n_joints:
                 raise ValueError(f"frozen joint {joint} is not in 1..{n_joints}")
+        if isinstance(self.armature, list) and len(self.armature) != n_joints:
+            raise ValueError(
+                f"armature has {len(self.armature)} values for {n_joints} joints: give one "
+                "number, or one per joint"
+            )
+        values = self.armature if isinstance(self.armature, list) else [self.armature or 0.0]
+        if any(value < 0 for value in values):
+            raise ValueError("armature values must be >= 0 [kg m^2]")
         if len(self.frozen) >= n_joints:
             raise ValueError("every joint is frozen; at least one must move")
         return self
+
+    def _armature(self) -> tuple[float, ...] | None:
+        if self.armature is None:
+            return None
+        if isinstance(self.armature, list):
+            return tuple(float(v) for v in self.armature)
+        count = len(self.kinematics.dh) if self.kinematics.dh is not None else None
+        if count is None:
+            raise ValueError("a URDF robot takes armature as one value per joint")
+        return (float(self.armature),) * count
 
     def to_description(self, urdf_path: Path | None = None) -> RobotDescription:
         """Plain description; ``urdf_path`` is the resolved URDF of a URDF robot."""
@@ -212,6 +233,7 @@ class RobotFile(StrictModel):
             gravity=np.array(self.gravity, float),
             task=self.task,
             frozen={joint - 1: value for joint, value in self.frozen.items()},
+            armature=self._armature(),
         )
         if self.kinematics.dh is not None:
             return RobotDescription(

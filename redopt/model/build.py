@@ -28,6 +28,8 @@ class RobotDescription:
         urdf: URDF file.
         end_effector: Frame whose position is the task (URDF robots).
         frozen: Joints held fixed, by 0-based index, with their values [rad].
+        armature: Reflected rotor inertia of every joint, frozen ones included
+            [kg m^2], added to the diagonal of M(q); None for none.
     """
 
     name: str
@@ -39,6 +41,7 @@ class RobotDescription:
     urdf: Path | None = None
     end_effector: str = END_EFFECTOR_FRAME
     frozen: dict[int, float] = field(default_factory=dict)
+    armature: tuple[float, ...] | None = None
 
 
 def build_robot(description: RobotDescription) -> Robot:
@@ -78,6 +81,12 @@ def build_robot(description: RobotDescription) -> Robot:
             active[index] = False
         locked = [index + 1 for index in sorted(description.frozen)]  # joint 0 is the universe
         model = pin.buildReducedModel(model, locked, reference)
+    if description.armature is not None:
+        if len(description.armature) != len(active):
+            count = len(description.armature)
+            raise ValueError(f"{count} armature values for {len(active)} joints")
+        # Set on the reduced model, so that frozen joints drop their values.
+        model.armature = np.asarray(description.armature, float)[active]
     active_limits = JointLimits(
         position_lower=np.asarray(limits.position_lower, float)[active],
         position_upper=np.asarray(limits.position_upper, float)[active],

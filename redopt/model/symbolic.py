@@ -47,6 +47,7 @@ def model_fingerprint(robot: Robot) -> str:
         digest.update(np.asarray(model.jointPlacements[j].homogeneous).tobytes())
         digest.update(np.asarray(model.inertias[j].toDynamicParameters()).tobytes())
         digest.update(str(model.parents[j]).encode())
+    digest.update(np.asarray(model.armature, float).tobytes())
     frame = model.frames[robot.frame_id]
     digest.update(np.asarray(frame.placement.homogeneous).tobytes())
     digest.update(str((frame.parentJoint, robot.rows)).encode())
@@ -93,6 +94,8 @@ class SymbolicRobot:
             rotated = rotation @ ca.DM(inertia.inertia) @ rotation.T
             M += inertia.mass * (jac_linear.T @ jac_linear) + jac_angular.T @ rotated @ jac_angular
             potential -= inertia.mass * ca.dot(ca.DM(model.gravity.linear), centre)
+        # Reflected rotor inertias (Pinocchio's armature) sit on the diagonal.
+        M += ca.diag(ca.DM(np.asarray(model.armature, float)))
         frame = model.frames[robot.frame_id]
         joint = frame.parentJoint
         tip = origins[joint] + rotations[joint] @ ca.DM(frame.placement.translation)
