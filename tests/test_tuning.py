@@ -141,6 +141,11 @@ def test_a_killed_run_leaves_a_csv_that_parses_and_resumes(tmp_path):
         time.sleep(0.05)
     process.send_signal(signal.SIGKILL)
     process.wait()
+    # Its worker processes die with it (parent-death signal): no orphans left.
+    deadline = time.time() + 10
+    while time.time() < deadline and _processes_mentioning(str(folder)):
+        time.sleep(0.1)
+    assert not _processes_mentioning(str(folder))
     # A torn last line, as a kill in the middle of a write would leave.
     with (folder / "grid.csv").open("a") as handle:
         handle.write("1,0.0095,0.5")
@@ -157,6 +162,20 @@ def test_a_killed_run_leaves_a_csv_that_parses_and_resumes(tmp_path):
     assert result.skipped == len(complete) - (1 if complete[-1]["wall_s"] == "" else 0)
     assert result.evaluated + result.skipped == 21
     assert len(read_rows(folder)) == 21
+
+
+def _processes_mentioning(text):
+    """Live processes whose command line contains ``text`` (Linux /proc)."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/cmdline", "rb") as handle:
+                    if text.encode() in handle.read():
+                        found.append(int(entry))
+            except OSError:
+                continue
+    return found
 
 
 def _crash_on_three(value):
@@ -270,8 +289,8 @@ def test_ctrl_c_exits_130_and_keeps_every_finished_row(tmp_path):
         time.sleep(0.05)
     os.killpg(process.pid, signal.SIGINT)  # Ctrl-C reaches the whole foreground group
     _, err = process.communicate(timeout=60)
-    assert process.returncode == 130
-    assert "run the same command again to resume" in " ".join(err.split())
-    assert "Traceback" not in err
+    assert process.returncode == 130, err
+    assert "run the same command again to resume" in " ".join(err.split()), err
+    assert "Traceback" not in err, err
     rows = read_rows(folder)
     assert 3 <= len(rows) < 51 and all(row["task_hash"] for row in rows)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 import sys
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Executor, Future, ProcessPoolExecutor, wait
@@ -20,6 +21,26 @@ from redopt.errors import InputError
 
 #: Backends by the name --backend takes.
 BACKENDS = ("local", "dask")
+
+
+def _worker_setup(parent: int) -> None:
+    """Set up a worker process: Ctrl-C is the parent's, and the parent's death is ours.
+
+    The parent records what finished and stops the workers on Ctrl-C. If the
+    parent is killed outright (kill -9), Linux's parent-death signal ends the
+    worker too, so no orphan keeps waiting for work.
+    """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            pass
+    if os.getppid() != parent:  # the parent died before prctl took effect
+        os._exit(1)
 
 
 def default_jobs() -> int:
@@ -51,9 +72,20 @@ class Backend:
             # fork keeps the parent's imports: workers start in milliseconds.
             method = "fork" if sys.platform.startswith("linux") else None
             context = multiprocessing.get_context(method)
-            pool = ProcessPoolExecutor(max_workers=self.jobs, mp_context=context)
+            pool = ProcessPoolExecutor(
+                max_workers=self.jobs,
+                mp_context=context,
+                initializer=_worker_setup,
+                initargs=(os.getpid(),),
+            )
             try:
                 yield pool
+            except BaseException:
+                # Ctrl-C (or an error) in the parent: stop the workers now rather
+                # than let them finish evaluations nobody will record.
+                for process in list(getattr(pool, "_processes", {}).values()):
+                    process.terminate()
+                raise
             finally:
                 pool.shutdown(wait=False, cancel_futures=True)
             return
