@@ -237,6 +237,10 @@ def test_tune_command_uses_the_task_tune_block(tmp_path):
         (["--grid", "planner.delta=0:1"], "start:stop:step"),
         ([], "nothing to tune"),
         (["--grid", "planner.delta=0,1", "--backend", "dask"], "--scheduler"),
+        (
+            ["--grid", "planner.delta=0,0.005", "--objective", "nope"],
+            "numeric fields: check_samples",
+        ),
     ],
 )
 def test_tune_bad_input_exits_2(tmp_path, args, message):

@@ -54,7 +54,9 @@ class GridStore:
             with self.path.open("r+b") as handle:
                 handle.truncate(len(raw))
         lines = list(csv.reader(io.StringIO(raw.decode())))
-        if not lines:
+        if not lines or (len(lines) == 1 and lines[0] != self.header):
+            # Empty, or a header without rows (a run that stopped before its
+            # first evaluation): nothing to keep.
             self._write_text(",".join(self.header) + "\n")
             return
         if lines[0] != self.header:

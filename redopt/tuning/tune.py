@@ -190,6 +190,16 @@ class _Run:
             self.progress(state)
 
         def record(digest: str, outcome: Outcome) -> None:
+            if outcome.summary is not None and self.objective not in outcome.summary:
+                numeric = sorted(
+                    key
+                    for key, value in outcome.summary.items()
+                    if isinstance(value, (int, float)) and not isinstance(value, bool)
+                )
+                raise InputError(
+                    f"--objective {self.objective!r} is not a field of a {self.kind} summary; "
+                    f"numeric fields: {', '.join(numeric)}."
+                )
             row = by_hash[digest]
             row.pop("pending", None)
             row.update(
