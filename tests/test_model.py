@@ -248,3 +248,19 @@ def test_armature_adds_reflected_rotor_inertia_to_the_mass_matrix(tmp_path, rng)
 
     with pytest.raises(InputError, match="armature has 2 values for 6 joints"):
         load_robot(path)
+
+
+def test_fingerprint_tells_robots_apart_by_gravity(tmp_path):
+    """Compiled functions are cached by fingerprint: gravity must be part of it."""
+    import yaml
+
+    from redopt.config import load_robot
+    from redopt.model.symbolic import model_fingerprint
+    from tests.conftest import ROOT
+
+    data = yaml.safe_load((ROOT / "robots" / "lwr4.yaml").read_text())
+    data["gravity"] = [0, 0, 0]
+    path = tmp_path / "lwr4_no_gravity.yaml"
+    path.write_text(yaml.safe_dump(data))
+    plain = load_robot(ROOT / "robots" / "lwr4.yaml")
+    assert model_fingerprint(load_robot(path)) != model_fingerprint(plain)

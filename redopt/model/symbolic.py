@@ -48,6 +48,7 @@ def model_fingerprint(robot: Robot) -> str:
         digest.update(np.asarray(model.inertias[j].toDynamicParameters()).tobytes())
         digest.update(str(model.parents[j]).encode())
     digest.update(np.asarray(model.armature, float).tobytes())
+    digest.update(np.asarray(model.gravity.linear, float).tobytes())
     frame = model.frames[robot.frame_id]
     digest.update(np.asarray(frame.placement.homogeneous).tobytes())
     digest.update(str((frame.parentJoint, robot.rows)).encode())
