@@ -127,20 +127,28 @@ def test_infeasible_evaluations_are_recorded_and_never_win(tmp_path):
     assert result.best["values"] == {"planner.delta": 0.0}
 
 
-def test_a_killed_run_leaves_a_csv_that_parses_and_resumes(tmp_path):
-    folder = tmp_path / "tune"
+def _tune_in_background(folder, grid, jobs):
+    """`redopt tune` on PGV in its own process group, once it has written 3 rows."""
     command = [
         sys.executable, "-m", "redopt", "tune", str(TASK_3R_LINE), "-m", "pgv",
-        "--grid", "planner.delta=0:0.01:0.0005", "--jobs", "1", "--out", str(folder),
+        "--grid", grid, "--jobs", str(jobs), "--out", str(folder),
     ]  # fmt: skip
-    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    process = subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
     deadline = time.time() + 120
     while time.time() < deadline:
         if (folder / "grid.csv").is_file() and len(read_rows(folder)) >= 3:
             break
         time.sleep(0.05)
+    return process
+
+
+def test_a_killed_run_leaves_a_csv_that_parses_and_resumes(tmp_path):
+    folder = tmp_path / "tune"
+    process = _tune_in_background(folder, "planner.delta=0:0.01:0.0005", 1)
     process.send_signal(signal.SIGKILL)
-    process.wait()
+    process.communicate()
     # Its worker processes die with it (parent-death signal): no orphans left.
     deadline = time.time() + 10
     while time.time() < deadline and _processes_mentioning(str(folder)):
@@ -279,18 +287,7 @@ def test_batch_exits_1_on_a_regression_and_0_otherwise(tmp_path):
 
 def test_ctrl_c_exits_130_and_keeps_every_finished_row(tmp_path):
     folder = tmp_path / "tune"
-    command = [
-        sys.executable, "-m", "redopt", "tune", str(TASK_3R_LINE), "-m", "pgv",
-        "--grid", "planner.delta=0:0.01:0.0002", "--jobs", "2", "--out", str(folder),
-    ]  # fmt: skip
-    process = subprocess.Popen(
-        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
-    )
-    deadline = time.time() + 120
-    while time.time() < deadline:
-        if (folder / "grid.csv").is_file() and len(read_rows(folder)) >= 3:
-            break
-        time.sleep(0.05)
+    process = _tune_in_background(folder, "planner.delta=0:0.01:0.0002", 2)
     os.killpg(process.pid, signal.SIGINT)  # Ctrl-C reaches the whole foreground group
     _, err = process.communicate(timeout=60)
     assert process.returncode == 130, err
