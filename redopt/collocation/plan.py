@@ -7,7 +7,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-import pinocchio as pin
 
 from redopt.collocation.solver import (
     CollocationSettings,
@@ -91,12 +90,7 @@ def _terminal_error(robot: Robot, q: np.ndarray, goal: Goal) -> float:
 
 def simulate(robot: Robot, solution: Solution, substeps: int = 20) -> Trajectory:
     """The motion that the solution's controls produce: ABA, RK4, ``substeps`` per interval."""
-    model, data = robot.model, robot.model.createData()
     q, qd = solution.q[0].copy(), solution.qd[0].copy()
-
-    def acceleration(q, qd, tau):
-        return pin.aba(model, data, q, qd, tau).copy()
-
     times = [0.0]
     rows_q, rows_qd, rows_qdd, rows_tau = [q.copy()], [qd.copy()], [], []
     for k in range(len(solution.t) - 1):
@@ -104,20 +98,15 @@ def simulate(robot: Robot, solution: Solution, substeps: int = 20) -> Trajectory
         for j in range(substeps):
             t0 = solution.t[k] + j * h
             u0, u1, u2 = solution.torque(np.array([t0, t0 + 0.5 * h, t0 + h]))
-            k1v, k1a = qd, acceleration(q, qd, u0)
-            rows_qdd.append(k1a)
+            q, qd, qdd = robot.rk4_step(q, qd, h, u0, u1, u2)
+            rows_qdd.append(qdd)
             rows_tau.append(u0)
-            k2v, k2a = qd + 0.5 * h * k1a, acceleration(q + 0.5 * h * k1v, qd + 0.5 * h * k1a, u1)
-            k3v, k3a = qd + 0.5 * h * k2a, acceleration(q + 0.5 * h * k2v, qd + 0.5 * h * k2a, u1)
-            k4v, k4a = qd + h * k3a, acceleration(q + h * k3v, qd + h * k3a, u2)
-            q = q + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
-            qd = qd + h / 6 * (k1a + 2 * k2a + 2 * k3a + k4a)
             times.append(t0 + h)
             rows_q.append(q.copy())
             rows_qd.append(qd.copy())
     u_end = solution.tau[-1]
     rows_tau.append(u_end)
-    rows_qdd.append(acceleration(q, qd, u_end))
+    rows_qdd.append(robot.forward_dynamics(q, qd, u_end))
     t = np.array(times)
     return Trajectory(
         t=t,

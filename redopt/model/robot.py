@@ -159,6 +159,34 @@ class Robot:
         """Joint accelerations qdd = M^-1 (tau - n(q, v)) (Pinocchio's ABA) [rad/s^2]."""
         return pin.aba(self.model, self.data, q, v, tau).copy()
 
+    def rk4_step(
+        self,
+        q: np.ndarray,
+        qd: np.ndarray,
+        h: float,
+        tau_start: np.ndarray,
+        tau_middle: np.ndarray | None = None,
+        tau_end: np.ndarray | None = None,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """One RK4 step of the forward dynamics (ABA) over h [s].
+
+        The torque is tau_start, tau_middle and tau_end at the step's start,
+        middle and end [Nm] (all tau_start when the others are None: a held
+        torque). Returns q and qd after the step, and qdd at its start.
+        """
+        tau_middle = tau_start if tau_middle is None else tau_middle
+        tau_end = tau_start if tau_end is None else tau_end
+        a1 = self.forward_dynamics(q, qd, tau_start)
+        v2 = qd + 0.5 * h * a1
+        a2 = self.forward_dynamics(q + 0.5 * h * qd, v2, tau_middle)
+        v3 = qd + 0.5 * h * a2
+        a3 = self.forward_dynamics(q + 0.5 * h * v2, v3, tau_middle)
+        v4 = qd + h * a3
+        a4 = self.forward_dynamics(q + h * v3, v4, tau_end)
+        q_next = q + h / 6.0 * (qd + 2.0 * v2 + 2.0 * v3 + v4)
+        qd_next = qd + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+        return q_next, qd_next, a1
+
     def with_scaled_inertia(self, mass_scale: float = 1.0, inertia_scale: float = 1.0) -> Robot:
         """A perturbed copy: link masses x mass_scale, inertias x mass_scale x inertia_scale.
 

@@ -46,18 +46,7 @@ class SimulationSettings:
 def _rk4(plant: Robot, q, qd, tau, h, substeps):
     step = h / substeps
     for _ in range(substeps):
-        a1 = plant.forward_dynamics(q, qd, tau)
-        v2, a2 = (
-            qd + 0.5 * step * a1,
-            plant.forward_dynamics(q + 0.5 * step * qd, qd + 0.5 * step * a1, tau),
-        )
-        v3, a3 = (
-            qd + 0.5 * step * a2,
-            plant.forward_dynamics(q + 0.5 * step * v2, qd + 0.5 * step * a2, tau),
-        )
-        v4, a4 = qd + step * a3, plant.forward_dynamics(q + step * v3, qd + step * a3, tau)
-        q = q + step / 6.0 * (qd + 2.0 * v2 + 2.0 * v3 + v4)
-        qd = qd + step / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+        q, qd, _ = plant.rk4_step(q, qd, step, tau)
     return q, qd
 
 
@@ -94,7 +83,11 @@ def simulate(
     q, qd = np.array(q0, float), np.zeros(n)
     # The reference at every instant, and its acceleration T ahead, in one pass.
     reference = desired.sample(times)
-    preview = desired.sample(times + controller.preview).acceleration
+    preview = (
+        desired.sample(times + controller.preview).acceleration
+        if controller.preview > 0
+        else reference.acceleration
+    )
     references = controller.pack_references(reference, preview)
     # Without model mismatch the commanded torque is the plant's own.
     same_model = controller.model is plant
