@@ -484,8 +484,9 @@ def tune(
     if result.best is None:
         from collections import Counter
 
-        counts = Counter(row["status"] for row in _grid_rows(result.folder))
-        sample = next((row["message"] for row in _grid_rows(result.folder) if row["message"]), "")
+        rows = _grid_rows(result.folder)
+        counts = Counter(row["status"] for row in rows)
+        sample = next((row["message"] for row in rows if row["message"]), "")
         _fail(
             PlanFailure(
                 "No evaluation of the grid was feasible ("

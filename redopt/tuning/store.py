@@ -71,10 +71,6 @@ class GridStore:
             if len(line) == len(self.header)
         ]
 
-    def finished(self) -> set[str]:
-        """Task hashes of the rows already there."""
-        return {row["task_hash"] for row in self.rows}
-
     def append(self, row: dict[str, Any]) -> None:
         """Write one row now (flushed and synced)."""
         text_row = {key: _text(row.get(key)) for key in self.header}

@@ -125,14 +125,14 @@ def tune(
         for number, stage in enumerate(stages, start=1):
             fixed_per_stage.append(dict(fixed))
             stage_rows = run.stage(number, len(stages), stage, fixed)
-            winner = _best(stage_rows, objective)
+            winner = _best(stage_rows)
             result.stage_best.append(winner)
             if winner is None:
                 break
             fixed.update({key: winner["values"][key] for key, _ in stage})
     finally:
         store.close()
-    result.best = _best(_rows(store), objective)
+    result.best = _best(_rows(store))
     _write_best(task, base, method, section, objective, result, stages)
     from redopt.tuning.figures import stage_figures
 
@@ -184,7 +184,7 @@ class _Run:
             work.append((digest, arguments))
             rows.append({"values": values, "task_hash": digest, "pending": True})
         by_hash = {row["task_hash"]: row for row in rows}
-        best = _value(_best(rows, self.objective))
+        best = _value(_best(rows))
         state = Progress(number, count, len(rows) - len(work), len(rows), best)
         if self.progress is not None:
             self.progress(state)
@@ -271,7 +271,7 @@ def _value_of(text: str) -> Any:
         return text
 
 
-def _best(rows: list[dict[str, Any]], objective: str) -> dict[str, Any] | None:
+def _best(rows: list[dict[str, Any]]) -> dict[str, Any] | None:
     feasible = [r for r in rows if r.get("status") == "ok" and r.get("value") is not None]
     return min(feasible, key=lambda r: r["value"]) if feasible else None
 
