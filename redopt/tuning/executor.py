@@ -31,6 +31,8 @@ def _worker_setup(parent: int) -> None:
     worker too, so no orphan keeps waiting for work.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     if sys.platform.startswith("linux"):
         try:
             import ctypes
@@ -41,6 +43,24 @@ def _worker_setup(parent: int) -> None:
             pass
     if os.getppid() != parent:  # the parent died before prctl took effect
         os._exit(1)
+
+
+@contextmanager
+def _interrupts_deferred() -> Iterator[None]:
+    """Hold Ctrl-C back while a submit may fork a worker.
+
+    A worker forked with SIGINT pending would take it before its setup
+    ignores it, and print a traceback; blocked, the signal waits for the
+    parent, which handles it as soon as the block ends.
+    """
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 def default_jobs() -> int:
@@ -136,7 +156,9 @@ def run_all(
             key, arguments = suspects.pop()
             with replace(backend, jobs=1).executor() as alone:
                 try:
-                    result = alone.submit(function, *arguments).result()
+                    with _interrupts_deferred():
+                        future = alone.submit(function, *arguments)
+                    result = future.result()
                 except BrokenProcessPool:
                     on_crash(key, "the worker process died (crashed) while evaluating it")
                     continue
@@ -152,7 +174,9 @@ def run_all(
                 while queue and len(running) < max(1, backend.jobs):
                     key, arguments = queue.pop()
                     try:
-                        running[executor.submit(function, *arguments)] = (key, arguments)
+                        with _interrupts_deferred():
+                            future = executor.submit(function, *arguments)
+                        running[future] = (key, arguments)
                     except BrokenProcessPool:
                         queue.append((key, arguments))
                         broken = True
