@@ -6,9 +6,9 @@ import numpy as np
 import pinocchio as pin
 
 
-def joint_points(robot, q: np.ndarray) -> np.ndarray:
-    """Positions of the joints and of the end effector [m], shape (joints + 1, 3)."""
-    data = robot.model.createData()
+def joint_points(robot, q: np.ndarray, data=None) -> np.ndarray:
+    """Positions of the base, the joints and the end effector [m], shape (joints + 2, 3)."""
+    data = robot.model.createData() if data is None else data
     pin.framesForwardKinematics(robot.model, data, q)
     points = [data.oMi[j].translation.copy() for j in range(1, robot.model.njoints)]
     points.append(data.oMf[robot.frame_id].translation.copy())
@@ -19,10 +19,11 @@ def joint_points(robot, q: np.ndarray) -> np.ndarray:
 def draw(ax, robot, q: np.ndarray, *, planar: bool, snapshots: int = 12) -> None:
     """The arm at ``snapshots`` instants: first blue, last green, others faint; tip path black."""
     indices = np.unique(np.linspace(0, len(q) - 1, snapshots).round().astype(int))
-    tip = np.array([joint_points(robot, row)[-1] for row in q[:: max(1, len(q) // 400)]])
+    data = robot.model.createData()
+    tip = np.array([joint_points(robot, row, data)[-1] for row in q[:: max(1, len(q) // 400)]])
     dims = slice(0, 2) if planar else slice(0, 3)
     for rank, index in enumerate(indices):
-        points = joint_points(robot, q[index])[:, dims]
+        points = joint_points(robot, q[index], data)[:, dims]
         if rank == 0:
             style = {"color": "tab:blue", "lw": 2.5, "alpha": 1.0, "label": "initial"}
         elif rank == len(indices) - 1:
@@ -39,7 +40,7 @@ def draw(ax, robot, q: np.ndarray, *, planar: bool, snapshots: int = 12) -> None
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
         ax.set_zlabel("z [m]")
-        everything = np.vstack([joint_points(robot, q[i]) for i in indices])
+        everything = np.vstack([joint_points(robot, q[i], data) for i in indices])
         centre = everything.mean(axis=0)
         radius = np.max(np.abs(everything - centre)) or 1.0
         ax.set_xlim(centre[0] - radius, centre[0] + radius)
