@@ -1,8 +1,15 @@
 """redopt: optimal redundancy control of robot manipulators.
 
 Two-step minimum-time planning along Cartesian paths (differential inverse
-kinematics, then time-optimal path parameterization), after
-F. Al Khudir, *Optimal Redundancy Control for Robot Manipulators* (PhD thesis).
+kinematics, then time-optimal path parameterization), global point-to-point
+minimum time, and torque-control simulation, after F. Al Khudir, *Optimal
+Redundancy Control for Robot Manipulators* (PhD thesis).
+
+The Python API (:mod:`redopt.api`) is available at the top level, imported
+on first use so that ``import redopt`` stays fast::
+
+    import redopt
+    result = redopt.plan(redopt.load_task("tasks/thesis/ch2_3r_line.yaml"))
 """
 
 from importlib.metadata import PackageNotFoundError, version
@@ -12,4 +19,29 @@ try:
 except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0.0.0+unknown"
 
-__all__ = ["__version__"]
+#: The API's names, from :mod:`redopt.api` (TaskSource from :mod:`redopt.config.source`).
+API = (
+    "read_task",
+    "load_task",
+    "plan",
+    "simulate",
+    "simulate_all",
+    "compare",
+    "tune",
+    "batch",
+    "summarize",
+    "write",
+    "TaskSource",
+)
+
+
+def __getattr__(name: str):
+    if name in API:
+        from redopt import api
+        from redopt.config.source import TaskSource
+
+        return TaskSource if name == "TaskSource" else getattr(api, name)
+    raise AttributeError(f"module 'redopt' has no attribute {name!r}")
+
+
+__all__ = ["__version__", *API]

@@ -21,3 +21,21 @@ class PlanFailure(RedoptError):
     """A plan could not be made or failed its checks (infeasible, singular)."""
 
     exit_code = 3
+
+
+class SimulationFailure(RedoptError):
+    """A simulation stopped early: it diverged or its Jacobian lost rank."""
+
+    exit_code = 3
+
+
+class TuneFailure(RedoptError):
+    """No evaluation of a grid was feasible."""
+
+    exit_code = 3
+
+
+class BatchFailure(RedoptError):
+    """A task of a batch (run without expectations) did not succeed."""
+
+    exit_code = 3

@@ -17,9 +17,8 @@ from typing import Any
 
 import numpy as np
 
-from redopt import __version__
-from redopt.planner import PlanningProblem
 from redopt.results import PlanResult, SimResult
+from redopt.summaries import PlanSummary, SimSummary
 
 
 @contextmanager
@@ -61,63 +60,17 @@ def _write_csv(path: Path, header: list[str], columns: list[np.ndarray]) -> None
     np.savetxt(path, table, delimiter=",", header=",".join(header), comments="", fmt="%.10g")
 
 
+def _write_json(path: Path, data: Any) -> None:
+    with path.open("w") as handle:
+        json.dump(data, handle, indent=2)
+        handle.write("\n")
+
+
 def _joint_names(prefix: str, n: int) -> list[str]:
     return [f"{prefix}{i}" for i in range(1, n + 1)]
 
 
-def summary(problem: PlanningProblem, result: PlanResult, task_file: Path | None) -> dict[str, Any]:
-    """The summary.json content of a plan."""
-    check = result.check
-    joint_path = result.joint_path
-    data: dict[str, Any] = {
-        "task": problem.name,
-        "task_file": str(task_file) if task_file else None,
-        "robot": problem.robot.name,
-        "robot_file": problem.robot.source,
-        "method": result.method,
-        "params": result.params,
-        "ds": problem.ds,
-        "status": str(result.status),
-        "message": result.message,
-        "duration_s": result.duration_s,
-        "q0": (problem.q0 if result.q0 is None else result.q0).tolist(),
-        "q0_given": problem.q0.tolist(),
-        "initial_configuration": (
-            None if result.initial_search is None else result.initial_search.as_dict()
-        ),
-        "q_final": None if joint_path is None else joint_path.q[-1].tolist(),
-        "joint_path_length_rad": None if joint_path is None else joint_path.joint_length(),
-        "step1_wall_s": result.step1_wall_s,
-        "step2_wall_s": result.step2_wall_s,
-        "check_wall_s": result.check_wall_s,
-        "max_torque_ratio": None if check is None else check.max_torque_ratio,
-        "max_velocity_ratio": None if check is None else check.max_velocity_ratio,
-        # A point-to-point plan has no path; its terminal error is under "collocation".
-        "max_path_error_m": (
-            None if check is None or result.method == "collocation" else check.max_path_error_m
-        ),
-        "max_position_excess_rad": None if check is None else check.max_position_excess_rad,
-        "check_samples": None if check is None else check.samples,
-        "limits": {
-            "torque": problem.topp.torque,
-            "velocity": problem.topp.velocity,
-            "position": problem.topp.position,
-            "torque_scale": problem.topp.torque_scale,
-            "velocity_scale": problem.topp.velocity_scale,
-            "torque_max_nm": problem.topp.torque_limits(problem.robot).tolist(),
-            "velocity_max_rad_s": problem.topp.velocity_limits(problem.robot).tolist(),
-        },
-        "topp_gridpoints": None if result.timing is None else len(result.timing.grid),
-        "step1_info": {} if joint_path is None else joint_path.info,
-        "collocation": result.collocation,
-        "redopt_version": __version__,
-    }
-    return data
-
-
-def write_plan(
-    folder: Path, problem: PlanningProblem, result: PlanResult, task_file: Path | None = None
-) -> Path:
+def write_plan(folder: Path, problem, result: PlanResult, task_file: Path | None = None) -> Path:
     """Write a plan's results to ``folder`` (replaced atomically); returns ``folder``.
 
     Files: summary.json always; joint_path.csv once step 1 succeeded;
@@ -125,9 +78,7 @@ def write_plan(
     """
     n = problem.robot.n
     with atomic_folder(folder) as staging:
-        with (staging / "summary.json").open("w") as handle:
-            json.dump(summary(problem, result, task_file), handle, indent=2)
-            handle.write("\n")
+        _write_json(staging / "summary.json", PlanSummary.of(problem, result, task_file).as_dict())
         if result.joint_path is not None:
             jp = result.joint_path
             _write_csv(staging / "joint_path.csv", ["s", *_joint_names("q", n)], [jp.s, jp.q])
@@ -158,46 +109,39 @@ def write_plan(
     return folder
 
 
-def write_comparison(folder: Path, comparison, task_file: Path | None = None) -> None:
-    """compare.json, compare.csv and one plan folder per method, inside ``folder``.
+def write_comparison(folder: Path, comparison, task_file: Path | None = None) -> Path:
+    """A comparison's folder (replaced atomically); returns ``folder``.
 
-    ``folder`` is the staging folder that the comparison already wrote its
-    derived path (points.csv) and task (task.yaml) into.
+    Files: compare.json and compare.csv; points.csv (the traced path) and
+    task.yaml (the derived task, complete, as it was planned); one plan
+    folder per method.
     """
     rows = comparison.rows()
-    with (folder / "compare.json").open("w") as handle:
-        json.dump(rows, handle, indent=2)
-        handle.write("\n")
-    columns = ["method", "status", "duration_s", "above_optimum_percent"]
-    lines = [",".join(columns)] + [",".join(str(row[c]) for c in columns) for row in rows]
-    (folder / "compare.csv").write_text("\n".join(lines) + "\n")
-    write_plan(folder / "collocation", comparison.problem, comparison.collocation, task_file)
-    for method, result in comparison.two_step.items():
-        write_plan(
-            folder / method,
-            comparison.two_step_problems[method],
-            result,
-            comparison.derived_task_file,
+    with atomic_folder(folder) as staging:
+        _write_json(staging / "compare.json", rows)
+        columns = ["method", "status", "duration_s", "above_optimum_percent"]
+        lines = [",".join(columns)] + [",".join(str(row[c]) for c in columns) for row in rows]
+        (staging / "compare.csv").write_text("\n".join(lines) + "\n")
+        problem = comparison.problem
+        write_plan(staging / problem.method, problem, comparison.collocation, task_file)
+        if comparison.points is None:
+            return folder
+        header = "x,y" if comparison.points.shape[1] == 2 else "x,y,z"
+        np.savetxt(
+            staging / "points.csv",
+            comparison.points,
+            delimiter=",",
+            header=header,
+            comments="",
+            fmt="%.17g",
         )
-
-
-def simulation_summary(problem, result: SimResult, task_file: Path | None) -> dict[str, Any]:
-    """The summary.json content of a simulation."""
-    return {
-        "task": problem.name,
-        "task_file": str(task_file) if task_file else None,
-        "kind": "simulate",
-        "robot": problem.robot.name,
-        "robot_file": problem.robot.source,
-        "method": result.method,
-        "status": str(result.status),
-        "message": result.message,
-        "stopped_at_s": result.stopped_at_s,
-        "duration_s": result.duration_s,
-        "params": result.params,
-        **result.indices(),
-        "redopt_version": __version__,
-    }
+        derived_file = staging / "task.yaml"
+        note = f"# The path traced by the global optimum of {task_file} (redopt compare).\n"
+        derived_file.write_text(comparison.derived.to_yaml(note))
+        for method, result in comparison.two_step.items():
+            problem = comparison.two_step_problems[method]
+            write_plan(staging / method, problem, result, Path(folder) / "task.yaml")
+    return folder
 
 
 def write_simulation(
@@ -210,9 +154,7 @@ def write_simulation(
     """
     n, m = problem.robot.n, problem.robot.m
     with atomic_folder(folder) as staging:
-        with (staging / "summary.json").open("w") as handle:
-            json.dump(simulation_summary(problem, result, task_file), handle, indent=2)
-            handle.write("\n")
+        _write_json(staging / "summary.json", SimSummary.of(problem, result, task_file).as_dict())
         header = [
             "t",
             *_joint_names("q", n),
@@ -239,9 +181,7 @@ def write_simulation_comparison(
         {"method": method, "status": str(r.status), **r.indices()} for method, r in results.items()
     ]
     with atomic_folder(folder) as staging:
-        with (staging / "compare.json").open("w") as handle:
-            json.dump(rows, handle, indent=2)
-            handle.write("\n")
+        _write_json(staging / "compare.json", rows)
         columns = list(rows[0])
         lines = [",".join(columns)] + [",".join(str(row[c]) for c in columns) for row in rows]
         (staging / "compare.csv").write_text("\n".join(lines) + "\n")

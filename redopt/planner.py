@@ -10,11 +10,11 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
-from redopt.collocation import CollocationSettings, Goal
-from redopt.collocation.plan import plan_point_to_point
+from redopt.collocation.plan import PointToPointProblem, solve
 from redopt.model import Robot
 from redopt.paths import CartesianPath
 from redopt.redundancy import (
@@ -53,8 +53,7 @@ class PlanningProblem:
         path_tolerance_m: Path error that fails the check [m].
         initial_search: Search q0 from a seed with eq. (2.29) first (then ``q0``
             is the seed).
-        goal: Point-to-point goal of method ``collocation`` (then ``path`` is None).
-        collocation: Settings of method ``collocation``.
+        source: The task source it was built from (None if built by hand).
     """
 
     name: str
@@ -70,26 +69,23 @@ class PlanningProblem:
     limit_tolerance: float = 0.01
     path_tolerance_m: float = 1e-4
     initial_search: InitialSearchSettings | None = None
-    goal: Goal | None = None
-    collocation: CollocationSettings | None = None
+    source: Any = None
 
 
-def plan(problem: PlanningProblem, progress: Callable[[str], None] | None = None) -> PlanResult:
+def plan(
+    problem: PlanningProblem | PointToPointProblem, progress: Callable[[str], None] | None = None
+) -> PlanResult:
     """Plan the minimum-time motion of ``problem``; never raises for expected failures.
+
+    A path problem goes through steps 1 and 2; a point-to-point problem to
+    the global solver (:func:`redopt.collocation.plan.solve`).
 
     Returns:
         A result whose status says whether step 1 or 2 failed, or whether the
         plan failed its independent check; the fields filled are those reached.
     """
-    if problem.method == "collocation":
-        return plan_point_to_point(
-            problem.robot,
-            problem.q0,
-            problem.goal,
-            problem.topp,
-            problem.collocation,
-            progress,
-        )
+    if isinstance(problem, PointToPointProblem):
+        return solve(problem, progress)
     scheme_class = SCHEMES[problem.method]
     scheme = scheme_class(problem.robot, problem.params, problem.min_singular_value)
     result = PlanResult(

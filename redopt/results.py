@@ -149,12 +149,13 @@ class PlanCheck:
     Ratios are to the applied (scaled) limits; a ratio above 1 + tolerance fails.
     Joint ranges are checked as given (``max_position_excess_rad`` is how far the
     worst joint goes past its range, beyond ``tolerance`` of the range's width).
+    A point-to-point plan has no path: its ``max_path_error_m`` is None.
     """
 
     samples: int
     max_torque_ratio: float
     max_velocity_ratio: float
-    max_path_error_m: float
+    max_path_error_m: float | None
     torque_checked: bool
     velocity_checked: bool
     tolerance: float = 0.01
@@ -177,7 +178,7 @@ class PlanCheck:
                 f"{self.max_position_excess_rad:.4g} rad (step 2 cannot change the joint path: "
                 "change q0, the scheme's parameters, or set limits.position: false)"
             )
-        if self.max_path_error_m > self.path_tolerance_m:
+        if self.max_path_error_m is not None and self.max_path_error_m > self.path_tolerance_m:
             found.append(
                 f"path error {self.max_path_error_m:.3g} m exceeds {self.path_tolerance_m:g} m"
             )

@@ -29,7 +29,9 @@ def test_version():
 
 def test_plan_shipped_task_writes_every_output(tmp_path):
     out = tmp_path / "pgv"
-    result = run("plan", TASK_3R_LINE, "--method", "pgv", "--set", "planner.delta=0", "--out", out)
+    result = run(
+        "plan", TASK_3R_LINE, "--method", "pgv", "--set", "planner.pgv.delta=0", "--out", out
+    )
     assert result.exit_code == 0, result.output
     assert "0.608" in result.output
     summary = json.loads((out / "summary.json").read_text())
@@ -71,7 +73,7 @@ def test_plan_shipped_task_writes_every_output(tmp_path):
 
 def test_default_output_folder_is_under_the_task_output(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    result = run("plan", TASK_3R_LINE, "-m", "pgv", "-s", "planner.delta=0")
+    result = run("plan", TASK_3R_LINE, "-m", "pgv", "-s", "planner.pgv.delta=0")
     assert result.exit_code == 0, result.output
     assert (tmp_path / "results" / "ch2_3r_line" / "pgv" / "summary.json").is_file()
 
@@ -126,9 +128,9 @@ def test_wrong_type(tmp_path):
 
 def test_bad_override_names_the_command_line(tmp_path):
     expect_error(
-        run("plan", TASK_3R_LINE, "--set", "planner.gamma=-1"),
+        run("plan", TASK_3R_LINE, "--set", "planner.acc.gamma=-1"),
         2,
-        "'planner.gamma' = -1 (set on the command line)",
+        "'planner.acc.gamma' = -1 (set on the command line)",
         "greater than or equal to 0",
     )
     expect_error(run("plan", TASK_3R_LINE, "--set", "planner.gamma"), 2, "expected KEY=VALUE")
@@ -227,7 +229,7 @@ def test_joint_leaving_its_range_exits_3(tmp_path):
     path = write_task(
         tmp_path, lambda d: (d.update(robot=str(robot)), d["limits"].update(position=True))
     )
-    result = run("plan", path, "-m", "pgv", "-s", "planner.delta=0", "-o", tmp_path / "out")
+    result = run("plan", path, "-m", "pgv", "-s", "planner.pgv.delta=0", "-o", tmp_path / "out")
     expect_error(result, 3, "joint 3", "leaves its position range")
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["status"] == "limit_violation"
@@ -310,25 +312,34 @@ def test_task_extends_a_base_task(tmp_path):
     )
     base.write_text(yaml.safe_dump(data))
     child = variants / "child.yaml"
-    child.write_text("extends: ../task.yaml\nname: child\nplanner: {method: pgv, delta: 0}\n")
+    child.write_text(
+        "extends: ../task.yaml\nname: child\nplanner: {method: pgv, pgv: {delta: 0}}\n"
+    )
     from redopt.config import load_task
 
     task, problem = load_task(child)
     assert task.name == "child" and problem.method == "pgv"
     assert problem.params.delta == 0.0
-    assert task.planner.gamma == 0.8  # kept from the base's planner section
+    assert task.planner.acc.gamma == 0.8  # kept from the base's planner section
     cycle = tmp_path / "cycle.yaml"
     cycle.write_text("extends: cycle.yaml\n")
     expect_error(run("validate", cycle), 2, "'extends'", "cycle")
 
 
-def test_method_sections_override_shared_parameters_but_not_the_command_line():
+def test_each_scheme_parameter_has_one_home():
     from redopt.config import load_task
 
     assert load_task(TASK_3R_LINE, [], "wpv")[1].params.gamma == 1.3  # planner.wpv.gamma
-    assert load_task(TASK_3R_LINE, [], "acc")[1].params.gamma == 0.8  # shared gamma
-    assert load_task(TASK_3R_LINE, ["planner.gamma=0.5"], "wpv")[1].params.gamma == 0.5
+    assert load_task(TASK_3R_LINE, [], "acc")[1].params.gamma == 0.8  # planner.acc.gamma
     assert load_task(TASK_3R_LINE, ["planner.wpv.gamma=0.7"], "wpv")[1].params.gamma == 0.7
+    assert load_task(TASK_3R_LINE, ["planner.wpv.gamma=0.7"], "acc")[1].params.gamma == 0.8
+    # The old shared key is an input error that names the new ones.
+    expect_error(
+        run("plan", TASK_3R_LINE, "-m", "wpv", "-s", "planner.gamma=0.5"),
+        2,
+        "'planner.gamma' = 0.5 (set on the command line)",
+        "'planner.wpv.gamma' or 'planner.acc.gamma'",
+    )
     expect_error(run("validate", TASK_3R_LINE), 0)
     result = run("plan", TASK_3R_LINE, "-m", "pgv", "-s", "planner.wpv.delta=1")
     expect_error(result, 2, "'planner.wpv.delta'", "unknown field")

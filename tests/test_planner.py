@@ -11,9 +11,9 @@ from tests.conftest import ROOT, TASK_3R_LINE
 
 def test_torque_scale_scales_time_by_its_inverse_square_root():
     """No gravity, torque limits only: tau_max -> c tau_max gives t_f -> t_f / sqrt(c)."""
-    base = plan(load_task(TASK_3R_LINE, ["planner.delta=0"], "pgv")[1])
+    base = plan(load_task(TASK_3R_LINE, ["planner.pgv.delta=0"], "pgv")[1])
     scaled_problem = load_task(
-        TASK_3R_LINE, ["planner.delta=0", "limits.torque_scale=0.95"], "pgv"
+        TASK_3R_LINE, ["planner.pgv.delta=0", "limits.torque_scale=0.95"], "pgv"
     )[1]
     scaled = plan(scaled_problem)
     assert scaled.duration_s == pytest.approx(base.duration_s / np.sqrt(0.95), rel=1e-4)
@@ -25,11 +25,11 @@ def test_torque_scale_scales_time_by_its_inverse_square_root():
 def test_velocity_limits_bind_and_hold():
     _, problem = load_task(
         TASK_3R_LINE,
-        ["planner.delta=0", "limits.velocity=true", "limits.velocity_scale=0.2"],
+        ["planner.pgv.delta=0", "limits.velocity=true", "limits.velocity_scale=0.2"],
         "pgv",
     )
     result = plan(problem)
-    free = plan(load_task(TASK_3R_LINE, ["planner.delta=0"], "pgv")[1])
+    free = plan(load_task(TASK_3R_LINE, ["planner.pgv.delta=0"], "pgv")[1])
     assert result.status == "ok"
     assert result.duration_s > free.duration_s
     assert result.check.max_velocity_ratio <= 1.01
@@ -43,7 +43,7 @@ def test_gridpoints_setting_changes_the_grid_but_barely_the_time():
     results = {}
     for gridpoints in (501, 2001):
         _, problem = load_task(
-            TASK_3R_LINE, ["planner.delta=0", f"topp.gridpoints={gridpoints}"], "pgv"
+            TASK_3R_LINE, ["planner.pgv.delta=0", f"topp.gridpoints={gridpoints}"], "pgv"
         )
         results[gridpoints] = plan(problem)
         assert len(results[gridpoints].timing.grid) == gridpoints
@@ -63,10 +63,10 @@ def test_spline_path_from_csv(tmp_path):
     data["path"] = {"type": "spline", "csv": "points.csv"}
     task = tmp_path / "task.yaml"
     task.write_text(yaml.safe_dump(data))
-    _, problem = load_task(task, ["planner.delta=0"], "pgv")
+    _, problem = load_task(task, ["planner.pgv.delta=0"], "pgv")
     np.testing.assert_allclose(problem.path.position(s), points, atol=1e-12)
     spline_result = plan(problem)
-    line_result = plan(load_task(TASK_3R_LINE, ["planner.delta=0"], "pgv")[1])
+    line_result = plan(load_task(TASK_3R_LINE, ["planner.pgv.delta=0"], "pgv")[1])
     assert spline_result.duration_s == pytest.approx(line_result.duration_s, rel=1e-6)
 
 
@@ -91,8 +91,8 @@ def test_circle_task_plans(tmp_path):
     task = circle_task(tmp_path)
     for method, overrides in (
         ("pgv", []),
-        ("wpv", ["planner.gamma=0.8"]),
-        ("acc", ["planner.D=5"]),
+        ("wpv", ["planner.wpv.gamma=0.8"]),
+        ("acc", ["planner.acc.D=5"]),
     ):
         result = plan(load_task(task, overrides, method)[1])
         assert result.status == "ok", result.message

@@ -9,7 +9,7 @@ import pinocchio as pin
 import pytest
 
 from redopt.config import load_robot, load_robot_file
-from redopt.config.loader import example_robot_data_folder, resolve_urdf
+from redopt.config.robots import example_robot_data_folder, resolve_urdf
 from redopt.model import build_robot
 from tests.conftest import ROOT
 

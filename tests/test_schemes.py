@@ -17,9 +17,9 @@ def on_path_error(problem, joint_path):
 @pytest.mark.parametrize(
     "method,overrides",
     [
-        ("pgv", ["planner.delta=0"]),
-        ("pgv", ["planner.delta=0.005"]),
-        ("wpv", ["planner.gamma=1.3"]),
+        ("pgv", ["planner.pgv.delta=0"]),
+        ("pgv", ["planner.pgv.delta=0.005"]),
+        ("wpv", ["planner.wpv.gamma=1.3"]),
         ("acc", []),
     ],
 )
@@ -40,7 +40,7 @@ def problem_scheme(problem):
 
 def test_pgv_without_gradient_is_the_pseudoinverse_ode():
     """delta = 0: q' = J# x' (2.11); compare with a fine RK4 integration."""
-    _, problem = load_task(TASK_3R_LINE, ["planner.delta=0"], "pgv")
+    _, problem = load_task(TASK_3R_LINE, ["planner.pgv.delta=0"], "pgv")
     joint_path = problem_scheme(problem).resolve(problem.path, problem.q0, problem.ds)
     robot, velocity = problem.robot, problem.path.velocity(0.0)
 
@@ -85,7 +85,7 @@ def test_acc_first_sample_satisfies_the_second_order_scheme():
 
 @pytest.mark.parametrize("delta,expected,tolerance", [(0.0, 0.6082, 0.005), (0.005, 0.5535, 0.01)])
 def test_table_2_1_pgv_durations(delta, expected, tolerance):
-    _, problem = load_task(TASK_3R_LINE, [f"planner.delta={delta}"], "pgv")
+    _, problem = load_task(TASK_3R_LINE, [f"planner.pgv.delta={delta}"], "pgv")
     result = plan(problem)
     assert result.status == "ok"
     assert result.duration_s == pytest.approx(expected, rel=tolerance)
@@ -93,7 +93,7 @@ def test_table_2_1_pgv_durations(delta, expected, tolerance):
     assert result.check.max_path_error_m <= 1e-4
 
 
-@pytest.mark.parametrize("method,overrides", [("wpv", ["planner.gamma=1.3"]), ("acc", [])])
+@pytest.mark.parametrize("method,overrides", [("wpv", ["planner.wpv.gamma=1.3"]), ("acc", [])])
 def test_wpv_and_acc_plans_pass_their_checks(method, overrides):
     _, problem = load_task(TASK_3R_LINE, overrides, method)
     result = plan(problem)

@@ -16,12 +16,12 @@ from redopt.cli import app
 from redopt.config import load_task
 from redopt.errors import InputError
 from redopt.planner import plan
+from redopt.runs.executor import run_all
 from redopt.tuning import Backend, parse_grid_option, parse_values, tune
-from redopt.tuning.executor import run_all
 from tests.conftest import ROOT, TASK_3R_LINE
 
 runner = CliRunner()
-PGV_GRID = [[("planner.delta", [0.0, 0.001, 0.002, 0.005])]]
+PGV_GRID = [[("planner.pgv.delta", [0.0, 0.001, 0.002, 0.005])]]
 
 
 def read_rows(folder):
@@ -80,37 +80,37 @@ def test_resume_skips_every_finished_evaluation(tmp_path):
     assert (first.evaluated, first.skipped) == (4, 0)
     again = tune(TASK_3R_LINE, PGV_GRID, folder, Backend("local", 2), "pgv")
     assert (again.evaluated, again.skipped) == (0, 4)
-    wider = [[("planner.delta", [0.0, 0.001, 0.002, 0.005, 0.01])]]
+    wider = [[("planner.pgv.delta", [0.0, 0.001, 0.002, 0.005, 0.01])]]
     more = tune(TASK_3R_LINE, wider, folder, Backend("local", 1), "pgv")
     assert (more.evaluated, more.skipped) == (1, 4)
     assert len(read_rows(folder)) == 5
     assert again.best == first.best
     # Of the first four, Table 2.1's delta = 0.005 is best (0.5538 s); 0.01 beats it.
-    assert first.best["values"] == {"planner.delta": 0.005}
+    assert first.best["values"] == {"planner.pgv.delta": 0.005}
     assert first.best["value"] == pytest.approx(0.5538, abs=1e-4)
-    assert more.best["values"] == {"planner.delta": 0.01}
+    assert more.best["values"] == {"planner.pgv.delta": 0.01}
     assert more.best["value"] < first.best["value"]
 
 
 def test_best_yaml_reproduces_the_best_row_exactly(tmp_path):
     folder = tmp_path / "tune"
     stages = [
-        [("planner.gamma", [1.1, 1.3]), ("planner.D", [0.0, 0.5])],
-        [("planner.delta2", [0.1, 0.5])],
+        [("planner.acc.gamma", [1.1, 1.3]), ("planner.acc.D", [0.0, 0.5])],
+        [("planner.acc.delta2", [0.1, 0.5])],
     ]
     result = tune(TASK_3R_LINE, stages, folder, Backend("local", 2), "acc")
     # Stage 2's delta2 = 0.1 is the task's own value: that evaluation is stage 1's best,
     # found by its task hash and not run again.
     assert (result.evaluated, result.skipped) == (5, 1)
     best = json.loads((folder / "best.json").read_text())["best"]
-    assert best["values"]["planner.gamma"] == 1.3 and best["values"]["planner.D"] == 0.0
+    assert best["values"]["planner.acc.gamma"] == 1.3 and best["values"]["planner.acc.D"] == 0.0
     _, problem = load_task(folder / "best.yaml")
     assert problem.method == "acc"
     assert plan(problem).duration_s == best["value"]  # exactly
     rows = read_rows(folder)
     assert {row["stage"] for row in rows} == {"1", "2"}
     # Stage 2 ran with stage 1's best fixed.
-    assert all(row["planner.gamma"] == "1.3" for row in rows if row["stage"] == "2")
+    assert all(row["planner.acc.gamma"] == "1.3" for row in rows if row["stage"] == "2")
     png = folder / "heatmap_stage1.png"
     assert png.is_file() and png.stat().st_size > 10_000
     assert (folder / "line_stage2.png").is_file()
@@ -119,12 +119,12 @@ def test_best_yaml_reproduces_the_best_row_exactly(tmp_path):
 def test_infeasible_evaluations_are_recorded_and_never_win(tmp_path):
     folder = tmp_path / "tune"
     # delta = 0.5 per sample throws the arm off the path: status path_lost, no duration.
-    grid = [[("planner.delta", [0.5, 0.0])]]
+    grid = [[("planner.pgv.delta", [0.5, 0.0])]]
     result = tune(TASK_3R_LINE, grid, folder, Backend("local", 1), "pgv")
-    rows = {row["planner.delta"]: row for row in read_rows(folder)}
+    rows = {row["planner.pgv.delta"]: row for row in read_rows(folder)}
     assert rows["0.5"]["status"] == "path_lost" and rows["0.5"]["duration_s"] == ""
     assert rows["0.0"]["status"] == "ok"
-    assert result.best["values"] == {"planner.delta": 0.0}
+    assert result.best["values"] == {"planner.pgv.delta": 0.0}
 
 
 def _tune_in_background(folder, grid, jobs):
@@ -146,7 +146,7 @@ def _tune_in_background(folder, grid, jobs):
 
 def test_a_killed_run_leaves_a_csv_that_parses_and_resumes(tmp_path):
     folder = tmp_path / "tune"
-    process = _tune_in_background(folder, "planner.delta=0:0.01:0.0005", 1)
+    process = _tune_in_background(folder, "planner.pgv.delta=0:0.01:0.0005", 1)
     process.send_signal(signal.SIGKILL)
     process.communicate()
     # Its worker processes die with it (parent-death signal): no orphans left.
@@ -161,7 +161,7 @@ def test_a_killed_run_leaves_a_csv_that_parses_and_resumes(tmp_path):
     assert 3 <= len(done) < 21
     result = tune(
         TASK_3R_LINE,
-        [[("planner.delta", parse_values("0:0.01:0.0005"))]],
+        [[("planner.pgv.delta", parse_values("0:0.01:0.0005"))]],
         folder,
         Backend("local", 2),
         "pgv",
@@ -230,11 +230,11 @@ def test_tune_command_uses_the_task_tune_block(tmp_path):
     task = tmp_path / "task.yaml"
     task.write_text(
         f"extends: {TASK_3R_LINE}\nname: t\ntune:\n  method: pgv\n"
-        "  stages:\n    - {planner.delta: [0, 0.005]}\n"
+        "  stages:\n    - {planner.pgv.delta: [0, 0.005]}\n"
     )
     result = runner.invoke(app, ["tune", str(task), "--jobs", "1", "--out", str(tmp_path / "o")])
     assert result.exit_code == 0, result.output
-    assert "planner.delta=0.005" in result.output
+    assert "planner.pgv.delta=0.005" in result.output
     assert len(read_rows(tmp_path / "o")) == 2
 
 
@@ -242,11 +242,11 @@ def test_tune_command_uses_the_task_tune_block(tmp_path):
     "args,message",
     [
         (["--grid", "planner.nope=1,2"], "nope"),
-        (["--grid", "planner.delta=0:1"], "start:stop:step"),
+        (["--grid", "planner.pgv.delta=0:1"], "start:stop:step"),
         ([], "nothing to tune"),
-        (["--grid", "planner.delta=0,1", "--backend", "dask"], "--scheduler"),
+        (["--grid", "planner.pgv.delta=0,1", "--backend", "dask"], "--scheduler"),
         (
-            ["--grid", "planner.delta=0,0.005", "--objective", "nope"],
+            ["--grid", "planner.pgv.delta=0,0.005", "--objective", "nope"],
             "numeric fields: check_samples",
         ),
     ],
@@ -287,7 +287,7 @@ def test_batch_exits_1_on_a_regression_and_0_otherwise(tmp_path):
 
 def test_ctrl_c_exits_130_and_keeps_every_finished_row(tmp_path):
     folder = tmp_path / "tune"
-    process = _tune_in_background(folder, "planner.delta=0:0.01:0.0002", 2)
+    process = _tune_in_background(folder, "planner.pgv.delta=0:0.01:0.0002", 2)
     os.killpg(process.pid, signal.SIGINT)  # Ctrl-C reaches the whole foreground group
     _, err = process.communicate(timeout=60)
     assert process.returncode == 130, err

@@ -5,9 +5,11 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
+from redopt.catalog import PLANNERS, POINT_TO_POINT
 from redopt.collocation.solver import (
     CollocationSettings,
     Goal,
@@ -24,10 +26,49 @@ from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize
 
 #: Spread of the random perturbations of q0 that seed the goal configurations [rad].
 PERTURBATION = 0.3
-#: Largest ratio to a limit of a verified solution (1 % over).
-LIMIT_TOLERANCE = 1.01
-#: Largest terminal error of a verified solution [m or rad].
-TERMINAL_TOLERANCE = 1e-3
+
+
+@dataclass
+class PointToPointProblem:
+    """A validated point-to-point task, as plain values.
+
+    Attributes:
+        name: Task name.
+        robot: The robot (active joints only).
+        q0: Start configuration, at rest [rad].
+        goal: The goal, a position x_f (2.32) or a configuration q_f (2.35).
+        topp: The limits applied (and TOPP's settings for the check on the optimal path).
+        collocation: Transcription, intervals, starts, IPOPT options.
+        method: The registered name of the solver.
+        check_density: Points per interval at which the interpolation is checked.
+        limit_tolerance: Relative excess over a limit that fails the check.
+        goal_tolerance: Terminal error that fails the check [m or rad].
+        source: The task source it was built from (None if built by hand).
+    """
+
+    name: str
+    robot: Robot
+    q0: np.ndarray
+    goal: Goal
+    topp: ToppSettings
+    collocation: CollocationSettings
+    method: str
+    check_density: int = 10
+    limit_tolerance: float = 0.01
+    goal_tolerance: float = 1e-3
+    source: Any = None
+    #: A point-to-point task has no Cartesian path and no path sampling step.
+    path = None
+    ds = None
+
+
+@dataclass(frozen=True)
+class Tolerances:
+    """What a verified solution may not exceed: ratio to the limits and terminal error."""
+
+    limit_ratio: float = 1.01
+    terminal: float = 1e-3
+    density: int = 10
 
 
 @dataclass
@@ -65,21 +106,24 @@ class Verification:
     topp_duration_s: float | None
     torque_checked: bool
     velocity_checked: bool
+    tolerances: Tolerances = Tolerances()
 
     @property
     def passed(self) -> bool:
-        """Within 1 % of the limits (simulated and interpolated) and near the goal."""
+        """Within the tolerated ratio of the limits (simulated and interpolated), near the goal."""
         torque = max(self.max_torque_ratio, self.interpolation_torque_ratio)
         velocity = max(self.max_velocity_ratio, self.interpolation_velocity_ratio)
+        limit = self.tolerances.limit_ratio
         return (
-            (not self.torque_checked or torque <= LIMIT_TOLERANCE)
-            and (not self.velocity_checked or velocity <= LIMIT_TOLERANCE)
-            and self.terminal_error <= TERMINAL_TOLERANCE
+            (not self.torque_checked or torque <= limit)
+            and (not self.velocity_checked or velocity <= limit)
+            and self.terminal_error <= self.tolerances.terminal
         )
 
     def as_dict(self) -> dict:
         """JSON-ready figures."""
-        return {**self.__dict__, "passed": self.passed}
+        figures = {k: v for k, v in self.__dict__.items() if k != "tolerances"}
+        return {**figures, "passed": self.passed}
 
 
 def _terminal_error(robot: Robot, q: np.ndarray, goal: Goal) -> float:
@@ -151,12 +195,16 @@ def joint_path_by_length(q: np.ndarray) -> JointPath:
 
 
 def verify(
-    robot: Robot, solution: Solution, goal: Goal, limits: ToppSettings
+    robot: Robot,
+    solution: Solution,
+    goal: Goal,
+    limits: ToppSettings,
+    tolerances: Tolerances = Tolerances(),
 ) -> tuple[Verification, Trajectory]:
     """The checks of :class:`Verification`, and the simulated motion."""
     simulated = simulate(robot, solution)
     nodes = np.searchsorted(simulated.t, solution.t - 1e-12)
-    times = np.linspace(0.0, solution.t_f, 10 * (len(solution.t) - 1) + 1)
+    times = np.linspace(0.0, solution.t_f, tolerances.density * (len(solution.t) - 1) + 1)
     q, qd, qdd = solution.states(times)
     tau = np.array([robot.inverse_dynamics(*row) for row in zip(q, qd, qdd, strict=True)])
     torque_limits, velocity_limits = limits.torque_limits(robot), limits.velocity_limits(robot)
@@ -177,8 +225,29 @@ def verify(
         topp_duration_s=topp,
         torque_checked=limits.torque,
         velocity_checked=limits.velocity,
+        tolerances=tolerances,
     )
     return verification, simulated
+
+
+def solve(
+    problem: PointToPointProblem, progress: Callable[[str], None] | None = None
+) -> PlanResult:
+    """The minimum-time motion of a point-to-point problem, checked with its tolerances."""
+    tolerances = Tolerances(
+        1.0 + problem.limit_tolerance, problem.goal_tolerance, problem.check_density
+    )
+    result = plan_point_to_point(
+        problem.robot,
+        problem.q0,
+        problem.goal,
+        problem.topp,
+        problem.collocation,
+        progress,
+        tolerances,
+    )
+    result.method = problem.method
+    return result
 
 
 def plan_point_to_point(
@@ -188,6 +257,7 @@ def plan_point_to_point(
     limits: ToppSettings,
     settings: CollocationSettings,
     progress: Callable[[str], None] | None = None,
+    tolerances: Tolerances = Tolerances(),
 ) -> PlanResult:
     """Minimum-time motion from rest at q0 to rest at the goal, eq. (2.31).
 
@@ -199,7 +269,7 @@ def plan_point_to_point(
     rng = np.random.default_rng(settings.seed)
     result = PlanResult(
         status=PlanStatus.INFEASIBLE,
-        method="collocation",
+        method=PLANNERS.names(POINT_TO_POINT)[0],
         params={
             "transcription": settings.transcription,
             "intervals": [settings.intervals, *settings.refine],
@@ -239,7 +309,7 @@ def plan_point_to_point(
         )
         records.append(record)
         if solution.success:
-            verification, motion = verify(robot, solution, goal, limits)
+            verification, motion = verify(robot, solution, goal, limits, tolerances)
             record.verified = verification.passed
             record.verification = verification.as_dict()
             candidate = (solution, verification, motion)
@@ -287,8 +357,9 @@ def plan_point_to_point(
         samples=len(motion.t),
         max_torque_ratio=verification.max_torque_ratio,
         max_velocity_ratio=verification.max_velocity_ratio,
-        max_path_error_m=0.0,
+        max_path_error_m=None,
         torque_checked=limits.torque,
         velocity_checked=limits.velocity,
+        tolerance=tolerances.limit_ratio - 1.0,
     )
     return result

@@ -25,7 +25,7 @@ from redopt.collocation.transcription import (
     interval_coefficients,
 )
 from redopt.model import Robot
-from redopt.redundancy.scheme import symbolic_robot
+from redopt.model.symbolic import symbolic_robot
 from redopt.timing import ToppSettings
 
 

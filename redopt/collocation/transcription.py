@@ -15,8 +15,7 @@ from typing import ClassVar
 import casadi as ca
 import numpy as np
 
-#: Transcriptions by the name a task file uses (``collocation: {transcription: ...}``).
-TRANSCRIPTIONS: dict[str, type[Transcription]] = {}
+from redopt.catalog import TRANSCRIPTIONS  # noqa: F401 - re-exported registry
 
 Dynamics = Callable[[ca.MX, ca.MX], ca.MX]
 
@@ -29,11 +28,6 @@ class Transcription(ABC):
     """
 
     name: ClassVar[str]
-
-    def __init_subclass__(cls, **kwargs: object) -> None:
-        super().__init_subclass__(**kwargs)
-        if "name" in cls.__dict__:
-            TRANSCRIPTIONS[cls.name] = cls
 
     def __init__(self, intervals: int) -> None:
         if intervals < 2:

@@ -29,6 +29,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, PositiveInt, model_validator
 
+from redopt.catalog import CONTROLLERS
 from redopt.config.common import Number, StrictModel
 from redopt.config.task import PathSpec, TuneSpec, Vector
 
@@ -106,7 +107,7 @@ class MismatchSpec(StrictModel):
 class SimulationSpec(StrictModel):
     """The controller and the simulation loop."""
 
-    method: Literal["mtn", "mtnd", "mbp", "mbpd"] = "mtn"
+    method: Literal[CONTROLLERS.names()] = "mtn"
     ts: Annotated[Number, Field(gt=0, le=1.0)]
     integrator: Literal["kinematic", "dynamic"] = "kinematic"
     substeps: PositiveInt = Field(default=10, le=1000)

@@ -12,12 +12,11 @@ step 2 enforces, and where results go. Example (Table 2.1 of the thesis)::
       end: [0.75, "(1 + sqrt(2))/2 - 1"]
     q0: ["pi/4", "pi/4", "pi/4"]     # [rad]
     planner:
-      method: acc                    # pgv | wpv | acc
+      method: acc                    # pgv | wpv | acc | collocation
       ds: 0.001
-      gamma: 0.8
-      delta2: 0.1
-      delta1_max: 100
-      D: 0.5
+      acc: {gamma: 0.8, delta2: 0.1, delta1_max: 100, D: 0.5}
+      pgv: {delta: 0.005}
+      wpv: {gamma: 1.3}
     limits: {torque: true, velocity: false}
 
 Parameter conventions (so the thesis's tables can be typed in as printed):
@@ -35,7 +34,6 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-import numpy as np
 from pydantic import (
     Discriminator,
     Field,
@@ -46,143 +44,28 @@ from pydantic import (
     model_validator,
 )
 
+from redopt.catalog import PLANNERS, POINT_TO_POINT, TRANSCRIPTIONS
 from redopt.config.common import Number, StrictModel
-
-Vector = list[Number]
-
-
-class LineSpec(StrictModel):
-    """Straight line: ``start`` and ``end``, or ``start``, ``direction`` and ``length`` [m]."""
-
-    type: Literal["line"]
-    start: Vector = Field(min_length=2, max_length=3)
-    end: Vector | None = Field(default=None, min_length=2, max_length=3)
-    direction: Vector | None = Field(default=None, min_length=2, max_length=3)
-    length: PositiveFloat | None = None
-
-    @model_validator(mode="after")
-    def _one_form(self) -> LineSpec:
-        by_end = self.end is not None
-        by_direction = self.direction is not None or self.length is not None
-        if by_end == by_direction:
-            raise ValueError("give either 'end', or 'direction' and 'length'")
-        if by_direction and (self.direction is None or self.length is None):
-            raise ValueError("'direction' and 'length' go together")
-        other = self.end if by_end else self.direction
-        if len(other) != len(self.start):
-            raise ValueError("start and end/direction must have the same dimension")
-        if self.direction is not None and np.linalg.norm(self.direction) == 0:
-            raise ValueError("direction must be non-zero")
-        return self
-
-    def arguments(self) -> dict[str, np.ndarray]:
-        """Constructor arguments of :class:`redopt.paths.Line`."""
-        start = np.array(self.start, float)
-        if self.end is not None:
-            return {"start": start, "end": np.array(self.end, float)}
-        direction = np.array(self.direction, float)
-        return {"start": start, "end": start + self.length * direction / np.linalg.norm(direction)}
-
-
-class _PlanarCurveSpec(StrictModel):
-    centre: Vector = Field(min_length=2, max_length=3)
-    axes: list[Vector] = Field(
-        default_factory=lambda: [[1.0, 0.0], [0.0, 1.0]], min_length=2, max_length=2
-    )
-    start_angle: Number = 0.0
-    sweep: Number = 2.0 * np.pi
-
-    @model_validator(mode="after")
-    def _axes_fit(self) -> _PlanarCurveSpec:
-        if any(len(axis) != len(self.centre) for axis in self.axes):
-            raise ValueError("each in-plane axis must have the centre's dimension")
-        axes = np.array(self.axes, float)
-        if not np.allclose(axes @ axes.T, np.eye(2), atol=1e-6):
-            raise ValueError("the two in-plane axes must be orthonormal")
-        if self.sweep == 0:
-            raise ValueError("sweep must be non-zero")
-        return self
-
-    def arguments(self) -> dict:
-        """Constructor arguments of the path class, as plain values."""
-        values = self.model_dump(exclude={"type"})
-        values["centre"] = np.array(self.centre, float)
-        values["axes"] = np.array(self.axes, float)
-        return values
-
-
-class CircleSpec(_PlanarCurveSpec):
-    """Circle or arc: ``centre``, ``radius``, in-plane ``axes``, ``start_angle``, ``sweep``."""
-
-    type: Literal["circle", "arc"]
-    radius: PositiveFloat
-
-
-class EllipseSpec(_PlanarCurveSpec):
-    """Ellipse: ``centre``, ``semi_axes`` along the two in-plane ``axes``."""
-
-    type: Literal["ellipse"]
-    semi_axes: tuple[PositiveFloat, PositiveFloat]
-
-
-class SplineSpec(StrictModel):
-    """Cubic spline through ``points`` (inline) or a ``csv`` file (one point per row)."""
-
-    type: Literal["spline"]
-    points: list[Vector] | None = Field(default=None, min_length=2)
-    csv: str | None = None
-
-    @model_validator(mode="after")
-    def _one_source(self) -> SplineSpec:
-        if (self.points is None) == (self.csv is None):
-            raise ValueError("give exactly one of 'points' and 'csv'")
-        if self.points is not None and len({len(p) for p in self.points}) != 1:
-            raise ValueError("all spline points must have the same dimension")
-        return self
-
-
-PathSpec = Annotated[LineSpec | CircleSpec | EllipseSpec | SplineSpec, Field(discriminator="type")]
+from redopt.config.paths import PathSpec, SplineSpec, Vector  # noqa: F401 - re-exported
 
 DiagonalGain = NonNegativeFloat | list[NonNegativeFloat]
 
 
 class PGVSection(StrictModel):
-    """PGV's own parameters, overriding the planner-level ones for PGV."""
+    """PGV, eq. (2.12): ``delta`` per path sample (each step moves -delta (I - J# J) grad k)."""
 
-    delta: NonNegativeFloat | None = None
+    delta: NonNegativeFloat = 0.0
 
 
 class WPVSection(StrictModel):
-    """WPV's own parameters, overriding the planner-level ones for WPV."""
+    """WPV, eq. (2.15): ``gamma``, the exponent of Q_gamma (2.17)."""
 
-    gamma: NonNegativeFloat | None = None
+    gamma: NonNegativeFloat = 1.0
 
 
 class ACCSection(StrictModel):
-    """ACC's own parameters, overriding the planner-level ones for ACC."""
+    """ACC, eqs. (2.24)-(2.28), (2.30): gains on derivatives with respect to s in [0, 1]."""
 
-    gamma: NonNegativeFloat | None = None
-    delta2: float | None = Field(default=None, ge=0.0, le=1.0)
-    delta1_max: NonNegativeFloat | None = None
-    D: DiagonalGain | None = None
-    kp: DiagonalGain | None = None
-    kd: DiagonalGain | None = None
-    initial_delta: NonNegativeFloat | None = None
-
-
-class PlannerSpec(StrictModel):
-    """Step 1: the redundancy scheme and its parameters (see the module docs).
-
-    Parameters may be given at the planner level (shared by the methods that
-    use them) and in a section per method (``pgv:``, ``wpv:``, ``acc:``),
-    which overrides them for that method, so that a table with one parameter
-    set per method can be typed in as printed. A planner-level value set with
-    ``--set`` on the command line wins over the method's section.
-    """
-
-    method: Literal["pgv", "wpv", "acc", "collocation"] = "acc"
-    ds: PositiveFloat = Field(default=0.001, le=0.5)
-    delta: NonNegativeFloat = 0.0
     gamma: NonNegativeFloat = 1.0
     delta2: float = Field(default=0.1, ge=0.0, le=1.0)
     delta1_max: NonNegativeFloat = 100.0
@@ -190,16 +73,33 @@ class PlannerSpec(StrictModel):
     kp: DiagonalGain = 2.5e5
     kd: DiagonalGain = 1.0e3
     initial_delta: NonNegativeFloat = 0.0
+
+
+#: The section of each step-1 scheme: its parameters have this one home.
+SCHEME_SECTIONS: dict[str, type[StrictModel]] = {
+    "pgv": PGVSection,
+    "wpv": WPVSection,
+    "acc": ACCSection,
+}
+
+
+class PlannerSpec(StrictModel):
+    """Step 1: the method, the shared sampling settings, and one section per scheme.
+
+    A scheme's parameters live in its own section only (``planner.acc.gamma``),
+    spelled the same in a file, in ``--set``, in a tune grid and in best.yaml.
+    """
+
+    method: Literal[PLANNERS.names()] = "acc"
+    ds: PositiveFloat = Field(default=0.001, le=0.5)
     min_singular_value: PositiveFloat = 1e-4
     pgv: PGVSection = PGVSection()
     wpv: WPVSection = WPVSection()
     acc: ACCSection = ACCSection()
 
-    def value(self, method: str, name: str, from_command_line: bool = False) -> Any:
-        """The value of parameter ``name`` for ``method``: its section's, else the shared one."""
-        section = getattr(self, method)
-        own = getattr(section, name, None)
-        return getattr(self, name) if own is None or from_command_line else own
+    def scheme(self, method: str | None = None) -> StrictModel:
+        """The parameter section of ``method`` (default: the planner's method)."""
+        return getattr(self, method or self.method)
 
     @model_validator(mode="after")
     def _whole_steps(self) -> PlannerSpec:
@@ -209,13 +109,22 @@ class PlannerSpec(StrictModel):
         return self
 
 
-#: Planner fields each method uses; the others are ignored with a note.
-METHOD_FIELDS: dict[str, tuple[str, ...]] = {
-    "pgv": ("delta",),
-    "wpv": ("gamma",),
-    "acc": ("gamma", "delta2", "delta1_max", "D", "kp", "kd", "initial_delta"),
-    "collocation": (),
-}
+def moved_planner_fields(planner: Any) -> dict[str, list[str]]:
+    """Scheme parameters given at the planner level, and the keys they belong to now.
+
+    Before each parameter had one home, ``planner.gamma`` was shared by WPV
+    and ACC; such a key is an input error that names the new keys.
+    """
+    if not isinstance(planner, dict):
+        return {}
+    moved = {}
+    for name in planner:
+        homes = [
+            f"planner.{m}.{name}" for m, s in SCHEME_SECTIONS.items() if name in s.model_fields
+        ]
+        if homes:
+            moved[f"planner.{name}"] = homes
+    return moved
 
 
 class ToppSpec(StrictModel):
@@ -248,17 +157,25 @@ class LimitsSpec(StrictModel):
 
 
 class CheckSpec(StrictModel):
-    """Independent check of the plan on a dense resampling."""
+    """Independent check of every plan, path or point-to-point.
 
-    density: PositiveInt = Field(default=10, ge=10)
+    ``density``: dense samples per TOPP interval (per collocation interval
+    for a point-to-point plan); ``limit_tolerance``: the relative excess over
+    a limit that fails; ``path_tolerance_m``: the path error that fails [m];
+    ``goal_tolerance``: the terminal error of a point-to-point plan that fails
+    [m for a position goal, rad for a joint goal].
+    """
+
+    density: PositiveInt = Field(default=10, ge=10, le=10_000)
     limit_tolerance: float = Field(default=0.01, ge=0.0)
     path_tolerance_m: PositiveFloat = 1e-4
+    goal_tolerance: PositiveFloat = 1e-3
 
 
 class AutoSearchSpec(StrictModel):
     """Initial-configuration search of eq. (2.29), in the time domain (units of s).
 
-    ``gamma`` and ``delta1`` default to the planner's ``gamma`` and ``delta1_max``.
+    ``gamma`` and ``delta1`` default to ``planner.acc.gamma`` and ``planner.acc.delta1_max``.
     The damping ``D`` [1/s] and the task gains ``kp`` [1/s^2], ``kd`` [1/s] are
     the search's own: the search stops when ||qd|| < ``epsilon`` [rad/s] holds
     for ``settle_time`` [s], so it needs enough damping to come to rest.
@@ -308,9 +225,9 @@ class GoalSpec(StrictModel):
 
 
 class CollocationSpec(StrictModel):
-    """Direct collocation (``planner.method: collocation``), OptimTraj-style."""
+    """Direct collocation of a point-to-point task (a ``goal``), OptimTraj-style."""
 
-    transcription: Literal["trapezoid", "hermite_simpson"] = "trapezoid"
+    transcription: Literal[TRANSCRIPTIONS.names()] = "trapezoid"
     intervals: int = Field(default=50, ge=2, le=2000)
     refine: list[Annotated[int, Field(ge=2, le=2000)]] = Field(default_factory=list)
     starts: int = Field(default=3, ge=1, le=100)
@@ -357,11 +274,14 @@ class TaskFile(StrictModel):
 
     @model_validator(mode="after")
     def _path_or_goal(self) -> TaskFile:
-        if self.planner.method == "collocation":
+        method = self.planner.method
+        if PLANNERS.entries[method].kind == POINT_TO_POINT:
             if self.goal is None:
-                raise ValueError("method collocation needs a 'goal' ({position: ...} or {q: ...})")
+                raise ValueError(
+                    f"method {method} needs a 'goal' ({{position: ...}} or {{q: ...}})"
+                )
             if isinstance(self.q0, AutoQ0Spec):
-                raise ValueError("method collocation needs q0 as joint angles, not a search")
+                raise ValueError(f"method {method} needs q0 as joint angles, not a search")
         elif self.path is None:
             raise ValueError(f"method {self.planner.method} needs a 'path'")
         return self

@@ -19,14 +19,11 @@ from typing import ClassVar
 import casadi as ca
 import numpy as np
 
+from redopt.catalog import CONTROLLERS  # noqa: F401 - re-exported registry
 from redopt.control.lq import RankLoss, solve_lq
 from redopt.model import Robot
-from redopt.model.symbolic import SymbolicRobot, model_fingerprint
-from redopt.redundancy.scheme import symbolic_robot
+from redopt.model.symbolic import SymbolicRobot, model_fingerprint, symbolic_robot
 from redopt.timing.law import Reference
-
-#: Torque controllers by the name a task file uses.
-CONTROLLERS: dict[str, type[TorqueController]] = {}
 
 _COMPILED: dict[tuple[str, str, str], ca.Function] = {}
 
@@ -148,11 +145,6 @@ class TorqueController(ABC):
     Params: ClassVar[type[ControlParams]] = ControlParams
     #: Size of the scheme's own parameter vector, in units of n (joints) plus a constant.
     extra_size: ClassVar[tuple[int, int]] = (0, 0)
-
-    def __init_subclass__(cls, **kwargs: object) -> None:
-        super().__init_subclass__(**kwargs)
-        if "name" in cls.__dict__:
-            CONTROLLERS[cls.name] = cls
 
     def __init__(self, model: Robot, params: ControlParams) -> None:
         self.model, self.params = model, params

@@ -8,20 +8,11 @@ from pathlib import Path
 
 import matplotlib
 
+from redopt import catalog
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-#: Colours per method, the same in every figure.
-METHOD_COLORS = {
-    "collocation": "black",
-    "pgv": "tab:orange",
-    "wpv": "tab:green",
-    "acc": "tab:blue",
-    "mtn": "tab:red",
-    "mtnd": "tab:purple",
-    "mbp": "tab:blue",
-    "mbpd": "tab:green",
-}
 #: Figure size [in] and resolution [dpi]: 960 x 640 pixels.
 SIZE, DPI = (9.6, 6.4), 100
 
@@ -48,5 +39,5 @@ def save(fig, path: Path) -> Path:
 
 
 def color(method: str) -> str:
-    """The colour of a method."""
-    return METHOD_COLORS.get(method, "tab:gray")
+    """The colour of a method, from its registration (:mod:`redopt.catalog`)."""
+    return catalog.color(method)

@@ -143,3 +143,18 @@ class SymbolicRobot:
         jacobian_times_v = self.jacobian @ velocity
         term = ca.jacobian(jacobian_times_v, self.q) @ velocity
         return ca.substitute(term, self.q, q)
+
+
+_SYMBOLIC_CACHE: dict[str, SymbolicRobot] = {}
+
+
+def symbolic_robot(robot: Robot) -> SymbolicRobot:
+    """The symbolic model of ``robot``, built once per distinct model.
+
+    Step 1 (redundancy), collocation and the controllers all build their
+    CasADi functions from this one model.
+    """
+    key = model_fingerprint(robot)
+    if key not in _SYMBOLIC_CACHE:
+        _SYMBOLIC_CACHE[key] = SymbolicRobot(robot)
+    return _SYMBOLIC_CACHE[key]

@@ -1,5 +1,7 @@
 """Step 1: redundancy resolution along a Cartesian path (PGV, WPV, ACC)."""
 
+#: The symbolic model lives with the model; re-exported here for step 1.
+from redopt.model.symbolic import symbolic_robot  # noqa: E402
 from redopt.redundancy.acc import ACC, ACCParams
 from redopt.redundancy.pgv import PGV, PGVParams
 from redopt.redundancy.scheme import (
@@ -10,7 +12,6 @@ from redopt.redundancy.scheme import (
     SchemeParams,
     SingularJacobianError,
     path_grid,
-    symbolic_robot,
 )
 from redopt.redundancy.wpv import WPV, WPVParams
 

@@ -8,14 +8,13 @@ import casadi as ca
 import numpy as np
 
 from redopt.cache import cached_function, source_digest
-from redopt.model.symbolic import SymbolicRobot, model_fingerprint
+from redopt.model.symbolic import SymbolicRobot, model_fingerprint, symbolic_robot
 from redopt.paths import CartesianPath
 from redopt.redundancy.scheme import (
     RedundancyScheme,
     SchemeParams,
     StepExpressions,
     inertia_eigenvectors,
-    symbolic_robot,
 )
 from redopt.redundancy.symbolic import WeightedTerms, weighted_pseudoinverse
 from redopt.results import JointPath

@@ -20,8 +20,7 @@ import numpy as np
 
 from redopt.cache import cached_function, source_digest
 from redopt.model import Robot
-from redopt.model.symbolic import model_fingerprint
-from redopt.redundancy.scheme import symbolic_robot
+from redopt.model.symbolic import model_fingerprint, symbolic_robot
 from redopt.redundancy.symbolic import WeightedTerms
 
 #: Steps integrated per compiled call.

@@ -18,19 +18,15 @@ import casadi as ca
 import numpy as np
 
 from redopt.cache import cached_function, source_digest
+from redopt.catalog import SCHEMES  # noqa: F401 - re-exported registry
 from redopt.model import Robot
-from redopt.model.symbolic import SymbolicRobot, model_fingerprint
+from redopt.model.symbolic import SymbolicRobot, model_fingerprint, symbolic_robot
 from redopt.paths import CartesianPath
 from redopt.redundancy.symbolic import smallest_singular_value, weighted_pseudoinverse
 from redopt.results import JointPath
 
-#: Schemes by the name a task file uses (``planner: {method: acc}``).
-SCHEMES: dict[str, type[RedundancyScheme]] = {}
-
 #: Task error at a sample beyond which the arm has lost the path [m].
 LOST_PATH_ERROR = 1e-3
-
-_SYMBOLIC_CACHE: dict[str, SymbolicRobot] = {}
 
 #: Modules whose code goes into every compiled step (their source keys the cache).
 _SYMBOLIC_MODULES = (
@@ -104,14 +100,6 @@ class StepExpressions:
     extras: ca.SX
 
 
-def symbolic_robot(robot: Robot) -> SymbolicRobot:
-    """The symbolic model of ``robot``, built once per distinct model."""
-    key = model_fingerprint(robot)
-    if key not in _SYMBOLIC_CACHE:
-        _SYMBOLIC_CACHE[key] = SymbolicRobot(robot)
-    return _SYMBOLIC_CACHE[key]
-
-
 class RedundancyScheme(ABC):
     """Turns a Cartesian path into a joint path from a start configuration.
 
@@ -129,11 +117,6 @@ class RedundancyScheme(ABC):
     Params: ClassVar[type[SchemeParams]]
     #: Names of the per-step extras, in order.
     extra_names: ClassVar[tuple[str, ...]] = ()
-
-    def __init_subclass__(cls, **kwargs: object) -> None:
-        super().__init_subclass__(**kwargs)
-        if "name" in cls.__dict__:
-            SCHEMES[cls.name] = cls
 
     def __init__(self, robot: Robot, params: SchemeParams, min_singular_value: float = 1e-4):
         self.robot = robot

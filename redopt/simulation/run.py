@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -14,8 +15,8 @@ from redopt.results import SimResult
 from redopt.simulation.simulator import SimulationSettings, simulate
 from redopt.timing.law import ArcLengthPath, DesiredTrajectory, TrapezoidalSpeed
 
-#: The order `simulate --compare` runs and prints the schemes in.
-METHODS = ("mtn", "mtnd", "mbp", "mbpd")
+#: The order `simulate --compare` runs and prints the schemes in (their registration's).
+METHODS = CONTROLLERS.names()
 
 
 @dataclass(frozen=True)
@@ -33,6 +34,7 @@ class SimulationProblem:
         params: The controller's parameters, one set per method.
         settings: Loop settings.
         mismatch: (mass_scale, inertia_scale) of the controller's model.
+        source: The task source it was built from (None if built by hand).
     """
 
     name: str
@@ -45,6 +47,7 @@ class SimulationProblem:
     params: dict[str, ControlParams]
     settings: SimulationSettings
     mismatch: tuple[float, float] = (1.0, 1.0)
+    source: Any = None
 
     def recorded_params(self, method: str) -> dict:
         """The parameters of a run, for summary.json."""

@@ -1,8 +1,8 @@
-"""Parameter grids (`redopt tune`) and batch runs (`redopt batch`)."""
+"""Parameter grids (`redopt tune`): staged, parallel, resumable."""
 
-from redopt.tuning.executor import BACKENDS, Backend, default_jobs
+from redopt.runs.executor import BACKENDS, Backend, default_jobs
 from redopt.tuning.spec import parse_grid_option, parse_values
-from redopt.tuning.tune import Progress, TuneResult, stages_from_task, tune
+from redopt.tuning.tune import Progress, TuneResult, stages_from_task, stages_of, tune
 
 __all__ = [
     "BACKENDS",
@@ -13,5 +13,6 @@ __all__ = [
     "parse_grid_option",
     "parse_values",
     "stages_from_task",
+    "stages_of",
     "tune",
 ]

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import csv
 import io
+import math
 import os
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
@@ -82,6 +84,52 @@ class GridStore:
     def close(self) -> None:
         """Close the file."""
         self._handle.close()
+
+    def parsed(self, row: dict[str, str], values: dict[str, Any] | None = None) -> dict[str, Any]:
+        """A grid.csv row as values: parameters, objective, status, wall time."""
+        if values is None:
+            values = {k: _value_of(row[k]) for k in self.keys if row.get(k, "") != ""}
+        text = row[self.objective]
+        return {
+            "values": values,
+            "task_hash": row["task_hash"],
+            "value": float(text) if _finite(text) else None,
+            "status": row["status"],
+            "wall_s": float(row["wall_s"] or 0.0),
+            "message": row["message"],
+            "stage": int(row["stage"]),
+        }
+
+    def all_parsed(self) -> list[dict[str, Any]]:
+        """Every row, with its parameter values read back."""
+        return [self.parsed(row) for row in self.rows]
+
+    def failure_summary(self) -> str:
+        """The statuses of the rows counted, and one message quoted, for an error."""
+        counts = Counter(row["status"] for row in self.rows)
+        sample = next((row["message"] for row in self.rows if row["message"]), "")
+        text = ", ".join(f"{n} {status}" for status, n in counts.most_common())
+        return text + (f"; for example: {sample}" if sample else "")
+
+
+def best_row(rows: list[dict[str, Any]]) -> dict[str, Any] | None:
+    """The feasible row of least objective (None if none is feasible)."""
+    feasible = [r for r in rows if r.get("status") == "ok" and r.get("value") is not None]
+    return min(feasible, key=lambda r: r["value"]) if feasible else None
+
+
+def _finite(text: str) -> bool:
+    try:
+        return math.isfinite(float(text))
+    except ValueError:
+        return False
+
+
+def _value_of(text: str) -> Any:
+    try:
+        return float(text)
+    except ValueError:
+        return text
 
 
 def _text(value: Any) -> str:

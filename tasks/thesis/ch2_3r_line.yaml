@@ -19,13 +19,10 @@ planner:
   method: acc
   ds: 0.001
   # ACC, Table 2.1: gamma = 0.8, delta2 = 0.1, delta1_max = 100, D = 0.5 I
-  gamma: 0.8
-  delta2: 0.1
-  delta1_max: 100
-  D: 0.5
+  acc: {gamma: 0.8, delta2: 0.1, delta1_max: 100, D: 0.5}
   # PGV, Table 2.1: delta = 0.005 (per path sample); delta = 0 is the plain pseudoinverse
-  delta: 0.005
-  # WPV, Table 2.1: gamma = 1.3 (its own section: ACC's gamma above is 0.8)
+  pgv: {delta: 0.005}
+  # WPV, Table 2.1: gamma = 1.3
   wpv: {gamma: 1.3}
 topp:
   rest_to_rest: true      # grid: the 1001 step-1 samples

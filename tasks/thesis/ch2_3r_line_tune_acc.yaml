@@ -8,6 +8,6 @@ tune:
   method: acc
   objective: duration_s
   stages:
-    - {planner.gamma: "0:2:0.1", planner.D: [0, 0.25, 0.5, 1, 2, 5]}
-    - {planner.delta2: "0.05:1:0.05", planner.delta1_max: "log:10:100000:9"}
+    - {planner.acc.gamma: "0:2:0.1", planner.acc.D: [0, 0.25, 0.5, 1, 2, 5]}
+    - {planner.acc.delta2: "0.05:1:0.05", planner.acc.delta1_max: "log:10:100000:9"}
 output: results/ch2_3r_line_tune_acc

@@ -7,5 +7,5 @@ tune:
   method: wpv
   objective: duration_s
   stages:
-    - {planner.gamma: "0:2:0.05"}
+    - {planner.wpv.gamma: "0:2:0.05"}
 output: results/ch2_3r_line_tune_wpv

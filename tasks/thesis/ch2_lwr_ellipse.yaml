@@ -27,10 +27,8 @@ planner:
   # per sample throws the arm off the path, and the WPV and ACC paths leave
   # the joint ranges. The values below are the best of the grids in
   # docs/reproduction.md.
-  delta: 3.0e-4
-  gamma: 0.2
-  delta2: 0.4
-  delta1_max: 10000
-  D: 50.0
+  pgv: {delta: 3.0e-4}
+  wpv: {gamma: 0.2}
+  acc: {gamma: 0.2, delta2: 0.4, delta1_max: 10000, D: 50.0}
 limits: {torque: true, velocity: true, position: true}
 output: results/ch2_lwr_ellipse

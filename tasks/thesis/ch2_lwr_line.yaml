@@ -26,10 +26,8 @@ planner:
   # per sample throws the arm off the path at the first step, and WPV's and
   # ACC's paths leave the joint ranges. The values below are the best of the
   # grids in docs/reproduction.md (python docs/scripts/grid.py ...).
-  delta: 3.0e-5
-  gamma: 0.0
-  delta2: 0.4
-  delta1_max: 10000
-  D: 0.0
+  pgv: {delta: 3.0e-5}
+  wpv: {gamma: 0.0}
+  acc: {gamma: 0.0, delta2: 0.4, delta1_max: 10000, D: 0.0}
 limits: {torque: true, velocity: true, position: true}
 output: results/ch2_lwr_line

@@ -26,10 +26,8 @@ planner:
   # leaves the path (path_lost). The values below are the best of the grids
   # in docs/reproduction.md. The search of q0 has its own gamma and delta1
   # (gamma 0.2, delta1 1e4), so every method starts from the same q0.
-  delta: 1.0e-4
-  gamma: 0.2
-  delta2: 0.2
-  delta1_max: 10000
-  D: 500
+  pgv: {delta: 1.0e-4}
+  wpv: {gamma: 0.2}
+  acc: {gamma: 0.2, delta2: 0.2, delta1_max: 10000, D: 500}
 limits: {torque: true, velocity: true, position: true}
 output: results/ch2_ur10_circle

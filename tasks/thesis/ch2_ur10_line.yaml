@@ -27,11 +27,8 @@ planner:
   # delta = 0.3 per sample throws the arm off the path at the first step, and
   # ACC's path leaves joint 5's range. The values below are the best of the
   # grids in docs/reproduction.md (python docs/scripts/grid.py ...).
-  delta: 1.0e-4
-  gamma: 0.2
-  delta2: 1.0
-  delta1_max: 10000
-  D: 200
-  initial_delta: 1.0e-3
+  pgv: {delta: 1.0e-4}
+  wpv: {gamma: 0.2}
+  acc: {gamma: 0.2, delta2: 1.0, delta1_max: 10000, D: 200, initial_delta: 1.0e-3}
 limits: {torque: true, velocity: true, position: true}
 output: results/ch2_ur10_line

@@ -9,19 +9,19 @@
 
 from __future__ import annotations
 
-import copy
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
-from redopt.config.loader import load_task, read_task_data
+from redopt.catalog import PATH_TASK, PLANNERS, POINT_TO_POINT
+from redopt.config.source import TaskSource
 from redopt.planner import PlanningProblem, plan
 from redopt.results import PlanResult
 
-METHODS = ("pgv", "wpv", "acc")
+#: The two-step methods compared with the global optimum, in their registration's order.
+METHODS = PLANNERS.names(PATH_TASK)
 
 
 @dataclass
@@ -32,18 +32,15 @@ class Comparison:
         problem: The point-to-point problem.
         collocation: The point-to-point result.
         points: Cartesian points traced by the optimum, shape (K, m) [m].
-        derived_task: The task file data of the derived path (path points in
-            ``points.csv`` next to it).
-        derived_task_file: Where that task file was written.
+        derived: The task source of the derived path (a spline through ``points``).
         two_step: Results by method on the derived path.
         two_step_problems: The problems of those results, by method.
     """
 
-    problem: PlanningProblem
+    problem: Any
     collocation: PlanResult
     points: np.ndarray | None = None
-    derived_task: dict[str, Any] | None = None
-    derived_task_file: Path | None = None
+    derived: TaskSource | None = None
     two_step: dict[str, PlanResult] = field(default_factory=dict)
     two_step_problems: dict[str, PlanningProblem] = field(default_factory=dict)
 
@@ -52,7 +49,7 @@ class Comparison:
         best = self.collocation.duration_s
         rows = [
             {
-                "method": "collocation",
+                "method": self.problem.method,
                 "status": str(self.collocation.status),
                 "duration_s": best,
                 "above_optimum_percent": 0.0 if best else None,
@@ -76,7 +73,7 @@ class Comparison:
 DERIVED_POINTS = 200
 
 
-def traced_points(problem: PlanningProblem, result: PlanResult) -> np.ndarray:
+def traced_points(problem, result: PlanResult) -> np.ndarray:
     """X = f(q*) along the optimum, thinned to points evenly spread along the path.
 
     Sampled uniformly in time, the points crowd where the arm starts and
@@ -97,57 +94,35 @@ def traced_points(problem: PlanningProblem, result: PlanResult) -> np.ndarray:
     return points[keep]
 
 
-def derived_task(task_path: Path, points_file: str) -> dict[str, Any]:
-    """The task of the derived path: the original task, with a spline path for a goal."""
-    data = copy.deepcopy(read_task_data(Path(task_path)))
-    for key in ("goal", "collocation"):
-        data.pop(key, None)
-    data["name"] = f"{data.get('name', 'task')}_derived"
-    data["path"] = {"type": "spline", "csv": points_file}
-    data.setdefault("planner", {})["method"] = "acc"
-    return data
+def derived_source(source: TaskSource, points: np.ndarray) -> TaskSource:
+    """The task of the derived path: the same task, with a spline through ``points``.
+
+    The goal and the collocation settings belong to the first stage only.
+    """
+    data = {key: value for key, value in source.data.items() if key not in ("goal", "collocation")}
+    data["name"] = f"{source.name}_derived"
+    data["path"] = {"type": "spline", "points": points.tolist()}
+    data["planner"] = {**(data.get("planner") or {}), "method": METHODS[-1]}
+    return TaskSource(source.path, data)
 
 
-def compare(
-    task_path: Path,
-    overrides: list[str] | None = None,
-    folder: Path | None = None,
-    progress=None,
-) -> Comparison:
+def compare(source: TaskSource, progress: Callable[[str], None] | None = None) -> Comparison:
     """Run the procedure of Fig. 2.3 for a point-to-point task.
 
     Args:
-        task_path: A task with ``planner.method: collocation`` and a ``goal``.
-        overrides: ``--set`` overrides, applied to the task before both stages.
-        folder: Where the derived path (points.csv) and task (task.yaml) go;
-            they must exist as files for the two-step stage to read them.
+        source: A task with a ``goal`` (its method is set to the point-to-point solver).
         progress: Optional callable taking a line of progress text.
     """
-    overrides = list(overrides or [])
-    # Goal and collocation settings only exist for the first stage.
-    first_only = ("goal", "collocation", "planner.method")
-    two_step_overrides = [o for o in overrides if not o.startswith(first_only)]
-    _, problem = load_task(task_path, overrides, "collocation")
+    source = source.with_method(PLANNERS.names(POINT_TO_POINT)[0])
+    problem = source.build()
     collocation = plan(problem, progress)
     comparison = Comparison(problem=problem, collocation=collocation)
-    if collocation.trajectory is None or folder is None:
+    if collocation.trajectory is None:
         return comparison
     comparison.points = traced_points(problem, collocation)
-    folder.mkdir(parents=True, exist_ok=True)
-    points_file = folder / "points.csv"
-    header = "x,y" if comparison.points.shape[1] == 2 else "x,y,z"
-    np.savetxt(
-        points_file, comparison.points, delimiter=",", header=header, comments="", fmt="%.12g"
-    )
-    data = derived_task(task_path, points_file.name)
-    robot = data.get("robot")
-    if isinstance(robot, str) and (Path(task_path).parent / robot).is_file():
-        data["robot"] = str((Path(task_path).parent / robot).resolve())
-    derived_path = folder / "task.yaml"
-    derived_path.write_text(yaml.safe_dump(data, sort_keys=False))
-    comparison.derived_task, comparison.derived_task_file = data, derived_path
+    comparison.derived = derived_source(source, comparison.points)
     for method in METHODS:
-        _, two_step = load_task(derived_path, two_step_overrides, method)
+        two_step = comparison.derived.with_method(method).build()
         comparison.two_step_problems[method] = two_step
         comparison.two_step[method] = plan(two_step)
         if progress is not None:

@@ -9,11 +9,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from redopt.config.loader import kind_of, read_task_data, read_yaml
+from redopt.catalog import PROBLEM_KINDS
+from redopt.config.files import read_yaml
+from redopt.config.source import TaskSource
 from redopt.errors import InputError
 from redopt.output import atomic_file
-from redopt.tuning.evaluate import DEFAULT_OBJECTIVE, Outcome, evaluate
-from redopt.tuning.executor import Backend, run_all
+from redopt.runs.evaluate import Outcome, evaluate
+from redopt.runs.executor import Backend, run_all
 
 #: Figures a batch reports (and --expect can check), per kind of task.
 FIGURES = {
@@ -51,6 +53,11 @@ class BatchRow:
     figures: dict[str, float | None]
     message: str = ""
     regressions: list[str] = field(default_factory=list)
+
+    @property
+    def headline(self) -> str:
+        """The figure a table shows for this row."""
+        return FIGURES[self.kind][0]
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready row."""
@@ -128,19 +135,17 @@ def run_batch(
     rows: dict[str, BatchRow] = {}
     work = []
     for path in tasks:
-        data = read_task_data(path)
-        kind = kind_of(data)
-        name = str(data.get("name", path.stem))
-        rows[str(path)] = BatchRow(str(path), name, kind, "pending", 0.0, {})
-        work.append((str(path), (str(path), [], None, kind, DEFAULT_OBJECTIVE[kind])))
+        source = TaskSource.from_file(path)
+        rows[str(path)] = BatchRow(str(path), source.name, source.command, "pending", 0.0, {})
+        objective = PROBLEM_KINDS.entries[source.kind].objective
+        work.append((str(path), (source, objective)))
 
     def record(key: str, outcome: Outcome) -> None:
         row = rows[key]
-        summary = outcome.summary or {}
+        summary = outcome.summary
         row.status, row.wall_s, row.message = outcome.status, outcome.wall_s, outcome.message
         row.figures = {
-            name: (float(summary[name]) if isinstance(summary.get(name), (int, float)) else None)
-            for name in FIGURES[row.kind]
+            name: None if summary is None else summary.figure(name) for name in FIGURES[row.kind]
         }
         if expected is not None and row.name in expected:
             row.regressions = regressions(row, expected[row.name])

@@ -1,0 +1,248 @@
+"""The Python API: what the command line calls, for scripts and notebooks.
+
+    import redopt
+
+    problem = redopt.load_task("tasks/thesis/ch2_3r_line.yaml", {"planner.method": "wpv"})
+    result = redopt.plan(problem)
+    print(result.status, result.duration_s)
+
+Every function returns typed results (:class:`~redopt.results.PlanResult`,
+:class:`~redopt.results.SimResult`, ...) and reports expected failures as a
+status; bad input raises :class:`~redopt.errors.InputError`. See docs/api.md.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+from redopt.catalog import CONTROLLERS, PLANNERS
+from redopt.config.source import Overrides, TaskSource
+from redopt.errors import InputError
+
+
+def read_task(
+    path: Path | str, overrides: Overrides = None, method: str | None = None
+) -> TaskSource:
+    """A task file as a source: its data, ``extends`` resolved, ``overrides`` applied.
+
+    Args:
+        path: Task file (YAML).
+        overrides: ``{"planner.acc.gamma": 0.8}`` or ``["planner.acc.gamma=0.8"]``.
+        method: The scheme (``planner.method`` or ``simulation.method``).
+    """
+    return TaskSource.from_file(path, overrides).with_method(method)
+
+
+def load_task(path: Path | str, overrides: Overrides = None, method: str | None = None) -> Any:
+    """The plain problem of a task file: a path, point-to-point or simulation problem.
+
+    Raises:
+        InputError: Anything in the task, its robot or the overrides is not acceptable.
+    """
+    return read_task(path, overrides, method).build()
+
+
+def plan(problem: Any, progress: Callable[[str], None] | None = None):
+    """The minimum-time plan of a path or point-to-point problem (a PlanResult)."""
+    from redopt.planner import plan as make_plan
+
+    return make_plan(problem, progress)
+
+
+def simulate(
+    problem: Any, method: str | None = None, progress: Callable[[float], None] | None = None
+):
+    """A torque-control simulation (a SimResult) with the problem's controller or ``method``."""
+    from redopt.simulation import run_simulation
+
+    return run_simulation(problem, method, progress)
+
+
+def simulate_all(
+    problem: Any,
+    methods: Iterable[str] | None = None,
+    progress: Callable[[str, float], None] | None = None,
+) -> dict[str, Any]:
+    """Simulations of ``problem`` with several controllers (default: every registered one)."""
+    results = {}
+    for name in methods or CONTROLLERS.names():
+        report = None if progress is None else (lambda done, name=name: progress(name, done))
+        results[name] = simulate(problem, name, report)
+    return results
+
+
+def compare(source: TaskSource, progress: Callable[[str], None] | None = None):
+    """The comparison of Fig. 2.3 on a point-to-point task (a Comparison)."""
+    from redopt.comparison import compare as run_compare
+
+    return run_compare(source, progress)
+
+
+def tune(
+    source: TaskSource,
+    stages: list,
+    folder: Path | str,
+    backend: str = "local",
+    jobs: int | None = None,
+    scheduler: str | None = None,
+    objective: str | None = None,
+    progress: Callable[[Any], None] | None = None,
+):
+    """A staged grid search over task fields (a TuneResult); see :func:`redopt.tuning.tune`."""
+    from redopt.runs.executor import Backend, default_jobs
+    from redopt.tuning import tune as run_tune
+
+    settings = Backend(backend, jobs or default_jobs(), scheduler)
+    return run_tune(source, stages, Path(folder), settings, objective=objective, progress=progress)
+
+
+def batch(
+    paths: Iterable[Path | str],
+    jobs: int | None = None,
+    expected: Mapping[str, Any] | None = None,
+    progress: Callable[[Any], None] | None = None,
+    found: Callable[[int], None] | None = None,
+):
+    """Every task found under ``paths``, each run by its kind (a list of BatchRow).
+
+    Args:
+        paths: Task files or folders (searched recursively).
+        jobs: Parallel tasks (default: the cores).
+        expected: Expected figures by task name; rows then list their regressions.
+        progress: Called with each row as it finishes.
+        found: Called with the number of tasks found, before any runs.
+    """
+    from redopt.runs.batch import find_tasks, run_batch
+    from redopt.runs.executor import Backend, default_jobs
+
+    paths = [Path(p) for p in paths]
+    tasks = find_tasks(paths)
+    if not tasks:
+        raise InputError(f"no task files in {', '.join(str(p) for p in paths)}.")
+    if found is not None:
+        found(len(tasks))
+    return run_batch(tasks, Backend("local", jobs or default_jobs()), expected, progress)
+
+
+def expect(source: TaskSource, command: str) -> TaskSource:
+    """``source`` if ``command`` (plan or simulate) runs it, else an InputError naming fields."""
+    if source.command != command:
+        from redopt.config import SimulationTaskFile, TaskFile
+
+        source.validated(SimulationTaskFile if command == "simulate" else TaskFile)
+        raise InputError(f"{source.path}: not a task for `redopt {command}`.")
+    return source
+
+
+def unused_overrides(source: TaskSource) -> list[str]:
+    """Notes on overridden scheme parameters that the chosen method does not use."""
+    method = (source.data.get(source.section) or {}).get("method")
+    sections = PLANNERS.names() if source.section == "planner" else CONTROLLERS.names()
+    unused = [
+        key
+        for key in sorted(source.overridden)
+        if key.startswith(f"{source.section}.")
+        and key.split(".")[1] in sections
+        and key.split(".")[1] != method
+    ]
+    if not unused:
+        return []
+    return [f"{', '.join(unused)} set on the command line but not used by {method}."]
+
+
+def parse_grid(text: str):
+    """One ``KEY=SPEC`` grid option: the dotted key and its values."""
+    from redopt.tuning.spec import parse_grid_option
+
+    return parse_grid_option(text)
+
+
+def tune_block(source: TaskSource):
+    """The stages, method and objective of a task's ``tune:`` block."""
+    from redopt.tuning import stages_of
+
+    return stages_of(source)
+
+
+def read_expected(path: Path | str) -> dict[str, Any]:
+    """An expectations file of ``redopt batch --expect``."""
+    from redopt.runs.batch import read_expected as read
+
+    return read(Path(path))
+
+
+def write_batch(folder: Path | str, rows: list, expected_file: Path | str | None = None) -> None:
+    """batch.csv and batch.json, and (if given) the figures as an expectations file."""
+    import json
+
+    from redopt.output import atomic_file
+    from redopt.runs.batch import expectations_from
+    from redopt.runs.batch import write_batch as write_rows
+
+    write_rows(Path(folder), rows)
+    if expected_file is not None:
+        text = json.dumps(expectations_from(rows), indent=2) + "\n"
+        atomic_file(Path(expected_file), text)
+
+
+def draw(folder: Path | str) -> int:
+    """Draw a result folder's figures and index.html; the number of figures there."""
+    from redopt.figures import plot_folder
+
+    plot_folder(Path(folder))
+    return len(list(Path(folder).rglob("*.png")))
+
+
+def describe_file(path: Path | str) -> str:
+    """What a valid task or robot file holds, in one line (an InputError if it is not valid)."""
+    from redopt.config.files import read_yaml
+    from redopt.config.robots import load_robot
+
+    path = Path(path)
+    if "kinematics" in read_yaml(path):
+        robot = load_robot(path)
+        return f"valid robot file: {robot.name}, {robot.n} active joints, task {robot.task} " + (
+            f"(m = {robot.m})."
+        )
+    source = read_task(path)
+    problem = source.build()
+    robot = problem.robot
+    what = "simulation task file" if source.command == "simulate" else "task file"
+    text = f"valid {what}: {problem.name} on {robot.name} (n = {robot.n}, m = {robot.m}), "
+    text += f"method {problem.method}"
+    if source.command == "simulate":
+        text += f", t_f = {problem.law.duration:.4f} s"
+    return text + "."
+
+
+def summarize(problem: Any, result: Any, task_file: Path | str | None = None):
+    """The typed summary (summary.json) of a plan or a simulation."""
+    from redopt.results import SimResult
+    from redopt.summaries import PlanSummary, SimSummary
+
+    kind = SimSummary if isinstance(result, SimResult) else PlanSummary
+    return kind.of(problem, result, None if task_file is None else Path(task_file))
+
+
+def write(folder: Path | str, problem: Any, result: Any, task_file: Path | str | None = None):
+    """Write a result folder (atomically) and return it.
+
+    ``result`` is a PlanResult, a SimResult, a dict of SimResults by method
+    (``simulate --compare``) or a Comparison (``compare``).
+    """
+    from redopt import output
+    from redopt.comparison import Comparison
+    from redopt.results import SimResult
+
+    if isinstance(result, Comparison):
+        writer = output.write_comparison
+        return writer(Path(folder), result, None if task_file is None else Path(task_file))
+    if isinstance(result, dict):
+        writer = output.write_simulation_comparison
+    elif isinstance(result, SimResult):
+        writer = output.write_simulation
+    else:
+        writer = output.write_plan
+    return writer(Path(folder), problem, result, None if task_file is None else Path(task_file))

@@ -1,0 +1,67 @@
+"""Command-line interface: each command loads, calls one library function, renders.
+
+Exit codes: 0 success; 2 bad input (files, fields, values, options);
+3 the plan is infeasible, singular, or fails its independent check, a
+simulation diverged or lost rank, no grid point was feasible, or a batch
+task failed; 1 a regression in ``batch --expect``, or an unexpected internal
+error (run with --debug for the traceback); 130 ``tune`` interrupted.
+
+One module per command; :mod:`redopt.cli.common` holds what they share.
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import Annotated
+
+import typer
+
+from redopt import __version__
+from redopt.cli.batch import batch
+from redopt.cli.common import Settings, console, fail
+from redopt.cli.compare import compare
+from redopt.cli.plan import plan
+from redopt.cli.plot import plot
+from redopt.cli.simulate import simulate
+from redopt.cli.tune import tune
+from redopt.cli.validate import validate
+
+app = typer.Typer(
+    name="redopt",
+    help="Optimal redundancy control of robot manipulators: minimum-time planning "
+    "along Cartesian paths (PGV, WPV, ACC + TOPP-RA), global point-to-point minimum "
+    "time (collocation), and torque-control simulation (MTN, MTND, MBP, MBPD).",
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+)
+for command in (plan, compare, simulate, tune, batch, plot, validate):
+    app.command()(command)
+
+
+def _version(value: bool) -> None:
+    if value:
+        console.print(f"redopt {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(
+    context: typer.Context,
+    version: Annotated[
+        bool, typer.Option("--version", callback=_version, is_eager=True, help="Print version.")
+    ] = False,
+    debug: Annotated[bool, typer.Option("--debug", help="Show tracebacks of errors.")] = False,
+) -> None:
+    context.obj = Settings(debug=debug)
+
+
+def main() -> None:
+    """Console-script entry point."""
+    try:
+        app()
+    except Exception as exc:  # noqa: BLE001 - e.g. a broken install failing at import
+        try:
+            fail(exc)
+        except typer.Exit as exit_:
+            sys.exit(exit_.exit_code)

@@ -1,0 +1,101 @@
+"""`redopt batch`: run every task found, each by its kind, and check regressions."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.markup import escape
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from redopt.cli.common import console, error_console, reported, results_in
+from redopt.errors import BatchFailure
+
+
+@reported
+def batch(
+    paths: Annotated[
+        list[Path], typer.Argument(help="Task files or folders (searched recursively).")
+    ],
+    expect: Annotated[
+        Path | None,
+        typer.Option(
+            "--expect", help="JSON of expected figures per task name; exit 1 on a regression."
+        ),
+    ] = None,
+    out: Annotated[
+        Path, typer.Option("--out", "-o", help="Folder for batch.csv and batch.json.")
+    ] = Path("results/batch"),
+    jobs: Annotated[
+        int | None, typer.Option("--jobs", "-j", min=1, help="Parallel tasks [default: cores].")
+    ] = None,
+    write_expected: Annotated[
+        Path | None,
+        typer.Option(
+            "--write-expected", help="Write the figures measured as an expectations file."
+        ),
+    ] = None,
+) -> None:
+    """Run every task found (plan or simulate, by its kind) and check regressions."""
+    from redopt import api
+
+    expected = api.read_expected(expect) if expect is not None else None
+    with Progress(
+        TextColumn("batch"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TextColumn("{task.fields[last]}"),
+        console=error_console,
+    ) as bar:
+        job = bar.add_task("batch", total=None, last="")
+
+        def show(row) -> None:
+            bar.update(job, advance=1, last=f"{row.name}: {row.status}")
+
+        rows = api.batch(paths, jobs, expected, show, lambda count: bar.update(job, total=count))
+    api.write_batch(out, rows, write_expected)
+    console.print(_table(rows, expected))
+    results_in(out)
+    if expected is not None:
+        failed = [row for row in rows if row.regressions]
+        if failed:
+            error_console.print(
+                "[bold red]regression:[/] "
+                + escape("; ".join(f"{r.name}: {', '.join(r.regressions)}" for r in failed)),
+                highlight=False,
+                soft_wrap=True,
+            )
+            raise typer.Exit(1)
+    elif any(row.status != "ok" for row in rows):
+        bad = ", ".join(f"{r.name} ({r.status})" for r in rows if r.status != "ok")
+        raise BatchFailure(f"not every task succeeded: {bad}.")
+
+
+def _table(rows, expected) -> Table:
+    table = Table(title=f"batch: {len(rows)} tasks")
+    for column in ("task", "status", "figure", "wall [s]", "check"):
+        justify = "right" if column in ("figure", "wall [s]") else "left"
+        # Fold long names and figures onto two lines rather than cut them.
+        table.add_column(escape(column), justify=justify, overflow="fold")
+    for row in rows:
+        key = row.headline
+        value = row.figures.get(key)
+        if expected is None:
+            check = ""
+        elif row.name not in expected:
+            check = "no expectation"
+        else:
+            check = (
+                "REGRESSION: " + "; ".join(row.regressions) if row.regressions else "as expected"
+            )
+        table.add_row(
+            escape(row.name),
+            row.status,
+            "-" if value is None else f"{key}={value:.6g}",
+            f"{row.wall_s:.2f}",
+            escape(check),
+        )
+    return table

@@ -1,0 +1,126 @@
+"""What every command shares: consoles, options, the one error handler, formats.
+
+The command modules import no numerical code: they call :mod:`redopt.api`
+(imported when a command runs) and render its typed results.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Any
+
+import click
+import typer
+from rich.console import Console
+from rich.markup import escape
+
+from redopt.errors import RedoptError
+
+
+@dataclass
+class Settings:
+    """The global options, kept in the Typer context's ``obj``."""
+
+    debug: bool = False
+
+
+console = Console()
+error_console = Console(stderr=True)
+
+#: Options several commands share.
+PlotOption = Annotated[
+    bool, typer.Option("--plot", help="Also draw the figures and index.html in the result folder.")
+]
+SetOption = Annotated[
+    list[str] | None,
+    typer.Option(
+        "--set",
+        "-s",
+        help="Override a task field: KEY=VALUE (read as YAML), e.g. planner.ds=0.002.",
+    ),
+]
+
+
+def out_option(default: str) -> Any:
+    """The ``--out`` option, with its default described."""
+    return Annotated[
+        Path | None, typer.Option("--out", "-o", help=f"Result folder [default: {default}].")
+    ]
+
+
+def _debug() -> bool:
+    context = click.get_current_context(silent=True)
+    settings = context.find_root().obj if context is not None else None
+    return isinstance(settings, Settings) and settings.debug
+
+
+def fail(exc: BaseException) -> None:
+    """Print an error as one paragraph and exit with its code (raise it under --debug)."""
+    if _debug():
+        raise exc
+    if isinstance(exc, RedoptError):
+        error_console.print(
+            f"[bold red]error:[/] {escape(str(exc))}", highlight=False, soft_wrap=True
+        )
+        raise typer.Exit(exc.exit_code)
+    error_console.print(
+        f"[bold red]internal error:[/] {type(exc).__name__}: {escape(str(exc))}. "
+        "Run again with --debug for the traceback, and report it.",
+        highlight=False,
+        soft_wrap=True,
+    )
+    raise typer.Exit(1)
+
+
+def reported(command: Callable) -> Callable:
+    """A command whose errors are reported by :func:`fail`: the one error handler."""
+
+    @functools.wraps(command)
+    def run(*args, **kwargs):
+        try:
+            return command(*args, **kwargs)
+        except (typer.Exit, click.exceptions.Exit, click.ClickException, KeyboardInterrupt):
+            raise
+        except Exception as exc:  # noqa: BLE001 - every error is reported, never a traceback
+            fail(exc)
+
+    return run
+
+
+def number(value: float | None, spec: str) -> str:
+    """A number for a table, or ``-`` if there is none."""
+    return "-" if value is None else format(value, spec)
+
+
+def ratio(value: float | None, applied: bool) -> str:
+    """A ratio to a limit, marked when the limit is not applied."""
+    return number(value, ".4f") + ("" if applied or value is None else " (not applied)")
+
+
+def compact(value: Any) -> str:
+    """A parameter for a table: a list of equal values as one number."""
+    if isinstance(value, list) and value and all(v == value[0] for v in value):
+        value = value[0]
+    return format(value, "g") if isinstance(value, float) else str(value)
+
+
+def progress_text(status) -> Callable[[str], None]:
+    """A progress callback that prints lines above a Rich status spinner."""
+    return lambda text: status.console.print(escape(text))
+
+
+def plot(folder: Path) -> None:
+    """Draw a result folder's figures and index.html, and say how many."""
+    from redopt import api
+
+    figures = api.draw(folder)
+    noun = "figure" if figures == 1 else "figures"
+    console.print(f"{figures} {noun}, shown by {escape(str(folder))}/index.html")
+
+
+def results_in(folder: Path) -> None:
+    """The last line of a command: where its results are."""
+    console.print(f"results in {escape(str(folder))}")

@@ -1,0 +1,92 @@
+"""`redopt plan`: the minimum-time motion along a task's path (or to its goal)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.markup import escape
+from rich.table import Table
+
+from redopt.catalog import PLANNERS
+from redopt.cli.common import (
+    PlotOption,
+    SetOption,
+    compact,
+    console,
+    error_console,
+    number,
+    out_option,
+    plot,
+    progress_text,
+    ratio,
+    reported,
+    results_in,
+)
+from redopt.errors import PlanFailure
+
+
+@reported
+def plan(
+    task: Annotated[Path, typer.Argument(help="Task file (YAML).")],
+    method: Annotated[
+        str | None,
+        typer.Option("--method", "-m", help=f"Planner method: {PLANNERS.choices()}."),
+    ] = None,
+    set_: SetOption = None,
+    out: out_option("<task output>/<method>") = None,
+    plot_figures: PlotOption = False,
+) -> None:
+    """Plan the minimum-time motion along the task's Cartesian path (or to its goal)."""
+    from redopt import api
+
+    source = api.read_task(task, set_, method)
+    problem = source.build()
+    for note in api.unused_overrides(source):
+        error_console.print(f"note: {note}", highlight=False)
+    with console.status(f"planning {problem.name} with {problem.method} ...") as status:
+        result = api.plan(problem, progress_text(status))
+    folder = out if out is not None else source.output_folder() / problem.method
+    api.write(folder, problem, result, task)
+    if plot_figures:
+        plot(folder)
+    console.print(_table(problem, api.summarize(problem, result, task)))
+    results_in(folder)
+    if result.status != "ok":
+        raise PlanFailure(result.message)
+
+
+def _table(problem, summary) -> Table:
+    table = Table(title=f"{problem.name}: {problem.robot.name}, {problem.method}")
+    table.add_column("figure")
+    table.add_column("value", justify="right")
+    limits = summary.limits
+    parameters = ", ".join(f"{key}={compact(value)}" for key, value in summary.params.items())
+    rows = [
+        ("status", summary.status),
+        ("parameters", parameters),
+        ("minimum time t_f [s]", number(summary.duration_s, ".4f")),
+    ]
+    if problem.path is None:  # point to point: one solve, checked on its own motion
+        verification = summary.verification
+        rows += [
+            ("solve wall time [s]", f"{summary.step2_wall_s:.3f}"),
+            ("TOPP on the optimal path [s]", number(verification.get("topp_duration_s"), ".4f")),
+        ]
+    else:
+        rows += [
+            ("step 1 wall time [s]", f"{summary.step1_wall_s:.3f}"),
+            ("step 2 wall time [s]", f"{summary.step2_wall_s:.3f}"),
+        ]
+    rows += [
+        ("max |tau_i| / tau_i,max", ratio(summary.max_torque_ratio, limits["torque"])),
+        ("max |qd_i| / qd_i,max", ratio(summary.max_velocity_ratio, limits["velocity"])),
+    ]
+    if problem.path is None:
+        rows.append(("terminal error", number(summary.verification.get("terminal_error"), ".2e")))
+    else:
+        rows.append(("max path error [m]", number(summary.max_path_error_m, ".2e")))
+    for name, value in rows:
+        table.add_row(escape(name), escape(value))
+    return table

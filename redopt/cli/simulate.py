@@ -1,0 +1,98 @@
+"""`redopt simulate`: torque control along a timed Cartesian path (Chapter 3)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.markup import escape
+from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+from rich.table import Table
+
+from redopt.catalog import CONTROLLERS
+from redopt.cli.common import (
+    PlotOption,
+    SetOption,
+    console,
+    error_console,
+    out_option,
+    plot,
+    reported,
+    results_in,
+)
+from redopt.errors import InputError, SimulationFailure
+
+#: Columns of the table: heading and summary field (all formatted .4f but the error and RTF).
+COLUMNS = (
+    ("mean tau", "mean_torque_norm", ".4f"),
+    ("peak tau", "peak_torque_norm", ".4f"),
+    ("final qd", "final_velocity_norm", ".4f"),
+    ("max qd", "max_velocity_norm", ".4f"),
+    ("max error", "max_cartesian_error_m", ".2e"),
+    ("RTF", "real_time_factor", ".1f"),
+)
+
+
+@reported
+def simulate(
+    task: Annotated[Path, typer.Argument(help="Simulation task file (YAML, with 'simulation').")],
+    method: Annotated[
+        str | None,
+        typer.Option("--method", "-m", help=f"Controller: {CONTROLLERS.choices()}."),
+    ] = None,
+    set_: SetOption = None,
+    out: out_option("<task output>/<method> or /compare") = None,
+    compare_all: Annotated[
+        bool, typer.Option("--compare", help="Run every controller and print one table.")
+    ] = False,
+    plot_figures: PlotOption = False,
+) -> None:
+    """Simulate torque control along the task's timed Cartesian path (Chapter 3)."""
+    from redopt import api
+
+    if compare_all and method is not None:
+        raise InputError("--compare runs every method: leave out --method.")
+    source = api.expect(api.read_task(task, set_), "simulate").with_method(method)
+    problem = source.build()
+    methods = CONTROLLERS.names() if compare_all else (problem.method,)
+    with Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        TextColumn("{task.percentage:>3.0f} %"),
+        TimeRemainingColumn(),
+        console=error_console,
+        transient=True,
+    ) as bar:
+        jobs = {name: bar.add_task(f"{problem.name}: {name}", total=1.0) for name in methods}
+        results = api.simulate_all(
+            problem, methods, lambda name, done: bar.update(jobs[name], completed=done)
+        )
+    name = "compare" if compare_all else problem.method
+    folder = out if out is not None else source.output_folder() / name
+    api.write(folder, problem, results if compare_all else results[problem.method], task)
+    if plot_figures:
+        plot(folder)
+    title = f"{problem.name}: {problem.robot.name}, t_f = {problem.law.duration:.4f} s"
+    summaries = {name: api.summarize(problem, result, task) for name, result in results.items()}
+    console.print(_table(title, summaries))
+    results_in(folder)
+    failed = [(name, s) for name, s in summaries.items() if s.status != "ok"]
+    if failed:
+        raise SimulationFailure("; ".join(f"{n} {s.status}: {s.message}" for n, s in failed) + ".")
+
+
+def _table(title: str, summaries: dict) -> Table:
+    table = Table(
+        title=title,
+        caption=escape(
+            "tau: torque norm ||tau|| [Nm]; qd: joint velocity norm ||qd|| [rad/s]; "
+            "error: Cartesian error [m]; RTF: simulated s per wall s"
+        ),
+    )
+    for column in ("method", "status", *(heading for heading, _, _ in COLUMNS)):
+        table.add_column(escape(column), justify="right")
+    for method, summary in summaries.items():
+        cells = [format(getattr(summary, field), spec) for _, field, spec in COLUMNS]
+        table.add_row(method, summary.status, *cells)
+    return table

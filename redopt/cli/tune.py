@@ -1,0 +1,167 @@
+"""`redopt tune`: a staged, parallel, resumable grid over task fields (§2.4)."""
+
+from __future__ import annotations
+
+import time
+from enum import StrEnum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.markup import escape
+from rich.progress import (
+    BarColumn,
+    MofNCompleteColumn,
+    Progress,
+    TextColumn,
+    TimeElapsedColumn,
+    TimeRemainingColumn,
+)
+from rich.table import Table
+
+from redopt.cli.common import (
+    PlotOption,
+    SetOption,
+    console,
+    error_console,
+    out_option,
+    plot,
+    reported,
+    results_in,
+)
+from redopt.errors import TuneFailure
+
+
+class BackendName(StrEnum):
+    """Where evaluations run."""
+
+    local = "local"
+    dask = "dask"
+
+
+@reported
+def tune(
+    task: Annotated[Path, typer.Argument(help="Task file (plan or simulation).")],
+    grid: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--grid",
+            "-g",
+            help="KEY=SPEC: a task field and its values: a,b,c | start:stop:step | "
+            "log:start:stop:count. Several --grid make one stage (their product).",
+        ),
+    ] = None,
+    stage: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--stage",
+            help='One stage as "KEY=SPEC KEY=SPEC"; stages run in order, each fixing '
+            "the best values of the ones before.",
+        ),
+    ] = None,
+    method: Annotated[
+        str | None, typer.Option("--method", "-m", help="Planner method or controller.")
+    ] = None,
+    objective: Annotated[
+        str | None,
+        typer.Option(
+            "--objective",
+            help="Numeric summary field to minimize [default: duration_s for plans, "
+            "mean_torque_norm for simulations].",
+        ),
+    ] = None,
+    jobs: Annotated[
+        int | None,
+        typer.Option("--jobs", "-j", min=1, help="Parallel evaluations [default: cores]."),
+    ] = None,
+    set_: SetOption = None,
+    out: out_option("<task output>/tune") = None,
+    backend: Annotated[
+        BackendName, typer.Option("--backend", help="local (processes) or dask (a cluster).")
+    ] = BackendName.local,
+    scheduler: Annotated[
+        str | None,
+        typer.Option("--scheduler", help="Dask scheduler address (with --backend dask)."),
+    ] = None,
+    plot_figures: PlotOption = False,
+) -> None:
+    """Grid search over task fields (§2.4): parallel, resumable, staged."""
+    from redopt import api
+
+    source = api.read_task(task)
+    stages = [[api.parse_grid(text) for text in grid]] if grid else []
+    stages += [[api.parse_grid(item) for item in text.split()] for text in stage or []]
+    if not stages:
+        stages, method_of_task, objective_of_task = api.tune_block(source)
+        method, objective = method or method_of_task, objective or objective_of_task
+    source = source.with_overrides(set_).with_method(method)
+    folder = out if out is not None else source.output_folder() / "tune"
+    try:
+        with _StageBars() as (bar, show):
+            result = api.tune(
+                source, stages, folder, backend.value, jobs, scheduler, objective, show
+            )
+    except KeyboardInterrupt:
+        error_console.print(
+            f"interrupted: the finished evaluations are in {escape(str(folder))}/grid.csv; "
+            "run the same command again to resume."
+        )
+        raise typer.Exit(130) from None
+    if plot_figures:
+        plot(result.folder)
+    table = Table(title=f"{source.name}: best {result.objective}")
+    table.add_column("stage", justify="right")
+    table.add_column("values")
+    table.add_column(escape(result.objective), justify="right")
+    for number, row in enumerate(result.stage_best, start=1):
+        values = "-" if row is None else ", ".join(_setting(k, v) for k, v in row["values"].items())
+        table.add_row(str(number), escape(values), "-" if row is None else f"{row['value']:.6g}")
+    console.print(table)
+    console.print(f"{result.evaluated} evaluated, {result.skipped} already in grid.csv")
+    results_in(result.folder)
+    if result.best is None:
+        raise TuneFailure(
+            f"No evaluation of the grid was feasible ({result.statuses}); see grid.csv for "
+            "each row."
+        )
+
+
+def _setting(key: str, value) -> str:
+    return f"{key}={value:g}" if isinstance(value, float) else f"{key}={value}"
+
+
+class _StageBars:
+    """A progress bar per stage, and the callback that moves it."""
+
+    def __enter__(self):
+        self.progress = Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.fields[rate]}"),
+            TimeElapsedColumn(),
+            TextColumn("ETA"),
+            TimeRemainingColumn(),
+            TextColumn("best {task.fields[best]}"),
+            console=error_console,
+        )
+        self.progress.__enter__()
+        self.bars, self.started = {}, {}
+        return self.progress, self.show
+
+    def __exit__(self, *exc_info):
+        return self.progress.__exit__(*exc_info)
+
+    def show(self, state) -> None:
+        if state.stage not in self.bars:
+            self.bars[state.stage] = self.progress.add_task(
+                f"stage {state.stage}/{state.stages}", total=state.total, rate="", best="-"
+            )
+            self.started[state.stage] = (time.perf_counter(), state.done)
+        clock, first = self.started[state.stage]
+        elapsed = time.perf_counter() - clock
+        rate = (state.done - first) / elapsed if elapsed > 0 else 0.0
+        best = "-" if state.best is None else f"{state.best:.6g}"
+        self.progress.update(
+            self.bars[state.stage], completed=state.done, rate=f"{rate:.1f}/s", best=best
+        )

@@ -1,0 +1,206 @@
+"""Task and robot files as data: YAML, ``extends``, ``--set`` overrides, kind of file.
+
+Every way a file can be wrong ends here as an :class:`InputError` whose
+message names the file, the field, the value and what is expected.
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ValidationError
+
+from redopt.catalog import PLANNERS, POINT_TO_POINT, SIMULATION
+from redopt.errors import InputError
+
+
+def read_yaml(path: Path | str) -> dict[str, Any]:
+    """A YAML mapping from ``path``, or an InputError naming the problem and the line."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such file.") from None
+    except OSError as exc:
+        raise InputError(f"{path}: cannot be read ({exc.strerror}).") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        where = ""
+        mark = getattr(exc, "problem_mark", None)
+        if mark is not None:
+            where = f" at line {mark.line + 1}, column {mark.column + 1}"
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise InputError(f"{path}: malformed YAML{where}: {problem}.") from None
+    if not isinstance(data, dict):
+        raise InputError(
+            f"{path}: expected a YAML mapping of fields at the top level, "
+            f"got {type(data).__name__}."
+        )
+    return data
+
+
+_UNION_TAGS = {"q0 angles", "q0 search", "line", "circle", "arc", "ellipse", "spline"}
+
+
+def describe(value: Any) -> str:
+    """A value for an error message, cut to 80 characters."""
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
+def _from_command_line(location: str, overridden: Iterable[str]) -> str:
+    if any(location == key or location.startswith(key + ".") for key in overridden):
+        return " (set on the command line)"
+    return ""
+
+
+def validation_message(path: Path, exc: ValidationError, overridden: Iterable[str] = ()) -> str:
+    """One paragraph listing each invalid field of ``path`` with its value."""
+    parts = []
+    for error in exc.errors(include_url=False):
+        # Tags of tagged unions (q0, the path type) are not fields.
+        parts_of_loc = [str(item) for item in error["loc"] if item not in _UNION_TAGS]
+        location = ".".join(parts_of_loc) or "(top level)"
+        message = error["msg"].removeprefix("Value error, ")
+        if error["type"] == "extra_forbidden":
+            message = "unknown field (check its spelling and the schema in docs/)"
+        if error["type"] == "missing":
+            parts.append(f"field '{location}' is missing: it is required")
+            continue
+        source = _from_command_line(location, overridden)
+        parts.append(f"field '{location}' = {describe(error['input'])}{source}: {message}")
+    return f"{path}: " + "; ".join(parts) + "."
+
+
+def validate(model: type[BaseModel], data: dict[str, Any], path: Path, overridden=()):
+    """``model`` validated from ``data``, or an InputError naming the fields."""
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        raise InputError(validation_message(path, exc, overridden)) from None
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """``key.sub=value`` into its dotted key and YAML-parsed value."""
+    key, sep, raw = text.partition("=")
+    key = key.strip()
+    if not sep or not key:
+        raise InputError(f"--set {text!r}: expected KEY=VALUE, e.g. --set planner.pgv.delta=0.005.")
+    try:
+        value = yaml.safe_load(raw) if raw.strip() else None
+    except yaml.YAMLError:
+        raise InputError(f"--set {text!r}: the value {raw!r} is not valid YAML.") from None
+    return key, value
+
+
+def parse_overrides(overrides: Mapping[str, Any] | Iterable[str] | None) -> dict[str, Any]:
+    """Overrides as ``{dotted key: value}``: a mapping as it is, ``KEY=VALUE`` texts parsed."""
+    if overrides is None:
+        return {}
+    if isinstance(overrides, Mapping):
+        return dict(overrides)
+    return dict(parse_override(text) for text in overrides)
+
+
+def set_fields(data: dict[str, Any], values: Mapping[str, Any]) -> dict[str, Any]:
+    """A copy of ``data`` with each dotted key set to its value."""
+    result = copy.deepcopy(data)
+    for key, value in values.items():
+        node = result
+        parts = key.split(".")
+        for part in parts[:-1]:
+            child = node.get(part)
+            if child is None:
+                child = node[part] = {}
+            if not isinstance(child, dict):
+                raise InputError(f"--set {key}=...: '{part}' is not a section with fields.")
+            node = child
+        node[parts[-1]] = copy.deepcopy(value)
+    return result
+
+
+def _deep_merge(base: dict[str, Any], child: dict[str, Any]) -> dict[str, Any]:
+    merged = dict(base)
+    for key, value in child.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = _deep_merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
+def read_task_data(path: Path, chain: tuple[Path, ...] = ()) -> dict[str, Any]:
+    """A task file's fields, with ``extends: base.yaml`` merged in.
+
+    A task may extend another: its fields override the base's, section by
+    section (lists are replaced whole). Relative file references of the base
+    (``robot``, ``path.csv``) stay relative to the base file.
+    """
+    path = Path(path).resolve()
+    if path in chain:
+        cycle = " -> ".join(str(p) for p in (*chain, path))
+        raise InputError(f"{path}: field 'extends' makes a cycle: {cycle}.")
+    data = read_yaml(path)
+    reference = data.pop("extends", None)
+    if reference is None:
+        return data
+    if not isinstance(reference, str):
+        raise InputError(f"{path}: field 'extends' = {reference!r}: expected a task file path.")
+    base_path = path.parent / reference
+    if not base_path.is_file():
+        raise InputError(
+            f"{path}: field 'extends' = {reference!r}: no such task file (looked for "
+            f"{base_path.resolve()})."
+        )
+    base = absolute_references(read_task_data(base_path, (*chain, path)), base_path.parent)
+    return _deep_merge(base, data)
+
+
+def absolute_references(data: dict[str, Any], folder: Path) -> dict[str, Any]:
+    """``data`` with its relative file references (``robot``, ``path.csv``) made absolute.
+
+    References are relative to ``folder``, the task file's; a robot given by a
+    shipped name stays a name.
+    """
+    robot = data.get("robot")
+    if isinstance(robot, str) and (folder / robot).is_file():
+        data["robot"] = str((folder / robot).resolve())
+    route = data.get("path")
+    if isinstance(route, dict) and isinstance(route.get("csv"), str):
+        route["csv"] = str((folder / route["csv"]).resolve())
+    return data
+
+
+def section_of(data: Mapping[str, Any]) -> str:
+    """The section whose ``method`` picks the scheme: ``simulation`` or ``planner``."""
+    return "simulation" if "simulation" in data else "planner"
+
+
+def kind_of(data: Mapping[str, Any]) -> str:
+    """The problem kind of task data: a key of :data:`redopt.catalog.PROBLEM_KINDS`.
+
+    A ``simulation`` section makes a simulation task; otherwise the planner
+    method's registered kind decides (a path task for the step-1 schemes, a
+    point-to-point task for the global solver).
+    """
+    if "simulation" in data:
+        return SIMULATION
+    planner = data.get("planner")
+    method = planner.get("method", "acc") if isinstance(planner, dict) else "acc"
+    entry = PLANNERS.entries.get(method) if isinstance(method, str) else None
+    return entry.kind if entry is not None else PLANNERS.entries["acc"].kind
+
+
+def is_point_to_point(data: Mapping[str, Any]) -> bool:
+    """Whether task data describe a point-to-point goal."""
+    return kind_of(data) == POINT_TO_POINT
+
+
+def task_kind(path: Path | str) -> str:
+    """'simulate' for a file with a ``simulation`` section, else 'plan'."""
+    return "simulate" if section_of(read_task_data(Path(path))) == "simulation" else "plan"

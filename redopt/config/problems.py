@@ -1,0 +1,283 @@
+"""Plain problems from validated task files, one builder per problem kind.
+
+Each builder takes a :class:`~redopt.config.source.TaskSource` and returns
+the problem the numerical code solves; :data:`redopt.catalog.PROBLEM_KINDS`
+registers them. Sizes are checked against the robot here, so the numerical
+code receives arrays of the right shape.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from redopt.catalog import SCHEMES
+from redopt.config.files import describe
+from redopt.config.paths import build_path
+from redopt.config.robots import load_robot, resolve_robot_reference
+from redopt.config.simulation import SimulationTaskFile
+from redopt.config.source import TaskSource
+from redopt.config.task import AutoQ0Spec, TaskFile, moved_planner_fields
+from redopt.errors import InputError
+
+
+def diagonal(source: TaskSource, field: str, value: Any, size: int, minimum=None) -> np.ndarray:
+    """A diagonal gain: a number for all entries, or one value per entry."""
+    vector = np.full(size, float(value)) if np.isscalar(value) else np.array(value, float)
+    if vector.shape != (size,):
+        raise InputError(
+            f"{source.path}: field '{field}' = {value!r}: expected a number or {size} numbers."
+        )
+    if minimum is not None and np.any(vector < minimum):
+        raise InputError(
+            f"{source.path}: field '{field}' = {value!r}: expected values >= {minimum:g}."
+        )
+    return vector
+
+
+def _task_file(source: TaskSource) -> TaskFile:
+    moved = moved_planner_fields(source.data.get("planner"))
+    if moved:
+        parts = []
+        for key, homes in moved.items():
+            value = source.data["planner"][key.split(".")[1]]
+            where = " (set on the command line)" if key in source.overridden else ""
+            parts.append(
+                f"field '{key}' = {describe(value)}{where}: a scheme's parameters live in its "
+                f"own section; write {' or '.join(repr(h) for h in homes)}"
+            )
+        raise InputError(f"{source.path}: " + "; ".join(parts) + ".")
+    return source.validated(TaskFile)
+
+
+def _robot(source: TaskSource, reference: str):
+    return load_robot(resolve_robot_reference(reference, source.path))
+
+
+def _joint_vector(source: TaskSource, field: str, values, robot) -> np.ndarray:
+    q = np.array(values, float)
+    if q.shape != (robot.n,):
+        raise InputError(
+            f"{source.path}: field '{field}' has {q.size} values but robot {robot.name!r} has "
+            f"{robot.n} active joints: give one angle [rad] per active joint."
+        )
+    return q
+
+
+def check_start(source, field, q0, robot, cartesian_path, tolerance_m, on_path=True) -> None:
+    """Q0's size, the path's dimension, and (``on_path``) f(q0) = x(0) within tolerance.
+
+    Raises:
+        InputError: One of them does not hold.
+    """
+    _joint_vector(source, field, q0, robot)
+    if cartesian_path.dim != robot.m:
+        raise InputError(
+            f"{source.path}: field 'path' is {cartesian_path.dim}-dimensional but the task of "
+            f"robot {robot.name!r} ({robot.task}) has {robot.m} coordinates."
+        )
+    start, reached = cartesian_path.position(0.0), robot.forward_kinematics(q0)
+    gap = float(np.linalg.norm(start - reached))
+    if on_path and gap > tolerance_m:
+        raise InputError(
+            f"{source.path}: the path starts at x(0) = {np.round(start, 6).tolist()} m but q0 "
+            f"puts the end effector at f(q0) = {np.round(reached, 6).tolist()} m, "
+            f"{gap * 1e3:.3f} mm away; expected at most {tolerance_m * 1e3:g} mm (fields "
+            "'path' and 'q0', or 'start_tolerance_m')."
+        )
+
+
+def topp_settings(task: TaskFile):
+    """What step 2 enforces, from ``topp`` and ``limits``."""
+    from redopt.timing import ToppSettings
+
+    limits = task.limits
+    return ToppSettings(
+        gridpoints=task.topp.gridpoints,
+        torque=limits.torque,
+        velocity=limits.velocity,
+        position=limits.position,
+        torque_scale=limits.torque_scale,
+        velocity_scale=limits.velocity_scale,
+        sd_start=task.topp.sd_start,
+        sd_end=task.topp.sd_end,
+    )
+
+
+def scheme_params(source: TaskSource, task: TaskFile, n: int, m: int):
+    """The parameters of the planner's scheme, from its section, sized to the robot."""
+    method = task.planner.method
+    values = task.planner.scheme(method).model_dump()
+    sizes = {"D": n, "kp": m, "kd": m}
+    for name, size in sizes.items():
+        if name in values:
+            values[name] = diagonal(source, f"planner.{method}.{name}", values[name], size)
+    if "D" in values:
+        values["damping"] = values.pop("D")
+    return SCHEMES[method].Params(**values)
+
+
+def build_path_problem(source: TaskSource):
+    """The :class:`~redopt.planner.PlanningProblem` of a path task."""
+    from redopt.planner import PlanningProblem
+    from redopt.redundancy.initial import InitialSearchSettings
+
+    task = _task_file(source)
+    robot = _robot(source, task.robot)
+    cartesian_path = build_path(task.path, source.path)
+    auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
+    field = "q0.auto.seed" if auto else "q0"
+    q0 = np.array(auto.seed if auto else task.q0, float)
+    check_start(source, field, q0, robot, cartesian_path, task.start_tolerance_m, auto is None)
+    acc = task.planner.acc
+    initial_search = None
+    if auto is not None:
+        initial_search = InitialSearchSettings(
+            seed=q0,
+            gamma=acc.gamma if auto.gamma is None else auto.gamma,
+            delta1=acc.delta1_max if auto.delta1 is None else auto.delta1,
+            damping=diagonal(source, "q0.auto.D", auto.D, robot.n),
+            kp=diagonal(source, "q0.auto.kp", auto.kp, robot.m),
+            kd=diagonal(source, "q0.auto.kd", auto.kd, robot.m),
+            epsilon=auto.epsilon,
+            settle_time=auto.settle_time,
+            dt=auto.dt,
+            max_time=auto.max_time,
+            tolerance_m=auto.tolerance_m,
+        )
+    return PlanningProblem(
+        name=task.name,
+        robot=robot,
+        path=cartesian_path,
+        q0=q0,
+        method=task.planner.method,
+        params=scheme_params(source, task, robot.n, robot.m),
+        ds=task.planner.ds,
+        topp=topp_settings(task),
+        min_singular_value=task.planner.min_singular_value,
+        check_density=task.check.density,
+        limit_tolerance=task.check.limit_tolerance,
+        path_tolerance_m=task.check.path_tolerance_m,
+        initial_search=initial_search,
+        source=source,
+    )
+
+
+def build_point_to_point_problem(source: TaskSource):
+    """The :class:`~redopt.collocation.plan.PointToPointProblem` of a goal task."""
+    from redopt.collocation import CollocationSettings, Goal
+    from redopt.collocation.plan import PointToPointProblem
+
+    task = _task_file(source)
+    robot = _robot(source, task.robot)
+    q0 = _joint_vector(source, "q0", task.q0, robot)
+    spec = task.goal
+    if spec.position is not None and len(spec.position) != robot.m:
+        raise InputError(
+            f"{source.path}: field 'goal.position' has {len(spec.position)} coordinates but the "
+            f"task of robot {robot.name!r} ({robot.task}) has {robot.m}."
+        )
+    goal = Goal(
+        position=None if spec.position is None else np.array(spec.position, float),
+        q=None if spec.q is None else _joint_vector(source, "goal.q", spec.q, robot),
+    )
+    c = task.collocation
+    settings = CollocationSettings(
+        transcription=c.transcription,
+        intervals=c.intervals,
+        refine=tuple(c.refine),
+        starts=c.starts,
+        seed=c.seed,
+        max_wall_s=c.max_wall_s,
+        ipopt=dict(c.ipopt),
+        interval_bounds=c.interval_bounds,
+    )
+    return PointToPointProblem(
+        name=task.name,
+        robot=robot,
+        q0=q0,
+        goal=goal,
+        topp=topp_settings(task),
+        collocation=settings,
+        method=task.planner.method,
+        check_density=task.check.density,
+        limit_tolerance=task.check.limit_tolerance,
+        goal_tolerance=task.check.goal_tolerance,
+        source=source,
+    )
+
+
+def build_simulation_problem(source: TaskSource):
+    """The :class:`~redopt.simulation.SimulationProblem` of a simulation task."""
+    from redopt.control import ControlParams, MBPParams, MTNDParams
+    from redopt.simulation import SimulationProblem, SimulationSettings
+    from redopt.timing.law import ArcLengthPath, TimingLawError, TrapezoidalSpeed
+
+    task = source.validated(SimulationTaskFile)
+    robot = _robot(source, task.robot)
+    cartesian_path = build_path(task.path, source.path)
+    q0 = np.array(task.q0, float)
+    check_start(source, "q0", q0, robot, cartesian_path, task.start_tolerance_m)
+    sim = task.simulation
+    try:
+        length = ArcLengthPath(cartesian_path).length
+        law = TrapezoidalSpeed.from_limits(
+            length, v_max=task.timing.v_max, a_max=task.timing.a_max, t_f=task.timing.t_f
+        )
+    except TimingLawError as exc:
+        raise InputError(f"{source.path}: field 'timing': {exc}.") from None
+    n, m = robot.n, robot.m
+
+    def gain(field: str, value, size: int) -> np.ndarray:
+        return diagonal(source, f"simulation.{field}", value, size, minimum=0.0)
+
+    shared = {
+        "kp": gain("kp", sim.kp, m),
+        "kd": gain("kd", sim.kd, m),
+        "min_singular_value": sim.min_singular_value,
+    }
+
+    def window(section) -> float:
+        if section.T is not None:
+            return float(section.T)
+        return (section.preview_steps or 1) * sim.ts
+
+    params = {
+        "mtn": ControlParams(**shared),
+        "mtnd": MTNDParams(**shared, damping=gain("mtnd.D", sim.mtnd.D, n)),
+        "mbp": MBPParams(
+            **shared,
+            preview=window(sim.mbp),
+            omega_k=sim.mbp.omega_k,
+            omega_next=sim.mbp.omega_next,
+        ),
+        "mbpd": MBPParams(
+            **shared,
+            preview=window(sim.mbpd),
+            omega_k=sim.mbpd.omega_k,
+            omega_next=sim.mbpd.omega_next,
+            damping=gain("mbpd.D", sim.mbpd.D, n),
+            damping_next=gain("mbpd.D_next", sim.mbpd.D_next, n),
+        ),
+    }
+    mismatch = (sim.model_mismatch.mass_scale, sim.model_mismatch.inertia_scale)
+    model = robot if mismatch == (1.0, 1.0) else robot.with_scaled_inertia(*mismatch)
+    return SimulationProblem(
+        name=task.name,
+        robot=robot,
+        model=model,
+        path=cartesian_path,
+        law=law,
+        q0=q0,
+        method=sim.method,
+        params=params,
+        settings=SimulationSettings(
+            ts=sim.ts,
+            integrator=sim.integrator,
+            substeps=sim.substeps,
+            max_velocity_norm=sim.max_velocity_norm,
+        ),
+        mismatch=mismatch,
+        source=source,
+    )

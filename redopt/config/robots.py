@@ -1,0 +1,103 @@
+"""Robot files: find them (a path or a shipped name), validate them, build the model."""
+
+from __future__ import annotations
+
+import importlib.metadata
+from importlib import resources
+from pathlib import Path
+
+from redopt.config.files import read_yaml, validate
+from redopt.config.robot import RobotFile
+from redopt.errors import InputError
+
+
+def shipped_robots() -> dict[str, Path]:
+    """Robot files that ship with redopt, by name.
+
+    An installed redopt carries the repository's ``robots/`` folder as the
+    package ``redopt.shipped_robots``; run from a source tree, it is read in place.
+    """
+    try:
+        folder = Path(str(resources.files("redopt.shipped_robots")))
+    except ModuleNotFoundError:
+        folder = Path(__file__).resolve().parents[2] / "robots"
+    return {path.stem: path for path in sorted(folder.glob("*.yaml"))}
+
+
+def resolve_robot_reference(reference: str, task_path: Path) -> Path:
+    """The robot file a task names: a path relative to the task, or a shipped name."""
+    candidate = (task_path.parent / reference).resolve()
+    if candidate.is_file():
+        return candidate
+    shipped = shipped_robots()
+    if reference in shipped:
+        return shipped[reference]
+    raise InputError(
+        f"{task_path}: field 'robot' = {reference!r}: no such robot file (looked for "
+        f"{candidate}) and no shipped robot of that name; shipped robots are "
+        f"{', '.join(sorted(shipped))}."
+    )
+
+
+def load_robot_file(path: Path | str) -> RobotFile:
+    """Validated robot file."""
+    path = Path(path)
+    return validate(RobotFile, read_yaml(path), path)
+
+
+def example_robot_data_folder() -> Path | None:
+    """The robots folder of the example-robot-data package, if it is installed."""
+    try:
+        files = importlib.metadata.files("example-robot-data") or []
+    except importlib.metadata.PackageNotFoundError:
+        return None
+    marker = "share/example-robot-data/robots/"
+    for file in files:
+        location = str(file.locate())
+        if marker in location:
+            return Path(location[: location.index(marker) + len(marker)])
+    return None
+
+
+def resolve_urdf(spec: RobotFile, path: Path) -> Path | None:
+    """The URDF file of a URDF robot, or an InputError naming the field."""
+    urdf = spec.kinematics.urdf
+    if urdf is None:
+        return None
+    if urdf.file is not None:
+        candidate = (path.parent / urdf.file).resolve()
+        if not candidate.is_file():
+            raise InputError(
+                f"{path}: field 'kinematics.urdf.file' = {urdf.file!r}: no such file (looked "
+                f"for {candidate})."
+            )
+        return candidate
+    folder = example_robot_data_folder()
+    if folder is None:
+        raise InputError(
+            f"{path}: field 'kinematics.urdf.example_robot_data' = {urdf.example_robot_data!r}: "
+            "the example-robot-data package is not installed (pip install example-robot-data, "
+            "or pip install 'redopt[robots]')."
+        )
+    candidate = folder / urdf.example_robot_data
+    if not candidate.is_file():
+        raise InputError(
+            f"{path}: field 'kinematics.urdf.example_robot_data' = {urdf.example_robot_data!r}: "
+            f"no such file in example-robot-data (looked for {candidate})."
+        )
+    return candidate
+
+
+def load_robot(path: Path | str):
+    """The :class:`redopt.model.Robot` built from a robot file."""
+    from redopt.model import build_robot
+
+    path = Path(path)
+    spec = load_robot_file(path)
+    description = spec.to_description(resolve_urdf(spec, path))
+    try:
+        robot = build_robot(description)
+    except ValueError as exc:
+        raise InputError(f"{path}: the model cannot be built: {exc}.") from None
+    robot.source = str(path.resolve())
+    return robot

@@ -1,0 +1,133 @@
+"""A task source: one task file's data, where it came from, and what was changed.
+
+Everything that runs a task goes through a :class:`TaskSource`: the CLI,
+``redopt tune`` (one source per grid point, made in memory), ``redopt
+compare`` (the derived path task) and ``redopt batch``. No task is turned
+into YAML text and parsed again, and the file is read once.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from redopt.catalog import PROBLEM_KINDS
+from redopt.config.files import (
+    absolute_references,
+    kind_of,
+    parse_overrides,
+    read_task_data,
+    section_of,
+    set_fields,
+    validate,
+)
+from redopt.errors import InputError
+
+Overrides = Mapping[str, Any] | Iterable[str] | None
+
+
+@dataclass(frozen=True)
+class TaskSource:
+    """A task's data (``extends`` resolved, overrides applied) and its origin.
+
+    Attributes:
+        path: The task file; relative references in ``data`` are relative to its folder.
+        data: The task's fields.
+        overrides: ``(dotted key, value)`` pairs applied to the file's data, in order.
+    """
+
+    path: Path
+    data: dict[str, Any]
+    overrides: tuple[tuple[str, Any], ...] = field(default=())
+
+    @classmethod
+    def from_file(cls, path: Path | str, overrides: Overrides = None) -> TaskSource:
+        """The source of a task file, with ``overrides`` (``KEY=VALUE`` texts or a mapping)."""
+        path = Path(path)
+        return cls(path, read_task_data(path)).with_overrides(overrides)
+
+    @property
+    def folder(self) -> Path:
+        """The folder that relative references are relative to."""
+        return self.path.resolve().parent
+
+    @property
+    def overridden(self) -> frozenset[str]:
+        """The dotted keys the overrides set."""
+        return frozenset(key for key, _ in self.overrides)
+
+    @property
+    def kind(self) -> str:
+        """The problem kind, a key of :data:`redopt.catalog.PROBLEM_KINDS`."""
+        return kind_of(self.data)
+
+    @property
+    def section(self) -> str:
+        """The section whose ``method`` picks the scheme (``planner`` or ``simulation``)."""
+        return section_of(self.data)
+
+    @property
+    def name(self) -> str:
+        """The task's name (the file's stem if it gives none)."""
+        return str(self.data.get("name") or self.path.stem)
+
+    @property
+    def command(self) -> str:
+        """The command that runs this task: ``plan`` or ``simulate``."""
+        return PROBLEM_KINDS.entries[self.kind].command
+
+    def with_overrides(self, overrides: Overrides) -> TaskSource:
+        """A new source with dotted fields set (``KEY=VALUE`` texts or ``{key: value}``)."""
+        values = parse_overrides(overrides)
+        if not values:
+            return self
+        data = set_fields(self.data, values)
+        return TaskSource(self.path, data, self.overrides + tuple(values.items()))
+
+    def with_method(self, method: str | None) -> TaskSource:
+        """A new source whose scheme is ``method`` (``planner.method`` or ``simulation.method``)."""
+        if method is None:
+            return self
+        if not isinstance(self.data.get(self.section, {}), dict):
+            raise InputError(f"{self.path}: field '{self.section}' must be a section with fields.")
+        return self.with_overrides({f"{self.section}.method": method})
+
+    def validated(self, schema: type) -> Any:
+        """The data validated by ``schema``, or an InputError naming each bad field."""
+        return validate(schema, self.data, self.path, self.overridden)
+
+    def build(self) -> Any:
+        """The plain problem of this task (PlanningProblem, PointToPointProblem, ...).
+
+        Raises:
+            InputError: Anything in the task, its robot or the overrides is not acceptable.
+        """
+        return PROBLEM_KINDS[self.kind](self)
+
+    def digest(self) -> str:
+        """A short hash of the task's full data: equal data, equal digest."""
+        text = json.dumps(self.data, sort_keys=True, default=str)
+        return hashlib.sha1(text.encode()).hexdigest()[:16]
+
+    def portable_data(self) -> dict[str, Any]:
+        """The data with file references made absolute, to be written anywhere."""
+        return absolute_references(copy.deepcopy(self.data), self.folder)
+
+    def to_yaml(self, header: str = "", drop: Iterable[str] = ()) -> str:
+        """The task as a complete YAML file (references absolute), after ``header`` lines."""
+        data = self.portable_data()
+        for key in drop:
+            data.pop(key, None)
+        return header + yaml.safe_dump(data, sort_keys=False)
+
+    def output_folder(self) -> Path:
+        """Folder for results: ``output``, or ``results/<name>``, relative to the CWD."""
+        output = self.data.get("output")
+        return Path(output) if isinstance(output, str) and output else Path("results") / self.name

@@ -1,0 +1,1 @@
+"""Running many tasks: where evaluations run (executor), one evaluation, batch runs."""

@@ -1,0 +1,182 @@
+"""What summary.json holds, as typed values: one for plans, one for simulations.
+
+The CLI's tables, ``redopt tune``'s objective and ``redopt batch``'s figures
+are all read from these, so each figure is computed in one place.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, ClassVar
+
+from redopt import __version__
+
+
+def _numeric(value: Any) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+@dataclass
+class Summary:
+    """Fields every summary has."""
+
+    task: str
+    task_file: str | None
+    robot: str
+    robot_file: str | None
+    method: str
+    params: dict[str, Any]
+    status: str
+    message: str
+    duration_s: float | None
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON-ready content of summary.json."""
+        return asdict(self)
+
+    def figure(self, name: str) -> float | None:
+        """A numeric field by name (None if it has no value here).
+
+        Raises:
+            KeyError: No such field.
+        """
+        value = self.as_dict()[name]
+        return float(value) if _numeric(value) else None
+
+    def numeric_fields(self) -> list[str]:
+        """The names of the numeric fields, for messages."""
+        return sorted(
+            name
+            for name, value in self.as_dict().items()
+            if _numeric(value) or name in self.optional_figures
+        )
+
+    #: Numeric fields that may be None (an objective may still name them).
+    optional_figures: ClassVar[tuple[str, ...]] = ()
+
+
+@dataclass
+class PlanSummary(Summary):
+    """summary.json of a plan (a path or a point-to-point task)."""
+
+    q0: list[float] = field(default_factory=list)
+    q0_given: list[float] = field(default_factory=list)
+    initial_configuration: dict[str, Any] | None = None
+    q_final: list[float] | None = None
+    joint_path_length_rad: float | None = None
+    ds: float | None = None
+    step1_wall_s: float = 0.0
+    step2_wall_s: float = 0.0
+    check_wall_s: float = 0.0
+    max_torque_ratio: float | None = None
+    max_velocity_ratio: float | None = None
+    max_path_error_m: float | None = None
+    max_position_excess_rad: float | None = None
+    check_samples: int | None = None
+    limits: dict[str, Any] = field(default_factory=dict)
+    topp_gridpoints: int | None = None
+    step1_info: dict[str, Any] = field(default_factory=dict)
+    collocation: dict[str, Any] | None = None
+    redopt_version: str = __version__
+
+    optional_figures: ClassVar[tuple[str, ...]] = (
+        "duration_s",
+        "max_torque_ratio",
+        "max_velocity_ratio",
+        "max_path_error_m",
+        "joint_path_length_rad",
+    )
+
+    @classmethod
+    def of(cls, problem, result, task_file: Path | None = None) -> PlanSummary:
+        """The summary of ``result``, a plan of ``problem``."""
+        check, joint_path, topp = result.check, result.joint_path, problem.topp
+        return cls(
+            task=problem.name,
+            task_file=str(task_file) if task_file else None,
+            robot=problem.robot.name,
+            robot_file=problem.robot.source,
+            method=result.method,
+            params=result.params,
+            ds=problem.ds,
+            status=str(result.status),
+            message=result.message,
+            duration_s=result.duration_s,
+            q0=(problem.q0 if result.q0 is None else result.q0).tolist(),
+            q0_given=problem.q0.tolist(),
+            initial_configuration=(
+                None if result.initial_search is None else result.initial_search.as_dict()
+            ),
+            q_final=None if joint_path is None else joint_path.q[-1].tolist(),
+            joint_path_length_rad=None if joint_path is None else joint_path.joint_length(),
+            step1_wall_s=result.step1_wall_s,
+            step2_wall_s=result.step2_wall_s,
+            check_wall_s=result.check_wall_s,
+            max_torque_ratio=None if check is None else check.max_torque_ratio,
+            max_velocity_ratio=None if check is None else check.max_velocity_ratio,
+            max_path_error_m=None if check is None else check.max_path_error_m,
+            max_position_excess_rad=None if check is None else check.max_position_excess_rad,
+            check_samples=None if check is None else check.samples,
+            limits={
+                "torque": topp.torque,
+                "velocity": topp.velocity,
+                "position": topp.position,
+                "torque_scale": topp.torque_scale,
+                "velocity_scale": topp.velocity_scale,
+                "torque_max_nm": topp.torque_limits(problem.robot).tolist(),
+                "velocity_max_rad_s": topp.velocity_limits(problem.robot).tolist(),
+            },
+            topp_gridpoints=None if result.timing is None else len(result.timing.grid),
+            step1_info={} if joint_path is None else joint_path.info,
+            collocation=result.collocation,
+        )
+
+    @property
+    def verification(self) -> dict[str, Any]:
+        """The point-to-point verification figures (empty for a path plan)."""
+        return (self.collocation or {}).get("verification", {})
+
+
+@dataclass
+class SimSummary(Summary):
+    """summary.json of a simulation."""
+
+    kind: str = "simulate"
+    stopped_at_s: float | None = None
+    mean_torque_norm: float = float("nan")
+    peak_torque_norm: float = float("nan")
+    final_velocity_norm: float = float("nan")
+    max_velocity_norm: float = float("nan")
+    max_cartesian_error_m: float = float("nan")
+    final_cartesian_error_m: float = float("nan")
+    simulated_s: float = float("nan")
+    wall_s: float = 0.0
+    real_time_factor: float = 0.0
+    redopt_version: str = __version__
+
+    @classmethod
+    def of(cls, problem, result, task_file: Path | None = None) -> SimSummary:
+        """The summary of ``result``, a simulation of ``problem``."""
+        return cls(
+            task=problem.name,
+            task_file=str(task_file) if task_file else None,
+            robot=problem.robot.name,
+            robot_file=problem.robot.source,
+            method=result.method,
+            status=str(result.status),
+            message=result.message,
+            stopped_at_s=result.stopped_at_s,
+            duration_s=result.duration_s,
+            params=result.params,
+            **result.indices(),
+        )
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON-ready content of summary.json, in the order it was always written."""
+        data = asdict(self)
+        order = ["task", "task_file", "kind", "robot", "robot_file", "method", "status"]
+        order += ["message", "stopped_at_s", "duration_s", "params"]
+        return {key: data[key] for key in order} | {
+            key: value for key, value in data.items() if key not in order
+        }
