@@ -23,9 +23,9 @@ from redopt.planner import plan
 
 ROOT = Path(__file__).resolve().parents[1]
 CASES = [
-    ("tasks/thesis/ch2_3r_line.yaml", "pgv", ["planner.delta=0"]),
-    ("tasks/thesis/ch2_3r_line.yaml", "pgv", ["planner.delta=0.005"]),
-    ("tasks/thesis/ch2_3r_line.yaml", "wpv", ["planner.gamma=1.3"]),
+    ("tasks/thesis/ch2_3r_line.yaml", "pgv", ["planner.pgv.delta=0"]),
+    ("tasks/thesis/ch2_3r_line.yaml", "pgv", ["planner.pgv.delta=0.005"]),
+    ("tasks/thesis/ch2_3r_line.yaml", "wpv", ["planner.wpv.gamma=1.3"]),
     ("tasks/thesis/ch2_3r_line.yaml", "acc", []),
     *(
         (f"tasks/thesis/{task}.yaml", method, [])

@@ -29,10 +29,10 @@ def main() -> None:
         "--grid",
         action="append",
         default=None,
-        help="KEY=SPEC (default: planner.gamma=0:2:0.1 and planner.D=0,0.25,0.5,1,2,5)",
+        help="KEY=SPEC (default: planner.acc.gamma=0:2:0.1 and planner.acc.D=0,0.25,0.5,1,2,5)",
     )
     args = parser.parse_args()
-    grid = args.grid or ["planner.gamma=0:2:0.1", "planner.D=0,0.25,0.5,1,2,5"]
+    grid = args.grid or ["planner.acc.gamma=0:2:0.1", "planner.acc.D=0,0.25,0.5,1,2,5"]
     stage = [parse_grid_option(text) for text in grid]
     plan(load_task(TASK, [], "acc")[1])  # warm-up: build or load the functions
     walls = {}

@@ -17,6 +17,7 @@ import numpy as np
 
 from redopt.catalog import PATH_TASK, PLANNERS, POINT_TO_POINT
 from redopt.config.source import TaskSource
+from redopt.config.task import POINT_TO_POINT_FIELDS
 from redopt.planner import PlanningProblem, plan
 from redopt.results import PlanResult
 
@@ -99,7 +100,7 @@ def derived_source(source: TaskSource, points: np.ndarray) -> TaskSource:
 
     The goal and the collocation settings belong to the first stage only.
     """
-    data = {key: value for key, value in source.data.items() if key not in ("goal", "collocation")}
+    data = {k: v for k, v in source.data.items() if k not in POINT_TO_POINT_FIELDS}
     data["name"] = f"{source.name}_derived"
     data["path"] = {"type": "spline", "points": points.tolist()}
     data["planner"] = {**(data.get("planner") or {}), "method": METHODS[-1]}

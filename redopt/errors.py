@@ -17,25 +17,23 @@ class InputError(RedoptError):
     exit_code = 2
 
 
-class PlanFailure(RedoptError):
+class ResultFailure(RedoptError):
+    """A run finished without the result asked for (its files are still written)."""
+
+    exit_code = 3
+
+
+class PlanFailure(ResultFailure):
     """A plan could not be made or failed its checks (infeasible, singular)."""
 
-    exit_code = 3
 
-
-class SimulationFailure(RedoptError):
+class SimulationFailure(ResultFailure):
     """A simulation stopped early: it diverged or its Jacobian lost rank."""
 
-    exit_code = 3
 
-
-class TuneFailure(RedoptError):
+class TuneFailure(ResultFailure):
     """No evaluation of a grid was feasible."""
 
-    exit_code = 3
 
-
-class BatchFailure(RedoptError):
+class BatchFailure(ResultFailure):
     """A task of a batch (run without expectations) did not succeed."""
-
-    exit_code = 3

@@ -52,6 +52,21 @@ class Summary:
             if _numeric(value) or name in self.optional_figures
         )
 
+    @staticmethod
+    def common(problem, result, task_file: Path | None) -> dict[str, Any]:
+        """The fields every summary has, of ``result`` (a run of ``problem``)."""
+        return {
+            "task": problem.name,
+            "task_file": str(task_file) if task_file else None,
+            "robot": problem.robot.name,
+            "robot_file": problem.robot.source,
+            "method": result.method,
+            "params": result.params,
+            "status": str(result.status),
+            "message": result.message,
+            "duration_s": result.duration_s,
+        }
+
     #: Numeric fields that may be None (an objective may still name them).
     optional_figures: ClassVar[tuple[str, ...]] = ()
 
@@ -93,16 +108,8 @@ class PlanSummary(Summary):
         """The summary of ``result``, a plan of ``problem``."""
         check, joint_path, topp = result.check, result.joint_path, problem.topp
         return cls(
-            task=problem.name,
-            task_file=str(task_file) if task_file else None,
-            robot=problem.robot.name,
-            robot_file=problem.robot.source,
-            method=result.method,
-            params=result.params,
+            **cls.common(problem, result, task_file),
             ds=problem.ds,
-            status=str(result.status),
-            message=result.message,
-            duration_s=result.duration_s,
             q0=(problem.q0 if result.q0 is None else result.q0).tolist(),
             q0_given=problem.q0.tolist(),
             initial_configuration=(
@@ -159,16 +166,8 @@ class SimSummary(Summary):
     def of(cls, problem, result, task_file: Path | None = None) -> SimSummary:
         """The summary of ``result``, a simulation of ``problem``."""
         return cls(
-            task=problem.name,
-            task_file=str(task_file) if task_file else None,
-            robot=problem.robot.name,
-            robot_file=problem.robot.source,
-            method=result.method,
-            status=str(result.status),
-            message=result.message,
+            **cls.common(problem, result, task_file),
             stopped_at_s=result.stopped_at_s,
-            duration_s=result.duration_s,
-            params=result.params,
             **result.indices(),
         )
 

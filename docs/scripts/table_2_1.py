@@ -16,9 +16,9 @@ from redopt.planner import plan
 
 TASK = Path(__file__).resolve().parents[2] / "tasks" / "thesis" / "ch2_3r_line.yaml"
 TABLE = [
-    ("PGV (delta = 0)", "pgv", ["planner.delta=0"], 0.6082),
-    ("PGV (delta = 0.005)", "pgv", ["planner.delta=0.005"], 0.5535),
-    ("WPV (gamma = 1.3)", "wpv", ["planner.gamma=1.3"], 0.4346),
+    ("PGV (delta = 0)", "pgv", ["planner.pgv.delta=0"], 0.6082),
+    ("PGV (delta = 0.005)", "pgv", ["planner.pgv.delta=0.005"], 0.5535),
+    ("WPV (gamma = 1.3)", "wpv", ["planner.wpv.gamma=1.3"], 0.4346),
     ("ACC (0.8, 0.1, 100, 0.5 I)", "acc", [], 0.3840),
 ]
 
@@ -40,7 +40,7 @@ def acc_grid() -> None:
     found = []
     for gamma in gammas:
         for damping in dampings:
-            result = run("acc", [f"planner.gamma={gamma}", f"planner.D={damping}"])
+            result = run("acc", [f"planner.acc.gamma={gamma}", f"planner.acc.D={damping}"])
             if result.status == "ok":
                 found.append((result.duration_s, gamma, damping))
     total = len(gammas) * len(dampings)
@@ -70,7 +70,7 @@ def main() -> None:
         )
     print("\nWPV: t_f [s] against gamma")
     for gamma in (0, 0.25, 0.5, 0.65, 0.7, 0.75, 0.8, 1.0, 1.3, 1.5, 2.0):
-        result = run("wpv", [f"planner.gamma={gamma}"])
+        result = run("wpv", [f"planner.wpv.gamma={gamma}"])
         print(
             f"  gamma = {gamma:<5} t_f = {describe(result):<24} "
             f"joint length {result.joint_path.joint_length():.2f} rad"
@@ -80,7 +80,8 @@ def main() -> None:
     print("  D      " + "".join(f"gamma={g:<14}" for g in gammas))
     for damping in (0, 0.5, 2, 5, 20, 50, 100, 200, 500, 1000, 2000):
         cells = [
-            describe(run("acc", [f"planner.D={damping}", f"planner.gamma={g}"])) for g in gammas
+            describe(run("acc", [f"planner.acc.D={damping}", f"planner.acc.gamma={g}"]))
+            for g in gammas
         ]
         print(f"  {damping:<6} " + "".join(f"{c:<20}" for c in cells))
     if args.grid:

@@ -1,14 +1,12 @@
 """Global point-to-point minimum time by direct collocation (CasADi + IPOPT)."""
 
+from redopt.collocation.guess import goal_configuration, straight_guess, time_guess
 from redopt.collocation.solver import (
     CollocationSettings,
     Goal,
     PointToPoint,
     Solution,
     StartRecord,
-    goal_configuration,
-    straight_guess,
-    time_guess,
 )
 from redopt.collocation.transcription import TRANSCRIPTIONS, HermiteSimpson, Trapezoid
 

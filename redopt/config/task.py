@@ -254,6 +254,10 @@ class TuneSpec(StrictModel):
     stages: list[dict[str, GridValues]] = Field(default_factory=list)
 
 
+#: Fields of a point-to-point task that a path task does not have.
+POINT_TO_POINT_FIELDS = ("goal", "collocation")
+
+
 class TaskFile(StrictModel):
     """A planning task file."""
 
