@@ -14,7 +14,7 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from redopt.catalog import PLANNERS, POINT_TO_POINT, SIMULATION
+from redopt.catalog import PLANNERS, SIMULATION
 from redopt.errors import InputError
 
 
@@ -194,11 +194,6 @@ def kind_of(data: Mapping[str, Any]) -> str:
     method = planner.get("method", "acc") if isinstance(planner, dict) else "acc"
     entry = PLANNERS.entries.get(method) if isinstance(method, str) else None
     return entry.kind if entry is not None else PLANNERS.entries["acc"].kind
-
-
-def is_point_to_point(data: Mapping[str, Any]) -> bool:
-    """Whether task data describe a point-to-point goal."""
-    return kind_of(data) == POINT_TO_POINT
 
 
 def task_kind(path: Path | str) -> str:
