@@ -236,13 +236,13 @@ def write(folder: Path | str, problem: Any, result: Any, task_file: Path | str |
     from redopt.comparison import Comparison
     from redopt.results import SimResult
 
+    folder, task_file = Path(folder), None if task_file is None else Path(task_file)
     if isinstance(result, Comparison):
-        writer = output.write_comparison
-        return writer(Path(folder), result, None if task_file is None else Path(task_file))
+        return output.write_comparison(folder, result, task_file)
     if isinstance(result, dict):
         writer = output.write_simulation_comparison
     elif isinstance(result, SimResult):
         writer = output.write_simulation
     else:
         writer = output.write_plan
-    return writer(Path(folder), problem, result, None if task_file is None else Path(task_file))
+    return writer(folder, problem, result, task_file)

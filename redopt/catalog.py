@@ -58,6 +58,10 @@ class Registry(Mapping[str, Any]):
             self._loaded[name] = entry.load()
         return self._loaded[name]
 
+    def __contains__(self, name: object) -> bool:
+        # Mapping's default would import the implementation to answer.
+        return name in self.entries
+
     def __iter__(self) -> Iterator[str]:
         return iter(self.entries)
 

@@ -13,12 +13,11 @@ from typing import Any
 import numpy as np
 
 from redopt.catalog import SCHEMES
-from redopt.config.files import describe
 from redopt.config.paths import build_path
 from redopt.config.robots import load_robot, resolve_robot_reference
 from redopt.config.simulation import SimulationTaskFile
 from redopt.config.source import TaskSource
-from redopt.config.task import AutoQ0Spec, TaskFile, moved_planner_fields
+from redopt.config.task import AutoQ0Spec, TaskFile
 from redopt.errors import InputError
 
 
@@ -34,21 +33,6 @@ def diagonal(source: TaskSource, field: str, value: Any, size: int, minimum=None
             f"{source.path}: field '{field}' = {value!r}: expected values >= {minimum:g}."
         )
     return vector
-
-
-def _task_file(source: TaskSource) -> TaskFile:
-    moved = moved_planner_fields(source.data.get("planner"))
-    if moved:
-        parts = []
-        for key, homes in moved.items():
-            value = source.data["planner"][key.split(".")[1]]
-            where = " (set on the command line)" if key in source.overridden else ""
-            parts.append(
-                f"field '{key}' = {describe(value)}{where}: a scheme's parameters live in its "
-                f"own section; write {' or '.join(repr(h) for h in homes)}"
-            )
-        raise InputError(f"{source.path}: " + "; ".join(parts) + ".")
-    return source.validated(TaskFile)
 
 
 def _robot(source: TaskSource, reference: str):
@@ -123,7 +107,7 @@ def build_path_problem(source: TaskSource):
     from redopt.planner import PlanningProblem
     from redopt.redundancy.initial import InitialSearchSettings
 
-    task = _task_file(source)
+    task = source.validated(TaskFile)
     robot = _robot(source, task.robot)
     cartesian_path = build_path(task.path, source.path)
     auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
@@ -169,7 +153,7 @@ def build_point_to_point_problem(source: TaskSource):
     from redopt.collocation import CollocationSettings, Goal
     from redopt.collocation.plan import PointToPointProblem
 
-    task = _task_file(source)
+    task = source.validated(TaskFile)
     robot = _robot(source, task.robot)
     q0 = _joint_vector(source, "q0", task.q0, robot)
     spec = task.goal

@@ -21,6 +21,7 @@ import yaml
 from redopt.catalog import PROBLEM_KINDS
 from redopt.config.files import (
     absolute_references,
+    describe,
     kind_of,
     parse_overrides,
     read_task_data,
@@ -100,7 +101,22 @@ class TaskSource:
         return self.with_overrides({f"{self.section}.method": method})
 
     def validated(self, schema: type) -> Any:
-        """The data validated by ``schema``, or an InputError naming each bad field."""
+        """The data validated by ``schema``, or an InputError naming each bad field.
+
+        A schema may list keys that have moved (``moved_fields``): each is an
+        error that names its new home, before any other check.
+        """
+        moved = getattr(schema, "moved_fields", lambda data: {})(self.data)
+        if moved:
+            parts = []
+            for key, homes in moved.items():
+                section, _, name = key.partition(".")
+                where = " (set on the command line)" if key in self.overridden else ""
+                parts.append(
+                    f"field '{key}' = {describe(self.data[section][name])}{where}: a scheme's "
+                    f"parameters live in its own section; write {' or '.join(map(repr, homes))}"
+                )
+            raise InputError(f"{self.path}: " + "; ".join(parts) + ".")
         return validate(schema, self.data, self.path, self.overridden)
 
     def build(self) -> Any:

@@ -290,6 +290,11 @@ class TaskFile(StrictModel):
             raise ValueError(f"method {self.planner.method} needs a 'path'")
         return self
 
+    @staticmethod
+    def moved_fields(data: dict[str, Any]) -> dict[str, list[str]]:
+        """Keys of ``data`` that have moved, and where to write them now."""
+        return moved_planner_fields(data.get("planner"))
+
     def output_folder(self) -> Path:
         """Folder for results: ``output``, or ``results/<name>``, relative to the CWD."""
         return Path(self.output) if self.output else Path("results") / self.name
