@@ -153,6 +153,9 @@ def test_cli_modules_import_no_numerical_code():
                         assert {alias.name for alias in node.names} <= {"__version__", "api"}
             if isinstance(node, ast.Import):
                 assert not any(a.name.startswith("redopt") for a in node.names), path
+            # click is typer's own business (newer typer versions vendor it).
+            names = [a.name for a in getattr(node, "names", [])] + [getattr(node, "module", "")]
+            assert not any(str(n).split(".")[0] == "click" for n in names), path
     # Importing the command line loads none of the numerical libraries.
     code = (
         "import sys, redopt.cli; "

@@ -62,6 +62,7 @@ def main() -> None:
         app()
     except Exception as exc:  # noqa: BLE001 - e.g. a broken install failing at import
         try:
-            fail(exc)
+            # Under --debug a command's error comes here to show its traceback.
+            fail(exc, debug="--debug" in sys.argv[1:])
         except typer.Exit as exit_:
             sys.exit(exit_.exit_code)

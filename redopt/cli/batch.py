@@ -16,6 +16,7 @@ from redopt.errors import BatchFailure
 
 @reported
 def batch(
+    context: typer.Context,
     paths: Annotated[
         list[Path], typer.Argument(help="Task files or folders (searched recursively).")
     ],

@@ -12,7 +12,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any
 
-import click
 import typer
 from rich.console import Console
 from rich.markup import escape
@@ -51,15 +50,9 @@ def out_option(default: str) -> Any:
     ]
 
 
-def _debug() -> bool:
-    context = click.get_current_context(silent=True)
-    settings = context.find_root().obj if context is not None else None
-    return isinstance(settings, Settings) and settings.debug
-
-
-def fail(exc: BaseException) -> None:
+def fail(exc: BaseException, debug: bool = False) -> None:
     """Print an error as one paragraph and exit with its code (raise it under --debug)."""
-    if _debug():
+    if debug:
         raise exc
     if isinstance(exc, RedoptError):
         error_console.print(
@@ -76,16 +69,21 @@ def fail(exc: BaseException) -> None:
 
 
 def reported(command: Callable) -> Callable:
-    """A command whose errors are reported by :func:`fail`: the one error handler."""
+    """A command whose errors are reported by :func:`fail`: the one error handler.
+
+    The command takes the Typer context as its parameter ``context``; its
+    ``obj`` holds the global :class:`Settings`.
+    """
 
     @functools.wraps(command)
     def run(*args, **kwargs):
+        settings = getattr(kwargs.get("context"), "obj", None)
         try:
             return command(*args, **kwargs)
-        except (typer.Exit, click.exceptions.Exit, click.ClickException, KeyboardInterrupt):
+        except (typer.Exit, KeyboardInterrupt):
             raise
         except Exception as exc:  # noqa: BLE001 - every error is reported, never a traceback
-            fail(exc)
+            fail(exc, isinstance(settings, Settings) and settings.debug)
 
     return run
 

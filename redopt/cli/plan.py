@@ -29,6 +29,7 @@ from redopt.errors import PlanFailure
 
 @reported
 def plan(
+    context: typer.Context,
     task: Annotated[Path, typer.Argument(help="Task file (YAML).")],
     method: Annotated[
         str | None,

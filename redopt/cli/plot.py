@@ -13,6 +13,7 @@ from redopt.cli.common import reported
 
 @reported
 def plot(
+    context: typer.Context,
     folder: Annotated[Path, typer.Argument(help="A result folder written by redopt.")],
 ) -> None:
     """Draw the figures of a result folder (PNG) and its index.html."""

@@ -36,6 +36,7 @@ COLUMNS = (
 
 @reported
 def simulate(
+    context: typer.Context,
     task: Annotated[Path, typer.Argument(help="Simulation task file (YAML, with 'simulation').")],
     method: Annotated[
         str | None,

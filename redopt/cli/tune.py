@@ -41,6 +41,7 @@ class BackendName(StrEnum):
 
 @reported
 def tune(
+    context: typer.Context,
     task: Annotated[Path, typer.Argument(help="Task file (plan or simulation).")],
     grid: Annotated[
         list[str] | None,

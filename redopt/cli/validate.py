@@ -12,6 +12,7 @@ from redopt.cli.common import console, reported
 
 @reported
 def validate(
+    context: typer.Context,
     file: Annotated[Path, typer.Argument(help="Task or robot file (YAML).")],
 ) -> None:
     """Check a task or robot file against its schema, and its robot and start point."""
