@@ -104,15 +104,20 @@ def batch(
     expected: Mapping[str, Any] | None = None,
     progress: Callable[[Any], None] | None = None,
     found: Callable[[int], None] | None = None,
+    root: Path | str | None = None,
 ):
     """Every task found under ``paths``, each run by its kind (a list of BatchRow).
 
     Args:
-        paths: Task files or folders (searched recursively).
+        paths: Task files or folders (searched recursively). Every YAML file
+            found but a robot file is a task: one that does not read as a
+            task gets a row with status ``input_error``.
         jobs: Parallel tasks (default: the cores).
         expected: Expected figures by task name; rows then list their regressions.
         progress: Called with each row as it finishes.
         found: Called with the number of tasks found, before any runs.
+        root: Tasks are named by their path relative to this folder, without
+            the suffix (default: the folder that holds them all).
     """
     from redopt.runs.batch import find_tasks, run_batch
     from redopt.runs.executor import Backend, default_jobs
@@ -123,7 +128,15 @@ def batch(
         raise InputError(f"no task files in {', '.join(str(p) for p in paths)}.")
     if found is not None:
         found(len(tasks))
-    return run_batch(tasks, Backend("local", jobs or default_jobs()), expected, progress)
+    backend = Backend("local", jobs or default_jobs())
+    return run_batch(tasks, backend, expected, progress, None if root is None else Path(root))
+
+
+def missing_expected(expected: Mapping[str, Any], root: Path | str, rows: list) -> list[str]:
+    """Expected tasks that the batch did not run and whose files are gone or invalid."""
+    from redopt.runs.batch import missing_expected as missing
+
+    return missing(dict(expected), Path(root), rows)
 
 
 def expect(source: TaskSource, command: str) -> TaskSource:
@@ -190,8 +203,9 @@ def write_batch(folder: Path | str, rows: list, expected_file: Path | str | None
 def draw(folder: Path | str) -> int:
     """Draw a result folder's figures and index.html; the number of figures there."""
     from redopt.figures import plot_folder
+    from redopt.folders import own
 
-    plot_folder(Path(folder))
+    own(plot_folder(Path(folder)))  # the figures belong to the result folder now
     return len(list(Path(folder).rglob("*.png")))
 
 
@@ -226,23 +240,49 @@ def summarize(problem: Any, result: Any, task_file: Path | str | None = None):
     return kind.of(problem, result, None if task_file is None else Path(task_file))
 
 
-def write(folder: Path | str, problem: Any, result: Any, task_file: Path | str | None = None):
+def check_out(folder: Path | str, source: TaskSource | None = None, force: bool = False) -> str:
+    """An OutputError now if a result could not be written at ``folder`` (before a long run).
+
+    The rule is :mod:`redopt.folders`'s: redopt replaces only result folders
+    it wrote, never over the task's own files, and with ``force`` writes into
+    any folder without deleting anything.
+    """
+    from redopt.folders import check_target
+
+    inputs = [] if source is None else source.input_files()
+    return check_target(Path(folder), force, inputs)
+
+
+def write(
+    folder: Path | str,
+    problem: Any,
+    result: Any,
+    task_file: Path | str | None = None,
+    force: bool = False,
+    source: TaskSource | None = None,
+):
     """Write a result folder (atomically) and return it.
 
     ``result`` is a PlanResult, a SimResult, a dict of SimResults by method
-    (``simulate --compare``) or a Comparison (``compare``).
+    (``simulate --compare``) or a Comparison (``compare``). ``folder`` is
+    replaced only if redopt wrote it (:mod:`redopt.folders`); ``force``
+    writes into another folder without deleting anything there. The files of
+    ``source`` (the task, its robot) are never written over.
     """
     from redopt import output
     from redopt.comparison import Comparison
     from redopt.results import SimResult
 
     folder, task_file = Path(folder), None if task_file is None else Path(task_file)
+    inputs = [] if source is None else source.input_files()
+    if task_file is not None:
+        inputs.append(task_file)
     if isinstance(result, Comparison):
-        return output.write_comparison(folder, result, task_file)
+        return output.write_comparison(folder, result, task_file, force, inputs)
     if isinstance(result, dict):
         writer = output.write_simulation_comparison
     elif isinstance(result, SimResult):
         writer = output.write_simulation
     else:
         writer = output.write_plan
-    return writer(folder, problem, result, task_file)
+    return writer(folder, problem, result, task_file, force, inputs)

@@ -1,58 +1,39 @@
 """Write plan and simulation results: summary.json and CSV files, atomically.
 
-A result folder is written in a temporary sibling folder and renamed into
-place at the end, so an interrupted run never leaves a half-written folder.
+A result folder is written in a hidden staging folder and swapped into place
+at the end, so an interrupted run never leaves a half-written folder, and it
+replaces only a folder redopt wrote (see :mod:`redopt.folders`).
 """
 
 from __future__ import annotations
 
 import json
-import os
-import shutil
-import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from redopt.folders import result_folder, write_file
 from redopt.results import PlanResult, SimResult
 from redopt.summaries import PlanSummary, SimSummary
 
 
-@contextmanager
-def atomic_folder(target: Path) -> Iterator[Path]:
-    """A temporary folder that replaces ``target`` when the block ends without error."""
-    target = Path(target)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
-    try:
-        yield staging
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
-    old = None
-    if target.exists():
-        old = target.with_name(f".{target.name}.old-{os.getpid()}")
-        os.replace(target, old)
-    os.replace(staging, target)
-    if old is not None:
-        shutil.rmtree(old, ignore_errors=True)
-
-
 def atomic_file(target: Path, text: str) -> None:
     """Write ``text`` to ``target`` through a temporary sibling and a rename."""
-    target = Path(target)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    handle, staging = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
-    try:
-        with os.fdopen(handle, "w") as stream:
-            stream.write(text)
-        os.replace(staging, target)
-    except BaseException:
-        Path(staging).unlink(missing_ok=True)
-        raise
+    write_file(target, text)
+
+
+@contextmanager
+def _folder(target: Path, force: bool, inputs: Iterable[Path], nested: bool) -> Iterator[Path]:
+    """The top level of a result goes through :func:`result_folder`; a part of it is a mkdir."""
+    if nested:
+        target.mkdir(parents=True)
+        yield target
+        return
+    with result_folder(target, force, inputs) as staging:
+        yield staging
 
 
 def _write_csv(path: Path, header: list[str], columns: list[np.ndarray]) -> None:
@@ -70,14 +51,22 @@ def _joint_names(prefix: str, n: int) -> list[str]:
     return [f"{prefix}{i}" for i in range(1, n + 1)]
 
 
-def write_plan(folder: Path, problem, result: PlanResult, task_file: Path | None = None) -> Path:
+def write_plan(
+    folder: Path,
+    problem,
+    result: PlanResult,
+    task_file: Path | None = None,
+    force: bool = False,
+    inputs: Iterable[Path] = (),
+    nested: bool = False,
+) -> Path:
     """Write a plan's results to ``folder`` (replaced atomically); returns ``folder``.
 
     Files: summary.json always; joint_path.csv once step 1 succeeded;
     phase.csv and trajectory.csv once step 2 succeeded.
     """
     n = problem.robot.n
-    with atomic_folder(folder) as staging:
+    with _folder(Path(folder), force, inputs, nested) as staging:
         _write_json(staging / "summary.json", PlanSummary.of(problem, result, task_file).as_dict())
         if result.joint_path is not None:
             jp = result.joint_path
@@ -109,7 +98,13 @@ def write_plan(folder: Path, problem, result: PlanResult, task_file: Path | None
     return folder
 
 
-def write_comparison(folder: Path, comparison, task_file: Path | None = None) -> Path:
+def write_comparison(
+    folder: Path,
+    comparison,
+    task_file: Path | None = None,
+    force: bool = False,
+    inputs: Iterable[Path] = (),
+) -> Path:
     """A comparison's folder (replaced atomically); returns ``folder``.
 
     Files: compare.json and compare.csv; points.csv (the traced path) and
@@ -117,13 +112,15 @@ def write_comparison(folder: Path, comparison, task_file: Path | None = None) ->
     folder per method.
     """
     rows = comparison.rows()
-    with atomic_folder(folder) as staging:
+    with result_folder(folder, force, inputs) as staging:
         _write_json(staging / "compare.json", rows)
         columns = ["method", "status", "duration_s", "above_optimum_percent"]
         lines = [",".join(columns)] + [",".join(str(row[c]) for c in columns) for row in rows]
         (staging / "compare.csv").write_text("\n".join(lines) + "\n")
         problem = comparison.problem
-        write_plan(staging / problem.method, problem, comparison.collocation, task_file)
+        write_plan(
+            staging / problem.method, problem, comparison.collocation, task_file, nested=True
+        )
         if comparison.points is None:
             return folder
         header = "x,y" if comparison.points.shape[1] == 2 else "x,y,z"
@@ -140,12 +137,18 @@ def write_comparison(folder: Path, comparison, task_file: Path | None = None) ->
         derived_file.write_text(comparison.derived.to_yaml(note))
         for method, result in comparison.two_step.items():
             problem = comparison.two_step_problems[method]
-            write_plan(staging / method, problem, result, Path(folder) / "task.yaml")
+            write_plan(staging / method, problem, result, Path(folder) / "task.yaml", nested=True)
     return folder
 
 
 def write_simulation(
-    folder: Path, problem, result: SimResult, task_file: Path | None = None
+    folder: Path,
+    problem,
+    result: SimResult,
+    task_file: Path | None = None,
+    force: bool = False,
+    inputs: Iterable[Path] = (),
+    nested: bool = False,
 ) -> Path:
     """summary.json and timeseries.csv of a simulation in ``folder`` (replaced atomically).
 
@@ -153,7 +156,7 @@ def write_simulation(
     x1..xm, x_d1..x_dm, error, dq_norm, tau_norm.
     """
     n, m = problem.robot.n, problem.robot.m
-    with atomic_folder(folder) as staging:
+    with _folder(Path(folder), force, inputs, nested) as staging:
         _write_json(staging / "summary.json", SimSummary.of(problem, result, task_file).as_dict())
         header = [
             "t",
@@ -174,17 +177,22 @@ def write_simulation(
 
 
 def write_simulation_comparison(
-    folder: Path, problem, results: dict[str, SimResult], task_file: Path | None = None
+    folder: Path,
+    problem,
+    results: dict[str, SimResult],
+    task_file: Path | None = None,
+    force: bool = False,
+    inputs: Iterable[Path] = (),
 ) -> Path:
     """compare.json and compare.csv of `simulate --compare`, and one folder per method."""
     rows = [
         {"method": method, "status": str(r.status), **r.indices()} for method, r in results.items()
     ]
-    with atomic_folder(folder) as staging:
+    with result_folder(folder, force, inputs) as staging:
         _write_json(staging / "compare.json", rows)
         columns = list(rows[0])
         lines = [",".join(columns)] + [",".join(str(row[c]) for c in columns) for row in rows]
         (staging / "compare.csv").write_text("\n".join(lines) + "\n")
         for method, result in results.items():
-            write_simulation(staging / method, problem, result, task_file)
+            write_simulation(staging / method, problem, result, task_file, nested=True)
     return folder

@@ -233,6 +233,56 @@ class SimStatus(StrEnum):
     OK = "ok"
     DIVERGED = "diverged"
     SINGULAR = "singular"
+    LIMIT_VIOLATION = "limit_violation"
+
+
+@dataclass(frozen=True)
+class SimCheck:
+    """A simulated motion against the robot file's joint limits (see redopt.simulation.check).
+
+    Ratios are to the applied (scaled) limits; a ratio above 1 + tolerance
+    fails, and so does a joint beyond its range by more than ``tolerance`` of
+    the range's width.
+
+    Attributes:
+        max_position_violation_rad: How far the worst joint goes past its range [rad] (0 inside).
+        max_velocity_ratio: max_k,i |qd_i| / qd_i,max.
+        max_torque_ratio: max_k,i |tau_i| / tau_i,max.
+        worst_position, worst_velocity, worst_torque: Which joint, and when.
+        final_joint_velocity: qd at the last sample [rad/s].
+        position_checked, velocity_checked, torque_checked: Which limits apply.
+        tolerance: Relative excess that fails.
+    """
+
+    max_position_violation_rad: float
+    max_velocity_ratio: float
+    max_torque_ratio: float
+    worst_position: str
+    worst_velocity: str
+    worst_torque: str
+    final_joint_velocity: list[float]
+    position_checked: bool = True
+    velocity_checked: bool = True
+    torque_checked: bool = True
+    tolerance: float = 0.01
+    position_allowance_rad: float = 0.0
+
+    @property
+    def violations(self) -> list[str]:
+        """What the motion violates, in words; empty when it passes."""
+        found = []
+        if self.position_checked and self.max_position_violation_rad > self.position_allowance_rad:
+            excess = self.max_position_violation_rad
+            found.append(f"{self.worst_position} leaves its range by {excess:.4g} rad")
+        if self.velocity_checked and self.max_velocity_ratio > 1.0 + self.tolerance:
+            found.append(
+                f"{self.worst_velocity} reaches {self.max_velocity_ratio:.4g} of its velocity limit"
+            )
+        if self.torque_checked and self.max_torque_ratio > 1.0 + self.tolerance:
+            found.append(
+                f"{self.worst_torque} reaches {self.max_torque_ratio:.4g} of its torque limit"
+            )
+        return found
 
 
 @dataclass
@@ -267,6 +317,7 @@ class SimResult:
     wall_s: float = 0.0
     message: str = ""
     stopped_at_s: float | None = None
+    check: SimCheck | None = None
 
     @property
     def error(self) -> np.ndarray:

@@ -160,15 +160,59 @@ class SimSummary(Summary):
     simulated_s: float = float("nan")
     wall_s: float = 0.0
     real_time_factor: float = 0.0
+    max_position_violation_rad: float | None = None
+    max_velocity_ratio: float | None = None
+    max_torque_ratio: float | None = None
+    final_joint_velocity: list[float] | None = None
+    limits: dict[str, Any] | None = None
+    check: dict[str, Any] | None = None
     redopt_version: str = __version__
+
+    optional_figures: ClassVar[tuple[str, ...]] = (
+        "max_position_violation_rad",
+        "max_velocity_ratio",
+        "max_torque_ratio",
+    )
 
     @classmethod
     def of(cls, problem, result, task_file: Path | None = None) -> SimSummary:
         """The summary of ``result``, a simulation of ``problem``."""
+        check = result.check
+        limits = problem.robot.limits
+        applied = getattr(problem, "limits", None)
+        figures = {}
+        if check is not None:
+            figures = {
+                "max_position_violation_rad": check.max_position_violation_rad,
+                "max_velocity_ratio": check.max_velocity_ratio,
+                "max_torque_ratio": check.max_torque_ratio,
+                "final_joint_velocity": check.final_joint_velocity,
+                "check": {
+                    "worst_position": check.worst_position,
+                    "worst_velocity": check.worst_velocity,
+                    "worst_torque": check.worst_torque,
+                    "tolerance": check.tolerance,
+                    "violations": check.violations,
+                },
+            }
         return cls(
             **cls.common(problem, result, task_file),
             stopped_at_s=result.stopped_at_s,
             **result.indices(),
+            **figures,
+            limits={
+                "position": None if applied is None else applied.position,
+                "velocity": None if applied is None else applied.velocity,
+                "torque": None if applied is None else applied.torque,
+                "position_lower_rad": limits.position_lower.tolist(),
+                "position_upper_rad": limits.position_upper.tolist(),
+                "velocity_rad_s": (
+                    limits.velocity * (1.0 if applied is None else applied.velocity_scale)
+                ).tolist(),
+                "torque_nm": (
+                    limits.torque * (1.0 if applied is None else applied.torque_scale)
+                ).tolist(),
+            },
         )
 
     def as_dict(self) -> dict[str, Any]:

@@ -140,7 +140,13 @@ def test_bad_override_names_the_command_line(tmp_path):
 def test_negative_mass(tmp_path):
     robot = write_robot(tmp_path, lambda d: d["links"][1]["rod"].update(mass=-1.0))
     path = write_task(tmp_path, lambda d: d.update(robot=str(robot)))
-    expect_error(run("plan", path), 2, "robot.yaml", "'links.1.rod.mass' = -1.0", "greater than 0")
+    expect_error(
+        run("plan", path),
+        2,
+        "robot.yaml",
+        "'links.1.rod.mass' = -1.0",
+        "greater than or equal to 0.000001",
+    )
 
 
 def test_inverted_limits(tmp_path):

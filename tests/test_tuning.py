@@ -18,7 +18,7 @@ from redopt.errors import InputError
 from redopt.planner import plan
 from redopt.runs.executor import run_all
 from redopt.tuning import Backend, parse_grid_option, parse_values, tune
-from tests.conftest import ROOT, TASK_3R_LINE
+from tests.conftest import TASK_3R_LINE
 
 runner = CliRunner()
 PGV_GRID = [[("planner.pgv.delta", [0.0, 0.001, 0.002, 0.005])]]
@@ -258,31 +258,6 @@ def test_tune_bad_input_exits_2(tmp_path, args, message):
     assert result.exit_code == 2, result.output
     assert message in " ".join(result.output.split())
     assert "Traceback" not in result.output
-
-
-def test_batch_exits_1_on_a_regression_and_0_otherwise(tmp_path):
-    tasks = [str(TASK_3R_LINE), str(ROOT / "tasks" / "thesis" / "ch3_3r_short.yaml")]
-    expected = json.loads((ROOT / "tasks" / "thesis" / "expected.json").read_text())
-    subset = {name: expected[name] for name in ("ch2_3r_line", "ch3_3r_short")}
-    good = tmp_path / "good.json"
-    good.write_text(json.dumps(subset))
-    result = runner.invoke(
-        app, ["batch", *tasks, "--expect", str(good), "--out", str(tmp_path / "a"), "-j", "2"]
-    )
-    assert result.exit_code == 0, result.output
-    assert "as expected" in result.output
-    rows = json.loads((tmp_path / "a" / "batch.json").read_text())
-    assert [row["name"] for row in rows] == ["ch2_3r_line", "ch3_3r_short"]
-    subset["ch3_3r_short"]["mean_torque_norm"]["value"] *= 1.01
-    bad = tmp_path / "bad.json"
-    bad.write_text(json.dumps(subset))
-    result = runner.invoke(
-        app, ["batch", *tasks, "--expect", str(bad), "--out", str(tmp_path / "b"), "-j", "2"]
-    )
-    assert result.exit_code == 1
-    text = " ".join(result.output.split())
-    assert "regression" in text and "ch3_3r_short" in text and "mean_torque_norm" in text
-    assert "ch2_3r_line:" not in text.split("regression:")[-1]
 
 
 def test_ctrl_c_exits_130_and_keeps_every_finished_row(tmp_path):

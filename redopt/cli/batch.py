@@ -43,6 +43,9 @@ def batch(
     from redopt import api
 
     expected = api.read_expected(expect) if expect is not None else None
+    # Tasks are named by their path relative to the expectations file's folder.
+    reference = expect if expect is not None else write_expected
+    root = None if reference is None else reference.parent
     with Progress(
         TextColumn("batch"),
         BarColumn(),
@@ -56,16 +59,18 @@ def batch(
         def show(row) -> None:
             bar.update(job, advance=1, last=f"{row.name}: {row.status}")
 
-        rows = api.batch(paths, jobs, expected, show, lambda count: bar.update(job, total=count))
+        rows = api.batch(
+            paths, jobs, expected, show, lambda count: bar.update(job, total=count), root
+        )
     api.write_batch(out, rows, write_expected)
     console.print(_table(rows, expected))
     results_in(out)
     if expected is not None:
-        failed = [row for row in rows if row.regressions]
+        failed = [f"{r.name}: {', '.join(r.regressions)}" for r in rows if r.regressions]
+        failed += api.missing_expected(expected, root, rows)
         if failed:
             error_console.print(
-                "[bold red]regression:[/] "
-                + escape("; ".join(f"{r.name}: {', '.join(r.regressions)}" for r in failed)),
+                "[bold red]regression:[/] " + escape("; ".join(failed)),
                 highlight=False,
                 soft_wrap=True,
             )

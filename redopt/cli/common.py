@@ -33,6 +33,13 @@ error_console = Console(stderr=True)
 PlotOption = Annotated[
     bool, typer.Option("--plot", help="Also draw the figures and index.html in the result folder.")
 ]
+ForceOption = Annotated[
+    bool,
+    typer.Option(
+        "--force",
+        help="Write into a result folder redopt did not write (deletes nothing there).",
+    ),
+]
 SetOption = Annotated[
     list[str] | None,
     typer.Option(

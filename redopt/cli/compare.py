@@ -10,6 +10,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from redopt.cli.common import (
+    ForceOption,
     PlotOption,
     SetOption,
     console,
@@ -30,15 +31,17 @@ def compare(
     set_: SetOption = None,
     out: out_option("<task output>/compare") = None,
     plot_figures: PlotOption = False,
+    force: ForceOption = False,
 ) -> None:
     """Fig. 2.3: global minimum time by collocation vs PGV, WPV, ACC on its path."""
     from redopt import api
 
     source = api.read_task(task, set_)
     folder = out if out is not None else source.output_folder() / "compare"
+    api.check_out(folder, source, force)
     with console.status(f"comparing {source.name} ...") as status:
         comparison = api.compare(source, progress_text(status))
-    api.write(folder, comparison.problem, comparison, task)
+    api.write(folder, comparison.problem, comparison, task, force, source)
     if plot_figures:
         plot(folder)
     table = Table(title=f"{source.name}: global optimum vs two-step methods (Fig. 2.3)")

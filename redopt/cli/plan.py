@@ -11,6 +11,7 @@ from rich.table import Table
 
 from redopt.catalog import PLANNERS
 from redopt.cli.common import (
+    ForceOption,
     PlotOption,
     SetOption,
     compact,
@@ -38,6 +39,7 @@ def plan(
     set_: SetOption = None,
     out: out_option("<task output>/<method>") = None,
     plot_figures: PlotOption = False,
+    force: ForceOption = False,
 ) -> None:
     """Plan the minimum-time motion along the task's Cartesian path (or to its goal)."""
     from redopt import api
@@ -46,10 +48,11 @@ def plan(
     problem = source.build()
     for note in api.unused_overrides(source):
         error_console.print(f"note: {note}", highlight=False)
+    folder = out if out is not None else source.output_folder() / problem.method
+    api.check_out(folder, source, force)
     with console.status(f"planning {problem.name} with {problem.method} ...") as status:
         result = api.plan(problem, progress_text(status))
-    folder = out if out is not None else source.output_folder() / problem.method
-    api.write(folder, problem, result, task)
+    api.write(folder, problem, result, task, force, source)
     if plot_figures:
         plot(folder)
     console.print(_table(problem, api.summarize(problem, result, task)))

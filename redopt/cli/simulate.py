@@ -12,6 +12,7 @@ from rich.table import Table
 
 from redopt.catalog import CONTROLLERS
 from redopt.cli.common import (
+    ForceOption,
     PlotOption,
     SetOption,
     console,
@@ -23,14 +24,17 @@ from redopt.cli.common import (
 )
 from redopt.errors import InputError, SimulationFailure
 
-#: Columns of the table: heading and summary field (all formatted .4f but the error and RTF).
+#: Rows of the table: heading, summary field, format.
 COLUMNS = (
-    ("mean tau", "mean_torque_norm", ".4f"),
-    ("peak tau", "peak_torque_norm", ".4f"),
-    ("final qd", "final_velocity_norm", ".4f"),
-    ("max qd", "max_velocity_norm", ".4f"),
-    ("max error", "max_cartesian_error_m", ".2e"),
-    ("RTF", "real_time_factor", ".1f"),
+    ("mean ||tau|| [Nm]", "mean_torque_norm", ".4f"),
+    ("peak ||tau|| [Nm]", "peak_torque_norm", ".4f"),
+    ("final ||qd|| [rad/s]", "final_velocity_norm", ".4f"),
+    ("max ||qd|| [rad/s]", "max_velocity_norm", ".4f"),
+    ("max error [m]", "max_cartesian_error_m", ".2e"),
+    ("max |qd_i| / qd_i,max", "max_velocity_ratio", ".3f"),
+    ("max |tau_i| / tau_i,max", "max_torque_ratio", ".3f"),
+    ("out of joint range [rad]", "max_position_violation_rad", ".3g"),
+    ("real-time factor", "real_time_factor", ".1f"),
 )
 
 
@@ -48,6 +52,7 @@ def simulate(
         bool, typer.Option("--compare", help="Run every controller and print one table.")
     ] = False,
     plot_figures: PlotOption = False,
+    force: ForceOption = False,
 ) -> None:
     """Simulate torque control along the task's timed Cartesian path (Chapter 3)."""
     from redopt import api
@@ -57,6 +62,9 @@ def simulate(
     source = api.expect(api.read_task(task, set_), "simulate").with_method(method)
     problem = source.build()
     methods = CONTROLLERS.names() if compare_all else (problem.method,)
+    name = "compare" if compare_all else problem.method
+    folder = out if out is not None else source.output_folder() / name
+    api.check_out(folder, source, force)
     with Progress(
         TextColumn("{task.description}"),
         BarColumn(),
@@ -69,9 +77,8 @@ def simulate(
         results = api.simulate_all(
             problem, methods, lambda name, done: bar.update(jobs[name], completed=done)
         )
-    name = "compare" if compare_all else problem.method
-    folder = out if out is not None else source.output_folder() / name
-    api.write(folder, problem, results if compare_all else results[problem.method], task)
+    result = results if compare_all else results[problem.method]
+    api.write(folder, problem, result, task, force, source)
     if plot_figures:
         plot(folder)
     title = f"{problem.name}: {problem.robot.name}, t_f = {problem.law.duration:.4f} s"
@@ -86,14 +93,15 @@ def simulate(
 def _table(title: str, summaries: dict) -> Table:
     table = Table(
         title=title,
-        caption=escape(
-            "tau: torque norm ||tau|| [Nm]; qd: joint velocity norm ||qd|| [rad/s]; "
-            "error: Cartesian error [m]; RTF: simulated s per wall s"
-        ),
+        caption="max error: of the end effector, ||x_d - x||; "
+        "real-time factor: simulated s per wall s",
     )
-    for column in ("method", "status", *(heading for heading, _, _ in COLUMNS)):
-        table.add_column(escape(column), justify="right")
-    for method, summary in summaries.items():
-        cells = [format(getattr(summary, field), spec) for _, field, spec in COLUMNS]
-        table.add_row(method, summary.status, *cells)
+    # One row per figure and one column per method: it fits 80 columns.
+    table.add_column("figure")
+    for method in summaries:
+        table.add_column(escape(method), justify="right", overflow="fold")
+    table.add_row("status", *(s.status for s in summaries.values()))
+    for heading, field, spec in COLUMNS:
+        values = (getattr(summary, field) for summary in summaries.values())
+        table.add_row(escape(heading), *("-" if v is None else format(v, spec) for v in values))
     return table

@@ -14,7 +14,7 @@ import math
 import operator
 from typing import Annotated, Any
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
 
 _CONSTANTS = {"pi": math.pi, "e": math.e}
 _FUNCTIONS = {"sqrt": math.sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan}
@@ -78,6 +78,16 @@ def _number(value: Any) -> Any:
 
 #: A float that may be written as an expression string.
 Number = Annotated[float, BeforeValidator(_number)]
+
+
+#: Physical quantities of robot files, bounded to what a manipulator can have:
+#: values far outside make the dynamics overflow or lose all precision.
+Mass = Annotated[Number, Field(ge=1e-6, le=1e6)]  # [kg]
+Length = Annotated[Number, Field(gt=0, le=1e3)]  # [m]
+Distance = Annotated[Number, Field(ge=-1e3, le=1e3)]  # [m]
+Inertia = Annotated[Number, Field(ge=-1e6, le=1e6)]  # [kg m^2]
+JointSpeed = Annotated[Number, Field(gt=0, le=1e4)]  # [rad/s]
+JointTorque = Annotated[Number, Field(gt=0, le=1e7)]  # [Nm]
 
 
 class StrictModel(BaseModel):

@@ -17,25 +17,126 @@ from pydantic import BaseModel, ValidationError
 from redopt.catalog import PLANNERS, SIMULATION
 from redopt.errors import InputError
 
+#: The largest task or robot file redopt reads [bytes]: a task's own points fit many
+#: times over; longer point lists belong in a CSV file (``path.csv``).
+MAX_FILE_BYTES = 8 * 2**20
+#: The most values a YAML document may hold once its aliases are expanded.
+MAX_YAML_VALUES = 10**6
+
+_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _StrictLoader(_Loader):
+    """PyYAML's safe loader, with duplicate keys rejected (the first and second line named)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen: dict[Any, int] = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            try:
+                first = seen.setdefault(key, line)
+            except TypeError:
+                continue  # an unhashable key: the constructor reports it
+            if first != line:
+                where = f"at lines {first} and {line}"
+                raise _DuplicateKey(f"key {describe(key)} appears twice, {where}")
+        return super().construct_mapping(node, deep)
+
+
+class _DuplicateKey(Exception):
+    pass
+
+
+def _expanded_size(root) -> int:
+    """How many values the document holds with every alias expanded (a bomb is huge)."""
+    sizes: dict[int, int] = {}
+    order, stack = [], [root]
+    while stack:  # children before parents, each node once
+        node = stack.pop()
+        if id(node) in sizes:
+            continue
+        sizes[id(node)] = 0
+        order.append(node)
+        if isinstance(node, yaml.SequenceNode):
+            stack.extend(node.value)
+        elif isinstance(node, yaml.MappingNode):
+            stack.extend(item for pair in node.value for item in pair)
+    for node in reversed(order):
+        children = []
+        if isinstance(node, yaml.SequenceNode):
+            children = node.value
+        elif isinstance(node, yaml.MappingNode):
+            children = [item for pair in node.value for item in pair]
+        sizes[id(node)] = min(1 + sum(sizes[id(c)] for c in children), MAX_YAML_VALUES + 1)
+    return sizes[id(root)]
+
+
+def load_yaml(text: str, where: str) -> Any:
+    """YAML text as data: safe, duplicate keys and alias bombs rejected.
+
+    Raises:
+        InputError: The text is not valid YAML, repeats a key, or expands to
+            more than MAX_YAML_VALUES values. The message names ``where`` and
+            the line, and never quotes the text.
+    """
+    loader = _StrictLoader(text)
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            return None
+        if _expanded_size(node) > MAX_YAML_VALUES:
+            raise InputError(
+                f"{where}: the YAML expands to more than {MAX_YAML_VALUES:,} values through its "
+                "aliases (&name / *name); redopt does not read it."
+            )
+        return loader.construct_document(node)
+    except _DuplicateKey as exc:
+        raise InputError(f"{where}: {exc}; each key may be given once.") from None
+    except yaml.YAMLError as exc:
+        place = ""
+        mark = getattr(exc, "problem_mark", None)
+        if mark is not None:
+            place = f" at line {mark.line + 1}, column {mark.column + 1}"
+        problem = getattr(exc, "problem", None) or type(exc).__name__
+        raise InputError(f"{where}: malformed YAML{place}: {problem}.") from None
+    except RecursionError:
+        raise InputError(f"{where}: the YAML nests too deeply.") from None
+    finally:
+        loader.dispose()
+
+
+def read_text(path: Path | str, what: str = "file") -> str:
+    """A UTF-8 text file, at most MAX_FILE_BYTES, or an InputError that names it."""
+    path = Path(path)
+    try:
+        if not path.exists():
+            raise InputError(f"{path}: no such file.")
+        if path.is_dir():
+            raise InputError(f"{path}: is a folder; expected a {what}.")
+        if not path.is_file():
+            raise InputError(f"{path}: not a regular file; expected a {what}.")
+        with path.open("rb") as stream:
+            data = stream.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise InputError(f"{path}: cannot be read ({exc.strerror}).") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise InputError(
+            f"{path}: larger than {MAX_FILE_BYTES // 2**20} MiB; expected a {what} (long point "
+            "lists go in a CSV file, path.csv)."
+        )
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(
+            f"{path}: not a UTF-8 text file (byte {exc.start} is not UTF-8); expected a {what}."
+        ) from None
+
 
 def read_yaml(path: Path | str) -> dict[str, Any]:
     """A YAML mapping from ``path``, or an InputError naming the problem and the line."""
     path = Path(path)
-    try:
-        text = path.read_text()
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such file.") from None
-    except OSError as exc:
-        raise InputError(f"{path}: cannot be read ({exc.strerror}).") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        where = ""
-        mark = getattr(exc, "problem_mark", None)
-        if mark is not None:
-            where = f" at line {mark.line + 1}, column {mark.column + 1}"
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise InputError(f"{path}: malformed YAML{where}: {problem}.") from None
+    data = load_yaml(read_text(path, "YAML file"), str(path))
     if not isinstance(data, dict):
         raise InputError(
             f"{path}: expected a YAML mapping of fields at the top level, "
@@ -91,10 +192,7 @@ def parse_override(text: str) -> tuple[str, Any]:
     key = key.strip()
     if not sep or not key:
         raise InputError(f"--set {text!r}: expected KEY=VALUE, e.g. --set planner.pgv.delta=0.005.")
-    try:
-        value = yaml.safe_load(raw) if raw.strip() else None
-    except yaml.YAMLError:
-        raise InputError(f"--set {text!r}: the value {raw!r} is not valid YAML.") from None
+    value = load_yaml(raw, f"--set {text!r}: the value") if raw.strip() else None
     return key, value
 
 

@@ -10,6 +10,7 @@ import numpy as np
 from pydantic import Field, PositiveFloat, model_validator
 
 from redopt.config.common import Number, StrictModel
+from redopt.config.files import read_text
 from redopt.errors import InputError
 
 Vector = list[Number]
@@ -113,7 +114,10 @@ def build_path(spec, task_path: Path):
     from redopt.paths import PATHS, SplinePath
 
     if not isinstance(spec, SplineSpec):
-        return PATHS[spec.type](**spec.arguments())
+        try:
+            return PATHS[spec.type](**spec.arguments())
+        except ValueError as exc:
+            raise InputError(f"{task_path}: field 'path' ({spec.type}): {exc}.") from None
     if spec.points is not None:
         points = np.array(spec.points, float)
     else:
@@ -129,18 +133,17 @@ def _read_points_csv(path: Path, task_path: Path) -> np.ndarray:
         raise InputError(f"{task_path}: field 'path.csv': no such file {path}.")
     rows = []
     first = True
-    with path.open(newline="") as handle:
-        for number, row in enumerate(csv.reader(handle), start=1):
-            if not row or row[0].lstrip().startswith("#"):
-                continue
-            try:
-                rows.append([float(cell) for cell in row])
-            except ValueError:
-                if not first:  # only the first row may be a header
-                    raise InputError(
-                        f"{path}: line {number} is not a row of numbers: {row!r}."
-                    ) from None
-            first = False
+    for number, row in enumerate(csv.reader(read_text(path, "CSV file").splitlines()), start=1):
+        if not row or row[0].lstrip().startswith("#"):
+            continue
+        try:
+            rows.append([float(cell) for cell in row])
+        except ValueError:
+            if not first:  # only the first row may be a header
+                raise InputError(
+                    f"{path}: line {number} is not a row of numbers (expected x, y[, z])."
+                ) from None
+        first = False
     if len(rows) < 2 or len({len(r) for r in rows}) != 1:
         raise InputError(f"{path}: expected at least two rows of equal length (x, y[, z]).")
     return np.array(rows)

@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from redopt.catalog import SCHEMES
+from redopt.config.budget import MAX_CHECK_SAMPLES, MAX_SIMULATION_STEPS, within
 from redopt.config.paths import build_path
 from redopt.config.robots import load_robot, resolve_robot_reference
 from redopt.config.simulation import SimulationTaskFile
@@ -108,9 +109,20 @@ def build_path_problem(source: TaskSource):
     from redopt.redundancy.initial import InitialSearchSettings
 
     task = source.validated(TaskFile)
+    intervals = task.topp.gridpoints or round(1.0 / task.planner.ds)
+    within(
+        source.path,
+        "check.density x TOPP grid intervals (topp.gridpoints, or 1/planner.ds)",
+        task.check.density * intervals,
+        MAX_CHECK_SAMPLES,
+        "check samples",
+    )
     robot = _robot(source, task.robot)
     cartesian_path = build_path(task.path, source.path)
     auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
+    if auto is not None:
+        steps = auto.max_time / auto.dt
+        within(source.path, "q0.auto.max_time / q0.auto.dt", steps, MAX_SIMULATION_STEPS, "steps")
     field = "q0.auto.seed" if auto else "q0"
     q0 = np.array(auto.seed if auto else task.q0, float)
     check_start(source, field, q0, robot, cartesian_path, task.start_tolerance_m, auto is None)
@@ -167,6 +179,9 @@ def build_point_to_point_problem(source: TaskSource):
         q=None if spec.q is None else _joint_vector(source, "goal.q", spec.q, robot),
     )
     c = task.collocation
+    intervals = max([c.intervals, *c.refine])
+    fields = "check.density x collocation intervals (collocation.intervals, refine)"
+    within(source.path, fields, task.check.density * intervals, MAX_CHECK_SAMPLES, "check samples")
     settings = CollocationSettings(
         transcription=c.transcription,
         intervals=c.intervals,
@@ -196,6 +211,7 @@ def build_simulation_problem(source: TaskSource):
     """The :class:`~redopt.simulation.SimulationProblem` of a simulation task."""
     from redopt.control import ControlParams, MBPParams, MTNDParams
     from redopt.simulation import SimulationProblem, SimulationSettings
+    from redopt.simulation.check import SimulationLimits
     from redopt.timing.law import ArcLengthPath, TimingLawError, TrapezoidalSpeed
 
     task = source.validated(SimulationTaskFile)
@@ -211,6 +227,14 @@ def build_simulation_problem(source: TaskSource):
         )
     except TimingLawError as exc:
         raise InputError(f"{source.path}: field 'timing': {exc}.") from None
+    steps = law.duration / sim.ts
+    within(
+        source.path,
+        f"t_f = {law.duration:.4g} s (timing) / simulation.ts",
+        steps,
+        MAX_SIMULATION_STEPS,
+        "simulation steps",
+    )
     n, m = robot.n, robot.m
 
     def gain(field: str, value, size: int) -> np.ndarray:
@@ -263,5 +287,13 @@ def build_simulation_problem(source: TaskSource):
             max_velocity_norm=sim.max_velocity_norm,
         ),
         mismatch=mismatch,
+        limits=SimulationLimits(
+            position=task.limits.position,
+            velocity=task.limits.velocity,
+            torque=task.limits.torque,
+            velocity_scale=task.limits.velocity_scale,
+            torque_scale=task.limits.torque_scale,
+            tolerance=task.check.limit_tolerance,
+        ),
         source=source,
     )

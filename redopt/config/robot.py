@@ -32,21 +32,30 @@ Example::
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import Field, PositiveFloat, model_validator
+from pydantic import Field, model_validator
 
-from redopt.config.common import Number, StrictModel
+from redopt.config.common import (
+    Distance,
+    Inertia,
+    JointSpeed,
+    JointTorque,
+    Length,
+    Mass,
+    Number,
+    StrictModel,
+)
 from redopt.model import DHRow, JointLimits, LinkInertia, RobotDescription
 
 
 class DHRowSpec(StrictModel):
     """One standard DH row: a [m], alpha [rad], d [m], offset on theta [rad]."""
 
-    a: Number
+    a: Distance
     alpha: Number
-    d: Number
+    d: Distance
     offset: Number = 0.0
 
 
@@ -85,19 +94,19 @@ class KinematicsSpec(StrictModel):
 class RodSpec(StrictModel):
     """Uniform thin rod along the x axis of the DH frame: I = m l^2 / 12."""
 
-    length: PositiveFloat
-    mass: PositiveFloat
+    length: Length
+    mass: Mass
 
 
 class InertiaTensorSpec(StrictModel):
     """Inertia tensor about the centre of mass [kg m^2]."""
 
-    ixx: Number = Field(ge=0)
-    iyy: Number = Field(ge=0)
-    izz: Number = Field(ge=0)
-    ixy: Number = 0.0
-    ixz: Number = 0.0
-    iyz: Number = 0.0
+    ixx: Annotated[Inertia, Field(ge=0)]
+    iyy: Annotated[Inertia, Field(ge=0)]
+    izz: Annotated[Inertia, Field(ge=0)]
+    ixy: Inertia = 0.0
+    ixz: Inertia = 0.0
+    iyz: Inertia = 0.0
 
     def matrix(self) -> np.ndarray:
         """The symmetric 3x3 tensor [kg m^2]."""
@@ -125,8 +134,8 @@ class LinkSpec(StrictModel):
     """Inertia of one link: a uniform ``rod``, or mass, com and inertia."""
 
     rod: RodSpec | None = None
-    mass: PositiveFloat | None = None
-    com: list[Number] | None = Field(default=None, min_length=3, max_length=3)
+    mass: Mass | None = None
+    com: list[Distance] | None = Field(default=None, min_length=3, max_length=3)
     inertia: InertiaTensorSpec | None = None
 
     @model_validator(mode="after")
@@ -150,8 +159,8 @@ class JointSpec(StrictModel):
     """Limits of one joint: position range [rad], velocity [rad/s], torque [Nm]."""
 
     position: tuple[Number, Number] = (-np.pi, np.pi)
-    velocity: PositiveFloat
-    torque: PositiveFloat
+    velocity: JointSpeed
+    torque: JointTorque
 
     @model_validator(mode="after")
     def _ordered(self) -> JointSpec:

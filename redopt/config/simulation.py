@@ -121,6 +121,22 @@ class SimulationSpec(StrictModel):
     mbpd: MBPDSection = MBPDSection()
 
 
+class SimulationLimitsSpec(StrictModel):
+    """The robot file's limits a simulated motion is held to, and what share of them."""
+
+    torque: bool = True
+    velocity: bool = True
+    position: bool = True
+    torque_scale: float = Field(default=1.0, gt=0.0, le=10.0)
+    velocity_scale: float = Field(default=1.0, gt=0.0, le=10.0)
+
+
+class SimulationCheckSpec(StrictModel):
+    """The check of a simulation: the relative excess over a limit that fails."""
+
+    limit_tolerance: float = Field(default=0.01, ge=0.0)
+
+
 class SimulationTaskFile(StrictModel):
     """A simulation task file (it has a ``simulation`` section)."""
 
@@ -132,6 +148,8 @@ class SimulationTaskFile(StrictModel):
     start_tolerance_m: Positive = 1e-3
     timing: TimingSpec
     simulation: SimulationSpec
+    limits: SimulationLimitsSpec = SimulationLimitsSpec()
+    check: SimulationCheckSpec = SimulationCheckSpec()
     tune: TuneSpec | None = None
     output: str | None = None
 

@@ -143,6 +143,16 @@ class TaskSource:
             data.pop(key, None)
         return header + yaml.safe_dump(data, sort_keys=False)
 
+    def input_files(self) -> list[Path]:
+        """The files this task reads: the task file, its robot file and its CSV path."""
+        files = [self.path]
+        data = self.portable_data()
+        route = data.get("path")
+        for reference in (data.get("robot"), isinstance(route, dict) and route.get("csv")):
+            if isinstance(reference, str) and Path(reference).is_file():
+                files.append(Path(reference))
+        return files
+
     def output_folder(self) -> Path:
         """Folder for results: ``output``, or ``results/<name>``, relative to the CWD."""
         output = self.data.get("output")

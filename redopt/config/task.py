@@ -41,10 +41,12 @@ from pydantic import (
     PositiveFloat,
     PositiveInt,
     Tag,
+    field_validator,
     model_validator,
 )
 
 from redopt.catalog import PLANNERS, POINT_TO_POINT, TRANSCRIPTIONS
+from redopt.config.budget import MAX_PATH_SAMPLES
 from redopt.config.common import Number, StrictModel
 from redopt.config.paths import PathSpec, SplineSpec, Vector  # noqa: F401 - re-exported
 
@@ -101,12 +103,18 @@ class PlannerSpec(StrictModel):
         """The parameter section of ``method`` (default: the planner's method)."""
         return getattr(self, method or self.method)
 
-    @model_validator(mode="after")
-    def _whole_steps(self) -> PlannerSpec:
-        count = round(1.0 / self.ds)
-        if abs(count * self.ds - 1.0) > 1e-9:
-            raise ValueError(f"ds = {self.ds} must divide [0, 1] into whole steps (1/ds integer)")
-        return self
+    @field_validator("ds")
+    @classmethod
+    def _whole_steps(cls, ds: float) -> float:
+        if 1.0 / ds > MAX_PATH_SAMPLES:
+            raise ValueError(
+                f"makes {1 / ds:.3g} path samples; at most {MAX_PATH_SAMPLES:.0e} "
+                f"(ds >= {1 / MAX_PATH_SAMPLES:g}; docs/files.md, size limits)"
+            )
+        count = round(1.0 / ds)
+        if abs(count * ds - 1.0) > 1e-9:
+            raise ValueError(f"ds = {ds} must divide [0, 1] into whole steps (1/ds integer)")
+        return ds
 
 
 def moved_planner_fields(planner: Any) -> dict[str, list[str]]:
@@ -130,7 +138,7 @@ def moved_planner_fields(planner: Any) -> dict[str, list[str]]:
 class ToppSpec(StrictModel):
     """Step 2: grid and boundary velocities of the time-optimal parameterization."""
 
-    gridpoints: int | None = Field(default=None, ge=3)
+    gridpoints: int | None = Field(default=None, ge=3, le=MAX_PATH_SAMPLES)
     rest_to_rest: bool = True
     sd_start: NonNegativeFloat = 0.0
     sd_end: NonNegativeFloat = 0.0

@@ -110,15 +110,21 @@ def simulation_norms(folder: Path, summary: dict) -> list[Path]:
     bottom.set_xlabel("time t [s]")
     top.set_title(_title(summary, f"joint velocity and torque norms ({summary.get('status')})"))
     written.append(style.save(fig, folder / "norms.png"))
+    limits = summary.get("limits") or {}
     fig, ax = style.new()
     q = stacked(columns, "q")
     for i in range(q.shape[1]):
-        ax.plot(t, q[:, i], label=f"q{i + 1}")
+        (line,) = ax.plot(t, q[:, i], label=f"q{i + 1}")
+        for bound in ("position_lower_rad", "position_upper_rad"):
+            if bound in limits:  # the joint's range, in its colour
+                ax.axhline(limits[bound][i], color=line.get_color(), linestyle=":", linewidth=0.8)
     ax.set_xlabel("time t [s]")
-    ax.set_ylabel("joint position [rad]")
+    ax.set_ylabel("joint position [rad] (dotted: joint ranges)")
     ax.legend(ncol=4, fontsize=8)
     ax.set_title(_title(summary, "joint positions"))
     written.append(style.save(fig, folder / "joints.png"))
+    if "velocity_rad_s" in limits:
+        written.append(_simulation_limits(folder, summary, columns, limits))
     fig, ax = style.new()
     ax.semilogy(t, np.maximum(columns["error"], 1e-12), color=color)
     ax.set_xlabel("time t [s]")
@@ -126,6 +132,27 @@ def simulation_norms(folder: Path, summary: dict) -> list[Path]:
     ax.set_title(_title(summary, "Cartesian error"))
     written.append(style.save(fig, folder / "error.png"))
     return written
+
+
+def _simulation_limits(folder: Path, summary: dict, columns: dict, limits: dict) -> Path:
+    """|qd_i| / qd_i,max and |tau_i| / tau_i,max against t, with the limit at 1."""
+    t = columns["t"]
+    fig, (top, bottom) = style.new(2, 1, sharex=True)
+    for axis, name, key, label in (
+        (top, "dq", "velocity_rad_s", "|qd_i| / qd_i,max"),
+        (bottom, "tau", "torque_nm", "|tau_i| / tau_i,max"),
+    ):
+        values = np.abs(stacked(columns, name)) / np.asarray(limits[key], float)
+        for i in range(values.shape[1]):
+            axis.plot(t, values[:, i], label=f"joint {i + 1}")
+        axis.axhline(1.0, color="black", linestyle="--", linewidth=1.0, label="limit")
+        axis.set_ylabel(label)
+    top.legend(ncol=4, fontsize=8)
+    bottom.set_xlabel("time t [s]")
+    top.set_title(
+        _title(summary, f"joint velocities and torques by their limits ({summary.get('status')})")
+    )
+    return style.save(fig, folder / "limits.png")
 
 
 def simulation_comparison(folder: Path, methods: list[str]) -> Path:

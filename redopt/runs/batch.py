@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from redopt.catalog import PROBLEM_KINDS
+from redopt.config import SimulationTaskFile, TaskFile
 from redopt.config.files import read_yaml
 from redopt.config.source import TaskSource
 from redopt.errors import InputError
@@ -64,31 +66,50 @@ class BatchRow:
         return dict(self.__dict__)
 
 
-def find_tasks(paths: list[Path]) -> list[Path]:
-    """Task files among ``paths`` (folders searched recursively), sorted.
+#: The files a folder given to ``redopt batch`` contributes.
+TASK_SUFFIXES = (".yaml", ".yml")
 
-    A YAML file is a task when it has a ``planner``, ``path``, ``goal`` or
-    ``simulation`` section with a ``q0``; robot files and other YAML are skipped.
+
+def _is_robot_file(path: Path) -> bool:
+    try:
+        data = read_yaml(path)
+    except InputError:
+        return False  # unreadable: a task of the batch, reported as an input error
+    return "kinematics" in data
+
+
+def find_tasks(paths: list[Path]) -> list[Path]:
+    """Every task file among ``paths`` (folders searched recursively), sorted.
+
+    Each YAML file found is a task of the batch, except robot files (a
+    ``kinematics`` section): one that cannot be read or is not a task gets a
+    row with status ``input_error`` rather than being left out.
+
+    Raises:
+        InputError: A path does not exist.
     """
     found = []
     for path in paths:
         if not path.exists():
             raise InputError(f"{path}: no such file or folder.")
-        candidates = sorted(path.rglob("*.yaml")) if path.is_dir() else [path]
-        for candidate in candidates:
-            try:
-                data = read_yaml(candidate)
-            except InputError:
-                if path.is_dir():
-                    continue
-                raise
-            if isinstance(data, dict) and "q0" in data and "kinematics" not in data:
-                found.append(candidate)
-            elif isinstance(data, dict) and "extends" in data:
-                found.append(candidate)
-            elif not path.is_dir():
-                raise InputError(f"{candidate}: not a task file (no q0).")
+        if path.is_dir():
+            candidates = [p for p in path.rglob("*") if p.suffix in TASK_SUFFIXES and p.is_file()]
+            found += [p for p in candidates if not _is_robot_file(p)]
+        else:
+            found.append(path)
     return sorted(set(found))
+
+
+def task_key(path: Path, root: Path) -> str:
+    """A task's name in a batch: its path relative to ``root``, without the suffix."""
+    relative = Path(os.path.relpath(Path(path).resolve(), Path(root).resolve()))
+    return relative.with_suffix("").as_posix()
+
+
+def common_root(paths: list[Path]) -> Path:
+    """The deepest folder that holds every one of ``paths``."""
+    folders = [str(Path(p).resolve().parent) for p in paths]
+    return Path(os.path.commonpath(folders)) if folders else Path.cwd()
 
 
 def read_expected(path: Path) -> dict[str, dict[str, Any]]:
@@ -130,15 +151,33 @@ def run_batch(
     backend: Backend,
     expected: dict[str, dict[str, Any]] | None = None,
     progress: Callable[[BatchRow], None] | None = None,
+    root: Path | None = None,
 ) -> list[BatchRow]:
-    """Run every task with its own method; rows in the order of ``tasks``."""
+    """Run every task with its own method; rows in the order of ``tasks``.
+
+    Args:
+        tasks: Task files.
+        backend: Where the tasks run.
+        expected: Expected figures by task name; rows then list their regressions.
+        progress: Called with each row as it finishes.
+        root: Task names are paths relative to it (default: the tasks' common folder).
+    """
+    root = common_root(tasks) if root is None else root
     rows: dict[str, BatchRow] = {}
     work = []
     for path in tasks:
-        source = TaskSource.from_file(path)
-        rows[str(path)] = BatchRow(str(path), source.name, source.command, "pending", 0.0, {})
-        objective = PROBLEM_KINDS.entries[source.kind].objective
-        work.append((str(path), (source, objective)))
+        name = task_key(path, root)
+        try:
+            source = TaskSource.from_file(path)
+            kind = source.kind
+            command = source.command
+        except InputError as exc:
+            row = BatchRow(str(path), name, "plan", "input_error", 0.0, {}, str(exc))
+            rows[str(path)] = row
+            _finish(row, expected, progress)
+            continue
+        rows[str(path)] = BatchRow(str(path), name, command, "pending", 0.0, {})
+        work.append((str(path), (source, PROBLEM_KINDS.entries[kind].objective)))
 
     def record(key: str, outcome: Outcome) -> None:
         row = rows[key]
@@ -147,16 +186,44 @@ def run_batch(
         row.figures = {
             name: None if summary is None else summary.figure(name) for name in FIGURES[row.kind]
         }
-        if expected is not None and row.name in expected:
-            row.regressions = regressions(row, expected[row.name])
-        if progress is not None:
-            progress(row)
+        _finish(row, expected, progress)
 
     def crashed(key: str, message: str) -> None:
         record(key, Outcome(None, "crashed", 0.0, message))
 
     run_all(backend, evaluate, work, record, crashed)
     return [rows[str(path)] for path in tasks]
+
+
+def _finish(row: BatchRow, expected, progress) -> None:
+    if expected is not None and row.name in expected:
+        row.regressions = regressions(row, expected[row.name])
+    if progress is not None:
+        progress(row)
+
+
+def missing_expected(
+    expected: dict[str, dict[str, Any]], root: Path, rows: list[BatchRow]
+) -> list[str]:
+    """Expected tasks that this batch did not run and that are gone or invalid, in words.
+
+    A task of the expectations file that was not selected is still read: a
+    file that no longer exists, or no longer reads as a task, is a regression.
+    """
+    ran = {row.name for row in rows}
+    problems = []
+    for name in sorted(set(expected) - ran):
+        candidates = [root / f"{name}{suffix}" for suffix in TASK_SUFFIXES]
+        path = next((c for c in candidates if c.is_file()), None)
+        if path is None:
+            problems.append(f"{name}: expected, but there is no task file {candidates[0]}")
+            continue
+        try:
+            source = TaskSource.from_file(path)
+            source.validated(SimulationTaskFile if source.command == "simulate" else TaskFile)
+        except InputError as exc:
+            problems.append(f"{name}: expected, but the task file is broken: {exc}")
+    return problems
 
 
 def write_batch(folder: Path, rows: list[BatchRow]) -> None:
@@ -176,14 +243,15 @@ def write_batch(folder: Path, rows: list[BatchRow]) -> None:
 def expectations_from(rows: list[BatchRow]) -> dict[str, dict[str, Any]]:
     """Expected figures, with tolerances, from a batch's results.
 
-    Every task records its status; a successful one also its key figures
+    Every task records its status; a run that went to its end (``ok``, or
+    ``limit_violation``: complete, but beyond a limit) also its key figures
     (EXPECTED). A failed run's figures are not recorded: how far a diverging
     simulation gets is too sensitive to rounding to be a regression test.
     """
     expected = {}
     for row in rows:
         entry: dict[str, Any] = {"status": row.status}
-        if row.status == "ok":
+        if row.status in ("ok", "limit_violation"):
             for name, (relative, absolute) in EXPECTED[row.kind].items():
                 if row.figures.get(name) is not None:
                     entry[name] = {"value": row.figures[name], "rel": relative, "abs": absolute}

@@ -12,6 +12,7 @@ from redopt.control import CONTROLLERS, ControlParams
 from redopt.model import Robot
 from redopt.paths import CartesianPath
 from redopt.results import SimResult
+from redopt.simulation.check import SimulationLimits, checked
 from redopt.simulation.simulator import SimulationSettings, simulate
 from redopt.timing.law import ArcLengthPath, DesiredTrajectory, TrapezoidalSpeed
 
@@ -34,6 +35,7 @@ class SimulationProblem:
         params: The controller's parameters, one set per method.
         settings: Loop settings.
         mismatch: (mass_scale, inertia_scale) of the controller's model.
+        limits: The limits of the robot file the run is held to.
         source: The task source it was built from (None if built by hand).
     """
 
@@ -47,6 +49,7 @@ class SimulationProblem:
     params: dict[str, ControlParams]
     settings: SimulationSettings
     mismatch: tuple[float, float] = (1.0, 1.0)
+    limits: SimulationLimits = SimulationLimits()
     source: Any = None
 
     def recorded_params(self, method: str) -> dict:
@@ -71,11 +74,14 @@ def run_simulation(
     method: str | None = None,
     progress: Callable[[float], None] | None = None,
 ) -> SimResult:
-    """Simulate ``problem`` with its method (or ``method``) from rest at q0."""
+    """Simulate ``problem`` with its method (or ``method``) from rest at q0.
+
+    The run is then checked against the robot's limits (:mod:`redopt.simulation.check`).
+    """
     method = method or problem.method
     controller = CONTROLLERS[method](problem.model, problem.params[method])
     desired = DesiredTrajectory(ArcLengthPath(problem.path), problem.law)
-    return simulate(
+    result = simulate(
         problem.robot,
         controller,
         desired,
@@ -84,3 +90,4 @@ def run_simulation(
         problem.recorded_params(method),
         progress,
     )
+    return checked(problem.robot, result, problem.limits)

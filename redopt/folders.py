@@ -1,0 +1,347 @@
+"""Result folders: what redopt owns, and how it replaces it without losing anything.
+
+The rule (docs/files.md, "Result folders"):
+
+* A result folder carries a manifest, ``.redopt-result.json``, listing every
+  file redopt wrote there. redopt replaces a folder only if everything in it
+  is listed in its manifest (or it is empty, or absent). A folder with other
+  files in it, or without a manifest, is refused (exit 2) unless ``--force``;
+  with ``--force`` redopt writes its files into the folder, replaces the
+  files it listed before and files of the same names, and deletes nothing
+  else. An input of the run (the task file, its robot, its CSV path) inside
+  the target is always refused, and so is a target that is a file.
+* A new result is written in a hidden staging folder next to the target,
+  ``.NAME.redopt-PID-XXXX``, then swapped with the old one in one atomic
+  step (Linux ``renameat2(RENAME_EXCHANGE)``); the old one is deleted after.
+  At no moment is neither the old nor the new result at the target. Where the
+  exchange is not available, two renames are used and the next run puts a
+  stranded old result back.
+* Staging folders and temporary files are removed on every exit path Python
+  sees (errors, Ctrl-C, SIGTERM); those of killed runs (SIGKILL) are removed
+  by the next run that writes the same target.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import errno
+import json
+import os
+import re
+import secrets
+import shutil
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager, suppress
+from pathlib import Path
+
+from redopt.errors import InputError
+
+#: The manifest of a result folder: the files redopt wrote in it.
+MANIFEST = ".redopt-result.json"
+
+#: Names redopt 0.2 wrote, before manifests: a folder holding only these is its result.
+_LEGACY_NAMES = re.compile(
+    r"^(summary\.json|compare\.(json|csv)|(joint_path|phase|trajectory|timeseries|points)\.csv"
+    r"|task\.yaml|index\.html|[\w.-]+\.png)$"
+)
+
+
+class OutputError(InputError):
+    """The result folder asked for cannot be written (exit 2)."""
+
+
+def _leftover_pattern(name: str) -> re.Pattern:
+    return re.compile(rf"^\.{re.escape(name)}\.redopt-(\d+)-[0-9a-f]+(\.old)?$")
+
+
+def _pid_alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def clean_leftovers(target: Path) -> None:
+    """Remove the staging folders and files of killed runs next to ``target``.
+
+    A stranded old result (a kill between the two renames of the fallback)
+    is put back at ``target`` if nothing is there.
+    """
+    target = Path(target)
+    pattern = _leftover_pattern(target.name)
+    try:
+        entries = list(target.parent.iterdir())
+    except OSError:
+        return
+    for entry in entries:
+        match = pattern.match(entry.name)
+        if match is None or _pid_alive(int(match.group(1))):
+            continue
+        if match.group(2) and not target.exists():
+            os.replace(entry, target)
+            continue
+        if entry.is_dir() and not entry.is_symlink():
+            shutil.rmtree(entry, ignore_errors=True)
+        else:
+            entry.unlink(missing_ok=True)
+
+
+def staging_name(target: Path) -> Path:
+    """A hidden sibling of ``target`` that names this process, for staging."""
+    return target.with_name(f".{target.name}.redopt-{os.getpid()}-{secrets.token_hex(4)}")
+
+
+def _files_in(folder: Path) -> set[str]:
+    """Every file under ``folder`` (symlinks too), relative, with ``/``."""
+    found = set()
+    for root, dirs, files in os.walk(folder):
+        base = Path(root).relative_to(folder)
+        found.update((base / name).as_posix() for name in files)
+        found.update((base / name).as_posix() for name in dirs if (Path(root) / name).is_symlink())
+    return found
+
+
+def manifest_of(folder: Path) -> set[str] | None:
+    """The files redopt wrote in ``folder``, or None if it is not a redopt result folder."""
+    path = Path(folder) / MANIFEST
+    if not path.is_file():
+        return None
+    try:
+        listed = json.loads(path.read_text()).get("files", [])
+    except (OSError, ValueError, AttributeError):
+        return None
+    # A manifest never names anything outside its folder.
+    return {
+        name
+        for name in listed
+        if isinstance(name, str) and not name.startswith("/") and ".." not in Path(name).parts
+    }
+
+
+def _legacy_manifest(folder: Path) -> set[str] | None:
+    files = _files_in(folder)
+    if not any(Path(name).name in ("summary.json", "compare.json") for name in files):
+        return None
+    if all(_LEGACY_NAMES.match(Path(name).name) for name in files):
+        return files
+    return None
+
+
+def _write_manifest(folder: Path, files: Iterable[str]) -> None:
+    from redopt import __version__
+
+    text = json.dumps({"redopt": __version__, "files": sorted(files)}, indent=1) + "\n"
+    staging = staging_name(folder / MANIFEST)
+    staging.write_text(text)
+    os.replace(staging, folder / MANIFEST)
+
+
+def write_manifest(folder: Path) -> None:
+    """List every file now in ``folder`` (and its subfolders) in its manifest."""
+    _write_manifest(Path(folder), _files_in(Path(folder)) - {MANIFEST})
+
+
+def own(files: Iterable[Path]) -> None:
+    """Add ``files``, written into result folders afterwards (figures), to their manifests.
+
+    Each file goes to the manifest of the nearest folder above it that has one.
+    """
+    by_folder: dict[Path, set[str]] = {}
+    for file in files:
+        file = Path(file).resolve()
+        for folder in list(file.parents)[:4]:
+            if (folder / MANIFEST).is_file():
+                by_folder.setdefault(folder, set()).add(file.relative_to(folder).as_posix())
+                break
+    for folder, added in by_folder.items():
+        listed = manifest_of(folder)
+        if listed is not None:
+            _write_manifest(folder, listed | added)
+
+
+def _inside(path: Path, folder: Path) -> bool:
+    try:
+        path.resolve().relative_to(folder.resolve())
+    except ValueError:
+        return False
+    return True
+
+
+def _preview(names: Iterable[str]) -> str:
+    names = sorted(names)
+    shown = ", ".join(names[:5])
+    return shown + (f" and {len(names) - 5} more" if len(names) > 5 else "")
+
+
+def check_target(target: Path, force: bool = False, inputs: Iterable[Path] = ()) -> str:
+    """How a result may be written at ``target``: ``'new'``, ``'replace'`` or ``'merge'``.
+
+    Raises:
+        OutputError: ``target`` is a file, holds an input of the run, or holds
+            files redopt did not write (without ``force``).
+    """
+    target = Path(target)
+    given = [Path(p) for p in inputs if p is not None]
+    held = [path for path in given if path.exists() and _inside(path, target)]
+    if held and not force:
+        raise OutputError(
+            f"--out {target}: the folder holds {held[0]}, an input of this run, and redopt "
+            "replaces only folders it wrote. Choose another result folder, or add --force to "
+            "write the results next to it (nothing there is deleted)."
+        )
+    if target.is_symlink() and not target.is_dir():
+        raise OutputError(f"--out {target}: a broken symbolic link; expected a folder.")
+    if target.exists() and not target.is_dir():
+        raise OutputError(f"--out {target}: is a file; expected a folder for the results.")
+    if not target.exists():
+        return "new"
+    holds_cwd = _inside(Path.cwd(), target)
+    try:
+        present = _files_in(target)
+    except OSError as exc:
+        raise OutputError(f"--out {target}: cannot be read ({exc.strerror}).") from None
+    if not present and not any(target.iterdir()):
+        return "merge" if holds_cwd else "replace"
+    if held:
+        return "merge"
+    listed = manifest_of(target)
+    if listed is None:
+        listed = _legacy_manifest(target)
+    if listed is None:
+        if force:
+            return "merge"
+        raise OutputError(
+            f"--out {target}: the folder is not a redopt result folder (it has no "
+            f"{MANIFEST}) and is not empty ({_preview(present)}); redopt replaces only "
+            "folders it wrote. Choose another result folder, or add --force to write the "
+            "results into it (nothing there is deleted; files of the same names are replaced)."
+        )
+    extra = present - listed - {MANIFEST}
+    if extra and not force:
+        raise OutputError(
+            f"--out {target}: the result folder also holds files redopt did not write "
+            f"({_preview(extra)}); replacing it would delete them. Move them, choose "
+            "another result folder, or add --force to write the results next to them."
+        )
+    return "merge" if extra or holds_cwd or held else "replace"
+
+
+_RENAME_EXCHANGE = 2
+_AT_FDCWD = -100
+
+
+def _exchange(a: Path, b: Path) -> bool:
+    """Swap two paths in one atomic step; False where the system cannot."""
+    try:
+        renameat2 = ctypes.CDLL(None, use_errno=True).renameat2
+    except (AttributeError, OSError):
+        return False
+    if renameat2(_AT_FDCWD, os.fsencode(a), _AT_FDCWD, os.fsencode(b), _RENAME_EXCHANGE) == 0:
+        return True
+    code = ctypes.get_errno()
+    if code in (errno.EINVAL, errno.ENOSYS, errno.ENOTSUP):
+        return False
+    raise OSError(code, os.strerror(code), str(b))
+
+
+def _replace(staging: Path, target: Path) -> None:
+    if not target.exists():
+        os.rename(staging, target)
+        return
+    if _exchange(staging, target):
+        shutil.rmtree(staging, ignore_errors=True)  # the old result, now at the staging name
+        return
+    old = target.with_name(staging.name + ".old")
+    os.replace(target, old)
+    os.replace(staging, target)
+    shutil.rmtree(old, ignore_errors=True)
+
+
+def _merge(staging: Path, target: Path, inputs: list[Path]) -> None:
+    """Move the files of ``staging`` into ``target``; delete only files redopt listed there."""
+    previous = manifest_of(target) or set()
+    written = _files_in(staging) - {MANIFEST}
+    protected = {Path(p).resolve() for p in inputs if p is not None}
+    for name in sorted(written):
+        destination = target / name
+        if destination.resolve() in protected:
+            raise OutputError(
+                f"--out {target}: redopt would write {destination}, an input of this run. "
+                "Choose another result folder."
+            )
+        destination.parent.mkdir(parents=True, exist_ok=True)
+        if destination.is_dir() and not destination.is_symlink():
+            raise OutputError(f"--out {target}: {destination} is a folder; redopt writes a file.")
+        os.replace(staging / name, destination)
+    for name in previous - written:
+        stale = target / name
+        if stale.resolve() not in protected and (stale.is_file() or stale.is_symlink()):
+            stale.unlink()
+    shutil.rmtree(staging, ignore_errors=True)
+    _write_manifest(target, written)
+
+
+def _cannot_write(target: Path, exc: OSError) -> OutputError:
+    return OutputError(
+        f"--out {target}: cannot write the results there ({exc.strerror or exc}). "
+        "Choose a writable result folder."
+    )
+
+
+@contextmanager
+def result_folder(target: Path, force: bool = False, inputs: Iterable[Path] = ()) -> Iterator[Path]:
+    """A staging folder whose contents become the result folder ``target`` on success.
+
+    The rule is the module's: see :func:`check_target`. On any exception
+    (Ctrl-C and SIGTERM included) the staging folder is removed and the
+    target is as it was.
+    """
+    target = Path(os.path.abspath(target))
+    inputs = list(inputs)
+    check_target(target, force, inputs)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        clean_leftovers(target)
+        staging = staging_name(target)
+        staging.mkdir()
+    except OSError as exc:
+        raise _cannot_write(target, exc) from None
+    try:
+        yield staging
+        write_manifest(staging)
+        mode = check_target(target, force, inputs)  # the target may have changed meanwhile
+        if mode == "merge":
+            _merge(staging, target, inputs)
+        else:
+            _replace(staging, target)
+    except OSError as exc:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise _cannot_write(target, exc) from None
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+
+
+def write_file(target: Path, text: str) -> None:
+    """Write ``text`` to ``target`` through a temporary sibling and a rename."""
+    target = Path(target)
+    if target.is_dir():
+        raise OutputError(f"{target}: is a folder; expected a file to write.")
+    staging = staging_name(target)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        clean_leftovers(target)
+        with staging.open("w") as stream:
+            stream.write(text)
+        os.replace(staging, target)
+    except BaseException as exc:
+        with suppress(OSError):
+            staging.unlink(missing_ok=True)
+        if isinstance(exc, OSError):
+            raise OutputError(f"{target}: cannot be written ({exc.strerror or exc}).") from None
+        raise

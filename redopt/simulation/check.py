@@ -1,0 +1,81 @@
+"""A simulated motion checked against the robot file's limits, like a plan.
+
+The torque-control schemes of Chapter 3 enforce no joint limits: a run may
+reach its path while a joint leaves its range or exceeds its velocity or
+torque limit. The check holds every sample of the run to the limits a task
+applies (``limits:``, all by default); a run beyond them by more than
+``check.limit_tolerance`` is a ``limit_violation``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from redopt.model import Robot
+from redopt.results import SimCheck, SimResult, SimStatus
+
+
+@dataclass(frozen=True)
+class SimulationLimits:
+    """Which limits of the robot file a simulation is held to, and the tolerance.
+
+    Attributes:
+        position, velocity, torque: Whether each limit applies.
+        velocity_scale, torque_scale: Share of the nominal limits that applies.
+        tolerance: Relative excess over a limit that fails (of the range's
+            width for joint positions).
+    """
+
+    position: bool = True
+    velocity: bool = True
+    torque: bool = True
+    velocity_scale: float = 1.0
+    torque_scale: float = 1.0
+    tolerance: float = 0.01
+
+
+def _worst(values: np.ndarray, t: np.ndarray) -> tuple[float, str]:
+    sample, joint = np.unravel_index(int(np.argmax(values)), values.shape)
+    worst = float(values[sample, joint])
+    return worst, f"joint {joint + 1} (at t = {t[sample]:.4f} s)" if worst > 0 else ""
+
+
+def check_simulation(robot: Robot, result: SimResult, limits: SimulationLimits) -> SimCheck:
+    """The limit ratios of every sample of ``result`` (none if it has no samples)."""
+    if len(result.t) == 0:
+        return SimCheck(0.0, 0.0, 0.0, "", "", "", [], tolerance=limits.tolerance)
+    joint_limits = robot.limits
+    lower, upper = joint_limits.position_lower, joint_limits.position_upper
+    outside = np.maximum(np.maximum(lower - result.q, result.q - upper), 0.0)
+    velocity = np.abs(result.qd) / (limits.velocity_scale * joint_limits.velocity)
+    torque = np.abs(result.tau) / (limits.torque_scale * joint_limits.torque)
+    position_violation, worst_position = _worst(outside, result.t)
+    velocity_ratio, worst_velocity = _worst(velocity, result.t)
+    torque_ratio, worst_torque = _worst(torque, result.t)
+    return SimCheck(
+        max_position_violation_rad=position_violation,
+        max_velocity_ratio=velocity_ratio,
+        max_torque_ratio=torque_ratio,
+        worst_position=worst_position,
+        worst_velocity=worst_velocity,
+        worst_torque=worst_torque,
+        final_joint_velocity=[float(v) for v in result.qd[-1]],
+        position_checked=limits.position,
+        velocity_checked=limits.velocity,
+        torque_checked=limits.torque,
+        tolerance=limits.tolerance,
+        position_allowance_rad=float(limits.tolerance * np.min(upper - lower)),
+    )
+
+
+def checked(robot: Robot, result: SimResult, limits: SimulationLimits) -> SimResult:
+    """``result`` with its check, and status ``limit_violation`` if an ok run breaks a limit."""
+    check = check_simulation(robot, result, limits)
+    status, message = result.status, result.message
+    if status == SimStatus.OK and check.violations:
+        status = SimStatus.LIMIT_VIOLATION
+        message = "the motion breaks the robot's limits: " + "; ".join(check.violations)
+    return dataclasses.replace(result, check=check, status=status, message=message)

@@ -1,0 +1,96 @@
+"""`redopt batch`: every file it finds is a task, named by its path; regressions exit 1."""
+
+import json
+
+from typer.testing import CliRunner
+
+from redopt.cli import app
+from redopt.config.source import TaskSource
+from tests.conftest import ROOT
+
+runner = CliRunner()
+THESIS = ROOT / "tasks" / "thesis"
+
+
+def portable_copy(name, folder):
+    """A shipped task written into ``folder`` with its references made absolute."""
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"{name}.yaml"
+    path.write_text(TaskSource.from_file(THESIS / f"{name}.yaml").to_yaml())
+    return path
+
+
+def expectations(folder, names, change=None):
+    expected = json.loads((THESIS / "expected.json").read_text())
+    subset = {name: expected[name] for name in names}
+    if change is not None:
+        change(subset)
+    path = folder / "expected.json"
+    path.write_text(json.dumps(subset))
+    return path
+
+
+def run_batch(*args):
+    result = runner.invoke(app, ["batch", *map(str, args), "-j", "2"])
+    return result, " ".join(result.output.split())
+
+
+def test_batch_exits_1_on_a_regression_and_0_otherwise(tmp_path):
+    tasks = [portable_copy(name, tmp_path) for name in ("ch2_3r_line", "ch3_3r_short")]
+    good = expectations(tmp_path, ["ch2_3r_line", "ch3_3r_short"])
+    result, text = run_batch(*tasks, "--expect", good, "--out", tmp_path / "a")
+    assert result.exit_code == 0, result.output
+    assert "as expected" in text
+    rows = json.loads((tmp_path / "a" / "batch.json").read_text())
+    assert [row["name"] for row in rows] == ["ch2_3r_line", "ch3_3r_short"]
+
+    def slower(subset):
+        subset["ch3_3r_short"]["mean_torque_norm"]["value"] *= 1.01
+
+    bad = expectations(tmp_path, ["ch2_3r_line", "ch3_3r_short"], slower)
+    result, text = run_batch(*tasks, "--expect", bad, "--out", tmp_path / "b")
+    assert result.exit_code == 1
+    assert "regression" in text and "ch3_3r_short" in text and "mean_torque_norm" in text
+    assert "ch2_3r_line:" not in text.split("regression:")[-1]
+
+
+def test_a_broken_or_missing_expected_task_is_a_regression(tmp_path):
+    portable_copy("ch2_3r_line", tmp_path)
+    broken = tmp_path / "ch3_3r_short.yaml"
+    broken.write_text("name: ch3_3r_short\nq0: [0, 1\n")  # cut off: malformed
+    expected = expectations(tmp_path, ["ch2_3r_line", "ch3_3r_short"])
+    data = json.loads(expected.read_text())
+    data["gone"] = {"status": "ok"}
+    expected.write_text(json.dumps(data))
+    result, text = run_batch(tmp_path, "--expect", expected, "--out", tmp_path / "o")
+    assert result.exit_code == 1, result.output
+    assert "Traceback" not in result.output
+    rows = {r["name"]: r for r in json.loads((tmp_path / "o" / "batch.json").read_text())}
+    assert rows["ch3_3r_short"]["status"] == "input_error"
+    assert "malformed YAML at line 3" in rows["ch3_3r_short"]["message"]
+    assert rows["ch2_3r_line"]["status"] == "ok"
+    assert "gone: expected, but there is no task file" in text
+    assert "ch3_3r_short: status input_error (expected ok)" in text
+    # Selected alone, the good task passes, and the broken one is still read and reported.
+    result, text = run_batch(
+        tmp_path / "ch2_3r_line.yaml", "--expect", expected, "--out", tmp_path / "p"
+    )
+    assert result.exit_code == 1
+    assert "ch3_3r_short: expected, but the task file is broken" in text
+
+
+def test_every_file_found_is_a_row_and_names_are_relative_paths(tmp_path):
+    portable_copy("ch2_3r_line", tmp_path / "a")
+    portable_copy("ch2_3r_line", tmp_path / "b")  # the same task name in two folders
+    (tmp_path / "a" / "latin1.yaml").write_bytes("name: caf\xe9\n".encode("latin-1"))
+    (tmp_path / "a" / "notes.yaml").write_text("just: a mapping\n")
+    (tmp_path / "robot.yaml").write_text((ROOT / "robots" / "planar3r.yaml").read_text())
+    result, text = run_batch(tmp_path, "--out", tmp_path / "o")
+    assert result.exit_code == 3, result.output
+    assert "Traceback" not in result.output and "internal error" not in text
+    rows = {r["name"]: r for r in json.loads((tmp_path / "o" / "batch.json").read_text())}
+    assert sorted(rows) == ["a/ch2_3r_line", "a/latin1", "a/notes", "b/ch2_3r_line"]
+    assert rows["a/ch2_3r_line"]["status"] == rows["b/ch2_3r_line"]["status"] == "ok"
+    assert rows["a/latin1"]["status"] == "input_error"
+    assert "not a UTF-8 text file" in rows["a/latin1"]["message"]
+    assert rows["a/notes"]["status"] == "input_error"
