@@ -1,3 +1,3 @@
-from redopt.cli import main
+from redopt.entry import main
 
 main()

@@ -89,13 +89,26 @@ def tune(
     scheduler: str | None = None,
     objective: str | None = None,
     progress: Callable[[Any], None] | None = None,
+    max_points: int | None = None,
 ):
-    """A staged grid search over task fields (a TuneResult); see :func:`redopt.tuning.tune`."""
+    """A staged grid search over task fields (a TuneResult); see :func:`redopt.tuning.tune`.
+
+    ``max_points`` raises the budget of grid points (default 1e5, docs/files.md).
+    """
+    from redopt.config.budget import MAX_GRID_POINTS
     from redopt.runs.executor import Backend, default_jobs
     from redopt.tuning import tune as run_tune
 
     settings = Backend(backend, jobs or default_jobs(), scheduler)
-    return run_tune(source, stages, Path(folder), settings, objective=objective, progress=progress)
+    return run_tune(
+        source,
+        stages,
+        Path(folder),
+        settings,
+        objective=objective,
+        progress=progress,
+        max_points=max_points or MAX_GRID_POINTS,
+    )
 
 
 def batch(

@@ -345,3 +345,50 @@ def write_file(target: Path, text: str) -> None:
         if isinstance(exc, OSError):
             raise OutputError(f"{target}: cannot be written ({exc.strerror or exc}).") from None
         raise
+
+
+class FolderLock:
+    """An exclusive lock on a folder one run writes over time (a tune folder).
+
+    A second run on the same folder gets an OutputError naming the holder's
+    pid. The lock is the kernel's (``flock``): it ends with the process that
+    holds it, however that process ends, so a killed run leaves no stale lock.
+    """
+
+    NAME = ".redopt-lock"
+
+    def __init__(self, folder: Path, command: str) -> None:
+        self.folder, self.command = Path(folder), command
+        self._handle = None
+
+    def __enter__(self) -> FolderLock:
+        import fcntl
+
+        if self.folder.exists() and not self.folder.is_dir():
+            raise OutputError(f"--out {self.folder}: is a file; expected a folder.")
+        try:
+            self.folder.mkdir(parents=True, exist_ok=True)
+            handle = (self.folder / self.NAME).open("a+")
+        except OSError as exc:
+            raise _cannot_write(self.folder, exc) from None
+        try:
+            fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            handle.seek(0)
+            holder = handle.read().strip() or "?"
+            handle.close()
+            raise OutputError(
+                f"--out {self.folder}: another `redopt {self.command}` (pid {holder}) is "
+                "writing this folder. Wait for it to finish, or choose another --out."
+            ) from None
+        handle.seek(0)
+        handle.truncate()
+        handle.write(f"{os.getpid()}\n")
+        handle.flush()
+        self._handle = handle
+        return self
+
+    def __exit__(self, *exc_info) -> None:
+        if self._handle is not None:
+            self._handle.close()  # closing the file releases the lock
+            self._handle = None

@@ -270,3 +270,33 @@ def test_ctrl_c_exits_130_and_keeps_every_finished_row(tmp_path):
     assert "Traceback" not in err, err
     rows = read_rows(folder)
     assert 3 <= len(rows) < 51 and all(row["task_hash"] for row in rows)
+
+
+def _interrupted_tune(folder, delay):
+    """A `redopt tune --jobs 2` interrupted (Ctrl-C) ``delay`` s after it began its grid."""
+    command = [
+        sys.executable, "-m", "redopt", "tune", str(TASK_3R_LINE), "-m", "pgv",
+        "--grid", "planner.pgv.delta=0:0.02:0.0001", "--jobs", "2", "--out", str(folder),
+    ]  # fmt: skip
+    process = subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
+    deadline = time.time() + 60
+    while time.time() < deadline and not (folder / "grid.csv").is_file():
+        time.sleep(0.01)
+    time.sleep(delay)
+    os.killpg(process.pid, signal.SIGINT)
+    _, err = process.communicate(timeout=60)
+    return process.returncode, err
+
+
+def test_ctrl_c_never_prints_a_traceback(tmp_path):
+    from concurrent.futures import ThreadPoolExecutor
+
+    delays = np.random.default_rng(0).uniform(0.0, 1.5, 30)
+    with ThreadPoolExecutor(3) as pool:
+        runs = list(pool.map(_interrupted_tune, [tmp_path / f"t{i}" for i in range(30)], delays))
+    for (code, err), delay in zip(runs, delays, strict=True):
+        assert code in (0, 130), (delay, err)  # 0: the grid finished before the signal
+        assert "Traceback" not in err and "Exception ignored" not in err, (delay, err)
+        assert "Fatal Python error" not in err, (delay, err)

@@ -87,8 +87,16 @@ def reported(command: Callable) -> Callable:
         settings = getattr(kwargs.get("context"), "obj", None)
         try:
             return command(*args, **kwargs)
-        except (typer.Exit, KeyboardInterrupt):
+        except typer.Exit:
             raise
+        except KeyboardInterrupt as exc:
+            # Outputs are written atomically: an interrupted run leaves the old result.
+            terminated = type(exc).__name__ == "Terminated"
+            error_console.print(
+                f"{'terminated' if terminated else 'interrupted'}: no new result was written.",
+                highlight=False,
+            )
+            raise typer.Exit(143 if terminated else 130) from None
         except Exception as exc:  # noqa: BLE001 - every error is reported, never a traceback
             fail(exc, isinstance(settings, Settings) and settings.debug)
 

@@ -85,6 +85,10 @@ def tune(
         typer.Option("--scheduler", help="Dask scheduler address (with --backend dask)."),
     ] = None,
     plot_figures: PlotOption = False,
+    max_points: Annotated[
+        int | None,
+        typer.Option("--max-points", min=1, help="Allow a grid of more points [default: 100000]."),
+    ] = None,
 ) -> None:
     """Grid search over task fields (§2.4): parallel, resumable, staged."""
     from redopt import api
@@ -100,14 +104,15 @@ def tune(
     try:
         with _StageBars() as (bar, show):
             result = api.tune(
-                source, stages, folder, backend.value, jobs, scheduler, objective, show
+                source, stages, folder, backend.value, jobs, scheduler, objective, show, max_points
             )
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        terminated = type(exc).__name__ == "Terminated"
         error_console.print(
-            f"interrupted: the finished evaluations are in {escape(str(folder))}/grid.csv; "
-            "run the same command again to resume."
+            f"{'terminated' if terminated else 'interrupted'}: the finished evaluations are in "
+            f"{escape(str(folder))}/grid.csv; run the same command again to resume."
         )
-        raise typer.Exit(130) from None
+        raise typer.Exit(143 if terminated else 130) from None
     if plot_figures:
         plot(result.folder)
     table = Table(title=f"{source.name}: best {result.objective}")

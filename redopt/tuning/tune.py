@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -16,8 +17,10 @@ from pathlib import Path
 from typing import Any
 
 from redopt.catalog import PROBLEM_KINDS
+from redopt.config.budget import MAX_GRID_POINTS
 from redopt.config.source import Overrides, TaskSource
 from redopt.errors import InputError
+from redopt.folders import FolderLock
 from redopt.output import atomic_file
 from redopt.runs.evaluate import Outcome, evaluate
 from redopt.runs.executor import Backend, run_all
@@ -92,6 +95,7 @@ def tune(
     objective: str | None = None,
     overrides: Overrides = None,
     progress: Callable[[Progress], None] | None = None,
+    max_points: int = MAX_GRID_POINTS,
 ) -> TuneResult:
     """Run the stages in order, each fixing the best values of the ones before.
 
@@ -107,9 +111,11 @@ def tune(
         objective: Summary field to minimize (else the kind's default).
         overrides: Set before the grid's values.
         progress: Called with counts as evaluations finish.
+        max_points: The most grid points, over all stages, this run may evaluate.
 
     Raises:
-        InputError: Bad keys, specs, or a grid.csv of another grid.
+        InputError: Bad keys, specs, a grid larger than ``max_points``, a
+            grid.csv of another grid, or a folder another run is writing.
     """
     if not isinstance(task, TaskSource):
         task = TaskSource.from_file(task)
@@ -122,29 +128,41 @@ def tune(
     keys = [key for stage in stages for key, _ in stage]
     if len(set(keys)) != len(keys):
         raise InputError("a task field appears in two grids or stages: " + ", ".join(keys))
+    sizes = [math.prod(len(values) for _, values in stage) for stage in stages]
+    if sum(sizes) > max_points:
+        shapes = "; ".join(
+            f"stage {number}: " + " x ".join(str(len(values)) for _, values in stage)
+            for number, stage in enumerate(stages, start=1)
+        )
+        raise InputError(
+            f"the grid has {sum(sizes):,} points ({shapes}); redopt evaluates at most "
+            f"{max_points:,} in one run. Give coarser SPECs, split it into stages, or pass "
+            "--max-points to allow more."
+        )
     # Fail on a bad key or value before starting any worker.
     base.with_overrides({key: values[0] for stage in stages for key, values in stage}).build()
-    store = GridStore(folder, keys, objective)
-    result = TuneResult(folder=Path(folder), objective=objective, best=None)
-    run = _Run(base, objective, store, backend, result, progress)
-    fixed: dict[str, Any] = {}
-    fixed_per_stage: list[dict[str, Any]] = []
-    try:
-        for number, stage in enumerate(stages, start=1):
-            fixed_per_stage.append(dict(fixed))
-            winner = best_row(run.stage(number, len(stages), stage, fixed))
-            result.stage_best.append(winner)
-            if winner is None:
-                break
-            fixed.update({key: winner["values"][key] for key, _ in stage})
-    finally:
-        store.close()
-    result.best = best_row(store.all_parsed())
-    result.statuses = store.failure_summary()
-    _write_best(base, objective, result, stages)
-    from redopt.tuning.figures import stage_figures
+    with FolderLock(Path(folder), "tune"):  # one run per folder at a time
+        store = GridStore(folder, keys, objective)
+        result = TuneResult(folder=Path(folder), objective=objective, best=None)
+        run = _Run(base, objective, store, backend, result, progress)
+        fixed: dict[str, Any] = {}
+        fixed_per_stage: list[dict[str, Any]] = []
+        try:
+            for number, stage in enumerate(stages, start=1):
+                fixed_per_stage.append(dict(fixed))
+                winner = best_row(run.stage(number, len(stages), stage, fixed))
+                result.stage_best.append(winner)
+                if winner is None:
+                    break
+                fixed.update({key: winner["values"][key] for key, _ in stage})
+        finally:
+            store.close()
+        result.best = best_row(store.all_parsed())
+        result.statuses = store.failure_summary()
+        _write_best(base, objective, result, stages)
+        from redopt.tuning.figures import stage_figures
 
-    result.figures = stage_figures(folder, store, stages, objective, base.name, fixed_per_stage)
+        result.figures = stage_figures(folder, store, stages, objective, base.name, fixed_per_stage)
     return result
 
 

@@ -1,0 +1,53 @@
+"""The ``redopt`` console script: Ctrl-C and SIGTERM end every run the same clean way.
+
+This module imports nothing heavy, so that an interrupt that comes while the
+CLI is still importing (typer, numpy, CasADi, Pinocchio) is handled too.
+SIGTERM is turned into :class:`Terminated`, a KeyboardInterrupt, so every
+``finally`` block and staging-folder cleanup runs for it as for Ctrl-C.
+The process then ends with ``os._exit``: an interrupted interpreter that
+shuts down normally can print tracebacks from the threads of a process pool
+(or crash in an extension's exit handler), and nothing is left to finalize.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+
+#: Exit codes of a run ended by Ctrl-C (SIGINT) and by SIGTERM.
+INTERRUPTED, TERMINATED = 130, 143
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, delivered as an interrupt."""
+
+
+def _terminate(signum, frame) -> None:
+    raise Terminated()
+
+
+def _leave(code: int) -> None:
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except Exception:  # noqa: BLE001, S110 - a closed pipe: nothing more to say
+            pass
+    os._exit(code)
+
+
+def main() -> None:
+    """Run the command line; exit 130 on Ctrl-C and 143 on SIGTERM, without a traceback."""
+    signal.signal(signal.SIGTERM, _terminate)
+    try:
+        from redopt.cli import main as run
+
+        run()
+    except Terminated:
+        _leave(TERMINATED)
+    except KeyboardInterrupt:
+        _leave(INTERRUPTED)
+    except SystemExit as exit_:
+        if exit_.code in (INTERRUPTED, TERMINATED):
+            _leave(exit_.code)
+        raise
