@@ -86,6 +86,33 @@ def solve(
     return result
 
 
+#: IPOPT's return statuses by what they mean for a plan (others: solver_failed).
+_IPOPT_OUTCOMES = {
+    "Maximum_WallTime_Exceeded": PlanStatus.TIME_LIMIT,
+    "Maximum_CpuTime_Exceeded": PlanStatus.TIME_LIMIT,
+    "Maximum_Iterations_Exceeded": PlanStatus.ITERATION_LIMIT,
+    "Diverging_Iterates": PlanStatus.DIVERGED,
+    "Infeasible_Problem_Detected": PlanStatus.INFEASIBLE,
+    "Restoration_Failed": PlanStatus.INFEASIBLE,
+    "goal out of reach": PlanStatus.INFEASIBLE,
+}
+#: Which of the starts' outcomes names a failed plan: a limit first (more time
+#: or iterations may find a solution), infeasibility only if every start says so.
+_FAILURE_ORDER = (
+    PlanStatus.TIME_LIMIT,
+    PlanStatus.ITERATION_LIMIT,
+    PlanStatus.DIVERGED,
+    PlanStatus.SOLVER_FAILED,
+    PlanStatus.INFEASIBLE,
+)
+
+
+def failure_status(start_statuses: list[str]) -> PlanStatus:
+    """The status of a plan none of whose starts found a solution."""
+    found = {_IPOPT_OUTCOMES.get(status, PlanStatus.SOLVER_FAILED) for status in start_statuses}
+    return next((status for status in _FAILURE_ORDER if status in found), PlanStatus.INFEASIBLE)
+
+
 def plan_point_to_point(
     robot: Robot,
     q0: np.ndarray,
@@ -97,9 +124,10 @@ def plan_point_to_point(
 ) -> PlanResult:
     """Minimum-time motion from rest at q0 to rest at the goal, eq. (2.31).
 
-    Start 0 interpolates toward the goal configuration reached from q0; the
+    Start 1 interpolates toward the goal configuration reached from q0; the
     others toward goal configurations reached from random perturbations of q0.
     Each start is solved on ``settings.intervals`` intervals, then refined.
+    Without a solution the status says why (:func:`failure_status`).
     """
     problem = PointToPoint(robot, q0, goal, limits, settings)
     rng = np.random.default_rng(settings.seed)
@@ -161,11 +189,17 @@ def plan_point_to_point(
     result.step2_wall_s = time.perf_counter() - start_time
     result.collocation = {"starts": [r.as_dict() for r in records]}
     if best is None and unverified is None:
+        result.status = failure_status([r.status for r in records])
         result.message = (
             f"Collocation found no solution in {settings.starts} starts: "
-            + "; ".join(f"start {r.index}: {r.status}" for r in records)
+            + "; ".join(f"start {r.index + 1}: {r.status}" for r in records)
             + "."
         )
+        if result.status == PlanStatus.TIME_LIMIT:
+            result.message += (
+                f" A start reached the wall-time limit (collocation.max_wall_s = "
+                f"{settings.max_wall_s:g} s): give it more time, or fewer intervals."
+            )
         return result
     solution, verification, motion = best or unverified
     result.status = PlanStatus.OK

@@ -6,8 +6,11 @@ from pathlib import Path
 
 from redopt.errors import InputError
 from redopt.figures import plots
-from redopt.figures.data import read_summary
+from redopt.figures.data import read_csv, read_summary
 from redopt.figures.index import write_index
+
+#: The numeric tables of result folders (grid.csv and batch.csv hold text too).
+RESULT_TABLES = ("joint_path.csv", "phase.csv", "trajectory.csv", "timeseries.csv", "points.csv")
 
 
 def plot_folder(folder: Path) -> list[Path]:
@@ -26,6 +29,10 @@ def plot_folder(folder: Path) -> list[Path]:
     folder = Path(folder)
     if not folder.is_dir():
         raise InputError(f"{folder}: no such result folder.")
+    # Every table is read before any figure is drawn: a damaged folder gets none.
+    for table in folder.rglob("*.csv"):
+        if table.name in RESULT_TABLES:
+            read_csv(table)
     written: list[Path] = []
     if (folder / "compare.json").is_file():
         methods = plots.comparison_methods(folder)

@@ -178,23 +178,25 @@ def plan_comparison(folder: Path, methods: list[str]) -> list[Path]:
     """Collocation and the two-step methods: phase planes and normalized speed (Fig. 2.3)."""
     written = []
     task = read_summary(folder / methods[0]).get("task", "?") if methods else "?"
+    phases = [m for m in methods if (folder / m / "phase.csv").is_file()]
+    trajectories = [m for m in methods if (folder / m / "trajectory.csv").is_file()]
+    if not trajectories:  # no method found a motion: nothing to draw
+        return written
     fig, ax = style.new()
-    for method in methods:
-        phase = folder / method / "phase.csv"
-        if phase.is_file():
-            columns = read_csv(phase)
-            ax.plot(columns["s"], columns["sd"], color=style.color(method), label=method.upper())
+    for method in phases:
+        columns = read_csv(folder / method / "phase.csv")
+        ax.plot(columns["s"], columns["sd"], color=style.color(method), label=method.upper())
     ax.set_xlabel("path parameter s [-]")
     ax.set_ylabel("path speed ds/dt [1/s]")
     ax.set_title(f"{task}: two-step methods on the path of the global optimum, phase planes")
-    ax.legend()
-    written.append(style.save(fig, folder / "phase_compare.png"))
+    if phases:
+        ax.legend()
+        written.append(style.save(fig, folder / "phase_compare.png"))
+    else:
+        style.close(fig)
     fig, ax = style.new()
-    for method in methods:
-        trajectory = folder / method / "trajectory.csv"
-        if not trajectory.is_file():
-            continue
-        columns = read_csv(trajectory)
+    for method in trajectories:
+        columns = read_csv(folder / method / "trajectory.csv")
         speed = np.linalg.norm(stacked(columns, "dq"), axis=1)
         duration = columns["t"][-1]
         ax.plot(

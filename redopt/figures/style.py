@@ -38,6 +38,11 @@ def save(fig, path: Path) -> Path:
     return path
 
 
+def close(fig) -> None:
+    """Discard a figure that is not saved."""
+    plt.close(fig)
+
+
 def color(method: str) -> str:
     """The colour of a method, from its registration (:mod:`redopt.catalog`)."""
     return catalog.color(method)

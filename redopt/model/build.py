@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+import sys
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -44,6 +47,41 @@ class RobotDescription:
     armature: tuple[float, ...] | None = None
 
 
+#: The largest URDF file read [bytes].
+MAX_URDF_BYTES = 32 * 2**20
+
+
+def _urdf_model(path: Path) -> pin.Model:
+    """Pinocchio's model of a URDF file; a ValueError with the parser's first error line.
+
+    The URDF parser writes its errors to the process's stderr (file
+    descriptor 2): they are captured, so that the user sees one message.
+    """
+    if not path.is_file():
+        raise ValueError(f"{path} is not a regular file")
+    if path.stat().st_size > MAX_URDF_BYTES:
+        raise ValueError(f"{path} is larger than {MAX_URDF_BYTES // 2**20} MiB")
+    with tempfile.TemporaryFile() as captured:
+        sys.stderr.flush()
+        saved = os.dup(2)
+        os.dup2(captured.fileno(), 2)
+        try:
+            model = pin.buildModelFromUrdf(str(path))
+            failure = None
+        except (ValueError, RuntimeError) as exc:
+            failure = str(exc).strip().rstrip(".")
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+        captured.seek(0)
+        lines = [line.strip() for line in captured.read().decode(errors="replace").splitlines()]
+    if failure is None:
+        return model
+    errors = [line.removeprefix("Error:").strip() for line in lines if line.startswith("Error:")]
+    detail = f" (the URDF parser says: {errors[0][:200]})" if errors else ""
+    raise ValueError(f"{path} is not a valid URDF model{detail}")
+
+
 def build_robot(description: RobotDescription) -> Robot:
     """Build the Pinocchio model of a description, freeze joints, wrap it.
 
@@ -53,7 +91,7 @@ def build_robot(description: RobotDescription) -> Robot:
     if description.dh is not None:
         model = build_dh_model(description.name, list(description.dh), list(description.links))
     elif description.urdf is not None:
-        model = pin.buildModelFromUrdf(str(description.urdf))
+        model = _urdf_model(Path(description.urdf))
     else:
         raise ValueError("a robot description needs a DH table or a URDF file")
     model.gravity.linear = np.asarray(description.gravity, dtype=float)
