@@ -300,3 +300,37 @@ def test_ctrl_c_never_prints_a_traceback(tmp_path):
         assert code in (0, 130), (delay, err)  # 0: the grid finished before the signal
         assert "Traceback" not in err and "Exception ignored" not in err, (delay, err)
         assert "Fatal Python error" not in err, (delay, err)
+
+
+def test_a_second_tune_on_a_held_folder_exits_2_naming_the_holder(tmp_path):
+    from redopt.folders import FolderLock
+
+    folder = tmp_path / "tune"
+    with FolderLock(folder, "tune"):
+        result = runner.invoke(
+            app,
+            ["tune", str(TASK_3R_LINE), "-m", "pgv", "--grid", "planner.pgv.delta=0,0.001"]
+            + ["--out", str(folder)],
+        )
+    assert result.exit_code == 2, result.output
+    assert f"(pid {os.getpid()}) is writing this folder" in " ".join(result.output.split())
+    assert not (folder / "grid.csv").exists()
+    result = runner.invoke(
+        app,
+        ["tune", str(TASK_3R_LINE), "-m", "pgv", "--grid", "planner.pgv.delta=0,0.001"]
+        + ["--out", str(folder)],
+    )
+    assert result.exit_code == 0, result.output  # the lock ended with its holder
+    assert len(read_rows(folder)) == 2
+
+
+def test_a_grid_over_the_budget_is_refused_unless_allowed(tmp_path):
+    grid = ["--grid", "planner.pgv.delta=0:1:0.0001", "--grid", "limits.torque_scale=0.5:1:0.05"]
+    base = ["tune", str(TASK_3R_LINE), "-m", "pgv", *grid, "--out", str(tmp_path / "o")]
+    result = runner.invoke(app, base)
+    assert result.exit_code == 2
+    assert "the grid has 110,011 points (stage 1: 10001 x 11)" in " ".join(result.output.split())
+    assert not (tmp_path / "o").exists()
+    with pytest.raises(InputError, match="at most 100 in one run"):
+        tune(TASK_3R_LINE, [[("planner.pgv.delta", list(range(101)))]], tmp_path / "p",
+             Backend("local", 1), method="pgv", max_points=100)  # fmt: skip

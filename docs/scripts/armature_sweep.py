@@ -24,8 +24,8 @@ ARMATURES = (0.1, 0.3, 1.0, 3.0)
 
 
 def main() -> None:
-    print(f"{'task':<20} {'a [kg m^2]':>10} {'method':<5} {'status':<18} {'mean tau':>9} "
-          f"{'max qd':>8} {'final qd':>9}")  # fmt: skip
+    print(f"{'task':<20} {'a [kg m^2]':>10} {'method':<5} {'status':<22} {'mean tau':>9} "
+          f"{'max qd':>8} {'final qd':>9} {'qd/qd_max':>9}")  # fmt: skip
     with tempfile.TemporaryDirectory() as folder:
         for robot, tasks in CASES:
             for armature in ARMATURES:
@@ -45,10 +45,26 @@ def main() -> None:
                         status = str(run.status)
                         if run.stopped_at_s is not None:
                             status += f" at {run.stopped_at_s:.2f} s"
+                        if run.status == "limit_violation":  # which limits: range, qd, tau
+                            broken = run.check.violations
+                            status += (
+                                " ("
+                                + ",".join(
+                                    kind
+                                    for kind, word in (
+                                        ("q", "range"),
+                                        ("qd", "velocity"),
+                                        ("tau", "torque"),
+                                    )
+                                    if any(word in text for text in broken)
+                                )
+                                + ")"
+                            )
                         print(
-                            f"{task:<20} {armature:>10g} {method:<5} {status:<18} "
+                            f"{task:<20} {armature:>10g} {method:<5} {status:<22} "
                             f"{f['mean_torque_norm']:>9.1f} {f['max_velocity_norm']:>8.2f} "
-                            f"{f['final_velocity_norm']:>9.3f}"
+                            f"{f['final_velocity_norm']:>9.3f} "
+                            f"{run.check.max_velocity_ratio:>9.2f}"
                         )
 
 
