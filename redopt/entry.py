@@ -2,8 +2,9 @@
 
 This module imports nothing heavy, so that an interrupt that comes while the
 CLI is still importing (typer, numpy, CasADi, Pinocchio) is handled too.
-SIGTERM is turned into :class:`Terminated`, a KeyboardInterrupt, so every
-``finally`` block and staging-folder cleanup runs for it as for Ctrl-C.
+SIGTERM is turned into :class:`~redopt.interrupts.Terminated`, a
+KeyboardInterrupt, so every ``finally`` block and staging-folder cleanup
+runs for it as for Ctrl-C (:mod:`redopt.interrupts`).
 The process then ends with ``os._exit``: an interrupted interpreter that
 shuts down normally can print tracebacks from the threads of a process pool
 (or crash in an extension's exit handler), and nothing is left to finalize.
@@ -12,19 +13,13 @@ shuts down normally can print tracebacks from the threads of a process pool
 from __future__ import annotations
 
 import os
-import signal
 import sys
+
+from redopt import interrupts
+from redopt.interrupts import Terminated
 
 #: Exit codes of a run ended by Ctrl-C (SIGINT) and by SIGTERM.
 INTERRUPTED, TERMINATED = 130, 143
-
-
-class Terminated(KeyboardInterrupt):
-    """SIGTERM, delivered as an interrupt."""
-
-
-def _terminate(signum, frame) -> None:
-    raise Terminated()
 
 
 def _leave(code: int) -> None:
@@ -38,7 +33,7 @@ def _leave(code: int) -> None:
 
 def main() -> None:
     """Run the command line; exit 130 on Ctrl-C and 143 on SIGTERM, without a traceback."""
-    signal.signal(signal.SIGTERM, _terminate)
+    interrupts.install()
     try:
         from redopt.cli import main as run
 

@@ -66,11 +66,24 @@ def _pid_alive(pid: int) -> bool:
     return True
 
 
+def _legacy_leftover(entry: Path, name: str) -> bool:
+    """A staging or old folder of redopt 0.2 (``.NAME.XXXXXXXX``, ``.NAME.old-PID``)."""
+    legacy = re.match(rf"^\.{re.escape(name)}\.(old-(\d+)|[a-z0-9_]{{8}})$", entry.name)
+    if legacy is None or not entry.is_dir() or entry.is_symlink():
+        return False
+    if legacy.group(2) is not None:  # the old result of a 0.2 run, set aside
+        return not _pid_alive(int(legacy.group(2)))
+    contents = {child.name for child in entry.iterdir()}
+    # A staging folder: only if it holds what redopt writes (empty, or a result).
+    return not contents or bool(contents & {"summary.json", "compare.json"})
+
+
 def clean_leftovers(target: Path) -> None:
     """Remove the staging folders and files of killed runs next to ``target``.
 
     A stranded old result (a kill between the two renames of the fallback)
-    is put back at ``target`` if nothing is there.
+    is put back at ``target`` if nothing is there. Leftovers of redopt 0.2
+    runs are removed too.
     """
     target = Path(target)
     pattern = _leftover_pattern(target.name)
@@ -79,6 +92,9 @@ def clean_leftovers(target: Path) -> None:
     except OSError:
         return
     for entry in entries:
+        if _legacy_leftover(entry, target.name):
+            shutil.rmtree(entry, ignore_errors=True)
+            continue
         match = pattern.match(entry.name)
         if match is None or _pid_alive(int(match.group(1))):
             continue

@@ -2,6 +2,10 @@
 
 import csv
 import json
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -422,3 +426,22 @@ def test_simulate_bad_input_exits_2(tmp_path, args, text):
     assert text in " ".join(result.output.split())
     assert "Traceback" not in result.output
     assert not (tmp_path / "x").exists()
+
+
+@pytest.mark.parametrize("sig,code,word", [(signal.SIGINT, 130, "interrupted"),
+                                           (signal.SIGTERM, 143, "terminated")])  # fmt: skip
+def test_an_interrupt_during_a_collocation_solve_stops_the_plan(tmp_path, sig, code, word):
+    # CasADi turns an interrupt during IPOPT into a status; redopt raises it again.
+    task = ROOT / "tasks" / "thesis" / "ch2_3r_ptp_task1.yaml"  # 3 starts of about 4 s
+    process = subprocess.Popen(
+        [sys.executable, "-m", "redopt", "plan", str(task), "--out", str(tmp_path / "r")],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(3.0)
+    process.send_signal(sig)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == code, err
+    assert f"{word}: no new result was written" in err and "Traceback" not in err
+    assert list(tmp_path.iterdir()) == []

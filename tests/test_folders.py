@@ -136,8 +136,17 @@ def test_leftovers_of_killed_runs_are_removed_and_a_stranded_result_put_back(tmp
     (tmp_path / f".r.redopt-{dead}-0c0d.old" / "summary.json").write_text("{}")
     alive = tmp_path / f".r.redopt-{os.getpid()}-0e0f"
     alive.mkdir()
+    legacy = tmp_path / ".r.ab12cd34"  # a staging folder of redopt 0.2
+    legacy.mkdir()
+    (legacy / "summary.json").write_text("{}")
+    (tmp_path / f".r.old-{dead}").mkdir()
+    users = tmp_path / ".r.zz12cd34"  # the same shape of name, but not redopt's
+    users.mkdir()
+    (users / "mine.txt").write_text("x")
     folders.clean_leftovers(target)
-    assert not staging.exists()
+    assert not staging.exists() and not legacy.exists()
+    assert not (tmp_path / f".r.old-{dead}").exists()
+    assert (users / "mine.txt").read_text() == "x"
     assert (target / "summary.json").read_text() == "{}"  # the old result, back in place
     assert alive.exists()  # a running process's staging folder is left alone
 

@@ -17,6 +17,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from redopt import interrupts
 from redopt.collocation.transcription import (
     TRANSCRIPTIONS,
     Transcription,
@@ -285,6 +286,8 @@ class PointToPoint:
         except RuntimeError:
             values = opti.debug.value
             success = False
+        # CasADi turns a Ctrl-C during the solve into a status: raise it again.
+        interrupts.raise_pending()
         stats = opti.stats()
         t_final = float(values(t_f))
         # opti returns 1-D arrays for single-row variables: keep (rows, nodes).

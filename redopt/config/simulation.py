@@ -31,7 +31,7 @@ from pydantic import Field, PositiveInt, model_validator
 
 from redopt.catalog import CONTROLLERS
 from redopt.config.common import Number, StrictModel
-from redopt.config.task import PathSpec, TuneSpec, Vector
+from redopt.config.task import LimitsSpec, PathSpec, TuneSpec, Vector
 
 Diagonal = Number | Vector
 #: A positive number, possibly written as an expression ("sqrt(2)").
@@ -121,16 +121,6 @@ class SimulationSpec(StrictModel):
     mbpd: MBPDSection = MBPDSection()
 
 
-class SimulationLimitsSpec(StrictModel):
-    """The robot file's limits a simulated motion is held to, and what share of them."""
-
-    torque: bool = True
-    velocity: bool = True
-    position: bool = True
-    torque_scale: float = Field(default=1.0, gt=0.0, le=10.0)
-    velocity_scale: float = Field(default=1.0, gt=0.0, le=10.0)
-
-
 class SimulationCheckSpec(StrictModel):
     """The check of a simulation: the relative excess over a limit that fails."""
 
@@ -148,7 +138,7 @@ class SimulationTaskFile(StrictModel):
     start_tolerance_m: Positive = 1e-3
     timing: TimingSpec
     simulation: SimulationSpec
-    limits: SimulationLimitsSpec = SimulationLimitsSpec()
+    limits: LimitsSpec = LimitsSpec()
     check: SimulationCheckSpec = SimulationCheckSpec()
     tune: TuneSpec | None = None
     output: str | None = None

@@ -154,7 +154,8 @@ class LimitsSpec(StrictModel):
     """Which limits apply, and what share of the nominal ones.
 
     Step 2 enforces torque and velocity limits; joint position ranges cannot be
-    changed by a time scaling, so the independent check reports them.
+    changed by a time scaling, so the independent check reports them. A
+    simulation task's ``limits`` say what its run is held to in its check.
     """
 
     torque: bool = True

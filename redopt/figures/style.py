@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import matplotlib
 
 from redopt import catalog
+from redopt.folders import clean_leftovers, staging_name
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -27,14 +27,14 @@ def save(fig, path: Path) -> Path:
     """Write ``fig`` to ``path`` (PNG) through a temporary file and a rename."""
     path = Path(path)
     fig.tight_layout()
-    handle, staging = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".png", dir=path.parent)
-    os.close(handle)
+    clean_leftovers(path)
+    staging = staging_name(path)
     try:
-        fig.savefig(staging, dpi=DPI)
+        fig.savefig(staging, dpi=DPI, format="png")
         os.replace(staging, path)
     finally:
         plt.close(fig)
-        Path(staging).unlink(missing_ok=True)
+        staging.unlink(missing_ok=True)
     return path
 
 

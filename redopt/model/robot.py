@@ -39,6 +39,33 @@ class JointLimits:
     torque: np.ndarray
 
 
+@dataclass(frozen=True)
+class AppliedLimits:
+    """Which joint limits apply to a motion, and what share of the nominal ones.
+
+    Attributes:
+        torque: Torque limits apply.
+        velocity: Joint velocity limits apply.
+        position: Joint position ranges apply.
+        torque_scale: Fraction of the nominal torque limits applied.
+        velocity_scale: Fraction of the nominal velocity limits applied.
+    """
+
+    torque: bool = True
+    velocity: bool = True
+    position: bool = True
+    torque_scale: float = 1.0
+    velocity_scale: float = 1.0
+
+    def torque_limits(self, robot: Robot) -> np.ndarray:
+        """Applied torque bounds [Nm]."""
+        return self.torque_scale * robot.limits.torque
+
+    def velocity_limits(self, robot: Robot) -> np.ndarray:
+        """Applied velocity bounds [rad/s]."""
+        return self.velocity_scale * robot.limits.velocity
+
+
 class Robot:
     """Kinematics, dynamics and task map of a serial manipulator.
 

@@ -31,7 +31,7 @@ def _worker_setup(parent: int) -> None:
     worker too, so no orphan keeps waiting for work.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    # The parent's SIGTERM handler (redopt.entry) is not the worker's: SIGTERM ends it.
+    # The parent's SIGTERM handler (redopt.interrupts) is not the worker's: SIGTERM ends it.
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     if hasattr(signal, "pthread_sigmask"):
         signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})

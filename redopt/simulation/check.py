@@ -15,25 +15,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from redopt.model import Robot
+from redopt.model.robot import AppliedLimits
 from redopt.results import SimCheck, SimResult, SimStatus
 
 
 @dataclass(frozen=True)
-class SimulationLimits:
-    """Which limits of the robot file a simulation is held to, and the tolerance.
+class SimulationLimits(AppliedLimits):
+    """The limits of the robot file a simulation is held to, and the tolerance.
 
     Attributes:
-        position, velocity, torque: Whether each limit applies.
-        velocity_scale, torque_scale: Share of the nominal limits that applies.
-        tolerance: Relative excess over a limit that fails (of the range's
-            width for joint positions).
+        tolerance: Relative excess over a limit that fails (of the smallest
+            range's width for joint positions).
     """
 
-    position: bool = True
-    velocity: bool = True
-    torque: bool = True
-    velocity_scale: float = 1.0
-    torque_scale: float = 1.0
     tolerance: float = 0.01
 
 
@@ -50,8 +44,8 @@ def check_simulation(robot: Robot, result: SimResult, limits: SimulationLimits) 
     joint_limits = robot.limits
     lower, upper = joint_limits.position_lower, joint_limits.position_upper
     outside = np.maximum(np.maximum(lower - result.q, result.q - upper), 0.0)
-    velocity = np.abs(result.qd) / (limits.velocity_scale * joint_limits.velocity)
-    torque = np.abs(result.tau) / (limits.torque_scale * joint_limits.torque)
+    velocity = np.abs(result.qd) / limits.velocity_limits(robot)
+    torque = np.abs(result.tau) / limits.torque_limits(robot)
     position_violation, worst_position = _worst(outside, result.t)
     velocity_ratio, worst_velocity = _worst(velocity, result.t)
     torque_ratio, worst_torque = _worst(torque, result.t)

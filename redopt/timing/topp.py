@@ -20,6 +20,7 @@ from toppra.constraint.linear_constraint import canlinear_colloc_to_interpolate
 from toppra.interpolator import AbstractGeometricPath
 
 from redopt.model import Robot
+from redopt.model.robot import AppliedLimits
 from redopt.results import JointPath, TimeParameterization
 
 # toppra logs a warning for every failed parameterization; redopt reports it as a status.
@@ -34,37 +35,22 @@ class InfeasibleParameterization(Exception):
 
 
 @dataclass(frozen=True)
-class ToppSettings:
+class ToppSettings(AppliedLimits):
     """What step 2 enforces and on which grid.
+
+    The limits are :class:`~redopt.model.robot.AppliedLimits`'s (step 2
+    cannot enforce joint position ranges on a given joint path; the
+    independent check reports them).
 
     Attributes:
         gridpoints: Number of grid points on [0, 1]; None uses the step-1 samples.
-        torque: Enforce the torque limits.
-        velocity: Enforce the joint velocity limits.
-        position: Check the joint position ranges (step 2 cannot enforce them on a
-            given joint path; the independent check reports them).
-        torque_scale: Fraction of the nominal torque limits applied.
-        velocity_scale: Fraction of the nominal velocity limits applied.
         sd_start: Path velocity at s = 0 [1/s] (0 for a start at rest).
         sd_end: Path velocity at s = 1 [1/s] (0 for a stop at rest).
     """
 
     gridpoints: int | None = None
-    torque: bool = True
-    velocity: bool = True
-    position: bool = True
-    torque_scale: float = 1.0
-    velocity_scale: float = 1.0
     sd_start: float = 0.0
     sd_end: float = 0.0
-
-    def torque_limits(self, robot: Robot) -> np.ndarray:
-        """Applied torque bounds [Nm]."""
-        return self.torque_scale * robot.limits.torque
-
-    def velocity_limits(self, robot: Robot) -> np.ndarray:
-        """Applied velocity bounds [rad/s]."""
-        return self.velocity_scale * robot.limits.velocity
 
 
 class _ToppraPath(AbstractGeometricPath):
