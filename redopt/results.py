@@ -81,6 +81,8 @@ class TimeParameterization:
         mvc_torque: Maximum velocity curve MVC_t at the grid points [1/s] (inf where
             torque limits are not applied or do not bound s-dot).
         mvc_velocity: Maximum velocity curve MVC_v, eq. (2.8) [1/s].
+        refinement: (grid points, t_f [s]) of each grid tried when step 2 refines
+            its grid until t_f converges (``topp.refine_tolerance``); empty otherwise.
     """
 
     grid: np.ndarray
@@ -88,6 +90,7 @@ class TimeParameterization:
     sdd: np.ndarray
     mvc_torque: np.ndarray
     mvc_velocity: np.ndarray
+    refinement: tuple[tuple[int, float], ...] = ()
 
     @property
     def interval_times(self) -> np.ndarray:

@@ -91,6 +91,7 @@ class PlanSummary(Summary):
     check_samples: int | None = None
     limits: dict[str, Any] = field(default_factory=dict)
     topp_gridpoints: int | None = None
+    topp_refinement: list[list[float]] | None = None
     step1_info: dict[str, Any] = field(default_factory=dict)
     collocation: dict[str, Any] | None = None
     redopt_version: str = __version__
@@ -135,6 +136,11 @@ class PlanSummary(Summary):
                 "velocity_max_rad_s": topp.velocity_limits(problem.robot).tolist(),
             },
             topp_gridpoints=None if result.timing is None else len(result.timing.grid),
+            topp_refinement=(
+                None
+                if result.timing is None or not result.timing.refinement
+                else [list(step) for step in result.timing.refinement]
+            ),
             step1_info={} if joint_path is None else joint_path.info,
             collocation=result.collocation,
         )

@@ -285,7 +285,7 @@ def test_urdf_robot_plans_like_the_dh_robot(tmp_path):
     robot["kinematics"] = {"urdf": {"file": "planar3r.urdf", "end_effector": "tool"}}
     (tmp_path / "robot.yaml").write_text(yaml.safe_dump(robot))
     path = write_task(tmp_path, lambda d: d.update(robot="robot.yaml"))
-    for method, expected in (("pgv", 0.5538), ("acc", None)):
+    for method, expected in (("pgv", 0.5535), ("acc", None)):
         out = tmp_path / method
         assert run("plan", path, "-m", method, "-o", out).exit_code == 0
         duration = json.loads((out / "summary.json").read_text())["duration_s"]

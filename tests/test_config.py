@@ -182,7 +182,7 @@ def _tune_and_replay(tmp_path, task, grid, method, command):
 
 @pytest.mark.parametrize(
     "grid",
-    [{"planner.wpv.gamma": "0.5,1.0,1.3"}, {"planner.ds": "0.002,0.001"}],
+    [{"planner.wpv.gamma": "0.5,1.3,1.4"}, {"planner.ds": "0.002,0.001"}],
     ids=["method section", "shared"],
 )
 def test_best_yaml_reproduces_the_best_plan(tmp_path, grid):
@@ -190,8 +190,8 @@ def test_best_yaml_reproduces_the_best_plan(tmp_path, grid):
     assert summary["method"] == "wpv"
     assert summary["duration_s"] == pytest.approx(best["value"], abs=1e-9)
     if "planner.wpv.gamma" in grid:  # the new homes, so the file's 1.3 cannot win
-        assert best["values"] == {"planner.wpv.gamma": 1.0}
-        assert summary["params"]["gamma"] == 1.0
+        assert best["values"] == {"planner.wpv.gamma": 1.4}  # entrywise: 1.4 beats 1.3
+        assert summary["params"]["gamma"] == 1.4
 
 
 @pytest.mark.parametrize(

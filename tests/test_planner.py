@@ -74,6 +74,10 @@ def circle_task(tmp_path):
     data = yaml.safe_load(TASK_3R_LINE.read_text())
     data["robot"] = str(ROOT / "robots" / "planar3r.yaml")
     b = (1 + np.sqrt(2)) / 2
+    # The text's matrix Q_gamma, on the 1001 step-1 samples (what this test is about).
+    data["topp"].pop("gridpoints")
+    for method in ("wpv", "acc"):
+        data["planner"][method]["q_gamma"] = "matrix"
     data["path"] = {
         "type": "circle",
         "centre": [0.0, float(b - 0.3)],

@@ -59,7 +59,7 @@ def test_pgv_without_gradient_is_the_pseudoinverse_ode():
 
 def test_acc_first_sample_satisfies_the_second_order_scheme():
     """The first ACC step against eqs. (2.24)-(2.30), recomputed with numpy and Pinocchio."""
-    _, problem = load_task(TASK_3R_LINE, [], "acc")
+    _, problem = load_task(TASK_3R_LINE, ["planner.acc.q_gamma=matrix"], "acc")
     p, robot, path, q0 = problem.params, problem.robot, problem.path, problem.q0
     joint_path = problem_scheme(problem).resolve(path, q0, problem.ds)
     M, J = robot.mass_matrix(q0), robot.jacobian(q0)

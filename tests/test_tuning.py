@@ -85,9 +85,9 @@ def test_resume_skips_every_finished_evaluation(tmp_path):
     assert (more.evaluated, more.skipped) == (1, 4)
     assert len(read_rows(folder)) == 5
     assert again.best == first.best
-    # Of the first four, Table 2.1's delta = 0.005 is best (0.5538 s); 0.01 beats it.
+    # Of the first four, Table 2.1's delta = 0.005 is best (0.5535 s); 0.01 beats it.
     assert first.best["values"] == {"planner.pgv.delta": 0.005}
-    assert first.best["value"] == pytest.approx(0.5538, abs=1e-4)
+    assert first.best["value"] == pytest.approx(0.5535, abs=1e-4)
     assert more.best["values"] == {"planner.pgv.delta": 0.01}
     assert more.best["value"] < first.best["value"]
 
@@ -98,7 +98,8 @@ def test_best_yaml_reproduces_the_best_row_exactly(tmp_path):
         [("planner.acc.gamma", [1.1, 1.3]), ("planner.acc.D", [0.0, 0.5])],
         [("planner.acc.delta2", [0.1, 0.5])],
     ]
-    result = tune(TASK_3R_LINE, stages, folder, Backend("local", 2), "acc")
+    matrix = {"planner.acc.q_gamma": "matrix", "topp.gridpoints": None}
+    result = tune(TASK_3R_LINE, stages, folder, Backend("local", 2), "acc", overrides=matrix)
     # Stage 2's delta2 = 0.1 is the task's own value: that evaluation is stage 1's best,
     # found by its task hash and not run again.
     assert (result.evaluated, result.skipped) == (5, 1)

@@ -87,6 +87,8 @@ def topp_settings(task: TaskFile):
         velocity_scale=limits.velocity_scale,
         sd_start=task.topp.sd_start,
         sd_end=task.topp.sd_end,
+        refine_tolerance=task.topp.refine_tolerance,
+        max_gridpoints=task.topp.max_gridpoints,
     )
 
 
@@ -110,9 +112,12 @@ def build_path_problem(source: TaskSource):
 
     task = source.validated(TaskFile)
     intervals = task.topp.gridpoints or round(1.0 / task.planner.ds)
+    if task.topp.refine_tolerance is not None:
+        intervals = max(intervals, task.topp.max_gridpoints - 1)
     within(
         source.path,
-        "check.density x TOPP grid intervals (topp.gridpoints, or 1/planner.ds)",
+        "check.density x TOPP grid intervals (topp.gridpoints, or 1/planner.ds, or "
+        "topp.max_gridpoints with refine_tolerance)",
         task.check.density * intervals,
         MAX_CHECK_SAMPLES,
         "check samples",
@@ -132,6 +137,7 @@ def build_path_problem(source: TaskSource):
         initial_search = InitialSearchSettings(
             seed=q0,
             gamma=acc.gamma if auto.gamma is None else auto.gamma,
+            q_gamma=acc.q_gamma,
             delta1=acc.delta1_max if auto.delta1 is None else auto.delta1,
             damping=diagonal(source, "q0.auto.D", auto.D, robot.n),
             kp=diagonal(source, "q0.auto.kp", auto.kp, robot.m),

@@ -59,16 +59,40 @@ class PGVSection(StrictModel):
     delta: NonNegativeFloat = 0.0
 
 
-class WPVSection(StrictModel):
-    """WPV, eq. (2.15): ``gamma``, the exponent of Q_gamma (2.17)."""
+QGammaReading = Literal["matrix", "entrywise"]
+
+
+class _WeightedSection(StrictModel):
+    """A scheme weighted by Q_gamma of eq. (2.17): ``gamma``, and how Q_gamma is computed.
+
+    ``q_gamma: matrix`` (default) is the matrix power exp(gamma logm Q) that the
+    text of (2.17) states; ``entrywise`` is sign(Q_ij) |Q_ij|^gamma, entry by
+    entry, an emulation of what the thesis's code apparently computed (it
+    reproduces Table 2.1). Entrywise, gamma = 0 gives the all-ones matrix
+    (singular), so it is refused.
+    """
 
     gamma: NonNegativeFloat = 1.0
+    q_gamma: QGammaReading = "matrix"
+
+    @model_validator(mode="after")
+    def _invertible(self):
+        if self.q_gamma == "entrywise" and self.gamma == 0:
+            raise ValueError(
+                "gamma = 0 with q_gamma: entrywise gives the all-ones matrix, which is "
+                "singular; use q_gamma: matrix (gamma = 0 is then the plain pseudoinverse, "
+                "eq. 2.11) or a gamma > 0"
+            )
+        return self
 
 
-class ACCSection(StrictModel):
+class WPVSection(_WeightedSection):
+    """WPV, eq. (2.15): ``gamma``, the exponent of Q_gamma (2.17), and ``q_gamma``."""
+
+
+class ACCSection(_WeightedSection):
     """ACC, eqs. (2.24)-(2.28), (2.30): gains on derivatives with respect to s in [0, 1]."""
 
-    gamma: NonNegativeFloat = 1.0
     delta2: float = Field(default=0.1, ge=0.0, le=1.0)
     delta1_max: NonNegativeFloat = 100.0
     D: DiagonalGain = 1.0
@@ -139,6 +163,8 @@ class ToppSpec(StrictModel):
     """Step 2: grid and boundary velocities of the time-optimal parameterization."""
 
     gridpoints: int | None = Field(default=None, ge=3, le=MAX_PATH_SAMPLES)
+    refine_tolerance: PositiveFloat | None = Field(default=None, le=0.1)
+    max_gridpoints: int = Field(default=65537, ge=3, le=MAX_PATH_SAMPLES)
     rest_to_rest: bool = True
     sd_start: NonNegativeFloat = 0.0
     sd_end: NonNegativeFloat = 0.0

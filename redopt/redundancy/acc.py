@@ -26,6 +26,7 @@ class ACCParams(SchemeParams):
 
     Attributes:
         gamma: Exponent of the weight Q_gamma, eq. (2.17).
+        q_gamma: How Q_gamma is computed: ``matrix`` or ``entrywise`` (see WPVParams).
         delta2: Ratio bound delta2 in [0, 1] of eq. (2.25).
         delta1_max: Upper bound on the gradient gain delta1, eq. (2.25).
         damping: Diagonal of the null-space damping D of eq. (2.24), shape (n,).
@@ -36,6 +37,7 @@ class ACCParams(SchemeParams):
     """
 
     gamma: float = 1.0
+    q_gamma: str = "matrix"
     delta2: float = 0.1
     delta1_max: float = 100.0
     damping: np.ndarray = field(default_factory=lambda: np.array([1.0]))
@@ -70,7 +72,9 @@ class ACC(RedundancyScheme):
         damping = params[4 : 4 + n]
         kp, kd = params[4 + n : 4 + n + m], params[4 + n + m :]
 
-        terms = WeightedTerms(sym, tangent, gamma, ca.reshape(previous_basis, n, n))
+        terms = WeightedTerms(
+            sym, tangent, gamma, ca.reshape(previous_basis, n, n), self.params.q_gamma
+        )
         J = sym.jacobian
         task_acceleration = terms.J_pinv @ (xpp - sym.drift(q, qp))
         gradient = terms.projected_gradient
@@ -136,7 +140,7 @@ class ACC(RedundancyScheme):
         def build() -> ca.Function:
             sym = symbolic_robot(self.robot)
             tangent_sym, gamma = ca.SX.sym("t", sym.m), ca.SX.sym("gamma")
-            terms = WeightedTerms(sym, tangent_sym, gamma)
+            terms = WeightedTerms(sym, tangent_sym, gamma, reading=self.params.q_gamma)
             return ca.Function(
                 "acc_terms",
                 [sym.q, tangent_sym, gamma],
@@ -144,9 +148,13 @@ class ACC(RedundancyScheme):
             )
 
         code = source_digest(__name__, "redopt.redundancy.symbolic", "redopt.model.symbolic")
-        function = cached_function(("acc_terms", model_fingerprint(self.robot), code), build)
+        key = ("acc_terms", model_fingerprint(self.robot), code, self.structure())
+        function = cached_function(key, build)
         J_pinv, k1, gradient = function(q, tangent, self.params.gamma)
         return np.asarray(J_pinv), float(k1), np.asarray(gradient).ravel()
+
+    def structure(self) -> tuple:
+        return (self.params.q_gamma,)
 
     def initial_state(self, path: CartesianPath, q0: np.ndarray, ds: float) -> np.ndarray:
         """q0 and q'(0) of eq. (2.30): J#(q0) x'(0) - delta (I - J# J) grad k1(q0)."""

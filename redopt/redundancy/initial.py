@@ -34,6 +34,7 @@ class InitialSearchSettings:
     Attributes:
         seed: Start of the search [rad], shape (n,).
         gamma: Exponent of the weight Q_gamma, eq. (2.17).
+        q_gamma: How Q_gamma is computed (``matrix`` or ``entrywise``).
         delta1: Gain on grad k1 [rad/s^2 per unit of grad k1].
         damping: Null-space damping D [1/s], shape (n,).
         kp: Task stiffness K_p [1/s^2], shape (m,).
@@ -48,6 +49,7 @@ class InitialSearchSettings:
 
     seed: np.ndarray
     gamma: float = 1.0
+    q_gamma: str = "matrix"
     delta1: float = 100.0
     damping: np.ndarray = field(default_factory=lambda: np.array([1.0]))
     kp: np.ndarray = field(default_factory=lambda: np.array([100.0]))
@@ -99,9 +101,10 @@ class InitialSearchResult:
         }
 
 
-def _functions(robot: Robot) -> tuple[ca.Function, ca.Function]:
+def _functions(robot: Robot, reading: str = "matrix") -> tuple[ca.Function, ca.Function]:
     """The search step folded over CHUNK steps, and k1 with the task map."""
-    key = (model_fingerprint(robot), source_digest(__name__, "redopt.redundancy.symbolic"))
+    code = source_digest(__name__, "redopt.redundancy.symbolic")
+    key = (model_fingerprint(robot), code, reading)
 
     def build_search() -> ca.Function:
         sym = symbolic_robot(robot)
@@ -111,7 +114,7 @@ def _functions(robot: Robot) -> tuple[ca.Function, ca.Function]:
         params = ca.SX.sym("params", 3 + n + 2 * m)
         gamma, delta1, dt = params[0], params[1], params[2]
         damping, kp, kd = params[3 : 3 + n], params[3 + n : 3 + n + m], params[3 + n + m :]
-        terms = WeightedTerms(sym, tangent, gamma)
+        terms = WeightedTerms(sym, tangent, gamma, reading=reading)
         task_velocity = sym.jacobian @ qd
         qdd = (
             terms.J_pinv @ (-sym.drift(q, qd) - kd * task_velocity + kp * (target - sym.position))
@@ -129,7 +132,7 @@ def _functions(robot: Robot) -> tuple[ca.Function, ca.Function]:
     def build_terms() -> ca.Function:
         sym = symbolic_robot(robot)
         tangent, gamma = ca.SX.sym("t", sym.m), ca.SX.sym("gamma")
-        terms = WeightedTerms(sym, tangent, gamma)
+        terms = WeightedTerms(sym, tangent, gamma, reading=reading)
         return ca.Function(
             "initial_terms", [sym.q, tangent, gamma], [terms.k1, sym.position, sym.jacobian]
         )
@@ -148,7 +151,7 @@ def find_initial_configuration(
     The search stops once ||qd|| has stayed below epsilon for ``settle_time``.
     """
     start = time.perf_counter()
-    search, terms = _functions(robot)
+    search, terms = _functions(robot, settings.q_gamma)
     n, m = robot.n, robot.m
     params = np.concatenate(
         [

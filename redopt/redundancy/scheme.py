@@ -135,6 +135,13 @@ class RedundancyScheme(ABC):
     def param_vector(self, ds: float) -> np.ndarray:
         """Numeric values for the ``params`` symbol of :meth:`step`."""
 
+    def structure(self) -> tuple:
+        """Settings that change the compiled step itself (not its numeric inputs).
+
+        They key the compiled-function cache; e.g. the reading of Q_gamma.
+        """
+        return ()
+
     def initial_state(self, path: CartesianPath, q0: np.ndarray, ds: float) -> np.ndarray:
         """State at s = 0; first-order schemes start from q0 alone."""
         return np.asarray(q0, dtype=float)
@@ -165,7 +172,9 @@ class RedundancyScheme(ABC):
 
         code = source_digest(type(self).__module__, *_SYMBOLIC_MODULES)
         return (
-            cached_function((self.name, fingerprint, steps, code), build_integrator),
+            cached_function(
+                (self.name, fingerprint, steps, code, self.structure()), build_integrator
+            ),
             cached_function(("diagnostics", fingerprint, steps, code), build_diagnostics),
         )
 

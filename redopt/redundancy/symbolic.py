@@ -74,25 +74,54 @@ def torque_normalized_inertia(M: ca.SX, torque_limits: np.ndarray) -> ca.SX:
     return ca.diag(ca.DM(1.0 / np.asarray(torque_limits, dtype=float))) @ M
 
 
-def inertia_weights(
-    M: ca.SX, torque_limits: np.ndarray, gamma: ca.SX, start: ca.SX | None = None
-) -> tuple[ca.SX, ca.SX]:
-    """Q_gamma = exp(gamma ln Q) of eq. (2.17) and its inverse; Q = (L^-1 M)^T L^-1 M (2.16).
+#: How Q_gamma of eq. (2.17) is computed from Q (``planner.wpv.q_gamma``, ``planner.acc.q_gamma``).
+#: ``matrix``: the matrix power exp(gamma logm Q), as the text of (2.17) says.
+#: ``entrywise``: sign(Q_ij) |Q_ij|^gamma, entry by entry: an emulation of what the
+#: thesis's code apparently computed (MATLAB's ``Q.^gamma``), which reproduces its
+#: Table 2.1; the sign is kept where Q has negative entries (spatial robots).
+Q_GAMMA_READINGS = ("matrix", "entrywise")
 
-    Q is symmetric positive definite, so with Q = V diag(l) V^T,
-    Q_gamma = V diag(l^gamma) V^T: the principal logarithm, scaled and exponentiated.
-    ``start`` warm-starts the eigendecomposition (see :func:`symmetric_eigen`).
+
+def inertia_weights(
+    M: ca.SX,
+    torque_limits: np.ndarray,
+    gamma: ca.SX,
+    start: ca.SX | None = None,
+    reading: str = "matrix",
+) -> tuple[ca.SX, ca.SX]:
+    """Q_gamma of eq. (2.17) and its inverse; Q = (L^-1 M)^T L^-1 M (2.16).
+
+    ``matrix``: Q is symmetric positive definite, so with Q = V diag(l) V^T,
+    Q_gamma = exp(gamma ln Q) = V diag(l^gamma) V^T, the principal logarithm
+    scaled and exponentiated. ``entrywise``: Q_gamma[i, j] = sign(Q_ij)
+    |Q_ij|^gamma (see :data:`Q_GAMMA_READINGS`). ``start`` warm-starts the
+    eigendecomposition (see :func:`symmetric_eigen`).
     """
-    Q_gamma, Q_gamma_inv, _ = inertia_weights_and_basis(M, torque_limits, gamma, start)
+    Q_gamma, Q_gamma_inv, _ = inertia_weights_and_basis(M, torque_limits, gamma, start, reading)
     return Q_gamma, Q_gamma_inv
 
 
 def inertia_weights_and_basis(
-    M: ca.SX, torque_limits: np.ndarray, gamma: ca.SX, start: ca.SX | None = None
+    M: ca.SX,
+    torque_limits: np.ndarray,
+    gamma: ca.SX,
+    start: ca.SX | None = None,
+    reading: str = "matrix",
 ) -> tuple[ca.SX, ca.SX, ca.SX]:
-    """Q_gamma, its inverse, and the eigenvectors V of Q (to warm-start the next sample)."""
+    """Q_gamma, its inverse, and the eigenvectors V of Q (to warm-start the next sample).
+
+    The entrywise reading needs no eigenvectors: it passes ``start`` on unchanged.
+    """
     A = torque_normalized_inertia(M, torque_limits)
-    eigenvalues, V = symmetric_eigen(A.T @ A, start=start)
+    Q = A.T @ A
+    if reading == "entrywise":
+        Q_gamma = ca.sign(Q) * ca.power(ca.fabs(Q), gamma)
+        n = Q.shape[0]
+        basis = ca.SX.eye(n) if start is None else start
+        return Q_gamma, ca.solve(Q_gamma, ca.SX.eye(n)), basis
+    if reading != "matrix":
+        raise ValueError(f"unknown Q_gamma reading {reading!r}; expected one of {Q_GAMMA_READINGS}")
+    eigenvalues, V = symmetric_eigen(Q, start=start)
     log_eigenvalues = ca.log(eigenvalues)
     Q_gamma = V @ ca.diag(ca.exp(gamma * log_eigenvalues)) @ V.T
     Q_gamma_inv = V @ ca.diag(ca.exp(-gamma * log_eigenvalues)) @ V.T
@@ -155,10 +184,17 @@ class WeightedTerms:
         eigenvectors: Eigenvectors of Q, to warm-start the next sample.
     """
 
-    def __init__(self, sym, tangent: ca.SX, gamma: ca.SX, start: ca.SX | None = None) -> None:
+    def __init__(
+        self,
+        sym,
+        tangent: ca.SX,
+        gamma: ca.SX,
+        start: ca.SX | None = None,
+        reading: str = "matrix",
+    ) -> None:
         J = sym.jacobian
         _, Q_gamma_inv, self.eigenvectors = inertia_weights_and_basis(
-            sym.mass_matrix, sym.torque_limits, gamma, start
+            sym.mass_matrix, sym.torque_limits, gamma, start, reading
         )
         self.J_pinv = weighted_pseudoinverse(J, Q_gamma_inv)
         self.projector = null_space_projector(J, self.J_pinv)

@@ -26,9 +26,13 @@ class WPVParams(SchemeParams):
     Attributes:
         gamma: Exponent gamma >= 0 of Q_gamma = exp(gamma ln Q), eq. (2.17);
             0 is the plain pseudoinverse (2.11), 1 the weight Q of eq. (2.16).
+        q_gamma: How Q_gamma is computed: ``matrix`` (the text of 2.17) or
+            ``entrywise`` (the thesis's code, emulated); see
+            :data:`redopt.redundancy.symbolic.Q_GAMMA_READINGS`.
     """
 
     gamma: float = 1.0
+    q_gamma: str = "matrix"
 
 
 class WPV(RedundancyScheme):
@@ -47,12 +51,19 @@ class WPV(RedundancyScheme):
         gamma = ca.SX.sym("gamma")
         previous_basis = ca.SX.sym("basis", n * n)  # eigenvectors of Q at s_k-1
         _, Q_gamma_inv, basis = inertia_weights_and_basis(
-            sym.mass_matrix, sym.torque_limits, gamma, ca.reshape(previous_basis, n, n)
+            sym.mass_matrix,
+            sym.torque_limits,
+            gamma,
+            ca.reshape(previous_basis, n, n),
+            self.params.q_gamma,
         )
         J_pinv = weighted_pseudoinverse(sym.jacobian, Q_gamma_inv)
         moved = sym.q + J_pinv @ (target - sym.position)
         carried = (previous_basis, ca.vec(basis))
         return first_order_step(sym, target, gamma, moved, target, carried)
+
+    def structure(self) -> tuple:
+        return (self.params.q_gamma,)
 
     def initial_state(self, path: CartesianPath, q0: np.ndarray, ds: float) -> np.ndarray:
         basis = inertia_eigenvectors(self.robot, q0)

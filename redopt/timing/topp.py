@@ -8,6 +8,7 @@ RNEA; toppra's reachability analysis then finds the fastest rest-to-rest s(t).
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from dataclasses import dataclass
 
@@ -44,11 +45,16 @@ class ToppSettings(AppliedLimits):
 
     Attributes:
         gridpoints: Number of grid points on [0, 1]; None uses the step-1 samples.
+        refine_tolerance: If given, the grid is refined (intervals doubled) until
+            t_f changes by less than this share between two grids.
+        max_gridpoints: The finest grid refinement may reach.
         sd_start: Path velocity at s = 0 [1/s] (0 for a start at rest).
         sd_end: Path velocity at s = 1 [1/s] (0 for a stop at rest).
     """
 
     gridpoints: int | None = None
+    refine_tolerance: float | None = None
+    max_gridpoints: int = 65537
     sd_start: float = 0.0
     sd_end: float = 0.0
 
@@ -167,12 +173,35 @@ def parameterize(
 ) -> TimeParameterization:
     """Minimum-time s(t) along ``joint_path`` under the limits of ``settings``.
 
+    With ``settings.refine_tolerance``, the grid's intervals are doubled until
+    t_f changes by less than that share (or ``max_gridpoints`` is reached);
+    the finest grid's result is returned, with every grid's t_f in
+    ``refinement``. TOPP-RA's t_f on a grid of N points converges as N grows
+    (the discretized constraints hold at the grid points only).
+
     Raises:
         InfeasibleParameterization: toppra finds no parameterization (it
             returns None/NaN), e.g. because the path cannot start or stop at
             the requested velocities within the limits.
     """
-    grid = time_grid(joint_path, settings)
+    timing = _parameterize_on(robot, joint_path, settings, time_grid(joint_path, settings))
+    if settings.refine_tolerance is None:
+        return timing
+    history = [(len(timing.grid), timing.duration)]
+    while 2 * (len(timing.grid) - 1) + 1 <= settings.max_gridpoints:
+        grid = np.linspace(joint_path.s[0], joint_path.s[-1], 2 * (len(timing.grid) - 1) + 1)
+        finer = _parameterize_on(robot, joint_path, settings, grid)
+        history.append((len(grid), finer.duration))
+        change = abs(finer.duration - timing.duration) / finer.duration
+        timing = finer
+        if change < settings.refine_tolerance:
+            break
+    return dataclasses.replace(timing, refinement=tuple(history))
+
+
+def _parameterize_on(
+    robot: Robot, joint_path: JointPath, settings: ToppSettings, grid: np.ndarray
+) -> TimeParameterization:
     a, b, g = dynamics_coefficients(robot, joint_path, grid)
     torque_limits = settings.torque_limits(robot)
     velocity_limits = settings.velocity_limits(robot)

@@ -7,5 +7,7 @@ tune:
   method: wpv
   objective: duration_s
   stages:
-    - {planner.wpv.gamma: "0:2:0.05"}
+    - {planner.wpv.gamma: "0.05:2:0.05"}   # entrywise Q_gamma: gamma = 0 is singular
+# The grid is searched on the 1001 step-1 samples (fast); best.yaml keeps it.
+topp: {gridpoints: null}
 output: results/ch2_3r_line_tune_wpv
