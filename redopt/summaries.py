@@ -172,6 +172,8 @@ class SimSummary(Summary):
     final_joint_velocity: list[float] | None = None
     limits: dict[str, Any] | None = None
     check: dict[str, Any] | None = None
+    q0: list[float] | None = None
+    start: dict[str, Any] | None = None
     redopt_version: str = __version__
 
     optional_figures: ClassVar[tuple[str, ...]] = (
@@ -206,6 +208,8 @@ class SimSummary(Summary):
             stopped_at_s=result.stopped_at_s,
             **result.indices(),
             **figures,
+            q0=[float(v) for v in problem.q0],
+            start=None if getattr(problem, "start", None) is None else problem.start.as_dict(),
             limits={
                 "position": None if applied is None else applied.position,
                 "velocity": None if applied is None else applied.velocity,

@@ -145,7 +145,16 @@ def read_yaml(path: Path | str) -> dict[str, Any]:
     return data
 
 
-_UNION_TAGS = {"q0 angles", "q0 search", "line", "circle", "arc", "ellipse", "spline"}
+_UNION_TAGS = {
+    "q0 angles",
+    "q0 search",
+    "q0 rest equilibrium",
+    "line",
+    "circle",
+    "arc",
+    "ellipse",
+    "spline",
+}
 
 
 def describe(value: Any) -> str:

@@ -16,7 +16,7 @@ from redopt.catalog import SCHEMES
 from redopt.config.budget import MAX_CHECK_SAMPLES, MAX_SIMULATION_STEPS, within
 from redopt.config.paths import build_path
 from redopt.config.robots import load_robot, resolve_robot_reference
-from redopt.config.simulation import SimulationTaskFile
+from redopt.config.simulation import RestEquilibriumSpec, SimulationTaskFile
 from redopt.config.source import TaskSource
 from redopt.config.task import AutoQ0Spec, TaskFile
 from redopt.errors import InputError
@@ -213,6 +213,21 @@ def build_point_to_point_problem(source: TaskSource):
     )
 
 
+def _rest_start(source: TaskSource, robot, x0: np.ndarray, seed: np.ndarray, params, sim):
+    """The rest-equilibrium start of ``q0: {auto: rest_equilibrium}``, or an InputError."""
+    from redopt.simulation.start import rest_equilibrium
+
+    if sim.integrator == "dynamic":
+        raise InputError(
+            f"{source.path}: field 'q0.auto' = 'rest_equilibrium' needs simulation.integrator "
+            "kinematic or semi_implicit (its stability is that of their step map)."
+        )
+    start = rest_equilibrium(robot, x0, seed, params["mtn"], sim.ts, sim.integrator)
+    if not start.converged:
+        raise InputError(f"{source.path}: field 'q0.auto' = 'rest_equilibrium': {start.message}.")
+    return start
+
+
 def build_simulation_problem(source: TaskSource):
     """The :class:`~redopt.simulation.SimulationProblem` of a simulation task."""
     from redopt.control import ControlParams, MBPParams, MTNDParams
@@ -223,8 +238,10 @@ def build_simulation_problem(source: TaskSource):
     task = source.validated(SimulationTaskFile)
     robot = _robot(source, task.robot)
     cartesian_path = build_path(task.path, source.path)
-    q0 = np.array(task.q0, float)
-    check_start(source, "q0", q0, robot, cartesian_path, task.start_tolerance_m)
+    rest = task.q0 if isinstance(task.q0, RestEquilibriumSpec) else None
+    q0 = np.array(rest.seed if rest else task.q0, float)
+    field = "q0.seed" if rest else "q0"
+    check_start(source, field, q0, robot, cartesian_path, task.start_tolerance_m, rest is None)
     sim = task.simulation
     try:
         length = ArcLengthPath(cartesian_path).length
@@ -277,6 +294,10 @@ def build_simulation_problem(source: TaskSource):
     }
     mismatch = (sim.model_mismatch.mass_scale, sim.model_mismatch.inertia_scale)
     model = robot if mismatch == (1.0, 1.0) else robot.with_scaled_inertia(*mismatch)
+    start = None
+    if rest is not None:
+        start = _rest_start(source, robot, cartesian_path.position(0.0), q0, params, sim)
+        q0 = start.q0
     return SimulationProblem(
         name=task.name,
         robot=robot,
@@ -293,6 +314,7 @@ def build_simulation_problem(source: TaskSource):
             max_velocity_norm=sim.max_velocity_norm,
         ),
         mismatch=mismatch,
+        start=start,
         limits=SimulationLimits(
             position=task.limits.position,
             velocity=task.limits.velocity,

@@ -25,9 +25,9 @@ coordinate (kp, kd) or per joint (D, D_next).
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import Field, PositiveInt, model_validator
+from pydantic import Discriminator, Field, PositiveInt, Tag, model_validator
 
 from redopt.catalog import CONTROLLERS
 from redopt.config.common import Number, StrictModel
@@ -109,7 +109,7 @@ class SimulationSpec(StrictModel):
 
     method: Literal[CONTROLLERS.names()] = "mtn"
     ts: Annotated[Number, Field(gt=0, le=1.0)]
-    integrator: Literal["kinematic", "dynamic"] = "kinematic"
+    integrator: Literal["kinematic", "semi_implicit", "dynamic"] = "kinematic"
     substeps: PositiveInt = Field(default=10, le=1000)
     kp: Diagonal = 10.0
     kd: Diagonal = 1.0
@@ -119,6 +119,31 @@ class SimulationSpec(StrictModel):
     mtnd: MTNDSection = MTNDSection()
     mbp: MBPSection = MBPSection()
     mbpd: MBPDSection = MBPDSection()
+
+
+class RestEquilibriumSpec(StrictModel):
+    """``q0: {auto: rest_equilibrium, seed: [...]}``: start at rest in MTN's equilibrium.
+
+    The posture on the path's start point nearest the seed where MTN has no
+    null-space acceleration at rest, (I - J+ J) M g = 0, and whose linearized
+    step map (integrator, Ts, MTN's gains) has spectral radius <= 1
+    (:mod:`redopt.simulation.start`).
+    """
+
+    auto: Literal["rest_equilibrium"]
+    seed: Vector = Field(min_length=1)
+
+
+def _q0_kind(value: Any) -> str:
+    return "q0 rest equilibrium" if isinstance(value, dict) else "q0 angles"
+
+
+#: ``q0``: joint angles, or the rest-equilibrium search; tags keep errors readable.
+SimulationQ0 = Annotated[
+    Annotated[Vector, Tag("q0 angles")]
+    | Annotated[RestEquilibriumSpec, Tag("q0 rest equilibrium")],
+    Discriminator(_q0_kind),
+]
 
 
 class SimulationCheckSpec(StrictModel):
@@ -134,7 +159,7 @@ class SimulationTaskFile(StrictModel):
     description: str = ""
     robot: str
     path: PathSpec
-    q0: Vector = Field(min_length=1)
+    q0: SimulationQ0
     start_tolerance_m: Positive = 1e-3
     timing: TimingSpec
     simulation: SimulationSpec

@@ -19,6 +19,9 @@ from typing import Any
 
 from redopt.errors import InputError
 
+#: How often the parent wakes while it waits for results [s].
+WAKE_S = 0.2
+
 #: Backends by the name --backend takes.
 BACKENDS = ("local", "dask")
 
@@ -34,7 +37,7 @@ def _worker_setup(parent: int) -> None:
     # The parent's SIGTERM handler (redopt.interrupts) is not the worker's: SIGTERM ends it.
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     if hasattr(signal, "pthread_sigmask"):
-        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
     if sys.platform.startswith("linux"):
         try:
             import ctypes
@@ -58,7 +61,9 @@ def _interrupts_deferred() -> Iterator[None]:
     if not hasattr(signal, "pthread_sigmask"):
         yield
         return
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    # SIGTERM too: the parent's handler (redopt.interrupts) would raise in a
+    # worker that is terminated before its setup restores the default.
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
     try:
         yield
     finally:
@@ -160,6 +165,8 @@ def run_all(
                 try:
                     with _interrupts_deferred():
                         future = alone.submit(function, *arguments)
+                    while not wait([future], timeout=WAKE_S).done:
+                        pass  # wake for Ctrl-C, as below
                     result = future.result()
                 except BrokenProcessPool:
                     on_crash(key, "the worker process died (crashed) while evaluating it")
@@ -185,7 +192,9 @@ def run_all(
                         break
                 if broken or not running:
                     break
-                done, _ = wait(running, return_when=FIRST_COMPLETED)
+                # A timeout, so that the main thread wakes for a Ctrl-C that the
+                # kernel delivered to another thread (the pool's), and handles it.
+                done, _ = wait(running, timeout=WAKE_S, return_when=FIRST_COMPLETED)
                 for future in done:
                     key, arguments = running[future]
                     try:

@@ -36,6 +36,7 @@ class SimulationProblem:
         settings: Loop settings.
         mismatch: (mass_scale, inertia_scale) of the controller's model.
         limits: The limits of the robot file the run is held to.
+        start: The rest-equilibrium search that found q0, if the task asked for one.
         source: The task source it was built from (None if built by hand).
     """
 
@@ -50,6 +51,7 @@ class SimulationProblem:
     settings: SimulationSettings
     mismatch: tuple[float, float] = (1.0, 1.0)
     limits: SimulationLimits = SimulationLimits()
+    start: Any = None
     source: Any = None
 
     def recorded_params(self, method: str) -> dict:

@@ -2,7 +2,16 @@
 
 Integrators:
     kinematic: qdd_k is applied constant over [t_k, t_k+1), eq. (3.13), as in
-        the thesis's simulations.
+        the thesis's simulations: q_k+1 = q_k + Ts qd_k + Ts^2/2 qdd_k,
+        qd_k+1 = qd_k + Ts qdd_k. On an undamped mode of frequency w this
+        multiplies the amplitude by sqrt(1 + (w Ts)^2 / 2) per step or more
+        (it is unstable for every w > 0), so fast null-space modes of a
+        link-side model grow.
+    semi_implicit: the same qdd_k, with the position updated from the new
+        velocity (symplectic Euler): qd_k+1 = qd_k + Ts qdd_k, q_k+1 = q_k +
+        Ts qd_k+1, what a position-controlled simulator joint fed with the new
+        velocity does. It keeps an undamped mode's amplitude bounded for
+        w Ts < 2.
     dynamic: tau_k is held (zero-order hold) and the plant's forward dynamics
         (Pinocchio's ABA) are integrated by RK4 with ``substeps`` per step, so
         the model-based controller runs against a simulated robot.
@@ -23,7 +32,19 @@ from redopt.results import SimResult, SimStatus
 from redopt.timing.law import DesiredTrajectory
 
 #: Names of the integrators a task file may give (``simulation.integrator``).
-INTEGRATORS = ("kinematic", "dynamic")
+INTEGRATORS = ("kinematic", "semi_implicit", "dynamic")
+
+
+def advance(
+    q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, h: float, integrator: str
+) -> tuple[np.ndarray, np.ndarray]:
+    """One period h [s] with qdd held: eq. (3.13) (``kinematic``) or symplectic Euler."""
+    qd_next = qd + h * qdd
+    if integrator == "semi_implicit":
+        return q + h * qd_next, qd_next
+    if integrator == "kinematic":
+        return q + (qd + (0.5 * h) * qdd) * h, qd_next
+    raise ValueError(f"{integrator!r} does not hold an acceleration over a period")
 
 
 @dataclass(frozen=True)
@@ -95,7 +116,7 @@ def simulate(
     status, message, stopped = SimStatus.OK, "", None
     report_every = max(1, steps // 50)
     start = time.perf_counter()
-    kinematic = settings.integrator == "kinematic"
+    kinematic = settings.integrator in ("kinematic", "semi_implicit")
     spans = np.diff(times).tolist()
     for k, t in enumerate(times.tolist()):
         try:
@@ -122,7 +143,7 @@ def simulate(
             break
         h = spans[k]
         if kinematic:
-            q, qd = q + (qd + (0.5 * h) * command.qdd) * h, qd + h * command.qdd
+            q, qd = advance(q, qd, command.qdd, h, settings.integrator)
         else:
             q, qd = _rk4(plant, q, qd, tau, h, settings.substeps)
         # Finite qdd (checked above) keeps q finite when qd is.

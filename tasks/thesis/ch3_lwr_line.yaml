@@ -2,25 +2,30 @@
 # line with a trapezoidal speed profile, v_max = a_max = 0.2 (t_f = 3.5 s),
 # Ts = 10 ms, Kp = 300 I, Kd = 50 I, omega_k = omega_k+1 = 1, T = Ts,
 # D_k = 5 I (MTND, MBPD), D_k+1 = I (MBPD) (Table 3.2, Figs. 3.10-3.13).
-# Not in the thesis, chosen here: the line of the Chapter 2 LWR task, from
-# (-0.4, 0.25, 0.3) m along (0.8, 0, 0.6), and q0 on its start, reached by
-# minimum-norm Gauss-Newton from that task's configuration.
+# Not in the thesis, chosen here (docs/reproduction.md, Chapter 3):
+# - the start: at rest in MTN's equilibrium, (I - J+ J) M g = 0, found from
+#   the seed below, where the linearized closed loop is stable (spectral
+#   radius 1); the line runs from f(seed) along (0.6, 0.8, 0);
+# - the update: semi-implicit (qd += Ts qdd, then q += Ts qd), what a
+#   position-controlled simulator joint fed with the new velocity does. The
+#   held-acceleration update (3.13), integrator: kinematic, grows every
+#   undamped null-space mode (by 1.081 per step here) and all four diverge.
 #
 #   redopt simulate tasks/thesis/ch3_lwr_line.yaml --compare
 name: ch3_lwr_line
 description: Chapter 3, LWR IV line of 0.5 m in 3.5 s (Table 3.2)
 robot: lwr4
-q0: [-1.121263, 1.800978, -0.549387, 1.707377, 2.42994, 0.289575]
+q0: {auto: rest_equilibrium, seed: [1.9502, 1.9501, -0.0222, 1.5265, 0.4021, -0.3354]}
 path:
   type: line
-  start: [-0.4, 0.25, 0.3]
-  direction: [0.8, 0, 0.6]
+  start: [0.200482, -0.502109, 0.284376]
+  direction: [0.6, 0.8, 0]
   length: 0.5
 timing: {v_max: 0.2, a_max: 0.2}
 simulation:
   method: mbp
   ts: 0.01
-  integrator: kinematic
+  integrator: semi_implicit
   kp: 300
   kd: 50
   mtnd: {D: 5}

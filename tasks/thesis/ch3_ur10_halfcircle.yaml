@@ -5,17 +5,18 @@
 # D_k = D_k+1 = I for MBPD (Table 3.1, Figs. 3.5-3.9).
 # Not in the thesis, chosen here: the half circle lies in the horizontal plane
 # z = 0.4 m, centred at (0, 0.4, 0.4) m, from (0.6, 0.4, 0.4) m through
-# (0, 1.0, 0.4) m; q0 puts the end effector on its start with the smallest
-# gravity torque norm ||g(q)|| on that start's self-motion manifold (SLSQP
-# from the Chapter 2 circle's seed), so that the arm does not start by
-# falling in the null space; the task gains are the LWR's, Kp = 300 I and
-# Kd = 50 I (the thesis gives none for the UR10).
+# (0, 1.0, 0.4) m; the start is at rest in MTN's equilibrium,
+# (I - J+ J) M g = 0, nearest the seed below (the posture of least gravity
+# torque on the start's self-motion manifold), where the linearized closed
+# loop is stable; the update is semi-implicit (see ch3_lwr_line.yaml); the
+# task gains are the LWR's, Kp = 300 I and Kd = 50 I (the thesis gives none
+# for the UR10).
 #
 #   redopt simulate tasks/thesis/ch3_ur10_halfcircle.yaml --compare
 name: ch3_ur10_halfcircle
 description: Chapter 3, UR10 half circle R = 0.6 m in 10.4 s (Table 3.1)
 robot: ur10
-q0: [0.313039, 0.672674, -2.062125, -1.50582, -1.218095]
+q0: {auto: rest_equilibrium, seed: [0.313039, 0.672674, -2.062125, -1.50582, -1.218095]}
 path:
   type: arc
   centre: [0, 0.4, 0.4]
@@ -27,7 +28,7 @@ timing: {v_max: 0.2, a_max: 0.2}
 simulation:
   method: mbp
   ts: 0.01
-  integrator: kinematic
+  integrator: semi_implicit
   kp: 300
   kd: 50
   mtnd: {D: 10}
