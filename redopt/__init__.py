@@ -29,6 +29,7 @@ API = (
     "compare",
     "tune",
     "batch",
+    "inspect",
     "summarize",
     "write",
     "TaskSource",

@@ -222,6 +222,28 @@ def draw(folder: Path | str) -> int:
     return len(list(Path(folder).rglob("*.png")))
 
 
+def inspect(robot: Path | str, q: Iterable[float] | None = None):
+    """A :class:`~redopt.model.inspect.RobotReport`: joints, limits, frames and f(q).
+
+    Args:
+        robot: A robot file, or the name of a shipped robot.
+        q: The configuration [rad], one value per active joint (default: the
+            middle of each joint's range).
+    """
+    from redopt.config.robots import load_robot, resolve_robot_reference
+    from redopt.model.inspect import inspect_robot
+
+    path = resolve_robot_reference(str(robot), Path.cwd() / "robot")
+    model = load_robot(path)
+    values = None if q is None else [float(v) for v in q]
+    if values is not None and len(values) != model.n:
+        raise InputError(
+            f"--q has {len(values)} values but robot {model.name!r} has {model.n} active "
+            "joints: give one angle [rad] per active joint."
+        )
+    return inspect_robot(model, values)
+
+
 def describe_file(path: Path | str) -> str:
     """What a valid task or robot file holds, in one line (an InputError if it is not valid)."""
     from redopt.config.files import read_yaml

@@ -158,7 +158,9 @@ def plan(
     if not result.check.passed:
         result.status = PlanStatus.LIMIT_VIOLATION
         hint = ""
-        if any("path error" not in v for v in result.check.violations):
+        # The grid explains torque and velocity excesses between grid points; a
+        # joint out of its range is the joint path's, whatever the grid.
+        if any(v.startswith(("torque", "velocity")) for v in result.check.violations):
             hint = (
                 " Between grid points the joint path changes faster than the TOPP grid "
                 "resolves: try more topp.gridpoints (or a smoother joint path)."

@@ -195,7 +195,7 @@ def test_topp_failure_exits_3(tmp_path):
         tmp_path, lambda d: (d.update(robot=str(robot)), d["limits"].update(torque_scale=0.1))
     )
     result = run("plan", path, "-o", tmp_path / "out")
-    expect_error(result, 3, "Step 2 failed", "not controllable")
+    expect_error(result, 3, "Step 2 failed", "TOPP-RA found no parameterization: at s = ")
     assert json.loads((tmp_path / "out" / "summary.json").read_text())["status"] == "infeasible"
 
 

@@ -20,6 +20,7 @@ from redopt import __version__
 from redopt.cli.batch import batch
 from redopt.cli.common import Settings, console, fail
 from redopt.cli.compare import compare
+from redopt.cli.inspect import inspect
 from redopt.cli.plan import plan
 from redopt.cli.plot import plot
 from redopt.cli.simulate import simulate
@@ -35,7 +36,7 @@ app = typer.Typer(
     no_args_is_help=True,
     pretty_exceptions_enable=False,
 )
-for command in (plan, compare, simulate, tune, batch, plot, validate):
+for command in (plan, compare, simulate, tune, batch, plot, validate, inspect):
     app.command()(command)
 
 

@@ -17,10 +17,14 @@ Vector = list[Number]
 
 
 class LineSpec(StrictModel):
-    """Straight line: ``start`` and ``end``, or ``start``, ``direction`` and ``length`` [m]."""
+    """Straight line: ``start`` and ``end``, or ``start``, ``direction`` and ``length`` [m].
+
+    ``start: auto`` starts the line at f(q0), where the task's start posture
+    puts the end effector (with ``direction`` and ``length``).
+    """
 
     type: Literal["line"]
-    start: Vector = Field(min_length=2, max_length=3)
+    start: Annotated[Vector, Field(min_length=2, max_length=3)] | Literal["auto"]
     end: Vector | None = Field(default=None, min_length=2, max_length=3)
     direction: Vector | None = Field(default=None, min_length=2, max_length=3)
     length: PositiveFloat | None = None
@@ -34,15 +38,18 @@ class LineSpec(StrictModel):
         if by_direction and (self.direction is None or self.length is None):
             raise ValueError("'direction' and 'length' go together")
         other = self.end if by_end else self.direction
-        if len(other) != len(self.start):
+        if self.start == "auto":
+            if by_end:
+                raise ValueError("start: auto goes with 'direction' and 'length', not 'end'")
+        elif len(other) != len(self.start):
             raise ValueError("start and end/direction must have the same dimension")
         if self.direction is not None and np.linalg.norm(self.direction) == 0:
             raise ValueError("direction must be non-zero")
         return self
 
-    def arguments(self) -> dict[str, np.ndarray]:
-        """Constructor arguments of :class:`redopt.paths.Line`."""
-        start = np.array(self.start, float)
+    def arguments(self, origin: np.ndarray | None = None) -> dict[str, np.ndarray]:
+        """Constructor arguments of :class:`redopt.paths.Line` (``origin``: f(q0), for auto)."""
+        start = np.array(origin if self.start == "auto" else self.start, float)
         if self.end is not None:
             return {"start": start, "end": np.array(self.end, float)}
         direction = np.array(self.direction, float)
@@ -109,10 +116,25 @@ class SplineSpec(StrictModel):
 PathSpec = Annotated[LineSpec | CircleSpec | EllipseSpec | SplineSpec, Field(discriminator="type")]
 
 
-def build_path(spec, task_path: Path):
-    """The :class:`redopt.paths.CartesianPath` of a validated path spec."""
+def build_path(spec, task_path: Path, origin: np.ndarray | None = None):
+    """The :class:`redopt.paths.CartesianPath` of a validated path spec.
+
+    ``origin`` is f(q0), where a line with ``start: auto`` begins.
+    """
     from redopt.paths import PATHS, SplinePath
 
+    if isinstance(spec, LineSpec) and spec.start == "auto":
+        if origin is None:
+            raise InputError(
+                f"{task_path}: field 'path.start' = 'auto' needs q0 as joint angles (or a "
+                "rest-equilibrium seed): it starts the line at f(q0)."
+            )
+        if len(spec.direction) != len(origin):
+            raise InputError(
+                f"{task_path}: field 'path.direction' has {len(spec.direction)} coordinates "
+                f"but f(q0) has {len(origin)}."
+            )
+        return PATHS["line"](**spec.arguments(origin))
     if not isinstance(spec, SplineSpec):
         try:
             return PATHS[spec.type](**spec.arguments())

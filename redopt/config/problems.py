@@ -50,6 +50,31 @@ def _joint_vector(source: TaskSource, field: str, values, robot) -> np.ndarray:
     return q
 
 
+def check_idle_joints(source, robot, q0: np.ndarray) -> None:
+    """An InputError for joints that cannot move the task point, with the line to add.
+
+    A joint whose column of J is zero at q0 and at random postures near it
+    (for example a last joint spinning about the tool axis, under a position
+    task) only drifts in the null space: the schemes' null-space terms then
+    move it without bound. It belongs in the robot file's ``frozen:``.
+    """
+    rng = np.random.default_rng(0)
+    postures = [q0] + [q0 + rng.normal(scale=0.3, size=robot.n) for _ in range(3)]
+    norms = np.array([np.linalg.norm(robot.jacobian(q), axis=0) for q in postures])
+    scale = max(float(norms.max()), 1e-300)
+    idle = [i for i in range(robot.n) if np.all(norms[:, i] < 1e-9 * scale)]
+    if not idle:
+        return
+    numbers = getattr(robot, "joint_numbers", list(range(1, robot.n + 1)))
+    frozen = ", ".join(f"{numbers[i]}: {q0[i]:.6g}" for i in idle)
+    names = ", ".join(f"{numbers[i]} ('{robot.model.names[i + 1]}')" for i in idle)
+    raise InputError(
+        f"{source.path}: joint {names} of robot {robot.name!r} cannot move the task point "
+        f"(its Jacobian column is zero), so it would only drift in the null space. Freeze "
+        f"it in the robot file ({robot.source}): frozen: {{{frozen}}}"
+    )
+
+
 def check_start(source, field, q0, robot, cartesian_path, tolerance_m, on_path=True) -> None:
     """Q0's size, the path's dimension, and (``on_path``) f(q0) = x(0) within tolerance.
 
@@ -57,6 +82,7 @@ def check_start(source, field, q0, robot, cartesian_path, tolerance_m, on_path=T
         InputError: One of them does not hold.
     """
     _joint_vector(source, field, q0, robot)
+    check_idle_joints(source, robot, np.asarray(q0, float))
     if cartesian_path.dim != robot.m:
         raise InputError(
             f"{source.path}: field 'path' is {cartesian_path.dim}-dimensional but the task of "
@@ -123,8 +149,9 @@ def build_path_problem(source: TaskSource):
         "check samples",
     )
     robot = _robot(source, task.robot)
-    cartesian_path = build_path(task.path, source.path)
     auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
+    origin = None if auto else _origin(source, robot, task.q0)
+    cartesian_path = build_path(task.path, source.path, origin)
     if auto is not None:
         steps = auto.max_time / auto.dt
         within(source.path, "q0.auto.max_time / q0.auto.dt", steps, MAX_SIMULATION_STEPS, "steps")
@@ -164,6 +191,12 @@ def build_path_problem(source: TaskSource):
         initial_search=initial_search,
         source=source,
     )
+
+
+def _origin(source: TaskSource, robot, q0) -> np.ndarray | None:
+    """f(q0), where ``path.start: auto`` begins (None if q0 has the wrong size)."""
+    q0 = np.asarray(q0, float)
+    return robot.forward_kinematics(q0) if q0.shape == (robot.n,) else None
 
 
 def build_point_to_point_problem(source: TaskSource):
@@ -237,8 +270,9 @@ def build_simulation_problem(source: TaskSource):
 
     task = source.validated(SimulationTaskFile)
     robot = _robot(source, task.robot)
-    cartesian_path = build_path(task.path, source.path)
     rest = task.q0 if isinstance(task.q0, RestEquilibriumSpec) else None
+    origin = _origin(source, robot, rest.seed if rest else task.q0)
+    cartesian_path = build_path(task.path, source.path, origin)
     q0 = np.array(rest.seed if rest else task.q0, float)
     field = "q0.seed" if rest else "q0"
     check_start(source, field, q0, robot, cartesian_path, task.start_tolerance_m, rest is None)

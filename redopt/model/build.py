@@ -95,7 +95,23 @@ def build_robot(description: RobotDescription) -> Robot:
     else:
         raise ValueError("a robot description needs a DH table or a URDF file")
     model.gravity.linear = np.asarray(description.gravity, dtype=float)
-    if model.nq != model.nv or model.nq != model.njoints - 1:
+    for joint_id in range(1, model.njoints):
+        joint = model.joints[joint_id]
+        if joint.nq != 1 or joint.nv != 1:
+            kind = joint.shortname().removeprefix("JointModel")
+            continuous = kind.startswith("RUB")
+            what = "a continuous (unbounded revolute)" if continuous else f"a {kind}"
+            fix = (
+                'change its type to "revolute" with a <limit lower upper effort velocity> in '
+                "the URDF"
+                if continuous
+                else "redopt supports joints of one coordinate (revolute, prismatic)"
+            )
+            raise ValueError(
+                f"joint {joint_id} ('{model.names[joint_id]}') is {what} joint, with "
+                f"{joint.nq} position coordinates and {joint.nv} velocities: {fix}"
+            )
+    if model.nq != model.njoints - 1:
         raise ValueError("only serial chains of one-degree-of-freedom joints are supported")
 
     limits = description.limits or JointLimits(
@@ -131,4 +147,9 @@ def build_robot(description: RobotDescription) -> Robot:
         velocity=np.asarray(limits.velocity, float)[active],
         torque=np.asarray(limits.torque, float)[active],
     )
-    return Robot(description.name, model, description.end_effector, description.task, active_limits)
+    robot = Robot(
+        description.name, model, description.end_effector, description.task, active_limits
+    )
+    #: The robot file's 1-based number of each active joint (frozen ones are skipped).
+    robot.joint_numbers = [int(i) + 1 for i in np.flatnonzero(active)]
+    return robot

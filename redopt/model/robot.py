@@ -92,7 +92,18 @@ class Robot:
         self.data = model.createData()
         self.frame_id = model.getFrameId(end_effector_frame)
         if self.frame_id >= len(model.frames):
-            raise ValueError(f"no frame named {end_effector_frame!r} in the model of {name}")
+            import difflib
+
+            names = [frame.name for frame in model.frames if frame.name != "universe"]
+            close = difflib.get_close_matches(end_effector_frame, names, n=3)
+            hint = f" (did you mean {', '.join(map(repr, close))}?)" if close else ""
+            shown = ", ".join(names[-12:])
+            more = f"{len(names) - 12} more, then " if len(names) > 12 else ""
+            raise ValueError(
+                f"no frame named {end_effector_frame!r} in the model of {name}{hint}; its frames "
+                f"are {more}{shown} (field 'kinematics.urdf.end_effector'; `redopt inspect` "
+                "lists them all)"
+            )
         self.end_effector_frame = end_effector_frame
         self.task = task
         self.rows = list(TASK_ROWS[task])

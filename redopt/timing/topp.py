@@ -168,6 +168,71 @@ def time_grid(joint_path: JointPath, settings: ToppSettings) -> np.ndarray:
     return np.linspace(joint_path.s[0], joint_path.s[-1], settings.gridpoints)
 
 
+def _static_conflict(a_k, g_k, tau) -> str:
+    """Why no path acceleration holds at rest at one grid point ("" if one does)."""
+    static = np.abs(a_k) < ZERO_INERTIA
+    over = static & (np.abs(g_k) > tau)
+    if over.any():
+        j = int(np.flatnonzero(over)[0])
+        return (
+            f"joint {j + 1}'s gravity torque {g_k[j]:.4g} Nm exceeds its torque limit "
+            f"{tau[j]:.4g} Nm, and moving along the path does not move that joint"
+        )
+    moving = ~static
+    with np.errstate(divide="ignore", invalid="ignore"):
+        bounds = np.stack([(-tau - g_k) / a_k, (tau - g_k) / a_k])
+    low = np.where(moving, bounds.min(axis=0), -np.inf)
+    high = np.where(moving, bounds.max(axis=0), np.inf)
+    i, j = int(np.argmax(low)), int(np.argmin(high))
+    if low[i] <= high[j]:
+        return ""
+    return (
+        f"the torque limits of joints {i + 1} and {j + 1} leave no path acceleration even "
+        f"at rest (joint {i + 1} needs s-dd >= {low[i]:.4g}, joint {j + 1} allows at most "
+        f"{high[j]:.4g} [1/s^2]): gravity is too strong for these limits there"
+    )
+
+
+def infeasibility_reason(
+    grid: np.ndarray,
+    controllable: np.ndarray | None,
+    a: np.ndarray,
+    g: np.ndarray,
+    torque_limits: np.ndarray,
+    settings: ToppSettings,
+) -> str:
+    """Where and why step 2 failed: the first infeasible s, and the joints that bind there.
+
+    At rest, joint i allows path accelerations in [(-tau_i - g_i)/a_i,
+    (tau_i - g_i)/a_i]. The first grid point where a joint's gravity torque
+    alone exceeds its limit (a_i = 0), or where two joints' intervals do not
+    meet, cannot be passed at any speed. Otherwise the path is feasible at
+    rest everywhere but not controllable between its boundary speeds: TOPP-RA
+    computes the controllable sets backward from s = 1, and the point where
+    they become empty is named.
+    """
+    if settings.torque:
+        for index in range(len(grid)):
+            conflict = _static_conflict(a[index], g[index], torque_limits)
+            if conflict:
+                return (
+                    f"TOPP-RA found no parameterization: at s = {grid[index]:.4f} (grid point "
+                    f"{index} of {len(grid)}) {conflict}"
+                )
+    where = ""
+    if controllable is not None:
+        empty = np.isnan(controllable).any(axis=1) | (controllable[:, 1] < controllable[:, 0])
+        if empty.any():
+            index = int(np.flatnonzero(empty).max())
+            where = f" below s = {grid[index]:.4f} (grid point {index} of {len(grid)})"
+    limits = "torque and velocity" if settings.torque and settings.velocity else "applied"
+    return (
+        f"TOPP-RA found no parameterization: the path is not controllable{where} from "
+        f"s-dot(0) = {settings.sd_start:g} to s-dot(1) = {settings.sd_end:g} within the "
+        f"{limits} limits"
+    )
+
+
 def parameterize(
     robot: Robot, joint_path: JointPath, settings: ToppSettings
 ) -> TimeParameterization:
@@ -220,13 +285,12 @@ def _parameterize_on(
     instance = toppra.algorithm.TOPPRA(
         constraints, _ToppraPath(joint_path), gridpoints=grid, solver_wrapper="seidel"
     )
-    _, sd, _ = instance.compute_parameterization(settings.sd_start, settings.sd_end)
+    _, sd, _, controllable = instance.compute_parameterization(
+        settings.sd_start, settings.sd_end, return_data=True
+    )
     if sd is None or not np.all(np.isfinite(sd)):
         raise InfeasibleParameterization(
-            f"TOPP-RA found no parameterization (return code "
-            f"{instance.problem_data.return_code}): the path is not controllable from "
-            f"s-dot(0) = {settings.sd_start:g} to s-dot(1) = {settings.sd_end:g} within the "
-            "limits"
+            infeasibility_reason(grid, controllable, a, g, torque_limits, settings)
         )
     # Path accelerations consistent with the returned velocities (toppra trims
     # each x_i+1 slightly below the greedy value, so its own u_i differ a bit).

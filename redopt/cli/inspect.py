@@ -1,0 +1,58 @@
+"""`redopt inspect`: a robot's joints, limits, frames, and its end effector at q."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+from rich.markup import escape
+from rich.table import Table
+
+from redopt.cli.common import console, reported
+
+
+@reported
+def inspect(
+    context: typer.Context,
+    robot: Annotated[str, typer.Argument(help="Robot file (YAML) or shipped robot name.")],
+    q: Annotated[
+        str | None,
+        typer.Option("--q", help="Configuration [rad], e.g. '0, -0.3, 0, 0.6, 0, 0.9'."),
+    ] = None,
+) -> None:
+    """Show a robot's joints and limits, its frames, and f(q) with the Jacobian's rank."""
+    from redopt import api
+    from redopt.errors import InputError
+
+    values = None
+    if q is not None:
+        try:
+            values = [float(v) for v in q.replace("[", "").replace("]", "").split(",")]
+        except ValueError:
+            raise InputError(f"--q {q!r}: expected numbers separated by commas.") from None
+    report = api.inspect(robot, values)
+    table = Table(title=f"{report.name}: {len(report.joints)} active joints, task {report.task}")
+    for column in ("joint", "name", "type", "range [rad]", "velocity", "torque"):
+        table.add_column(column, overflow="fold")
+    for joint in report.joints:
+        table.add_row(
+            str(joint.index),
+            escape(joint.name),
+            joint.kind,
+            f"[{joint.lower_rad:.4g}, {joint.upper_rad:.4g}]",
+            f"{joint.velocity:.4g}",
+            f"{joint.torque:.4g}",
+        )
+    console.print(table)
+    console.print(f"frames: {escape(', '.join(report.frames))}", soft_wrap=True)
+    position = ", ".join(f"{v:.6f}" for v in report.position)
+    console.print(f"q = [{', '.join(f'{v:.6g}' for v in report.q)}] rad")
+    console.print(
+        f"end effector {escape(report.end_effector)}: f(q) = [{position}] m "
+        "(path.start: auto takes it from q0)"
+    )
+    sv = ", ".join(f"{v:.4g}" for v in report.singular_values)
+    console.print(f"Jacobian: rank {report.rank} of {report.m}; singular values {sv}")
+    if report.idle_joints:
+        idle = ", ".join(map(str, report.idle_joints))
+        console.print(f"joints {idle} do not move the task point at q: consider frozen: {{...}}")

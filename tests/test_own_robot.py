@@ -1,0 +1,104 @@
+"""A robot the project does not ship: clear errors, inspection, f(q0) starts, TOPP reasons."""
+
+import numpy as np
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+import redopt
+from redopt.cli import app
+from redopt.errors import InputError
+from tests.conftest import ROOT, TASK_3R_LINE
+
+runner = CliRunner()
+XARM = {
+    "name": "xarm7",
+    "kinematics": {
+        "urdf": {
+            "example_robot_data": "xarm_description/urdf/xarm7.urdf",
+            "end_effector": "link_eef",
+        }
+    },
+    "task": "position",
+    "frozen": {7: 0.0},
+}
+Q0 = [0.0, -0.3, 0.0, 0.6, 0.0, 0.9]
+
+
+def write(tmp_path, name, data):
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def xarm_task(tmp_path, robot=None, q0=Q0, **path):
+    robot_file = write(tmp_path, "xarm7.yaml", robot or XARM)
+    route = {"type": "line", "start": "auto", "direction": [0, 1, -0.3], "length": 0.2} | path
+    task = {"name": "xarm_line", "robot": str(robot_file), "q0": q0, "path": route}
+    return write(tmp_path, "task.yaml", task)
+
+
+def test_inspect_lists_joints_frames_and_f_of_q(tmp_path):
+    robot_file = write(tmp_path, "xarm7.yaml", XARM)
+    report = redopt.inspect(robot_file, Q0)
+    assert [j.name for j in report.joints] == [f"joint{i}" for i in range(1, 7)]
+    assert report.joints[0].kind == "revolute z" and report.joints[1].torque == 50
+    assert "link_eef" in report.frames and report.rank == 3
+    np.testing.assert_allclose(report.position, [0.356032, 4e-6, 0.313235], atol=1e-6)
+    result = runner.invoke(app, ["inspect", str(robot_file), "--q", "0, -0.3, 0, 0.6, 0, 0.9"])
+    assert result.exit_code == 0, result.output
+    assert "f(q) = [0.356032, 0.000004, 0.313235] m" in result.output
+    result = runner.invoke(app, ["inspect", str(robot_file), "--q", "0, 1"])
+    assert result.exit_code == 2 and "has 6 active joints" in result.output
+
+
+def test_a_line_may_start_at_f_of_q0(tmp_path):
+    problem = redopt.load_task(xarm_task(tmp_path), method="pgv")
+    np.testing.assert_allclose(
+        problem.path.position(0.0), problem.robot.forward_kinematics(np.array(Q0)), atol=1e-12
+    )
+    assert redopt.plan(problem).status == "ok"
+
+
+def test_a_joint_that_cannot_move_the_task_point_is_named_with_the_line_to_add(tmp_path):
+    robot = {key: value for key, value in XARM.items() if key != "frozen"}
+    task = xarm_task(tmp_path, robot, [*Q0, 0.0])
+    with pytest.raises(InputError, match=r"joint 7 \('joint7'\).*frozen: \{7: 0\}"):
+        redopt.load_task(task)
+
+
+def test_a_wrong_frame_name_lists_the_frames(tmp_path):
+    robot = yaml.safe_load(yaml.safe_dump(XARM))
+    robot["kinematics"]["urdf"]["end_effector"] = "link_ef"
+    with pytest.raises(InputError, match=r"no frame named 'link_ef'.*did you mean 'link_eef'"):
+        redopt.load_task(xarm_task(tmp_path, robot))
+
+
+def test_a_continuous_joint_is_named(tmp_path):
+    robot = {
+        "name": "pendulum",
+        "kinematics": {
+            "urdf": {
+                "example_robot_data": "double_pendulum_description/urdf/"
+                "double_pendulum_continuous.urdf",
+                "end_effector": "link2",
+            }
+        },
+        "task": "position",
+    }
+    result = runner.invoke(app, ["validate", str(write(tmp_path, "pendulum.yaml", robot))])
+    assert result.exit_code == 2
+    assert "joint 1 ('joint1') is a continuous (unbounded revolute) joint" in result.output
+
+
+def test_a_topp_failure_names_the_place_and_the_joints(tmp_path):
+    robot = yaml.safe_load((ROOT / "robots" / "planar3r.yaml").read_text())
+    robot["gravity"] = [0, -9.81, 0]  # in the plane of motion
+    for joint in robot["joints"]:
+        joint["torque"] = 0.5
+    robot_file = write(tmp_path, "weak.yaml", robot)
+    problem = redopt.load_task(TASK_3R_LINE, {"robot": str(robot_file)}, "pgv")
+    result = redopt.plan(problem)
+    assert result.status == "infeasible"
+    assert "at s = 0.0000 (grid point 0 of 8001)" in result.message
+    assert "the torque limits of joints" in result.message and "even at rest" in result.message
