@@ -55,4 +55,8 @@ def inspect(
     console.print(f"Jacobian: rank {report.rank} of {report.m}; singular values {sv}")
     if report.idle_joints:
         idle = ", ".join(map(str, report.idle_joints))
-        console.print(f"joints {idle} do not move the task point at q: consider frozen: {{...}}")
+        line = ", ".join(f"{number}: {value:.6g}" for number, value in report.idle_joints.items())
+        console.print(
+            f"joints {idle} do not move the task point at q: if that holds everywhere, add "
+            f"frozen: {{{line}}} to the robot file"
+        )

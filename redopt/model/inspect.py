@@ -17,7 +17,7 @@ from redopt.model.robot import Robot
 
 @dataclass(frozen=True)
 class JointReport:
-    """One active joint: its name, type and limits."""
+    """One active joint: its number in the robot file (1-based), name, type and limits."""
 
     index: int
     name: str
@@ -42,7 +42,8 @@ class RobotReport:
         position: f(q), the task coordinates [m].
         rotation: The task frame's orientation at q (3 x 3).
         singular_values: Of the task Jacobian J(q) [m/rad].
-        idle_joints: Joints whose column of J(q) is zero at q (1-based).
+        idle_joints: Joints whose column of J(q) is zero at q, by the robot file's
+            1-based number, with their angle at q.
     """
 
     name: str
@@ -55,7 +56,7 @@ class RobotReport:
     position: np.ndarray
     rotation: np.ndarray
     singular_values: np.ndarray
-    idle_joints: list[int]
+    idle_joints: dict[int, float]
 
     @property
     def rank(self) -> int:
@@ -82,9 +83,10 @@ def inspect_robot(robot: Robot, q: np.ndarray | None = None) -> RobotReport:
         q = 0.5 * (limits.position_lower + limits.position_upper)
     q = np.asarray(q, float)
     model = robot.model
+    numbers = getattr(robot, "joint_numbers", list(range(1, robot.n + 1)))
     joints = [
         JointReport(
-            index=i + 1,
+            index=numbers[i],
             name=model.names[i + 1],
             kind=joint_kind(model.joints[i + 1].shortname()),
             lower_rad=float(limits.position_lower[i]),
@@ -99,7 +101,7 @@ def inspect_robot(robot: Robot, q: np.ndarray | None = None) -> RobotReport:
     pin.framesForwardKinematics(model, data, q)
     rotation = data.oMf[robot.frame_id].rotation.copy()
     columns = np.linalg.norm(jacobian, axis=0)
-    idle = [i + 1 for i in range(robot.n) if columns[i] < 1e-9 * max(columns.max(), 1e-300)]
+    idle = [i for i in range(robot.n) if columns[i] < 1e-9 * max(columns.max(), 1e-300)]
     return RobotReport(
         name=robot.name,
         task=robot.task,
@@ -111,5 +113,5 @@ def inspect_robot(robot: Robot, q: np.ndarray | None = None) -> RobotReport:
         position=position,
         rotation=rotation,
         singular_values=np.linalg.svd(jacobian, compute_uv=False),
-        idle_joints=idle,
+        idle_joints={numbers[i]: float(q[i]) for i in idle},
     )
