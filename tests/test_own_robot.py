@@ -102,3 +102,23 @@ def test_a_topp_failure_names_the_place_and_the_joints(tmp_path):
     assert result.status == "infeasible"
     assert "at s = 0.0000 (grid point 0 of 8001)" in result.message
     assert "the torque limits of joints" in result.message and "even at rest" in result.message
+
+
+def test_a_urdf_robot_file_overrides_some_limits_and_frozen_joints_need_none(tmp_path):
+    robot = yaml.safe_load(yaml.safe_dump(XARM))
+    robot["joints"] = {"joint2": {"velocity": 2.0}, 4: {"torque": 25}}
+    report = redopt.inspect(write(tmp_path, "xarm7.yaml", robot), Q0)
+    assert [j.velocity for j in report.joints][:2] == [3.14, 2.0]
+    assert [j.torque for j in report.joints] == [50, 50, 30, 25, 30, 20]
+    robot["joints"] = {"jointX": {"velocity": 2.0}}
+    with pytest.raises(InputError, match="no joint named 'jointX'; the joints are joint1"):
+        redopt.inspect(write(tmp_path, "bad.yaml", robot))
+
+
+def test_a_dh_robot_joint_needs_its_limits_unless_frozen(tmp_path):
+    robot = yaml.safe_load((ROOT / "robots" / "planar3r.yaml").read_text())
+    robot["joints"][2] = {"position": [-1, 1]}
+    with pytest.raises(InputError, match="joint 3 needs velocity and torque"):
+        redopt.inspect(write(tmp_path, "r.yaml", robot))
+    robot["frozen"] = {3: 0.0}
+    assert redopt.inspect(write(tmp_path, "r2.yaml", robot)).joints[-1].index == 2

@@ -146,6 +146,8 @@ def read_yaml(path: Path | str) -> dict[str, Any]:
 
 
 _UNION_TAGS = {
+    "joints list",
+    "joints by key",
     "q0 angles",
     "q0 search",
     "q0 rest equilibrium",

@@ -32,10 +32,10 @@ Example::
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import Field, model_validator
+from pydantic import Discriminator, Field, Tag, model_validator
 
 from redopt.config.common import (
     Distance,
@@ -156,20 +156,38 @@ class LinkSpec(StrictModel):
 
 
 class JointSpec(StrictModel):
-    """Limits of one joint: position range [rad], velocity [rad/s], torque [Nm]."""
+    """Limits of one joint: position range [rad], velocity [rad/s], torque [Nm].
 
-    position: tuple[Number, Number] = (-np.pi, np.pi)
-    velocity: JointSpeed
-    torque: JointTorque
+    A DH robot's joints need ``velocity`` and ``torque`` (but frozen ones);
+    the range defaults to [-pi, pi]. A URDF robot's joint takes whatever is
+    not given from the URDF.
+    """
+
+    position: tuple[Number, Number] | None = None
+    velocity: JointSpeed | None = None
+    torque: JointTorque | None = None
 
     @model_validator(mode="after")
     def _ordered(self) -> JointSpec:
-        if not self.position[0] < self.position[1]:
+        if self.position is not None and not self.position[0] < self.position[1]:
             raise ValueError(
                 f"position range {list(self.position)} is inverted or empty; "
                 "expected [lower, upper] with lower < upper"
             )
         return self
+
+
+def _joints_kind(value: Any) -> str:
+    return "joints by key" if isinstance(value, dict) else "joints list"
+
+
+#: ``joints``: a list from joint 1 on, or (URDF robots) a mapping by number or name;
+#: tags keep errors readable.
+Joints = Annotated[
+    Annotated[list[JointSpec], Tag("joints list")]
+    | Annotated[dict[int | str, JointSpec], Tag("joints by key")],
+    Discriminator(_joints_kind),
+]
 
 
 class RobotFile(StrictModel):
@@ -179,7 +197,7 @@ class RobotFile(StrictModel):
     description: str = ""
     kinematics: KinematicsSpec
     links: list[LinkSpec] | None = None
-    joints: list[JointSpec] | None = Field(default=None, min_length=1)
+    joints: Joints | None = Field(default=None, min_length=1)
     gravity: tuple[Number, Number, Number] = (0.0, 0.0, -9.81)
     task: Literal["position_xy", "position"]
     frozen: dict[int, Number] = Field(default_factory=dict)
@@ -194,11 +212,20 @@ class RobotFile(StrictModel):
                 raise ValueError("a DH robot needs 'links' and 'joints' (one per DH row)")
             if len(self.links) != len(self.kinematics.dh):
                 raise ValueError(f"{len(self.kinematics.dh)} DH rows but {len(self.links)} links")
+            if not isinstance(self.joints, list):
+                raise ValueError("a DH robot lists its joints, one per DH row")
             if len(self.joints) != len(self.kinematics.dh):
                 raise ValueError(f"{len(self.kinematics.dh)} DH rows but {len(self.joints)} joints")
+            for number, joint in enumerate(self.joints, start=1):
+                missing = [f for f in ("velocity", "torque") if getattr(joint, f) is None]
+                if missing and number not in self.frozen:
+                    raise ValueError(
+                        f"joint {number} needs {' and '.join(missing)} (only frozen joints "
+                        "may leave them out)"
+                    )
         elif self.links is not None:
             raise ValueError("a URDF robot takes its inertias from the URDF: remove 'links'")
-        if self.joints is None:  # URDF limits; the builder checks the frozen joints
+        if self.kinematics.dh is None:  # a URDF robot: the builder checks the numbers
             return self
         n_joints = len(self.joints)
         for joint in self.frozen:
@@ -228,17 +255,34 @@ class RobotFile(StrictModel):
 
     def to_description(self, urdf_path: Path | None = None) -> RobotDescription:
         """Plain description; ``urdf_path`` is the resolved URDF of a URDF robot."""
-        limits = None
-        if self.joints is not None:
+        limits, overrides = None, {}
+        if self.kinematics.dh is not None:
+            ranges = [j.position or (-np.pi, np.pi) for j in self.joints]
+            # A frozen joint's missing velocity and torque are never used.
             limits = JointLimits(
-                position_lower=np.array([j.position[0] for j in self.joints]),
-                position_upper=np.array([j.position[1] for j in self.joints]),
-                velocity=np.array([j.velocity for j in self.joints]),
-                torque=np.array([j.torque for j in self.joints]),
+                position_lower=np.array([r[0] for r in ranges], float),
+                position_upper=np.array([r[1] for r in ranges], float),
+                velocity=np.array([j.velocity or 1.0 for j in self.joints], float),
+                torque=np.array([j.torque or 1.0 for j in self.joints], float),
             )
+        elif self.joints is not None:
+            items = (
+                enumerate(self.joints, start=1)
+                if isinstance(self.joints, list)
+                else self.joints.items()
+            )
+            overrides = {
+                key: (
+                    None if spec.position is None else tuple(spec.position),
+                    spec.velocity,
+                    spec.torque,
+                )
+                for key, spec in items
+            }
         common = dict(
             name=self.name,
             limits=limits,
+            limit_overrides=overrides,
             gravity=np.array(self.gravity, float),
             task=self.task,
             frozen={joint - 1: value for joint, value in self.frozen.items()},

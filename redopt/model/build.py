@@ -24,6 +24,8 @@ class RobotDescription:
     Attributes:
         name: Robot name.
         limits: Limits of all joints, frozen ones included; None takes a URDF's limits.
+        limit_overrides: A URDF robot's limits from its robot file, by 1-based joint
+            number or name: (range or None, velocity or None, torque or None).
         gravity: Gravity vector in the base frame [m/s^2].
         task: Kind of task coordinates (``position_xy`` or ``position``).
         dh: Standard DH table.
@@ -45,6 +47,7 @@ class RobotDescription:
     end_effector: str = END_EFFECTOR_FRAME
     frozen: dict[int, float] = field(default_factory=dict)
     armature: tuple[float, ...] | None = None
+    limit_overrides: dict = field(default_factory=dict)
 
 
 #: The largest URDF file read [bytes].
@@ -82,6 +85,56 @@ def _urdf_model(path: Path) -> pin.Model:
     raise ValueError(f"{path} is not a valid URDF model{detail}")
 
 
+def _urdf_limits(model: pin.Model, description: RobotDescription) -> JointLimits:
+    """A URDF model's joint limits, with the robot file's ``joints`` entries over them.
+
+    Entries are keyed by 1-based joint number or by joint name. Every active
+    joint must end with a finite range and positive velocity and torque limits.
+    """
+    lower = model.lowerPositionLimit.copy()
+    upper = model.upperPositionLimit.copy()
+    velocity = model.velocityLimit.copy()
+    torque = model.effortLimit.copy()
+    names = list(model.names)[1:]
+    for key, (position, speed, effort) in description.limit_overrides.items():
+        if isinstance(key, str) and not key.isdigit():
+            if key not in names:
+                raise ValueError(
+                    f"field 'joints': no joint named {key!r}; the joints are {', '.join(names)}"
+                )
+            index = names.index(key)
+        else:
+            index = int(key) - 1
+            if not 0 <= index < model.nq:
+                raise ValueError(f"field 'joints': joint {key} is not in 1..{model.nq}")
+        if position is not None:
+            lower[index], upper[index] = position
+        if speed is not None:
+            velocity[index] = speed
+        if effort is not None:
+            torque[index] = effort
+    for index in range(model.nq):
+        if index in description.frozen:
+            continue  # a frozen joint needs no limits
+        missing = []
+        if not (
+            np.isfinite(lower[index]) and np.isfinite(upper[index]) and lower[index] < upper[index]
+        ):
+            missing.append("position")
+        if not (np.isfinite(velocity[index]) and velocity[index] > 0):
+            missing.append("velocity")
+        if not (np.isfinite(torque[index]) and torque[index] > 0):
+            missing.append("torque")
+        if missing:
+            fields = ", ".join(f"{f}: ..." for f in missing)
+            raise ValueError(
+                f"joint {index + 1} ('{names[index]}'): the URDF gives no usable "
+                f"{' or '.join(missing)} limit; give it in the robot file, e.g. joints: "
+                f"{{{names[index]}: {{{fields}}}}}, or freeze the joint"
+            )
+    return JointLimits(lower, upper, velocity, torque)
+
+
 def build_robot(description: RobotDescription) -> Robot:
     """Build the Pinocchio model of a description, freeze joints, wrap it.
 
@@ -114,12 +167,7 @@ def build_robot(description: RobotDescription) -> Robot:
     if model.nq != model.njoints - 1:
         raise ValueError("only serial chains of one-degree-of-freedom joints are supported")
 
-    limits = description.limits or JointLimits(
-        position_lower=model.lowerPositionLimit.copy(),
-        position_upper=model.upperPositionLimit.copy(),
-        velocity=model.velocityLimit.copy(),
-        torque=model.effortLimit.copy(),
-    )
+    limits = description.limits or _urdf_limits(model, description)
     if len(limits.torque) != model.nq:
         raise ValueError(f"{len(limits.torque)} joint limits for a model of {model.nq} joints")
     active = np.ones(model.nq, dtype=bool)
