@@ -19,6 +19,7 @@ space has such a mode; the semi-implicit update keeps it at 1 for w Ts < 2.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -61,14 +62,8 @@ class RestEquilibrium:
     def as_dict(self) -> dict:
         """JSON-ready values."""
         return {
-            "q0": self.q0.tolist(),
-            "seed": self.seed.tolist(),
-            "residual": self.residual,
-            "position_error_m": self.position_error_m,
-            "spectral_radius": self.spectral_radius,
-            "distance_rad": self.distance_rad,
-            "converged": self.converged,
-            "message": self.message,
+            key: value.tolist() if isinstance(value, np.ndarray) else value
+            for key, value in dataclasses.asdict(self).items()
         }
 
 
