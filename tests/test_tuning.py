@@ -335,3 +335,20 @@ def test_a_grid_over_the_budget_is_refused_unless_allowed(tmp_path):
     with pytest.raises(InputError, match="at most 100 in one run"):
         tune(TASK_3R_LINE, [[("planner.pgv.delta", list(range(101)))]], tmp_path / "p",
              Backend("local", 1), method="pgv", max_points=100)  # fmt: skip
+
+
+def test_a_best_value_on_the_edge_of_its_grid_is_noted(tmp_path):
+    from redopt.tuning.tune import edge_warnings
+
+    grid = [[("planner.pgv.delta", [0.0, 0.001, 0.002])]]
+    result = tune(TASK_3R_LINE, grid, tmp_path / "t", Backend("local", 1), "pgv")
+    assert result.best["values"] == {"planner.pgv.delta": 0.002}
+    assert result.warnings == [
+        "stage 1: the best planner.pgv.delta = 0.002 is the largest value of its grid "
+        "[0, 0.002]; the optimum may lie beyond it, widen the grid"
+    ]
+    assert json.loads((tmp_path / "t" / "best.json").read_text())["warnings"] == result.warnings
+    inside = [{"values": {"planner.acc.D": 0.5}}]
+    assert edge_warnings([[("planner.acc.D", [0.0, 0.5, 1.0])]], inside) == []
+    method = [{"values": {"planner.method": "wpv"}}]
+    assert edge_warnings([[("planner.method", ["pgv", "wpv", "acc"])]], method) == []

@@ -124,6 +124,8 @@ def tune(
         table.add_row(str(number), escape(values), "-" if row is None else f"{row['value']:.6g}")
     console.print(table)
     console.print(f"{result.evaluated} evaluated, {result.skipped} already in grid.csv")
+    for warning in result.warnings:
+        error_console.print(f"[yellow]note:[/] {escape(warning)}", highlight=False, soft_wrap=True)
     results_in(result.folder)
     if result.best is None:
         raise TuneFailure(

@@ -54,6 +54,8 @@ class TuneResult:
         stage_best: The best row of each stage (None where none is feasible).
         figures: PNG files written.
         statuses: The statuses of grid.csv's rows counted, and a message quoted.
+        warnings: Best values that lie on the edge of their grid, in words: the
+            optimum may lie beyond it.
     """
 
     folder: Path
@@ -64,6 +66,28 @@ class TuneResult:
     stage_best: list[dict[str, Any] | None] = field(default_factory=list)
     figures: list[Path] = field(default_factory=list)
     statuses: str = ""
+    warnings: list[str] = field(default_factory=list)
+
+
+def edge_warnings(stages: list[Stage], stage_best: list[dict[str, Any] | None]) -> list[str]:
+    """A note for each stage's best value that is its grid's smallest or largest number."""
+    notes = []
+    for number, (stage, best) in enumerate(zip(stages, stage_best, strict=False), start=1):
+        if best is None:
+            continue
+        for key, values in stage:
+            numbers = [v for v in values if isinstance(v, int | float) and not isinstance(v, bool)]
+            if len(numbers) < 3 or len(numbers) != len(values):
+                continue
+            value = best["values"][key]
+            low, high = min(numbers), max(numbers)
+            if value in (low, high) and not (value == 0 and low == 0):
+                side = "largest" if value == high else "smallest"
+                notes.append(
+                    f"stage {number}: the best {key} = {value:g} is the {side} value of its "
+                    f"grid [{low:g}, {high:g}]; the optimum may lie beyond it, widen the grid"
+                )
+    return notes
 
 
 def stages_of(source: TaskSource) -> tuple[list[Stage], str | None, str | None]:
@@ -159,6 +183,7 @@ def tune(
             store.close()
         result.best = best_row(store.all_parsed())
         result.statuses = store.failure_summary()
+        result.warnings = edge_warnings(stages, result.stage_best)
         _write_best(base, objective, result, stages)
         from redopt.tuning.figures import stage_figures
 
@@ -250,6 +275,7 @@ def _write_best(base: TaskSource, objective: str, result: TuneResult, stages) ->
         "evaluated": result.evaluated,
         "skipped": result.skipped,
         "best": None,
+        "warnings": result.warnings,
         "written": time.strftime("%Y-%m-%dT%H:%M:%S"),
     }
     if result.best is not None:
