@@ -156,6 +156,8 @@ class PlanCheck:
     Joint ranges are checked as given (``max_position_excess_rad`` is how far the
     worst joint goes past its range, beyond ``tolerance`` of the range's width).
     A point-to-point plan has no path: its ``max_path_error_m`` is None.
+    ``min_range_margin_rad`` is the smallest distance of any joint to an end of
+    its range over the dense samples (negative outside the range).
     """
 
     samples: int
@@ -169,6 +171,7 @@ class PlanCheck:
     max_position_excess_rad: float = 0.0
     position_checked: bool = False
     worst_position: str = ""
+    min_range_margin_rad: float | None = None
 
     @property
     def violations(self) -> list[str]:

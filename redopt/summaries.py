@@ -88,6 +88,7 @@ class PlanSummary(Summary):
     max_velocity_ratio: float | None = None
     max_path_error_m: float | None = None
     max_position_excess_rad: float | None = None
+    min_range_margin_rad: float | None = None
     check_samples: int | None = None
     limits: dict[str, Any] = field(default_factory=dict)
     topp_gridpoints: int | None = None
@@ -125,6 +126,7 @@ class PlanSummary(Summary):
             max_velocity_ratio=None if check is None else check.max_velocity_ratio,
             max_path_error_m=None if check is None else check.max_path_error_m,
             max_position_excess_rad=None if check is None else check.max_position_excess_rad,
+            min_range_margin_rad=None if check is None else check.min_range_margin_rad,
             check_samples=None if check is None else check.samples,
             limits={
                 "torque": topp.torque,

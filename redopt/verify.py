@@ -73,7 +73,17 @@ def check_plan(
         max_position_excess_rad=float(max(excess[worst_sample, worst_joint], 0.0)),
         position_checked=settings.position,
         worst_position=f"joint {worst_joint + 1} (at s = {s[worst_sample]:.3f})",
+        min_range_margin_rad=range_margin(robot, q),
     )
+
+
+def range_margin(robot: Robot, q: np.ndarray) -> float:
+    """The smallest distance of any joint to its range's ends over the samples q [rad].
+
+    Negative when a joint leaves its range.
+    """
+    lower, upper = robot.limits.position_lower, robot.limits.position_upper
+    return float(np.min(np.minimum(q - lower, upper - q)))
 
 
 def sample_trajectory(

@@ -122,3 +122,14 @@ def test_a_dh_robot_joint_needs_its_limits_unless_frozen(tmp_path):
         redopt.inspect(write(tmp_path, "r.yaml", robot))
     robot["frozen"] = {3: 0.0}
     assert redopt.inspect(write(tmp_path, "r2.yaml", robot)).joints[-1].index == 2
+
+
+def test_the_check_reports_the_smallest_joint_range_margin(tmp_path):
+    problem = redopt.load_task(xarm_task(tmp_path), method="pgv")
+    result = redopt.plan(problem)
+    limits = problem.robot.limits
+    q = result.trajectory.q
+    expected = np.min(np.minimum(q - limits.position_lower, limits.position_upper - q))
+    # The check's dense samples include the trajectory's range, to the resampling.
+    assert result.check.min_range_margin_rad == pytest.approx(expected, abs=1e-3)
+    assert result.check.min_range_margin_rad > 0

@@ -91,6 +91,9 @@ def _table(problem, summary) -> Table:
         rows.append(("terminal error", number(summary.verification.get("terminal_error"), ".2e")))
     else:
         rows.append(("max path error [m]", number(summary.max_path_error_m, ".2e")))
+        rows.append(
+            ("smallest joint-range margin [rad]", number(summary.min_range_margin_rad, ".4f"))
+        )
     for name, value in rows:
         table.add_row(escape(name), escape(value))
     return table

@@ -17,6 +17,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from typing import Any
 
+from redopt import interrupts
 from redopt.errors import InputError
 
 #: How often the parent wakes while it waits for results [s].
@@ -34,6 +35,7 @@ def _worker_setup(parent: int) -> None:
     worker too, so no orphan keeps waiting for work.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    interrupts.reset()  # an interrupt the parent recorded is the parent's
     # The parent's SIGTERM handler (redopt.interrupts) is not the worker's: SIGTERM ends it.
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     if hasattr(signal, "pthread_sigmask"):
@@ -59,13 +61,17 @@ def _interrupts_deferred() -> Iterator[None]:
     parent, which handles it as soon as the block ends.
     """
     if not hasattr(signal, "pthread_sigmask"):
-        yield
+        with interrupts.deferred():
+            yield
         return
     # SIGTERM too: the parent's handler (redopt.interrupts) would raise in a
-    # worker that is terminated before its setup restores the default.
+    # worker that is terminated before its setup restores the default. The
+    # kernel may still deliver either to another thread of the parent: the
+    # handler then runs in the main thread, and is deferred past the fork.
     previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
     try:
-        yield
+        with interrupts.deferred():
+            yield
     finally:
         signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
@@ -166,7 +172,7 @@ def run_all(
                     with _interrupts_deferred():
                         future = alone.submit(function, *arguments)
                     while not wait([future], timeout=WAKE_S).done:
-                        pass  # wake for Ctrl-C, as below
+                        interrupts.raise_pending()  # wake for Ctrl-C, as below
                     result = future.result()
                 except BrokenProcessPool:
                     on_crash(key, "the worker process died (crashed) while evaluating it")
@@ -195,6 +201,7 @@ def run_all(
                 # A timeout, so that the main thread wakes for a Ctrl-C that the
                 # kernel delivered to another thread (the pool's), and handles it.
                 done, _ = wait(running, timeout=WAKE_S, return_when=FIRST_COMPLETED)
+                interrupts.raise_pending()  # one a fork hook swallowed
                 for future in done:
                     key, arguments = running[future]
                     try:
