@@ -203,14 +203,14 @@ def write_batch(folder: Path | str, rows: list, expected_file: Path | str | None
     """batch.csv and batch.json, and (if given) the figures as an expectations file."""
     import json
 
-    from redopt.output import atomic_file
+    from redopt.folders import write_file
     from redopt.runs.batch import expectations_from
     from redopt.runs.batch import write_batch as write_rows
 
     write_rows(Path(folder), rows)
     if expected_file is not None:
         text = json.dumps(expectations_from(rows), indent=2) + "\n"
-        atomic_file(Path(expected_file), text)
+        write_file(Path(expected_file), text)
 
 
 def draw(folder: Path | str) -> int:

@@ -139,8 +139,8 @@ def manifest_of(folder: Path) -> set[str] | None:
     }
 
 
-def _legacy_manifest(folder: Path) -> set[str] | None:
-    files = _files_in(folder)
+def _legacy_manifest(files: set[str]) -> set[str] | None:
+    """``files`` if they are what redopt 0.2 wrote (a result without a manifest)."""
     if not any(Path(name).name in ("summary.json", "compare.json") for name in files):
         return None
     if all(_LEGACY_NAMES.match(Path(name).name) for name in files):
@@ -227,7 +227,7 @@ def check_target(target: Path, force: bool = False, inputs: Iterable[Path] = ())
         return "merge"
     listed = manifest_of(target)
     if listed is None:
-        listed = _legacy_manifest(target)
+        listed = _legacy_manifest(present)
     if listed is None:
         if force:
             return "merge"

@@ -15,14 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from redopt.folders import result_folder, write_file
+from redopt.folders import result_folder
 from redopt.results import PlanResult, SimResult
 from redopt.summaries import PlanSummary, SimSummary
-
-
-def atomic_file(target: Path, text: str) -> None:
-    """Write ``text`` to ``target`` through a temporary sibling and a rename."""
-    write_file(target, text)
 
 
 @contextmanager

@@ -75,6 +75,17 @@ def fail(exc: BaseException, debug: bool = False) -> None:
     raise typer.Exit(1)
 
 
+def interrupted(exc: KeyboardInterrupt, outcome: str) -> None:
+    """Say how a command was interrupted and what it left, and exit 130 (Ctrl-C) or 143.
+
+    SIGTERM arrives as ``redopt.interrupts.Terminated``, a KeyboardInterrupt.
+    """
+    terminated = type(exc).__name__ == "Terminated"  # the CLI imports no redopt internals
+    word = "terminated" if terminated else "interrupted"
+    error_console.print(f"{word}: {outcome}", highlight=False, soft_wrap=True)
+    raise typer.Exit(143 if terminated else 130) from None
+
+
 def reported(command: Callable) -> Callable:
     """A command whose errors are reported by :func:`fail`: the one error handler.
 
@@ -91,12 +102,7 @@ def reported(command: Callable) -> Callable:
             raise
         except KeyboardInterrupt as exc:
             # Outputs are written atomically: an interrupted run leaves the old result.
-            terminated = type(exc).__name__ == "Terminated"
-            error_console.print(
-                f"{'terminated' if terminated else 'interrupted'}: no new result was written.",
-                highlight=False,
-            )
-            raise typer.Exit(143 if terminated else 130) from None
+            interrupted(exc, "no new result was written.")
         except Exception as exc:  # noqa: BLE001 - every error is reported, never a traceback
             fail(exc, isinstance(settings, Settings) and settings.debug)
 

@@ -24,6 +24,7 @@ from redopt.cli.common import (
     SetOption,
     console,
     error_console,
+    interrupted,
     out_option,
     plot,
     reported,
@@ -107,12 +108,11 @@ def tune(
                 source, stages, folder, backend.value, jobs, scheduler, objective, show, max_points
             )
     except KeyboardInterrupt as exc:
-        terminated = type(exc).__name__ == "Terminated"
-        error_console.print(
-            f"{'terminated' if terminated else 'interrupted'}: the finished evaluations are in "
-            f"{escape(str(folder))}/grid.csv; run the same command again to resume."
+        interrupted(
+            exc,
+            f"the finished evaluations are in {escape(str(folder))}/grid.csv; run the same "
+            "command again to resume.",
         )
-        raise typer.Exit(143 if terminated else 130) from None
     if plot_figures:
         plot(result.folder)
     table = Table(title=f"{source.name}: best {result.objective}")

@@ -6,7 +6,7 @@ import html
 import json
 from pathlib import Path
 
-from redopt.output import atomic_file
+from redopt.folders import write_file
 
 _FIGURES_FIRST = ("phase_plane", "profiles", "stroboscopic", "norms", "joints", "error")
 
@@ -73,5 +73,5 @@ def write_index(folder: Path, title: str) -> Path:
         parts.append(f"<h2>{html.escape(png.stem)}</h2><img src='{html.escape(png.name)}'>")
     parts.append("</body></html>")
     path = folder / "index.html"
-    atomic_file(path, "\n".join(parts) + "\n")
+    write_file(path, "\n".join(parts) + "\n")
     return path

@@ -15,7 +15,7 @@ from redopt.config import SimulationTaskFile, TaskFile
 from redopt.config.files import read_yaml
 from redopt.config.source import TaskSource
 from redopt.errors import InputError
-from redopt.output import atomic_file
+from redopt.folders import write_file
 from redopt.runs.evaluate import Outcome, evaluate
 from redopt.runs.executor import Backend, run_all
 
@@ -229,7 +229,7 @@ def missing_expected(
 def write_batch(folder: Path, rows: list[BatchRow]) -> None:
     """batch.json and batch.csv in ``folder`` (each written atomically)."""
     folder = Path(folder)
-    atomic_file(folder / "batch.json", json.dumps([r.as_dict() for r in rows], indent=2) + "\n")
+    write_file(folder / "batch.json", json.dumps([r.as_dict() for r in rows], indent=2) + "\n")
     names = sorted({name for row in rows for name in row.figures})
     lines = [",".join(["task", "name", "kind", "status", "wall_s", *names, "regressions"])]
     for row in rows:
@@ -237,7 +237,7 @@ def write_batch(folder: Path, rows: list[BatchRow]) -> None:
         cells += ["" if row.figures.get(n) is None else repr(row.figures[n]) for n in names]
         cells.append("; ".join(row.regressions).replace(",", ";"))
         lines.append(",".join(cells))
-    atomic_file(folder / "batch.csv", "\n".join(lines) + "\n")
+    write_file(folder / "batch.csv", "\n".join(lines) + "\n")
 
 
 def expectations_from(rows: list[BatchRow]) -> dict[str, dict[str, Any]]:

@@ -152,15 +152,9 @@ def rest_equilibrium(
         return min(stable, key=lambda c: c.distance_rad)
     if found:
         best = min(found, key=lambda c: c.spectral_radius)
-        return RestEquilibrium(
-            best.q0,
-            seed,
-            best.residual,
-            best.position_error_m,
-            best.spectral_radius,
-            best.distance_rad,
-            False,
-            f"every rest equilibrium found from the seed is unstable with integrator "
+        return dataclasses.replace(
+            best,
+            message=f"every rest equilibrium found from the seed is unstable with integrator "
             f"{integrator!r} at Ts = {ts:g} s (smallest spectral radius "
             f"{best.spectral_radius:.4f} > 1); try simulation.integrator: semi_implicit",
         )

@@ -20,8 +20,7 @@ from redopt.catalog import PROBLEM_KINDS
 from redopt.config.budget import MAX_GRID_POINTS
 from redopt.config.source import Overrides, TaskSource
 from redopt.errors import InputError
-from redopt.folders import FolderLock
-from redopt.output import atomic_file
+from redopt.folders import FolderLock, write_file
 from redopt.runs.evaluate import Outcome, evaluate
 from redopt.runs.executor import Backend, run_all
 from redopt.tuning.spec import parse_values
@@ -294,5 +293,5 @@ def _write_best(base: TaskSource, objective: str, result: TuneResult, stages) ->
             f"# The best of `redopt tune` on {base.path} ({objective} = {best['value']!r}).\n"
             f"# Reproduce: redopt {point.command} {folder / 'best.yaml'}\n"
         )
-        atomic_file(folder / "best.yaml", point.to_yaml(header, drop=("tune",)))
-    atomic_file(folder / "best.json", json.dumps(summary, indent=2) + "\n")
+        write_file(folder / "best.yaml", point.to_yaml(header, drop=("tune",)))
+    write_file(folder / "best.json", json.dumps(summary, indent=2) + "\n")
