@@ -7,6 +7,7 @@ or ACC); step 2 finds the time-optimal s(t) on it under the joint limits
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -19,6 +20,7 @@ from redopt.model import Robot
 from redopt.paths import CartesianPath
 from redopt.redundancy import (
     SCHEMES,
+    JointRanges,
     PathLostError,
     ResolutionError,
     SchemeParams,
@@ -51,6 +53,7 @@ class PlanningProblem:
         check_density: Dense samples per TOPP grid interval in the check (>= 10).
         limit_tolerance: Relative excess over a limit that fails the check.
         path_tolerance_m: Path error that fails the check [m].
+        joint_ranges: The joint-range term of step 1 (gain 0 for the thesis's schemes).
         initial_search: Search q0 from a seed with eq. (2.29) first (then ``q0``
             is the seed).
         source: The task source it was built from (None if built by hand).
@@ -68,6 +71,7 @@ class PlanningProblem:
     check_density: int = 10
     limit_tolerance: float = 0.01
     path_tolerance_m: float = 1e-4
+    joint_ranges: JointRanges = JointRanges()
     initial_search: InitialSearchSettings | None = None
     source: Any = None
 
@@ -87,7 +91,9 @@ def plan(
     if isinstance(problem, PointToPointProblem):
         return solve(problem, progress)
     scheme_class = SCHEMES[problem.method]
-    scheme = scheme_class(problem.robot, problem.params, problem.min_singular_value)
+    scheme = scheme_class(
+        problem.robot, problem.params, problem.min_singular_value, problem.joint_ranges
+    )
     result = PlanResult(
         status=PlanStatus.OK, method=problem.method, params=problem.params.as_dict()
     )
@@ -130,41 +136,109 @@ def plan(
         return result
     finally:
         result.step1_wall_s = time.perf_counter() - start
+    fallback = result.joint_path.info.get("damping_fallback")
+    if fallback is not None:
+        result.notes.append(
+            f"ACC lost the path with D = {_compact_damping(fallback['tried'][0]['damping'])}; "
+            f"step 1 used D = {_compact_damping(fallback['used'])} "
+            "(planner.acc.fallback_D; summary.json step1_info.damping_fallback)"
+        )
 
+    topp = problem.topp
+    while True:
+        start = time.perf_counter()
+        try:
+            result.timing = parameterize(problem.robot, result.joint_path, topp)
+        except InfeasibleParameterization as exc:
+            result.status = PlanStatus.INFEASIBLE
+            result.message = f"Step 2 failed: {exc}."
+            return result
+        finally:
+            result.step2_wall_s += time.perf_counter() - start
+        start = time.perf_counter()
+        result.check = _check(problem, result, topp)
+        result.check_wall_s += time.perf_counter() - start
+        finer = _finer_grid(result, topp)
+        if finer is None:
+            break
+        result.regrid += (_grid_outcome(result),)
+        topp = finer
+    if result.regrid:
+        result.regrid += (_grid_outcome(result),)
+        first, last = result.regrid[0], result.regrid[-1]
+        result.notes.append(
+            f"torques or velocities between the {first[0]} TOPP grid points reached "
+            f"{first[2]:.4f} of their limits; step 2 ran again on {last[0]} points "
+            f"(worst {last[2]:.4f}; topp.regrid, summary.json topp_regrid)"
+        )
     start = time.perf_counter()
-    try:
-        result.timing = parameterize(problem.robot, result.joint_path, problem.topp)
-    except InfeasibleParameterization as exc:
-        result.status = PlanStatus.INFEASIBLE
-        result.message = f"Step 2 failed: {exc}."
-        return result
-    finally:
-        result.step2_wall_s = time.perf_counter() - start
-
-    start = time.perf_counter()
-    result.check = check_plan(
-        problem.robot,
-        problem.path,
-        result.joint_path,
-        result.timing,
-        problem.topp,
-        density=problem.check_density,
-        tolerance=problem.limit_tolerance,
-        path_tolerance_m=problem.path_tolerance_m,
-    )
     rows = max(MIN_TRAJECTORY_ROWS, int(np.ceil(result.timing.duration * TRAJECTORY_RATE_HZ)) + 1)
     result.trajectory = sample_trajectory(problem.robot, result.joint_path, result.timing, rows)
-    result.check_wall_s = time.perf_counter() - start
+    result.check_wall_s += time.perf_counter() - start
     if not result.check.passed:
         result.status = PlanStatus.LIMIT_VIOLATION
         hint = ""
         # The grid explains torque and velocity excesses between grid points; a
         # joint out of its range is the joint path's, whatever the grid.
         if any(v.startswith(("torque", "velocity")) for v in result.check.violations):
+            tried = ", ".join(str(points) for points, _, _ in result.regrid)
             hint = (
                 " Between grid points the joint path changes faster than the TOPP grid "
-                "resolves: try more topp.gridpoints (or a smoother joint path)."
+                "resolves"
+                + (f" (grids of {tried} points were tried)" if tried else "")
+                + ": try more topp.gridpoints or topp.regrid (or a smoother joint path)."
             )
         violations = "; ".join(result.check.violations)
         result.message = f"The plan fails its independent check: {violations}.{hint}"
     return result
+
+
+def _compact_damping(damping: list[float]) -> str:
+    """A damping diagonal as one number when all its entries agree."""
+    return f"{damping[0]:g}" if len(set(damping)) == 1 else str([round(d, 4) for d in damping])
+
+
+def _check(problem: PlanningProblem, result: PlanResult, topp: ToppSettings):
+    """The independent check of the plan so far."""
+    return check_plan(
+        problem.robot,
+        problem.path,
+        result.joint_path,
+        result.timing,
+        topp,
+        density=problem.check_density,
+        tolerance=problem.limit_tolerance,
+        path_tolerance_m=problem.path_tolerance_m,
+    )
+
+
+def _between_grid_points(check) -> bool:
+    """Whether every violation is a torque or velocity excess (which a finer grid reduces)."""
+    violations = check.violations
+    return bool(violations) and all(v.startswith(("torque", "velocity")) for v in violations)
+
+
+def _finer_grid(result: PlanResult, topp: ToppSettings) -> ToppSettings | None:
+    """Step 2's settings on a grid of twice the intervals, if the check asks for it.
+
+    TOPP-RA enforces the limits at its grid points; between them the torques
+    and velocities of a fast-changing joint path can exceed them by more than
+    the check's tolerance. Halving the intervals shrinks that excess (about
+    fourfold), up to ``topp.regrid`` times and ``topp.max_gridpoints`` points.
+    """
+    if not _between_grid_points(result.check) or len(result.regrid) >= topp.regrid:
+        return None
+    points = 2 * (len(result.timing.grid) - 1) + 1
+    if points > topp.max_gridpoints:
+        return None
+    return dataclasses.replace(topp, gridpoints=points, refine_tolerance=None)
+
+
+def _grid_outcome(result: PlanResult) -> tuple[int, float, float]:
+    """(grid points, t_f [s], worst torque or velocity ratio) of the plan so far."""
+    check = result.check
+    worst = max(
+        check.max_torque_ratio if check.torque_checked else 0.0,
+        check.max_velocity_ratio if check.velocity_checked else 0.0,
+    )
+    return (len(result.timing.grid), float(result.timing.duration), float(worst))

@@ -211,6 +211,9 @@ class PlanResult:
         step1_wall_s, step2_wall_s: Wall time of the two steps [s].
         q0: Start configuration used [rad] (found by the search, or given).
         initial_search: Result of the initial-configuration search, if any.
+        regrid: (grid points, t_f [s], worst torque or velocity ratio) of each
+            step-2 grid, when the check sent step 2 to finer grids (``topp.regrid``).
+        notes: What the planner chose on its own (a fallback damping, a finer grid).
     """
 
     status: PlanStatus
@@ -227,6 +230,8 @@ class PlanResult:
     q0: np.ndarray | None = None
     initial_search: Any = None
     collocation: dict[str, Any] | None = None
+    regrid: tuple[tuple[int, float, float], ...] = ()
+    notes: list[str] = field(default_factory=list)
 
     @property
     def duration_s(self) -> float | None:

@@ -93,6 +93,9 @@ class PlanSummary(Summary):
     limits: dict[str, Any] = field(default_factory=dict)
     topp_gridpoints: int | None = None
     topp_refinement: list[list[float]] | None = None
+    topp_regrid: list[list[float]] | None = None
+    joint_ranges: dict[str, float] | None = None
+    notes: list[str] = field(default_factory=list)
     step1_info: dict[str, Any] = field(default_factory=dict)
     collocation: dict[str, Any] | None = None
     redopt_version: str = __version__
@@ -143,6 +146,13 @@ class PlanSummary(Summary):
                 if result.timing is None or not result.timing.refinement
                 else [list(step) for step in result.timing.refinement]
             ),
+            topp_regrid=[list(step) for step in result.regrid] or None,
+            joint_ranges=(
+                asdict(problem.joint_ranges)
+                if getattr(problem, "joint_ranges", None) is not None
+                else None
+            ),
+            notes=list(getattr(result, "notes", [])),
             step1_info={} if joint_path is None else joint_path.info,
             collocation=result.collocation,
         )

@@ -56,6 +56,8 @@ def plan(
     if plot_figures:
         plot(folder)
     console.print(_table(problem, api.summarize(problem, result, task)))
+    for note in result.notes:
+        error_console.print(f"note: {note}", highlight=False)
     results_in(folder)
     if result.status != "ok":
         raise PlanFailure(result.message)

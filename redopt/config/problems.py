@@ -115,6 +115,7 @@ def topp_settings(task: TaskFile):
         sd_end=task.topp.sd_end,
         refine_tolerance=task.topp.refine_tolerance,
         max_gridpoints=task.topp.max_gridpoints,
+        regrid=task.topp.regrid,
     )
 
 
@@ -128,22 +129,26 @@ def scheme_params(source: TaskSource, task: TaskFile, n: int, m: int):
             values[name] = diagonal(source, f"planner.{method}.{name}", values[name], size)
     if "D" in values:
         values["damping"] = values.pop("D")
+    if "fallback_D" in values:
+        values["fallback_damping"] = tuple(values.pop("fallback_D"))
     return SCHEMES[method].Params(**values)
 
 
 def build_path_problem(source: TaskSource):
     """The :class:`~redopt.planner.PlanningProblem` of a path task."""
     from redopt.planner import PlanningProblem
+    from redopt.redundancy import JointRanges
     from redopt.redundancy.initial import InitialSearchSettings
 
     task = source.validated(TaskFile)
     intervals = task.topp.gridpoints or round(1.0 / task.planner.ds)
     if task.topp.refine_tolerance is not None:
         intervals = max(intervals, task.topp.max_gridpoints - 1)
+    intervals = min(intervals * 2**task.topp.regrid, max(intervals, task.topp.max_gridpoints - 1))
     within(
         source.path,
         "check.density x TOPP grid intervals (topp.gridpoints, or 1/planner.ds, or "
-        "topp.max_gridpoints with refine_tolerance)",
+        "topp.max_gridpoints with refine_tolerance; times 2^topp.regrid)",
         task.check.density * intervals,
         MAX_CHECK_SAMPLES,
         "check samples",
@@ -188,6 +193,9 @@ def build_path_problem(source: TaskSource):
         check_density=task.check.density,
         limit_tolerance=task.check.limit_tolerance,
         path_tolerance_m=task.check.path_tolerance_m,
+        joint_ranges=JointRanges(
+            gain=task.planner.joint_ranges.gain, buffer=task.planner.joint_ranges.buffer
+        ),
         initial_search=initial_search,
         source=source,
     )

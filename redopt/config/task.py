@@ -99,6 +99,9 @@ class ACCSection(_WeightedSection):
     kp: DiagonalGain = 2.5e5
     kd: DiagonalGain = 1.0e3
     initial_delta: NonNegativeFloat = 0.0
+    #: Stronger dampings D = d I tried in turn if step 1 loses the path with D
+    #: ([] for none; the thesis tasks and tune grids use none).
+    fallback_D: list[PositiveFloat] = [10.0, 100.0]  # noqa: N815 - the thesis writes D
 
 
 #: The section of each step-1 scheme: its parameters have this one home.
@@ -107,6 +110,18 @@ SCHEME_SECTIONS: dict[str, type[StrictModel]] = {
     "wpv": WPVSection,
     "acc": ACCSection,
 }
+
+
+class JointRangeSection(StrictModel):
+    """The joint-range term of step 1 (docs/files.md, "Joint ranges in step 1").
+
+    Inside a buffer of ``buffer`` x range at each end of a joint's range, the
+    null-space motion pushes the joint back at the rate ``gain`` [per unit s];
+    ``gain: 0`` turns it off (the thesis's schemes; the thesis tasks do so).
+    """
+
+    gain: NonNegativeFloat = 100.0
+    buffer: float = Field(default=0.1, gt=0.0, lt=0.5)
 
 
 class PlannerSpec(StrictModel):
@@ -119,6 +134,7 @@ class PlannerSpec(StrictModel):
     method: Literal[PLANNERS.names()] = "acc"
     ds: PositiveFloat = Field(default=0.001, le=0.5)
     min_singular_value: PositiveFloat = 1e-4
+    joint_ranges: JointRangeSection = JointRangeSection()
     pgv: PGVSection = PGVSection()
     wpv: WPVSection = WPVSection()
     acc: ACCSection = ACCSection()
@@ -139,6 +155,17 @@ class PlannerSpec(StrictModel):
         if abs(count * ds - 1.0) > 1e-9:
             raise ValueError(f"ds = {ds} must divide [0, 1] into whole steps (1/ds integer)")
         return ds
+
+    @model_validator(mode="after")
+    def _stable_range_term(self) -> PlannerSpec:
+        # The term moves a joint by gain * ds * e per sample: beyond 1 it overshoots.
+        if self.joint_ranges.gain * self.ds > 1.0:
+            raise ValueError(
+                f"planner.joint_ranges.gain x planner.ds = {self.joint_ranges.gain:g} x "
+                f"{self.ds:g} = {self.joint_ranges.gain * self.ds:g} is above 1: each sample "
+                "would push a joint past the middle of its buffer; lower the gain or ds"
+            )
+        return self
 
 
 def moved_planner_fields(planner: Any) -> dict[str, list[str]]:
@@ -165,6 +192,9 @@ class ToppSpec(StrictModel):
     gridpoints: int | None = Field(default=None, ge=3, le=MAX_PATH_SAMPLES)
     refine_tolerance: PositiveFloat | None = Field(default=None, le=0.1)
     max_gridpoints: int = Field(default=65537, ge=3, le=MAX_PATH_SAMPLES)
+    #: Grid doublings allowed when the check finds torque or velocity excesses
+    #: between grid points (0: report them as limit_violation at once).
+    regrid: int = Field(default=3, ge=0, le=6)
     rest_to_rest: bool = True
     sd_start: NonNegativeFloat = 0.0
     sd_end: NonNegativeFloat = 0.0

@@ -6,6 +6,7 @@ from redopt.redundancy.acc import ACC, ACCParams
 from redopt.redundancy.pgv import PGV, PGVParams
 from redopt.redundancy.scheme import (
     SCHEMES,
+    JointRanges,
     PathLostError,
     RedundancyScheme,
     ResolutionError,
@@ -21,6 +22,7 @@ __all__ = [
     "SCHEMES",
     "WPV",
     "ACCParams",
+    "JointRanges",
     "PGVParams",
     "PathLostError",
     "RedundancyScheme",

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -12,11 +14,18 @@ from redopt.model.symbolic import SymbolicRobot, model_fingerprint, symbolic_rob
 from redopt.paths import CartesianPath
 from redopt.redundancy.scheme import (
     RedundancyScheme,
+    ResolutionError,
     SchemeParams,
+    SingularJacobianError,
     StepExpressions,
     inertia_eigenvectors,
+    range_symbols,
 )
-from redopt.redundancy.symbolic import WeightedTerms, weighted_pseudoinverse
+from redopt.redundancy.symbolic import (
+    WeightedTerms,
+    plain_null_space_projector,
+    weighted_pseudoinverse,
+)
 from redopt.results import JointPath
 
 
@@ -34,6 +43,10 @@ class ACCParams(SchemeParams):
         kd: Diagonal of K_d of eq. (2.27), shape (m,) [per unit s].
         initial_delta: Gain delta of eq. (2.30) for the initial pseudo-velocity q'(0),
             per path sample as for PGV (a gain of initial_delta / ds per unit s).
+        fallback_damping: Stronger dampings D = d I tried in turn when step 1
+            loses the path or diverges with ``damping`` (those above its
+            largest entry only); empty for none. The joint path's info says
+            which one was used.
     """
 
     gamma: float = 1.0
@@ -44,13 +57,15 @@ class ACCParams(SchemeParams):
     kp: np.ndarray = field(default_factory=lambda: np.array([2.5e5]))
     kd: np.ndarray = field(default_factory=lambda: np.array([1.0e3]))
     initial_delta: float = 0.0
+    fallback_damping: tuple[float, ...] = (10.0, 100.0)
 
 
 class ACC(RedundancyScheme):
     """q'' = J#(x'' - J'q' + Kd e' + Kp e) + (I - J# J) q0'', eq. (2.28).
 
     J# is weighted by Q_gamma; q0'' = -delta1 grad k1 - D q', eq. (2.24), with
-    delta1 at the bound of eq. (2.25). Each step holds q'' constant:
+    delta1 at the bound of eq. (2.25), plus the joint-range term
+    -(lambda^2 e + 2 lambda e') near the ends of the joint ranges. Each step holds q'' constant:
     q_k+1 = q_k + ds q'_k + ds^2/2 q''_k, q'_k+1 = q'_k + ds q''_k, then one
     Gauss-Newton step puts q_k+1 on x(s_k+1) and q'_k+1 on x'(s_k+1), as the
     first-order schemes do; the PD term of eq. (2.27) acts on what remains.
@@ -71,6 +86,7 @@ class ACC(RedundancyScheme):
         gamma, delta2, delta1_max, ds = params[0], params[1], params[2], params[3]
         damping = params[4 : 4 + n]
         kp, kd = params[4 + n : 4 + n + m], params[4 + n + m :]
+        ranges = range_symbols(sym)
 
         terms = WeightedTerms(
             sym, tangent, gamma, ca.reshape(previous_basis, n, n), self.params.q_gamma
@@ -85,11 +101,15 @@ class ACC(RedundancyScheme):
             0.0,
         )
         error, error_rate = x - sym.position, xp - J @ qp
+        # The joint-range term, critically damped: e'' = -lambda^2 e - 2 lambda e'.
+        excess_rate = ca.jacobian(ranges.excess, q) @ qp
+        range_acceleration = ranges.gain**2 * ranges.excess + 2.0 * ranges.gain * excess_rate
         qpp = (
             task_acceleration
             + terms.J_pinv @ (kd * error_rate + kp * error)
             - delta1 * gradient
             - terms.projector @ (damping * qp)
+            - plain_null_space_projector(J) @ range_acceleration
         )
         q_next = q + ds * qp + 0.5 * ds**2 * qpp
         qp_next = qp + ds * qpp
@@ -100,7 +120,7 @@ class ACC(RedundancyScheme):
         return StepExpressions(
             state=ca.vertcat(q, qp, previous_basis),
             sample=sample,
-            params=params,
+            params=ca.vertcat(params, ranges.params),
             next_state=ca.vertcat(
                 q_next + correction @ (x_next - position),
                 qp_next + correction @ (xp_next - jacobian @ qp_next),
@@ -108,6 +128,43 @@ class ACC(RedundancyScheme):
             ),
             extras=delta1,
         )
+
+    def resolve(self, path: CartesianPath, q0: np.ndarray, ds: float) -> JointPath:
+        """Step 1 with ``damping``, then with each stronger fallback damping if needed.
+
+        With little damping, ACC's null-space velocity can build up until the
+        joints move too fast for the step ds, on robots and paths the default
+        was not chosen for; more damping slows it. A singular Jacobian is not
+        retried: damping does not move the arm away from a singularity.
+        """
+        original = self.params
+        tried: list[dict[str, Any]] = []
+        candidates = [None] + [
+            d for d in original.fallback_damping if d > float(np.max(original.damping))
+        ]
+        try:
+            for damping in candidates:
+                if damping is not None:
+                    damping_matrix = np.full(self.robot.n, damping)
+                    self.params = dataclasses.replace(original, damping=damping_matrix)
+                try:
+                    joint_path = super().resolve(path, q0, ds)
+                except SingularJacobianError:
+                    raise
+                except ResolutionError as exc:
+                    tried.append({"damping": self.params.damping.tolist(), "stopped": str(exc)})
+                    if damping == candidates[-1]:
+                        raise
+                    continue
+                if tried:
+                    joint_path.info["damping_fallback"] = {
+                        "tried": tried,
+                        "used": self.params.damping.tolist(),
+                    }
+                return joint_path
+        finally:
+            self.params = original
+        raise AssertionError("unreachable")  # pragma: no cover
 
     def sample_data(self, path: CartesianPath, s: np.ndarray, ds: float) -> np.ndarray:
         head, tail = s[:-1], s[1:]

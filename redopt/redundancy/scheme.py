@@ -22,7 +22,11 @@ from redopt.catalog import SCHEMES  # noqa: F401 - re-exported registry
 from redopt.model import Robot
 from redopt.model.symbolic import SymbolicRobot, model_fingerprint, symbolic_robot
 from redopt.paths import CartesianPath
-from redopt.redundancy.symbolic import smallest_singular_value, weighted_pseudoinverse
+from redopt.redundancy.symbolic import (
+    joint_range_excess,
+    smallest_singular_value,
+    weighted_pseudoinverse,
+)
 from redopt.results import JointPath
 
 #: Task error at a sample beyond which the arm has lost the path [m].
@@ -81,6 +85,62 @@ class SchemeParams:
         }
 
 
+@dataclass(frozen=True)
+class JointRanges:
+    """The joint-range term of step 1 (redopt's, not the thesis's; off with gain 0).
+
+    Inside a buffer at each end of a joint's range, the null-space motion gets
+    a term that pushes the joint back: with e = grad H of
+    :func:`~redopt.redundancy.symbolic.joint_range_excess`, first-order
+    schemes add -gain (I - J+ J) e to q', ACC adds -(I - J+ J) (gain^2 e +
+    2 gain e') to q'' (critically damped). The projector is the plain one in
+    every scheme: it is symmetric, so the term lowers H (a weighted one need
+    not). Outside the buffers the schemes are the thesis's.
+
+    Attributes:
+        gain: Rate lambda of the push [per unit s]; 0 turns the term off.
+        buffer: Width of each buffer, as a fraction of the joint's range.
+    """
+
+    gain: float = 100.0
+    buffer: float = 0.1
+
+    def inner_bounds(self, robot: Robot) -> tuple[np.ndarray, np.ndarray]:
+        """Where the buffers begin [rad]; unbounded joints get none."""
+        lower = np.asarray(robot.limits.position_lower, float)
+        upper = np.asarray(robot.limits.position_upper, float)
+        bounded = np.isfinite(lower) & np.isfinite(upper)
+        width = np.where(bounded, self.buffer * (upper - lower), 0.0)
+        far = 1e12  # stands in for an infinite bound, which CasADi's fmax would carry as nan
+        return (
+            np.where(bounded, lower + width, -far),
+            np.where(bounded, upper - width, far),
+        )
+
+
+@dataclass
+class RangeSymbols:
+    """Symbols of the joint-range term inside a step.
+
+    Attributes:
+        params: Parameter symbol: gain, inner lower bounds, inner upper bounds.
+        gain: The gain lambda.
+        excess: e at q = ``sym.q`` [rad], shape (n, 1).
+    """
+
+    params: ca.SX
+    gain: ca.SX
+    excess: ca.SX
+
+
+def range_symbols(sym: SymbolicRobot) -> RangeSymbols:
+    """The joint-range term's symbols, appended to a step's parameter vector."""
+    n = sym.n
+    params = ca.SX.sym("ranges", 1 + 2 * n)
+    excess = joint_range_excess(sym.q, params[1 : 1 + n], params[1 + n :])
+    return RangeSymbols(params=params, gain=params[0], excess=excess)
+
+
 @dataclass
 class StepExpressions:
     """One integration step of a scheme, as CasADi expressions.
@@ -88,7 +148,8 @@ class StepExpressions:
     Attributes:
         state: State symbol at s_k (q, or q and q' stacked).
         sample: Symbol of the path data the step reads (see ``sample_data``).
-        params: Symbol of the parameter vector (see ``param_vector``).
+        params: Symbol of the parameter vector: the scheme's (see
+            ``param_vector``), then the joint-range term's (``range_symbols``).
         next_state: State at s_k+1.
         extras: Per-step values to record (e.g. delta1), shape (e, 1).
     """
@@ -111,6 +172,7 @@ class RedundancyScheme(ABC):
         robot: The robot.
         params: Parameters of the scheme.
         min_singular_value: Smallest singular value of J accepted [m/rad].
+        joint_ranges: The joint-range term (gain 0: the thesis's scheme).
     """
 
     name: ClassVar[str]
@@ -118,10 +180,17 @@ class RedundancyScheme(ABC):
     #: Names of the per-step extras, in order.
     extra_names: ClassVar[tuple[str, ...]] = ()
 
-    def __init__(self, robot: Robot, params: SchemeParams, min_singular_value: float = 1e-4):
+    def __init__(
+        self,
+        robot: Robot,
+        params: SchemeParams,
+        min_singular_value: float = 1e-4,
+        joint_ranges: JointRanges | None = None,
+    ):
         self.robot = robot
         self.params = params
         self.min_singular_value = min_singular_value
+        self.joint_ranges = JointRanges() if joint_ranges is None else joint_ranges
 
     @abstractmethod
     def step(self, sym: SymbolicRobot) -> StepExpressions:
@@ -134,6 +203,11 @@ class RedundancyScheme(ABC):
     @abstractmethod
     def param_vector(self, ds: float) -> np.ndarray:
         """Numeric values for the ``params`` symbol of :meth:`step`."""
+
+    def range_vector(self) -> np.ndarray:
+        """Numeric values for the joint-range symbols of :func:`range_symbols`."""
+        lower, upper = self.joint_ranges.inner_bounds(self.robot)
+        return np.concatenate([[self.joint_ranges.gain], lower, upper])
 
     def structure(self) -> tuple:
         """Settings that change the compiled step itself (not its numeric inputs).
@@ -189,7 +263,8 @@ class RedundancyScheme(ABC):
         integrate, diagnose = self._functions(len(s) - 1)
         build_s = time.perf_counter() - start
         state0 = self.initial_state(path, q0, ds)
-        states, extras = integrate(state0, self.sample_data(path, s, ds), self.param_vector(ds))
+        params = np.concatenate([self.param_vector(ds), self.range_vector()])
+        states, extras = integrate(state0, self.sample_data(path, s, ds), params)
         n = self.robot.n
         q = np.vstack([np.asarray(q0, float)[None, :], np.asarray(states)[:n].T])
         diagnostics = np.asarray(diagnose(q.T, path.position(s).T))

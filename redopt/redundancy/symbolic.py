@@ -139,6 +139,15 @@ def null_space_projector(J: ca.SX, J_pinv: ca.SX) -> ca.SX:
     return ca.SX.eye(J.shape[1]) - J_pinv @ J
 
 
+def plain_null_space_projector(J: ca.SX) -> ca.SX:
+    """I - J+ J with the plain pseudoinverse: symmetric, so -(I - J+ J) grad H descends H.
+
+    A weighted projector I - J#_W J is not symmetric; -(I - J#_W J) grad H can
+    climb H, which is why the joint-range term uses this one in every scheme.
+    """
+    return null_space_projector(J, weighted_pseudoinverse(J))
+
+
 def chiacchio_criterion(M: ca.SX, J: ca.SX, tangent: ca.SX) -> ca.SX:
     """K = t^T (M J#)^T M J# t, eq. (2.14), with the plain pseudoinverse."""
     w = M @ weighted_pseudoinverse(J) @ tangent
@@ -159,6 +168,16 @@ def normalized_criterion(
     """
     w = torque_normalized_inertia(M, torque_limits) @ J_pinv @ tangent
     return ca.dot(w, w)
+
+
+def joint_range_excess(q: ca.SX, inner_lower: ca.SX, inner_upper: ca.SX) -> ca.SX:
+    """How far each joint has entered the buffer at the ends of its range [rad].
+
+    e_i = max(0, q_i - inner_upper_i) - max(0, inner_lower_i - q_i), the
+    gradient of the joint-range criterion H(q) = 1/2 sum e_i^2 (docs/files.md,
+    "Joint ranges in step 1"); zero in the middle of the range.
+    """
+    return ca.fmax(q - inner_upper, 0.0) - ca.fmax(inner_lower - q, 0.0)
 
 
 def smallest_singular_value(J: ca.SX) -> ca.SX:

@@ -15,8 +15,13 @@ from redopt.redundancy.scheme import (
     StepExpressions,
     first_order_step,
     inertia_eigenvectors,
+    range_symbols,
 )
-from redopt.redundancy.symbolic import inertia_weights_and_basis, weighted_pseudoinverse
+from redopt.redundancy.symbolic import (
+    inertia_weights_and_basis,
+    plain_null_space_projector,
+    weighted_pseudoinverse,
+)
 
 
 @dataclass(frozen=True)
@@ -39,7 +44,8 @@ class WPV(RedundancyScheme):
     """q' = J#_Qgamma x', eq. (2.15), with Q of eq. (2.16) raised to gamma.
 
     Integrated like PGV, closing the loop on the task error:
-    q_k+1 = q_k + J#_Qgamma(q_k) (x(s_k+1) - f(q_k)), then back onto the path.
+    q_k+1 = q_k + J#_Qgamma(q_k) (x(s_k+1) - f(q_k)) - (I - J#_Qgamma J) ds lambda e,
+    then back onto the path; lambda e is the joint-range term (zero mid-range).
     """
 
     name = "wpv"
@@ -48,7 +54,8 @@ class WPV(RedundancyScheme):
     def step(self, sym: SymbolicRobot) -> StepExpressions:
         n = sym.n
         target = ca.SX.sym("target", sym.m)
-        gamma = ca.SX.sym("gamma")
+        gamma, ds = ca.SX.sym("gamma"), ca.SX.sym("ds")
+        ranges = range_symbols(sym)
         previous_basis = ca.SX.sym("basis", n * n)  # eigenvectors of Q at s_k-1
         _, Q_gamma_inv, basis = inertia_weights_and_basis(
             sym.mass_matrix,
@@ -58,9 +65,15 @@ class WPV(RedundancyScheme):
             self.params.q_gamma,
         )
         J_pinv = weighted_pseudoinverse(sym.jacobian, Q_gamma_inv)
-        moved = sym.q + J_pinv @ (target - sym.position)
+        range_step = ds * ranges.gain * ranges.excess
+        moved = (
+            sym.q
+            + J_pinv @ (target - sym.position)
+            - plain_null_space_projector(sym.jacobian) @ range_step
+        )
         carried = (previous_basis, ca.vec(basis))
-        return first_order_step(sym, target, gamma, moved, target, carried)
+        params = ca.vertcat(gamma, ds, ranges.params)
+        return first_order_step(sym, target, params, moved, target, carried)
 
     def structure(self) -> tuple:
         return (self.params.q_gamma,)
@@ -73,4 +86,4 @@ class WPV(RedundancyScheme):
         return path.position(s[1:]).T
 
     def param_vector(self, ds: float) -> np.ndarray:
-        return np.array([self.params.gamma])
+        return np.array([self.params.gamma, ds])

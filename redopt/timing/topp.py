@@ -48,6 +48,9 @@ class ToppSettings(AppliedLimits):
         refine_tolerance: If given, the grid is refined (intervals doubled) until
             t_f changes by less than this share between two grids.
         max_gridpoints: The finest grid refinement may reach.
+        regrid: How many times the planner may double the grid's intervals when
+            the check finds torques or velocities above the limits between grid
+            points (:func:`redopt.planner.plan`).
         sd_start: Path velocity at s = 0 [1/s] (0 for a start at rest).
         sd_end: Path velocity at s = 1 [1/s] (0 for a stop at rest).
     """
@@ -55,6 +58,7 @@ class ToppSettings(AppliedLimits):
     gridpoints: int | None = None
     refine_tolerance: float | None = None
     max_gridpoints: int = 65537
+    regrid: int = 3
     sd_start: float = 0.0
     sd_end: float = 0.0
 

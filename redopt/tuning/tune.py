@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from redopt.catalog import PROBLEM_KINDS
+from redopt.catalog import PATH_TASK, PROBLEM_KINDS
 from redopt.config.budget import MAX_GRID_POINTS
 from redopt.config.source import Overrides, TaskSource
 from redopt.errors import InputError
@@ -109,6 +109,19 @@ def stages_from_task(task: Path | str) -> tuple[list[Stage], str | None, str | N
     return stages_of(TaskSource.from_file(task))
 
 
+def _without_fallback(source: TaskSource) -> TaskSource:
+    """The task with ACC's damping fallback off, unless the task sets it.
+
+    A grid point that fell back to a stronger damping would report the result
+    of parameters other than its own.
+    """
+    planner = source.data.get("planner")
+    acc = planner.get("acc") if isinstance(planner, dict) else None
+    if source.kind != PATH_TASK or (isinstance(acc, dict) and "fallback_D" in acc):
+        return source
+    return source.with_overrides({"planner.acc.fallback_D": []})
+
+
 def tune(
     task: TaskSource | Path | str,
     stages: list[Stage],
@@ -142,7 +155,7 @@ def tune(
     """
     if not isinstance(task, TaskSource):
         task = TaskSource.from_file(task)
-    base = task.with_overrides(overrides).with_method(method)
+    base = _without_fallback(task.with_overrides(overrides).with_method(method))
     objective = objective or PROBLEM_KINDS.entries[base.kind].objective
     if not stages:
         raise InputError(

@@ -23,8 +23,11 @@ q0: ["pi/4", "pi/4", "pi/4"]
 planner:
   method: acc
   ds: 0.001
+  # redopt's joint-range term is off, and ACC has no damping fallback:
+  # the thesis's schemes as written (docs/files.md, "Joint ranges in step 1").
+  joint_ranges: {gain: 0}
   # ACC, Table 2.1: gamma = 0.8, delta2 = 0.1, delta1_max = 100, D = 0.5 I
-  acc: {gamma: 0.8, delta2: 0.1, delta1_max: 100, D: 0.5, q_gamma: entrywise}
+  acc: {gamma: 0.8, delta2: 0.1, delta1_max: 100, D: 0.5, q_gamma: entrywise, fallback_D: []}
   # PGV, Table 2.1: delta = 0.005 (per path sample); delta = 0 is the plain pseudoinverse
   pgv: {delta: 0.005}
   # WPV, Table 2.1: gamma = 1.3

@@ -22,6 +22,9 @@ q0: [1.15, -0.54, 0.10, 1.47, -0.30, 0.76]
 planner:
   method: acc
   ds: 0.001
+  # redopt's joint-range term is off, and ACC has no damping fallback:
+  # the thesis's schemes as written (docs/files.md, "Joint ranges in step 1").
+  joint_ranges: {gain: 0}
   # Table 2.7, ellipse: PGV delta = 0.6, WPV gamma = 0.35, ACC gamma = 0.5,
   # delta2 = 0.4, delta1_max = 100, D = 5 I. On our model PGV's delta = 0.6
   # per sample throws the arm off the path, and the WPV and ACC paths leave
@@ -29,6 +32,6 @@ planner:
   # docs/reproduction.md.
   pgv: {delta: 3.0e-4}
   wpv: {gamma: 0.2}
-  acc: {gamma: 0.2, delta2: 0.4, delta1_max: 10000, D: 50.0}
+  acc: {gamma: 0.2, delta2: 0.4, delta1_max: 10000, D: 50.0, fallback_D: []}
 limits: {torque: true, velocity: true, position: true}
 output: results/ch2_lwr_ellipse

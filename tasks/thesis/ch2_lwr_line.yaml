@@ -21,6 +21,9 @@ start_tolerance_m: 0.01
 planner:
   method: acc
   ds: 0.001
+  # redopt's joint-range term is off, and ACC has no damping fallback:
+  # the thesis's schemes as written (docs/files.md, "Joint ranges in step 1").
+  joint_ranges: {gain: 0}
   # Table 2.7, linear task: PGV delta = 0.3, WPV gamma = 1, ACC gamma = 0.5,
   # delta2 = 0.4, delta1_max = 100, D = 5 I. On our model PGV's delta = 0.3
   # per sample throws the arm off the path at the first step, and WPV's and
@@ -28,6 +31,6 @@ planner:
   # grids in docs/reproduction.md (python docs/scripts/grid.py ...).
   pgv: {delta: 3.0e-5}
   wpv: {gamma: 0.0}
-  acc: {gamma: 0.0, delta2: 0.4, delta1_max: 10000, D: 0.0}
+  acc: {gamma: 0.0, delta2: 0.4, delta1_max: 10000, D: 0.0, fallback_D: []}
 limits: {torque: true, velocity: true, position: true}
 output: results/ch2_lwr_line

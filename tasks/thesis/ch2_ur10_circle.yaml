@@ -20,6 +20,9 @@ q0: {auto: {seed: [0.87, -0.28, -1.29, -2.05, -2.49], gamma: 0.2, delta1: 10000}
 planner:
   method: acc
   ds: 0.001
+  # redopt's joint-range term is off, and ACC has no damping fallback:
+  # the thesis's schemes as written (docs/files.md, "Joint ranges in step 1").
+  joint_ranges: {gain: 0}
   # Table 2.5, circular task: PGV delta = 0.2, WPV gamma = 0.4, ACC gamma = 1,
   # delta2 = 0.2, delta1_max = 1000, D = I. On our model PGV's delta = 0.2 per
   # sample throws the arm off the path at the first step, and ACC's path
@@ -28,6 +31,6 @@ planner:
   # (gamma 0.2, delta1 1e4), so every method starts from the same q0.
   pgv: {delta: 1.0e-4}
   wpv: {gamma: 0.2}
-  acc: {gamma: 0.2, delta2: 0.2, delta1_max: 10000, D: 500}
+  acc: {gamma: 0.2, delta2: 0.2, delta1_max: 10000, D: 500, fallback_D: []}
 limits: {torque: true, velocity: true, position: true}
 output: results/ch2_ur10_circle

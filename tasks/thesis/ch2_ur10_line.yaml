@@ -22,6 +22,9 @@ start_tolerance_m: 0.01
 planner:
   method: acc
   ds: 0.001
+  # redopt's joint-range term is off, and ACC has no damping fallback:
+  # the thesis's schemes as written (docs/files.md, "Joint ranges in step 1").
+  joint_ranges: {gain: 0}
   # Table 2.5, linear task: PGV delta = 0.3, WPV gamma = 0.3, ACC gamma = 1,
   # delta2 = 0.1, delta1_max = 1000, D = I. On our model these fail: PGV's
   # delta = 0.3 per sample throws the arm off the path at the first step, and
@@ -29,6 +32,6 @@ planner:
   # grids in docs/reproduction.md (python docs/scripts/grid.py ...).
   pgv: {delta: 1.0e-4}
   wpv: {gamma: 0.2}
-  acc: {gamma: 0.2, delta2: 1.0, delta1_max: 10000, D: 200, initial_delta: 1.0e-3}
+  acc: {gamma: 0.2, delta2: 1.0, delta1_max: 10000, D: 200, initial_delta: 1.0e-3, fallback_D: []}
 limits: {torque: true, velocity: true, position: true}
 output: results/ch2_ur10_line
