@@ -53,6 +53,7 @@ class PlanningProblem:
         check_density: Dense samples per TOPP grid interval in the check (>= 10).
         limit_tolerance: Relative excess over a limit that fails the check.
         path_tolerance_m: Path error that fails the check [m].
+        orientation_tolerance_rad: Orientation error that fails the check [rad].
         joint_ranges: The joint-range term of step 1 (gain 0 for the thesis's schemes).
         initial_search: Search q0 from a seed with eq. (2.29) first (then ``q0``
             is the seed).
@@ -71,6 +72,7 @@ class PlanningProblem:
     check_density: int = 10
     limit_tolerance: float = 0.01
     path_tolerance_m: float = 1e-4
+    orientation_tolerance_rad: float = 1e-4
     joint_ranges: JointRanges = JointRanges()
     initial_search: InitialSearchSettings | None = None
     source: Any = None
@@ -209,6 +211,7 @@ def _check(problem: PlanningProblem, result: PlanResult, topp: ToppSettings):
         density=problem.check_density,
         tolerance=problem.limit_tolerance,
         path_tolerance_m=problem.path_tolerance_m,
+        orientation_tolerance_rad=problem.orientation_tolerance_rad,
     )
 
 

@@ -158,6 +158,8 @@ class PlanCheck:
     A point-to-point plan has no path: its ``max_path_error_m`` is None.
     ``min_range_margin_rad`` is the smallest distance of any joint to an end of
     its range over the dense samples (negative outside the range).
+    ``max_orientation_error_rad`` is the largest angle between the desired and
+    the reached orientation (None without an orientation task).
     """
 
     samples: int
@@ -172,6 +174,8 @@ class PlanCheck:
     position_checked: bool = False
     worst_position: str = ""
     min_range_margin_rad: float | None = None
+    max_orientation_error_rad: float | None = None
+    orientation_tolerance_rad: float = 1e-4
 
     @property
     def violations(self) -> list[str]:
@@ -190,6 +194,14 @@ class PlanCheck:
         if self.max_path_error_m is not None and self.max_path_error_m > self.path_tolerance_m:
             found.append(
                 f"path error {self.max_path_error_m:.3g} m exceeds {self.path_tolerance_m:g} m"
+            )
+        if (
+            self.max_orientation_error_rad is not None
+            and self.max_orientation_error_rad > self.orientation_tolerance_rad
+        ):
+            found.append(
+                f"orientation error {self.max_orientation_error_rad:.3g} rad exceeds "
+                f"{self.orientation_tolerance_rad:g} rad"
             )
         return found
 

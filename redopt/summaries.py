@@ -6,6 +6,7 @@ are all read from these, so each figure is computed in one place.
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, ClassVar
@@ -89,6 +90,7 @@ class PlanSummary(Summary):
     max_path_error_m: float | None = None
     max_position_excess_rad: float | None = None
     min_range_margin_rad: float | None = None
+    max_orientation_error_rad: float | None = None
     check_samples: int | None = None
     limits: dict[str, Any] = field(default_factory=dict)
     topp_gridpoints: int | None = None
@@ -130,6 +132,7 @@ class PlanSummary(Summary):
             max_path_error_m=None if check is None else check.max_path_error_m,
             max_position_excess_rad=None if check is None else check.max_position_excess_rad,
             min_range_margin_rad=None if check is None else check.min_range_margin_rad,
+            max_orientation_error_rad=None if check is None else check.max_orientation_error_rad,
             check_samples=None if check is None else check.samples,
             limits={
                 "torque": topp.torque,
@@ -226,8 +229,9 @@ class SimSummary(Summary):
                 "position": None if applied is None else applied.position,
                 "velocity": None if applied is None else applied.velocity,
                 "torque": None if applied is None else applied.torque,
-                "position_lower_rad": limits.position_lower.tolist(),
-                "position_upper_rad": limits.position_upper.tolist(),
+                # A continuous joint has no range: null (JSON has no infinity).
+                "position_lower_rad": finite_or_none(limits.position_lower),
+                "position_upper_rad": finite_or_none(limits.position_upper),
                 "velocity_rad_s": (
                     limits.velocity * (1.0 if applied is None else applied.velocity_scale)
                 ).tolist(),
@@ -245,3 +249,8 @@ class SimSummary(Summary):
         return {key: data[key] for key in order} | {
             key: value for key, value in data.items() if key not in order
         }
+
+
+def finite_or_none(values) -> list[float | None]:
+    """The values as a list, with None for infinite ones (JSON has no infinity)."""
+    return [float(v) if math.isfinite(v) else None for v in values]

@@ -10,7 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from redopt.model import Robot
+from redopt.model.orientation import orientation_error as orientation_angle
 from redopt.paths import CartesianPath
+from redopt.paths.oriented import OrientedPath
 from redopt.results import JointPath, PlanCheck, TimeParameterization, Trajectory
 from redopt.timing import ToppSettings
 
@@ -42,8 +44,14 @@ def check_plan(
     density: int = 10,
     tolerance: float = 0.01,
     path_tolerance_m: float = 1e-4,
+    orientation_tolerance_rad: float = 1e-4,
 ) -> PlanCheck:
-    """Torque and velocity ratios to the applied limits, joint range excess, path error [m]."""
+    """Torque and velocity ratios to the applied limits, joint range excess, path error [m].
+
+    For an oriented path, the orientation error [rad] is the angle between the
+    desired and the reached rotation (or tool axis), from the rotation
+    matrices: not from the coordinates step 1 integrated.
+    """
     s = dense_path_positions(timing.grid, density)
     sd, sdd, _ = timing.locate(s)
     q, qd, _, tau = joint_motion(robot, joint_path, s, sd, sdd)
@@ -59,8 +67,20 @@ def check_plan(
     margin = tolerance * (upper - lower)
     excess = np.maximum(lower - margin - q, q - upper - margin)
     worst_sample, worst_joint = np.unravel_index(np.argmax(excess), excess.shape)
-    reached = np.array([robot.forward_kinematics(qi) for qi in q])
-    path_error = float(np.max(np.linalg.norm(reached - path.position(s), axis=1)))
+    poses = [robot.end_effector_pose(qi) for qi in q]
+    reached = np.array([position[robot.rows] for position, _ in poses])
+    desired = path.position(s)[:, : len(robot.rows)]
+    path_error = float(np.max(np.linalg.norm(reached - desired, axis=1)))
+    orientation_error = None
+    if isinstance(path, OrientedPath):
+        kind = path.task.kind
+        wanted = path.orientation(s)
+        got = [
+            rotation if kind == "pose" else rotation @ path.task.tool_axis for _, rotation in poses
+        ]
+        orientation_error = max(
+            orientation_angle(kind, w, g) for w, g in zip(wanted, got, strict=True)
+        )
     return PlanCheck(
         samples=len(s) + len(ends),
         max_torque_ratio=torque_ratio,
@@ -74,16 +94,22 @@ def check_plan(
         position_checked=settings.position,
         worst_position=f"joint {worst_joint + 1} (at s = {s[worst_sample]:.3f})",
         min_range_margin_rad=range_margin(robot, q),
+        max_orientation_error_rad=orientation_error,
+        orientation_tolerance_rad=orientation_tolerance_rad,
     )
 
 
-def range_margin(robot: Robot, q: np.ndarray) -> float:
+def range_margin(robot: Robot, q: np.ndarray) -> float | None:
     """The smallest distance of any joint to its range's ends over the samples q [rad].
 
-    Negative when a joint leaves its range.
+    Negative when a joint leaves its range; None when no joint has a range
+    (continuous joints only).
     """
     lower, upper = robot.limits.position_lower, robot.limits.position_upper
-    return float(np.min(np.minimum(q - lower, upper - q)))
+    bounded = np.isfinite(lower) & np.isfinite(upper)
+    if not bounded.any():
+        return None
+    return float(np.min(np.minimum(q - lower, upper - q)[:, bounded]))
 
 
 def sample_trajectory(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Annotated
 
 import typer
@@ -39,7 +40,11 @@ def inspect(
             str(joint.index),
             escape(joint.name),
             joint.kind,
-            f"[{joint.lower_rad:.4g}, {joint.upper_rad:.4g}]",
+            (
+                f"[{joint.lower_rad:.4g}, {joint.upper_rad:.4g}]"
+                if math.isfinite(joint.lower_rad) and math.isfinite(joint.upper_rad)
+                else "none"
+            ),
             f"{joint.velocity:.4g}",
             f"{joint.torque:.4g}",
         )

@@ -93,6 +93,10 @@ def _table(problem, summary) -> Table:
         rows.append(("terminal error", number(summary.verification.get("terminal_error"), ".2e")))
     else:
         rows.append(("max path error [m]", number(summary.max_path_error_m, ".2e")))
+        if summary.max_orientation_error_rad is not None:
+            rows.append(
+                ("max orientation error [rad]", number(summary.max_orientation_error_rad, ".2e"))
+            )
         rows.append(
             ("smallest joint-range margin [rad]", number(summary.min_range_margin_rad, ".4f"))
         )

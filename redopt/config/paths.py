@@ -14,6 +14,50 @@ from redopt.config.files import read_text
 from redopt.errors import InputError
 
 Vector = list[Number]
+Vector3 = Annotated[list[Number], Field(min_length=3, max_length=3)]
+
+
+class RotationSpec(StrictModel):
+    """A rotation by ``angle`` [rad] about the world axis ``axis``, applied to the start."""
+
+    axis: Vector3
+    angle: Number
+
+    @model_validator(mode="after")
+    def _axis(self) -> RotationSpec:
+        if np.linalg.norm(self.axis) == 0:
+            raise ValueError("the rotation axis must be non-zero")
+        return self
+
+
+class OrientationSpec(StrictModel):
+    """The end effector's orientation along the path (docs/files.md, "Orientation").
+
+    ``task: pose`` (m = 6) holds the whole orientation; ``task: axis`` (m = 5)
+    only the direction of the tool axis ``tool_axis`` (in the end-effector
+    frame), leaving the roll about it free. ``start``: ``auto`` (the
+    orientation at q0), roll-pitch-yaw angles [rad] (pose) or a direction
+    (axis). ``end``: ``same`` (a fixed orientation), roll-pitch-yaw angles or a
+    direction, or ``{axis: [...], angle: ...}``, a rotation of the start
+    about a world axis. The orientation moves from start to end at a
+    constant rate in s (slerp, or a great circle of the tool axis).
+    """
+
+    task: Literal["pose", "axis"] = "pose"
+    start: Vector3 | Literal["auto"] = "auto"
+    end: Vector3 | RotationSpec | Literal["same"] = "same"
+    tool_axis: Vector3 = [0.0, 0.0, 1.0]
+
+    @model_validator(mode="after")
+    def _directions(self) -> OrientationSpec:
+        if np.linalg.norm(self.tool_axis) == 0:
+            raise ValueError("tool_axis must be non-zero")
+        if self.task == "axis":
+            for name in ("start", "end"):
+                value = getattr(self, name)
+                if isinstance(value, list) and np.linalg.norm(value) == 0:
+                    raise ValueError(f"{name} must be a non-zero direction")
+        return self
 
 
 class LineSpec(StrictModel):
@@ -28,6 +72,7 @@ class LineSpec(StrictModel):
     end: Vector | None = Field(default=None, min_length=2, max_length=3)
     direction: Vector | None = Field(default=None, min_length=2, max_length=3)
     length: PositiveFloat | None = None
+    orientation: OrientationSpec | None = None
 
     @model_validator(mode="after")
     def _one_form(self) -> LineSpec:
@@ -49,7 +94,7 @@ class LineSpec(StrictModel):
 
     def arguments(self, origin: np.ndarray | None = None) -> dict[str, np.ndarray]:
         """Constructor arguments of :class:`redopt.paths.Line` (``origin``: f(q0), for auto)."""
-        start = np.array(origin if self.start == "auto" else self.start, float)
+        start = np.array(origin[:3] if self.start == "auto" else self.start, float)
         if self.end is not None:
             return {"start": start, "end": np.array(self.end, float)}
         direction = np.array(self.direction, float)
@@ -63,6 +108,7 @@ class _PlanarCurveSpec(StrictModel):
     )
     start_angle: Number = 0.0
     sweep: Number = 2.0 * np.pi
+    orientation: OrientationSpec | None = None
 
     @model_validator(mode="after")
     def _axes_fit(self) -> _PlanarCurveSpec:
@@ -77,7 +123,7 @@ class _PlanarCurveSpec(StrictModel):
 
     def arguments(self) -> dict:
         """Constructor arguments of the path class, as plain values."""
-        values = self.model_dump(exclude={"type"})
+        values = self.model_dump(exclude={"type", "orientation"})
         values["centre"] = np.array(self.centre, float)
         values["axes"] = np.array(self.axes, float)
         return values
@@ -103,6 +149,7 @@ class SplineSpec(StrictModel):
     type: Literal["spline"]
     points: list[Vector] | None = Field(default=None, min_length=2)
     csv: str | None = None
+    orientation: OrientationSpec | None = None
 
     @model_validator(mode="after")
     def _one_source(self) -> SplineSpec:
@@ -169,3 +216,56 @@ def _read_points_csv(path: Path, task_path: Path) -> np.ndarray:
     if len(rows) < 2 or len({len(r) for r in rows}) != 1:
         raise InputError(f"{path}: expected at least two rows of equal length (x, y[, z]).")
     return np.array(rows)
+
+
+def build_orientation(spec: OrientationSpec, task_path: Path, robot, q0: np.ndarray | None):
+    """The orientation task and the end orientation of a path's ``orientation``.
+
+    Returns:
+        (OrientationTask, end): ``end`` a rotation matrix (pose) or a unit axis.
+    """
+    import pinocchio as pin
+
+    from redopt.model.orientation import OrientationTask, basis_around
+
+    field = "path.orientation"
+    if robot.m != 3:
+        raise InputError(
+            f"{task_path}: field '{field}': orientation tasks need a spatial position task "
+            f"(task: position); robot {robot.name!r} has task {robot.task}."
+        )
+    tool_axis = np.array(spec.tool_axis, float) / np.linalg.norm(spec.tool_axis)
+    if spec.start == "auto":
+        if q0 is None or np.shape(q0) != (robot.n,):
+            raise InputError(
+                f"{task_path}: field '{field}.start' = 'auto' needs q0 as joint angles: it "
+                "takes the end effector's orientation at q0."
+            )
+        _, rotation = robot.end_effector_pose(np.asarray(q0, float))
+        start = rotation if spec.task == "pose" else rotation @ tool_axis
+    elif spec.task == "pose":
+        start = pin.rpy.rpyToMatrix(*map(float, spec.start))
+    else:
+        start = np.array(spec.start, float) / np.linalg.norm(spec.start)
+    if spec.end == "same":
+        end = start
+    elif isinstance(spec.end, RotationSpec):
+        axis = np.array(spec.end.axis, float) / np.linalg.norm(spec.end.axis)
+        end = pin.exp3(axis * float(spec.end.angle)) @ start
+    elif spec.task == "pose":
+        end = pin.rpy.rpyToMatrix(*map(float, spec.end))
+    else:
+        end = np.array(spec.end, float) / np.linalg.norm(spec.end)
+    if spec.task == "pose":
+        task = OrientationTask("pose", start)
+        angle = float(np.linalg.norm(pin.log3(start.T @ end)))
+    else:
+        task = OrientationTask("axis", basis_around(start), tool_axis)
+        angle = float(np.arctan2(np.linalg.norm(np.cross(start, end)), start @ end))
+    if angle > 0.9 * np.pi:
+        raise InputError(
+            f"{task_path}: field '{field}': the orientation turns by {angle:.4g} rad from start "
+            f"to end; redopt's orientation coordinates hold up to 0.9 pi ({0.9 * np.pi:.4g} "
+            "rad). Split the path into tasks that turn less."
+        )
+    return task, end

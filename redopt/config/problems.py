@@ -14,7 +14,7 @@ import numpy as np
 
 from redopt.catalog import SCHEMES
 from redopt.config.budget import MAX_CHECK_SAMPLES, MAX_SIMULATION_STEPS, within
-from redopt.config.paths import build_path
+from redopt.config.paths import build_orientation, build_path
 from redopt.config.robots import load_robot, resolve_robot_reference
 from redopt.config.simulation import RestEquilibriumSpec, SimulationTaskFile
 from redopt.config.source import TaskSource
@@ -86,7 +86,7 @@ def check_start(source, field, q0, robot, cartesian_path, tolerance_m, on_path=T
     if cartesian_path.dim != robot.m:
         raise InputError(
             f"{source.path}: field 'path' is {cartesian_path.dim}-dimensional but the task of "
-            f"robot {robot.name!r} ({robot.task}) has {robot.m} coordinates."
+            f"robot {robot.name!r} ({robot.task_name}) has {robot.m} coordinates."
         )
     start, reached = cartesian_path.position(0.0), robot.forward_kinematics(q0)
     gap = float(np.linalg.norm(start - reached))
@@ -136,6 +136,7 @@ def scheme_params(source: TaskSource, task: TaskFile, n: int, m: int):
 
 def build_path_problem(source: TaskSource):
     """The :class:`~redopt.planner.PlanningProblem` of a path task."""
+    from redopt.paths.oriented import OrientedPath
     from redopt.planner import PlanningProblem
     from redopt.redundancy import JointRanges
     from redopt.redundancy.initial import InitialSearchSettings
@@ -157,6 +158,11 @@ def build_path_problem(source: TaskSource):
     auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
     origin = None if auto else _origin(source, robot, task.q0)
     cartesian_path = build_path(task.path, source.path, origin)
+    if task.path.orientation is not None:
+        q_start = None if auto else np.asarray(task.q0, float)
+        orientation, end = build_orientation(task.path.orientation, source.path, robot, q_start)
+        robot = robot.with_orientation(orientation)
+        cartesian_path = OrientedPath(cartesian_path, orientation, end)
     if auto is not None:
         steps = auto.max_time / auto.dt
         within(source.path, "q0.auto.max_time / q0.auto.dt", steps, MAX_SIMULATION_STEPS, "steps")
@@ -193,6 +199,7 @@ def build_path_problem(source: TaskSource):
         check_density=task.check.density,
         limit_tolerance=task.check.limit_tolerance,
         path_tolerance_m=task.check.path_tolerance_m,
+        orientation_tolerance_rad=task.check.orientation_tolerance_rad,
         joint_ranges=JointRanges(
             gain=task.planner.joint_ranges.gain, buffer=task.planner.joint_ranges.buffer
         ),
@@ -219,7 +226,7 @@ def build_point_to_point_problem(source: TaskSource):
     if spec.position is not None and len(spec.position) != robot.m:
         raise InputError(
             f"{source.path}: field 'goal.position' has {len(spec.position)} coordinates but the "
-            f"task of robot {robot.name!r} ({robot.task}) has {robot.m}."
+            f"task of robot {robot.name!r} ({robot.task_name}) has {robot.m}."
         )
     goal = Goal(
         position=None if spec.position is None else np.array(spec.position, float),
@@ -279,6 +286,11 @@ def build_simulation_problem(source: TaskSource):
     task = source.validated(SimulationTaskFile)
     robot = _robot(source, task.robot)
     rest = task.q0 if isinstance(task.q0, RestEquilibriumSpec) else None
+    if task.path.orientation is not None:
+        raise InputError(
+            f"{source.path}: field 'path.orientation': the torque controllers of Chapter 3 "
+            "track positions only; orientation tasks are planned (redopt plan), not simulated."
+        )
     origin = _origin(source, robot, rest.seed if rest else task.q0)
     cartesian_path = build_path(task.path, source.path, origin)
     q0 = np.array(rest.seed if rest else task.q0, float)

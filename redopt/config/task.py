@@ -227,13 +227,15 @@ class CheckSpec(StrictModel):
     ``density``: dense samples per TOPP interval (per collocation interval
     for a point-to-point plan); ``limit_tolerance``: the relative excess over
     a limit that fails; ``path_tolerance_m``: the path error that fails [m];
-    ``goal_tolerance``: the terminal error of a point-to-point plan that fails
+    ``orientation_tolerance_rad``: the orientation error of an oriented path
+    that fails [rad]; ``goal_tolerance``: the terminal error of a point-to-point plan that fails
     [m for a position goal, rad for a joint goal].
     """
 
     density: PositiveInt = Field(default=10, ge=10, le=10_000)
     limit_tolerance: float = Field(default=0.01, ge=0.0)
     path_tolerance_m: PositiveFloat = 1e-4
+    orientation_tolerance_rad: PositiveFloat = 1e-4
     goal_tolerance: PositiveFloat = 1e-3
 
 

@@ -116,7 +116,7 @@ def simulation_norms(folder: Path, summary: dict) -> list[Path]:
     for i in range(q.shape[1]):
         (line,) = ax.plot(t, q[:, i], label=f"q{i + 1}")
         for bound in ("position_lower_rad", "position_upper_rad"):
-            if bound in limits:  # the joint's range, in its colour
+            if limits.get(bound) and limits[bound][i] is not None:  # the range, in its colour
                 ax.axhline(limits[bound][i], color=line.get_color(), linestyle=":", linewidth=0.8)
     ax.set_xlabel("time t [s]")
     ax.set_ylabel("joint position [rad] (dotted: joint ranges)")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import sys
 import tempfile
@@ -35,6 +36,8 @@ class RobotDescription:
         frozen: Joints held fixed, by 0-based index, with their values [rad].
         armature: Reflected rotor inertia of every joint, frozen ones included
             [kg m^2], added to the diagonal of M(q); None for none.
+        continuous: 0-based indices of a URDF's continuous joints (set while building):
+            their range may be unbounded.
     """
 
     name: str
@@ -48,6 +51,7 @@ class RobotDescription:
     frozen: dict[int, float] = field(default_factory=dict)
     armature: tuple[float, ...] | None = None
     limit_overrides: dict = field(default_factory=dict)
+    continuous: tuple[int, ...] = ()
 
 
 #: The largest URDF file read [bytes].
@@ -85,6 +89,58 @@ def _urdf_model(path: Path) -> pin.Model:
     raise ValueError(f"{path} is not a valid URDF model{detail}")
 
 
+#: Pinocchio's continuous joints (an angle stored as cos, sin) and the revolute joint of each.
+_CONTINUOUS = {
+    "JointModelRUBX": pin.JointModelRX,
+    "JointModelRUBY": pin.JointModelRY,
+    "JointModelRUBZ": pin.JointModelRZ,
+}
+
+
+def with_angles(model: pin.Model) -> tuple[pin.Model, list[int]]:
+    """The model with every continuous joint as a revolute joint without range.
+
+    Pinocchio stores a continuous joint's angle as (cos, sin), two position
+    coordinates for one velocity; redopt's joint paths need one angle per
+    joint. The rebuilt model has the same joints, bodies and frames, in the
+    same order. Returns it and the 0-based indices of the joints replaced.
+    """
+    replaced = []
+    rebuilt = pin.Model()
+    rebuilt.name = model.name
+    rebuilt.gravity = model.gravity
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        name = joint.shortname()
+        v = joint.idx_v
+        if name in _CONTINUOUS:
+            joint_model = _CONTINUOUS[name]()
+        elif name == "JointModelRevoluteUnboundedUnaligned":
+            joint_model = pin.JointModelRevoluteUnaligned(np.asarray(joint.extract().axis))
+        else:
+            joint_model = joint
+        if joint_model is not joint:
+            replaced.append(j - 1)
+            lower, upper = np.array([-np.inf]), np.array([np.inf])
+        else:
+            lower = model.lowerPositionLimit[joint.idx_q : joint.idx_q + joint.nq]
+            upper = model.upperPositionLimit[joint.idx_q : joint.idx_q + joint.nq]
+        new_id = rebuilt.addJoint(
+            model.parents[j],
+            joint_model,
+            model.jointPlacements[j],
+            model.names[j],
+            model.effortLimit[v : v + joint.nv],
+            model.velocityLimit[v : v + joint.nv],
+            lower,
+            upper,
+        )
+        rebuilt.appendBodyToJoint(new_id, model.inertias[j], pin.SE3.Identity())
+    for frame in list(model.frames)[1:]:  # frame 0, the universe, is in every model
+        rebuilt.addFrame(pin.Frame(frame), False)
+    return rebuilt, replaced
+
+
 def _urdf_limits(model: pin.Model, description: RobotDescription) -> JointLimits:
     """A URDF model's joint limits, with the robot file's ``joints`` entries over them.
 
@@ -117,7 +173,8 @@ def _urdf_limits(model: pin.Model, description: RobotDescription) -> JointLimits
         if index in description.frozen:
             continue  # a frozen joint needs no limits
         missing = []
-        if not (
+        unbounded = index in description.continuous and np.isinf(lower[index])
+        if not unbounded and not (
             np.isfinite(lower[index]) and np.isfinite(upper[index]) and lower[index] < upper[index]
         ):
             missing.append("position")
@@ -144,7 +201,8 @@ def build_robot(description: RobotDescription) -> Robot:
     if description.dh is not None:
         model = build_dh_model(description.name, list(description.dh), list(description.links))
     elif description.urdf is not None:
-        model = _urdf_model(Path(description.urdf))
+        model, continuous = with_angles(_urdf_model(Path(description.urdf)))
+        description = dataclasses.replace(description, continuous=tuple(continuous))
     else:
         raise ValueError("a robot description needs a DH table or a URDF file")
     model.gravity.linear = np.asarray(description.gravity, dtype=float)
@@ -152,17 +210,10 @@ def build_robot(description: RobotDescription) -> Robot:
         joint = model.joints[joint_id]
         if joint.nq != 1 or joint.nv != 1:
             kind = joint.shortname().removeprefix("JointModel")
-            continuous = kind.startswith("RUB")
-            what = "a continuous (unbounded revolute)" if continuous else f"a {kind}"
-            fix = (
-                'change its type to "revolute" with a <limit lower upper effort velocity> in '
-                "the URDF"
-                if continuous
-                else "redopt supports joints of one coordinate (revolute, prismatic)"
-            )
             raise ValueError(
-                f"joint {joint_id} ('{model.names[joint_id]}') is {what} joint, with "
-                f"{joint.nq} position coordinates and {joint.nv} velocities: {fix}"
+                f"joint {joint_id} ('{model.names[joint_id]}') is a {kind} joint, with "
+                f"{joint.nq} position coordinates and {joint.nv} velocities: redopt supports "
+                "joints of one coordinate (revolute, continuous, prismatic)"
             )
     if model.nq != model.njoints - 1:
         raise ValueError("only serial chains of one-degree-of-freedom joints are supported")

@@ -65,10 +65,13 @@ class RobotReport:
         return int(np.sum(self.singular_values > 1e-9 * max(largest, 1e-300)))
 
 
-def joint_kind(shortname: str) -> str:
-    """Pinocchio's joint type in words: ``JointModelRZ`` -> ``revolute z``."""
+def joint_kind(shortname: str, bounded: bool = True) -> str:
+    """Pinocchio's joint type in words: ``JointModelRZ`` -> ``revolute z``.
+
+    A revolute joint without range is a URDF ``continuous`` joint.
+    """
     name = shortname.removeprefix("JointModel")
-    kinds = {"R": "revolute", "P": "prismatic"}
+    kinds = {"R": "revolute" if bounded else "continuous", "P": "prismatic"}
     if len(name) == 2 and name[0] in kinds:
         return f"{kinds[name[0]]} {name[1].lower()}"
     if name.startswith(("RevoluteUnaligned", "PrismaticUnaligned")):
@@ -77,10 +80,12 @@ def joint_kind(shortname: str) -> str:
 
 
 def inspect_robot(robot: Robot, q: np.ndarray | None = None) -> RobotReport:
-    """The report of ``robot`` at ``q`` (default: the middle of each joint's range)."""
+    """The report of ``robot`` at ``q`` (default: the middle of each joint's range, 0 if none)."""
     limits = robot.limits
+    bounded = np.isfinite(limits.position_lower) & np.isfinite(limits.position_upper)
     if q is None:
-        q = 0.5 * (limits.position_lower + limits.position_upper)
+        middle = 0.5 * (limits.position_lower + limits.position_upper)
+        q = np.where(bounded, middle, 0.0)  # a continuous joint at 0
     q = np.asarray(q, float)
     model = robot.model
     numbers = getattr(robot, "joint_numbers", list(range(1, robot.n + 1)))
@@ -88,7 +93,7 @@ def inspect_robot(robot: Robot, q: np.ndarray | None = None) -> RobotReport:
         JointReport(
             index=numbers[i],
             name=model.names[i + 1],
-            kind=joint_kind(model.joints[i + 1].shortname()),
+            kind=joint_kind(model.joints[i + 1].shortname(), bounded=bool(bounded[i])),
             lower_rad=float(limits.position_lower[i]),
             upper_rad=float(limits.position_upper[i]),
             velocity=float(limits.velocity[i]),

@@ -2,8 +2,9 @@
 
 A :class:`Robot` wraps a Pinocchio model (already reduced to the active
 joints) and the task coordinates x = f(q) of eq. (1.1): the end-effector
-position, or its first two components for planar arms. Every method takes and
-returns plain numpy arrays in SI units.
+position, or its first two components for planar arms, optionally followed
+by orientation coordinates (:mod:`redopt.model.orientation`). Every method
+takes and returns plain numpy arrays in SI units.
 """
 
 from __future__ import annotations
@@ -12,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
+
+from redopt.model.orientation import OrientationTask
 
 #: Rows of the frame's linear velocity that make up each kind of task.
 TASK_ROWS: dict[str, tuple[int, ...]] = {
@@ -75,6 +78,7 @@ class Robot:
         end_effector_frame: Name of the frame whose position is the task.
         task: Kind of task coordinates, a key of :data:`TASK_ROWS`.
         limits: Limits of the active joints.
+        orientation: Orientation rows after the position rows (m = 5 or 6), if any.
     """
 
     def __init__(
@@ -84,6 +88,7 @@ class Robot:
         end_effector_frame: str,
         task: str,
         limits: JointLimits,
+        orientation: OrientationTask | None = None,
     ) -> None:
         if task not in TASK_ROWS:
             raise ValueError(f"unknown task kind {task!r}; expected one of {sorted(TASK_ROWS)}")
@@ -108,6 +113,9 @@ class Robot:
         self.task = task
         self.rows = list(TASK_ROWS[task])
         self.limits = limits
+        self.orientation = orientation
+        if orientation is not None and len(self.rows) != 3:
+            raise ValueError("orientation tasks need a spatial position task (task: position)")
         #: The robot file the robot was loaded from, if any (for figures and records).
         self.source: str | None = None
         # A copy without gravity gives the velocity- and acceleration-dependent
@@ -124,12 +132,22 @@ class Robot:
     @property
     def m(self) -> int:
         """Dimension of the task."""
-        return len(self.rows)
+        return len(self.rows) + (0 if self.orientation is None else self.orientation.dim)
 
     def forward_kinematics(self, q: np.ndarray) -> np.ndarray:
-        """Task coordinates x = f(q) [m], eq. (1.1)."""
+        """Task coordinates x = f(q), eq. (1.1): position [m], then orientation [rad]."""
         pin.framesForwardKinematics(self.model, self.data, q)
-        return self.data.oMf[self.frame_id].translation[self.rows].copy()
+        placement = self.data.oMf[self.frame_id]
+        position = placement.translation[self.rows].copy()
+        if self.orientation is None:
+            return position
+        return np.concatenate([position, self.orientation.coordinates(placement.rotation)])
+
+    def end_effector_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Position [m] and rotation matrix of the end-effector frame, in the world frame."""
+        pin.framesForwardKinematics(self.model, self.data, q)
+        placement = self.data.oMf[self.frame_id]
+        return placement.translation.copy(), placement.rotation.copy()
 
     def jacobian(self, q: np.ndarray) -> np.ndarray:
         """Analytic task Jacobian J(q) = df/dq, eq. (1.2), shape (m, n) [m/rad]."""
@@ -138,15 +156,25 @@ class Robot:
     def kinematics(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Task coordinates f(q) [m] and Jacobian J(q) [m/rad] in one pass."""
         J6 = pin.computeFrameJacobian(self.model, self.data, q, self.frame_id, _WORLD_ALIGNED)
-        x = self.data.oMf[self.frame_id].translation[self.rows].copy()
-        return x, J6[self.rows]
+        placement = self.data.oMf[self.frame_id]
+        x = placement.translation[self.rows].copy()
+        if self.orientation is None:
+            return x, J6[self.rows]
+        rotation = placement.rotation
+        return (
+            np.concatenate([x, self.orientation.coordinates(rotation)]),
+            np.vstack([J6[self.rows], self.orientation.jacobian(rotation, J6[3:])]),
+        )
 
     def jacobian_drift(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Velocity-product term J'(q, v) v, eq. (1.29)/(2.18) [m/s^2 or m per s-unit^2].
 
         This is the task acceleration produced by joint velocity v at zero joint
         acceleration (the classical, not the spatial, acceleration of the point).
+        Position tasks only (the torque controllers' tasks).
         """
+        if self.orientation is not None:
+            raise NotImplementedError("J' v of orientation tasks (only step 1 plans them)")
         pin.forwardKinematics(self.model, self.data, q, v, np.zeros(self.n))
         acc = pin.getFrameClassicalAcceleration(
             self.model, self.data, self.frame_id, _WORLD_ALIGNED
@@ -238,9 +266,29 @@ class Robot:
                 link.lever.copy(),
                 link.inertia * (mass_scale * inertia_scale),
             )
-        copy = Robot(self.name, model, self.end_effector_frame, self.task, self.limits)
+        copy = Robot(
+            self.name, model, self.end_effector_frame, self.task, self.limits, self.orientation
+        )
         copy.source = self.source
         return copy
 
+    def with_orientation(self, orientation: OrientationTask | None) -> Robot:
+        """The same robot with orientation rows after its position rows (m = 5 or 6)."""
+        copy = Robot(
+            self.name, self.model, self.end_effector_frame, self.task, self.limits, orientation
+        )
+        copy.source = self.source
+        for name, value in vars(self).items():
+            if name not in vars(copy):
+                setattr(copy, name, value)
+        return copy
+
+    @property
+    def task_name(self) -> str:
+        """The task's name: the position task's, or ``pose`` / ``position+axis``."""
+        if self.orientation is None:
+            return self.task
+        return "pose" if self.orientation.kind == "pose" else "position+axis"
+
     def __repr__(self) -> str:
-        return f"Robot({self.name!r}, n={self.n}, m={self.m}, task={self.task!r})"
+        return f"Robot({self.name!r}, n={self.n}, m={self.m}, task={self.task_name!r})"

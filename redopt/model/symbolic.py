@@ -52,6 +52,8 @@ def model_fingerprint(robot: Robot) -> str:
     frame = model.frames[robot.frame_id]
     digest.update(np.asarray(frame.placement.homogeneous).tobytes())
     digest.update(str((frame.parentJoint, robot.rows)).encode())
+    if robot.orientation is not None:
+        digest.update(robot.orientation.fingerprint())
     digest.update(np.asarray(robot.limits.torque).tobytes())
     return digest.hexdigest()
 
@@ -61,7 +63,8 @@ class SymbolicRobot:
 
     Attributes:
         q: Joint position symbol, shape (n, 1).
-        position: Task coordinates f(q), eq. (1.1), shape (m, 1).
+        position: Task coordinates f(q), eq. (1.1), shape (m, 1): the position,
+            then the orientation coordinates of an orientation task.
         jacobian: J(q), eq. (1.2), shape (m, n).
         mass_matrix: M(q), eq. (1.32), shape (n, n).
         gravity_torque: g(q), eq. (1.32), shape (n, 1).
@@ -102,6 +105,9 @@ class SymbolicRobot:
         tip = origins[joint] + rotations[joint] @ ca.DM(frame.placement.translation)
         self.q = q
         self.position = tip[robot.rows]
+        if robot.orientation is not None:
+            tip_rotation = rotations[joint] @ ca.DM(frame.placement.rotation)
+            self.position = ca.vertcat(self.position, robot.orientation.symbolic(tip_rotation))
         self.jacobian = ca.jacobian(self.position, q)
         self.mass_matrix = M
         #: Gravity torques g(q) = dU/dq, eq. (1.32) [Nm].
