@@ -87,8 +87,14 @@ def test_a_continuous_joint_is_named(tmp_path):
         "task": "position",
     }
     result = runner.invoke(app, ["validate", str(write(tmp_path, "pendulum.yaml", robot))])
-    assert result.exit_code == 2
-    assert "joint 1 ('joint1') is a continuous (unbounded revolute) joint" in result.output
+    assert result.exit_code == 2  # continuous joints are fine, but this URDF has no limits
+    assert "joint 1 ('joint1'): the URDF gives no usable velocity or torque limit" in (
+        result.output
+    )
+    robot["joints"] = {name: {"velocity": 5, "torque": 10} for name in ("joint1", "joint2")}
+    result = runner.invoke(app, ["inspect", str(write(tmp_path, "pendulum.yaml", robot))])
+    assert result.exit_code == 0, result.output
+    assert result.output.count("continuous x") == 2 and "nan" not in result.output
 
 
 def test_a_topp_failure_names_the_place_and_the_joints(tmp_path):
@@ -133,3 +139,58 @@ def test_the_check_reports_the_smallest_joint_range_margin(tmp_path):
     # The check's dense samples include the trajectory's range, to the resampling.
     assert result.check.min_range_margin_rad == pytest.approx(expected, abs=1e-3)
     assert result.check.min_range_margin_rad > 0
+
+
+def test_continuous_joints_become_angles_with_the_same_kinematics_and_dynamics(rng):
+    """The Kinova URDF's continuous joints (cos, sin in Pinocchio) as plain angles."""
+    import pinocchio as pin
+
+    from redopt.config.robots import example_robot_data_folder
+    from redopt.model.build import _urdf_model, with_angles
+
+    original = _urdf_model(example_robot_data_folder() / "kinova_description/robots/kinova.urdf")
+    model, replaced = with_angles(original)
+    assert replaced == [0, 3, 5] and (original.nq, model.nq, model.nv) == (9, 6, 6)
+    assert [f.name for f in model.frames] == [f.name for f in original.frames]
+    first, second = original.createData(), model.createData()
+    for _ in range(5):
+        q, v, a = rng.uniform(-3, 3, 6), rng.standard_normal(6), rng.standard_normal(6)
+        q_original = pin.neutral(original)
+        for j in range(1, original.njoints):
+            joint = original.joints[j]
+            angle = q[joint.idx_v]
+            if joint.nq == 2:
+                q_original[joint.idx_q : joint.idx_q + 2] = np.cos(angle), np.sin(angle)
+            else:
+                q_original[joint.idx_q] = angle
+        pin.framesForwardKinematics(original, first, q_original)
+        pin.framesForwardKinematics(model, second, q)
+        for a_frame, b_frame in zip(first.oMf, second.oMf, strict=True):
+            assert np.allclose(a_frame.homogeneous, b_frame.homogeneous, atol=1e-12)
+        assert np.allclose(
+            pin.rnea(original, first, q_original, v, a), pin.rnea(model, second, q, v, a)
+        )
+    assert np.isinf(model.lowerPositionLimit[replaced]).all()
+    assert np.isfinite(model.lowerPositionLimit[[1, 2, 4]]).all()
+
+
+def test_a_continuous_joint_has_no_range_to_keep():
+    robot = redopt.api.inspect(ROOT / "robots" / "jaco2.yaml", [4.8, 2.92, 1.0, 4.19, 1.44])
+    kinds = [joint.kind for joint in robot.joints]
+    assert kinds == ["continuous z", "revolute z", "revolute z", "continuous z", "revolute z"]
+    result = runner.invoke(app, ["inspect", str(ROOT / "robots" / "jaco2.yaml")])
+    assert result.exit_code == 0 and "none" in result.output
+    from redopt.summaries import finite_or_none
+
+    assert finite_or_none([-np.inf, 1.0, np.inf]) == [None, 1.0, None]
+
+
+def test_a_frame_name_shared_by_a_joint_and_a_link_picks_the_link():
+    """The Z1 URDF names a fixed joint and its child link both 'gripperStator'."""
+    import pinocchio as pin
+
+    from redopt.config.robots import load_robot
+
+    robot = load_robot(ROOT / "robots" / "z1.yaml")
+    frame = robot.model.frames[robot.frame_id]
+    assert frame.name == "gripperStator" and frame.type == pin.FrameType.BODY

@@ -84,7 +84,10 @@ def inspect_robot(robot: Robot, q: np.ndarray | None = None) -> RobotReport:
     limits = robot.limits
     bounded = np.isfinite(limits.position_lower) & np.isfinite(limits.position_upper)
     if q is None:
-        middle = 0.5 * (limits.position_lower + limits.position_upper)
+        middle = 0.5 * (
+            np.where(bounded, limits.position_lower, 0.0)
+            + np.where(bounded, limits.position_upper, 0.0)
+        )
         q = np.where(bounded, middle, 0.0)  # a continuous joint at 0
     q = np.asarray(q, float)
     model = robot.model

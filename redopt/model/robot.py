@@ -69,6 +69,19 @@ class AppliedLimits:
         return self.velocity_scale * robot.limits.velocity
 
 
+def _frame_id(model: pin.Model, name: str) -> int:
+    """The frame called ``name``, or ``len(model.frames)`` if none is.
+
+    When several frames share the name (a fixed joint and its child link may
+    both carry it), the link's (body) frame.
+    """
+    matches = [i for i, frame in enumerate(model.frames) if frame.name == name]
+    if not matches:
+        return len(model.frames)
+    bodies = [i for i in matches if model.frames[i].type == pin.FrameType.BODY]
+    return (bodies or matches)[0]
+
+
 class Robot:
     """Kinematics, dynamics and task map of a serial manipulator.
 
@@ -95,7 +108,7 @@ class Robot:
         self.name = name
         self.model = model
         self.data = model.createData()
-        self.frame_id = model.getFrameId(end_effector_frame)
+        self.frame_id = _frame_id(model, end_effector_frame)
         if self.frame_id >= len(model.frames):
             import difflib
 

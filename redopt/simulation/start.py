@@ -152,11 +152,18 @@ def rest_equilibrium(
         return min(stable, key=lambda c: c.distance_rad)
     if found:
         best = min(found, key=lambda c: c.spectral_radius)
+        hint = (
+            "try simulation.integrator: semi_implicit"
+            if integrator != "semi_implicit"
+            else "the null-space motion under gravity has no stable rest near the seed: "
+            "try another seed, or start at rest at given angles (q0: [...]) with a damped "
+            "controller (mtnd, mbpd)"
+        )
         return dataclasses.replace(
             best,
             message=f"every rest equilibrium found from the seed is unstable with integrator "
             f"{integrator!r} at Ts = {ts:g} s (smallest spectral radius "
-            f"{best.spectral_radius:.4f} > 1); try simulation.integrator: semi_implicit",
+            f"{best.spectral_radius:.4f} > 1); {hint}",
         )
     return RestEquilibrium(
         seed, seed, float("nan"), float("nan"), float("nan"), 0.0, False,

@@ -1,0 +1,76 @@
+"""The example arms of tasks/examples (URDFs of example-robot-data) at the defaults.
+
+Every path task plans with each of the three schemes with status ok, every
+joint within its range, torques and velocities within 1.01 of the limits
+(and orientations within 1e-4 rad); every simulation's statuses agree with
+the limits it reports. The plans are checked here again, independently of
+the planner's own check: torques by Pinocchio's RNEA along the trajectory.
+"""
+
+import numpy as np
+import pytest
+
+from redopt.api import load_task, simulate_all
+from redopt.planner import plan
+from tests.conftest import ROOT
+
+EXAMPLES = ROOT / "tasks" / "examples"
+PATH_TASKS = sorted(
+    p.stem
+    for p in EXAMPLES.glob("*.yaml")
+    if not p.stem.endswith(("_track", "_goal")) and p.stem != "panda_circle"
+)
+TRACK_TASKS = sorted(p.stem for p in EXAMPLES.glob("*_track.yaml"))
+
+
+def test_three_arms_of_three_makers_beyond_the_panda():
+    arms = {name.split("_")[0] for name in PATH_TASKS}
+    assert {"xarm7", "jaco2", "z1"} <= arms
+    for arm in ("xarm7", "jaco2", "z1"):
+        kinds = {name.removeprefix(arm + "_") for name in PATH_TASKS if name.startswith(arm)}
+        assert "line" in kinds and kinds & {"circle", "arc"}, arm
+        assert any(kind.startswith(("pose", "axis")) for kind in kinds), arm
+        assert (EXAMPLES / f"{arm}_track.yaml").is_file()
+        assert (EXAMPLES / f"{arm}_goal.yaml").is_file()
+
+
+@pytest.mark.parametrize("method", ["pgv", "wpv", "acc"])
+@pytest.mark.parametrize("name", PATH_TASKS)
+def test_example_paths_plan_within_every_limit(name, method):
+    problem = load_task(EXAMPLES / f"{name}.yaml", [], method)
+    result = plan(problem)
+    assert result.status == "ok", result.message
+    check = result.check
+    assert check.max_torque_ratio <= 1.01 and check.max_velocity_ratio <= 1.01
+    assert check.max_path_error_m <= 1e-4
+    if problem.path.dim > 3:
+        assert check.max_orientation_error_rad <= 1e-4
+    robot, trajectory = problem.robot, result.trajectory
+    lower, upper = robot.limits.position_lower, robot.limits.position_upper
+    assert np.all(trajectory.q >= lower) and np.all(trajectory.q <= upper)
+    tau = np.array(
+        [
+            robot.inverse_dynamics(*state)
+            for state in zip(trajectory.q, trajectory.qd, trajectory.qdd, strict=True)
+        ]
+    )
+    assert np.max(np.abs(tau) / robot.limits.torque) <= 1.01
+    assert np.max(np.abs(trajectory.qd) / robot.limits.velocity) <= 1.01
+
+
+@pytest.mark.parametrize("name", TRACK_TASKS)
+def test_example_simulations_report_statuses_that_match_their_limits(name):
+    problem = load_task(EXAMPLES / f"{name}.yaml")
+    outcomes = simulate_all(problem)
+    statuses = {method: result.status for method, result in outcomes.items()}
+    for method, result in outcomes.items():
+        check = result.check
+        within = (
+            check.max_position_violation_rad == 0.0
+            and check.max_velocity_ratio <= 1.01
+            and check.max_torque_ratio <= 1.01
+        )
+        assert (result.status == "ok") == within, (method, result.status)
+    # Chapter 3's finding on these arms: only the damped schemes hold the null space.
+    assert statuses["mtnd"] == statuses["mbpd"] == "ok", statuses
+    assert statuses["mtn"] != "ok" and statuses["mbp"] != "ok", statuses
