@@ -190,7 +190,27 @@ def test_symbolic_model_matches_pinocchio(rng, frozen, planar3r):
             np.testing.assert_allclose(drift.ravel(), robot.jacobian_drift(q, v), atol=1e-12)
 
 
-@pytest.mark.parametrize("name", ["planar3r", "ur10", "lwr4", "panda"])
+def test_a_prismatic_joint_in_the_symbolic_model_matches_pinocchio(rng):
+    """An RPRR arm from a URDF: f, J, M and J' v against Pinocchio at random states."""
+    from redopt.config import load_robot
+    from tests.conftest import ROOT
+
+    robot = load_robot(ROOT / "tests" / "data" / "rprr.yaml")
+    assert [robot.model.joints[j].shortname() for j in range(1, 5)][1] == "JointModelPX"
+    for _ in range(20):
+        q = rng.uniform(robot.limits.position_lower, robot.limits.position_upper)
+        v = rng.normal(size=robot.n)
+        x, J, M, drift = symbolic_values(robot, q, v)
+        np.testing.assert_allclose(x.ravel(), robot.forward_kinematics(q), atol=1e-12)
+        np.testing.assert_allclose(J, robot.jacobian(q), atol=1e-12)
+        np.testing.assert_allclose(M, robot.mass_matrix(q), atol=1e-12)
+        np.testing.assert_allclose(drift.ravel(), robot.jacobian_drift(q, v), atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["planar3r", "ur10", "lwr4", "panda", "xarm7_full", "jaco2_full", "z1_full", "rprr"],
+)
 def test_symbolic_inverse_dynamics_matches_pinocchio(name, rng):
     import casadi as ca
 
@@ -198,7 +218,8 @@ def test_symbolic_inverse_dynamics_matches_pinocchio(name, rng):
     from redopt.redundancy import symbolic_robot
     from tests.conftest import ROOT
 
-    robot = load_robot(ROOT / "robots" / f"{name}.yaml")
+    folder = ROOT / "tests" / "data" if name == "rprr" else ROOT / "robots"
+    robot = load_robot(folder / f"{name}.yaml")
     sym = symbolic_robot(robot)
     v, a = ca.SX.sym("v", robot.n), ca.SX.sym("a", robot.n)
     function = ca.Function(

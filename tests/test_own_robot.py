@@ -194,3 +194,88 @@ def test_a_frame_name_shared_by_a_joint_and_a_link_picks_the_link():
     robot = load_robot(ROOT / "robots" / "z1.yaml")
     frame = robot.model.frames[robot.frame_id]
     assert frame.name == "gripperStator" and frame.type == pin.FrameType.BODY
+
+
+@pytest.mark.parametrize("method", ["pgv", "wpv", "acc"])
+def test_an_arm_with_a_prismatic_joint_plans_within_its_limits(tmp_path, method):
+    task = {
+        "name": "rprr_line",
+        "robot": str(ROOT / "tests" / "data" / "rprr.yaml"),
+        "q0": [0.2, 0.3, 0.5, 0.3],
+        "path": {"type": "line", "start": "auto", "direction": [-1, 0.5, 0.3], "length": 0.2},
+    }
+    result = redopt.plan(redopt.load_task(write(tmp_path, "task.yaml", task), [], method))
+    assert result.status == "ok", result.message
+    q = result.joint_path.q
+    assert 0.1 <= q[:, 1].min() and q[:, 1].max() <= 0.6  # the boom's stroke [m]
+    assert result.check.max_velocity_ratio <= 1.01 and result.check.max_torque_ratio <= 1.01
+
+
+BAXTER_LEFT = {
+    "name": "baxter_left",
+    "kinematics": {
+        "urdf": {
+            "example_robot_data": "baxter_description/urdf/baxter.urdf",
+            "end_effector": "left_gripper",
+        }
+    },
+    "task": "position",
+    "frozen": {"left_w2": 0.0},
+}
+
+
+def test_a_tree_urdf_moves_only_the_chain_to_the_end_effector(tmp_path):
+    """Baxter, two arms on a torso: the left arm's chain moves, the rest is locked."""
+    from redopt.config.robots import load_robot
+
+    robot = load_robot(write(tmp_path, "baxter.yaml", BAXTER_LEFT))
+    names = [robot.model.names[j] for j in range(1, robot.model.njoints)]
+    assert names == ["left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1"]
+    assert "right_s0" in robot.locked_names and "head_pan" in robot.locked_names
+    assert "left_w2" not in robot.locked_names  # frozen by name, not locked by redopt
+    task = {
+        "name": "baxter_line",
+        "robot": str(tmp_path / "baxter.yaml"),
+        "q0": [0.3, -0.55, 0, 1.284, 0, 0.6],
+        "path": {"type": "line", "start": "auto", "direction": [0, 1, 0.3], "length": 0.2},
+    }
+    task_file = write(tmp_path, "task.yaml", task)
+    result = redopt.plan(redopt.load_task(task_file, [], "wpv"))
+    assert result.status == "ok", result.message
+    # PGV's path ends where gravity alone needs more than joint 2's torque limit.
+    failed = redopt.plan(redopt.load_task(task_file, [], "pgv"))
+    assert failed.status == "infeasible"
+    assert "end at rest at s = 1" in failed.message and "joint 2's gravity torque" in (
+        failed.message
+    )
+
+
+def test_a_base_frame_and_joint_names_pick_the_chain(tmp_path):
+    """Tiago: a mobile base (wheels locked), a prismatic torso and an arm."""
+    from redopt.config.robots import load_robot
+
+    tiago = {
+        "name": "tiago",
+        "kinematics": {
+            "urdf": {
+                "example_robot_data": "tiago_description/robots/tiago.urdf",
+                "end_effector": "arm_tool_link",
+            }
+        },
+        "task": "position",
+        "frozen": {"arm_7_joint": 0.0},
+    }
+    robot = load_robot(write(tmp_path, "tiago.yaml", tiago))
+    assert robot.model.names[1] == "torso_lift_joint" and robot.n == 7
+    assert {"wheel_left_joint", "head_1_joint"} <= set(robot.locked_names)
+    tiago["kinematics"]["urdf"]["base"] = "torso_lift_link"  # the torso held too
+    robot = load_robot(write(tmp_path, "tiago.yaml", tiago))
+    assert robot.model.names[1] == "arm_1_joint" and robot.n == 6
+    assert "torso_lift_joint" in robot.locked_names
+    tiago["kinematics"]["urdf"]["base"] = "head_1_link"
+    with pytest.raises(InputError, match="is not on the chain"):
+        load_robot(write(tmp_path, "tiago.yaml", tiago))
+    tiago["kinematics"]["urdf"]["base"] = None
+    tiago["frozen"] = {"arm_7_jont": 0.0}
+    with pytest.raises(InputError, match="did you mean 'arm_7_joint'"):
+        load_robot(write(tmp_path, "tiago.yaml", tiago))

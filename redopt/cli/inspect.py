@@ -50,6 +50,12 @@ def inspect(
         )
     console.print(table)
     console.print(f"frames: {escape(', '.join(report.frames))}", soft_wrap=True)
+    if report.locked:
+        console.print(
+            f"{len(report.locked)} joints off the chain to {escape(report.end_effector)} are "
+            f"locked (at 0, or their frozen: value): {escape(', '.join(report.locked))}",
+            soft_wrap=True,
+        )
     position = ", ".join(f"{v:.6f}" for v in report.position)
     console.print(f"q = [{', '.join(f'{v:.6g}' for v in report.q)}] rad")
     console.print(

@@ -70,6 +70,8 @@ class URDFSpec(StrictModel):
     file: str | None = None
     example_robot_data: str | None = None
     end_effector: str
+    #: A frame of the URDF above which no joint moves (default: the root).
+    base: str | None = None
 
     @model_validator(mode="after")
     def _one_source(self) -> URDFSpec:
@@ -200,7 +202,7 @@ class RobotFile(StrictModel):
     joints: Joints | None = Field(default=None, min_length=1)
     gravity: tuple[Number, Number, Number] = (0.0, 0.0, -9.81)
     task: Literal["position_xy", "position"]
-    frozen: dict[int, Number] = Field(default_factory=dict)
+    frozen: dict[int | str, Number] = Field(default_factory=dict)
     #: Reflected rotor inertia per joint [kg m^2] (gear ratio^2 x motor inertia),
     #: added to M(q)'s diagonal: one number for all joints, or one per joint.
     armature: Number | list[Number] | None = None
@@ -227,6 +229,11 @@ class RobotFile(StrictModel):
             raise ValueError("a URDF robot takes its inertias from the URDF: remove 'links'")
         if self.kinematics.dh is None:  # a URDF robot: the builder checks the numbers
             return self
+        names = [joint for joint in self.frozen if isinstance(joint, str)]
+        if names:
+            raise ValueError(
+                f"a DH robot's frozen joints are numbers (1-based), not names: {names[0]!r}"
+            )
         n_joints = len(self.joints)
         for joint in self.frozen:
             if not 1 <= joint <= n_joints:
@@ -285,7 +292,10 @@ class RobotFile(StrictModel):
             limit_overrides=overrides,
             gravity=np.array(self.gravity, float),
             task=self.task,
-            frozen={joint - 1: value for joint, value in self.frozen.items()},
+            frozen={
+                (joint - 1 if isinstance(joint, int) else joint): value
+                for joint, value in self.frozen.items()
+            },
             armature=self._armature(),
         )
         if self.kinematics.dh is not None:
@@ -294,6 +304,7 @@ class RobotFile(StrictModel):
                 links=tuple(link.to_inertia() for link in self.links),
                 **common,
             )
+        urdf = self.kinematics.urdf
         return RobotDescription(
-            urdf=urdf_path, end_effector=self.kinematics.urdf.end_effector, **common
+            urdf=urdf_path, end_effector=urdf.end_effector, base=urdf.base, **common
         )

@@ -33,11 +33,14 @@ class RobotDescription:
         links: Link inertias in their DH frames.
         urdf: URDF file.
         end_effector: Frame whose position is the task (URDF robots).
-        frozen: Joints held fixed, by 0-based index, with their values [rad].
+        frozen: Joints held fixed, by 0-based index (or URDF joint name), with
+            their values [rad or m].
         armature: Reflected rotor inertia of every joint, frozen ones included
             [kg m^2], added to the diagonal of M(q); None for none.
         continuous: 0-based indices of a URDF's continuous joints (set while building):
             their range may be unbounded.
+        base: A URDF frame above which no joint moves (None: the root).
+        locked: 0-based indices of the joints locked off the chain (set while building).
     """
 
     name: str
@@ -48,10 +51,12 @@ class RobotDescription:
     links: tuple[LinkInertia, ...] | None = None
     urdf: Path | None = None
     end_effector: str = END_EFFECTOR_FRAME
-    frozen: dict[int, float] = field(default_factory=dict)
+    frozen: dict[int | str, float] = field(default_factory=dict)
     armature: tuple[float, ...] | None = None
     limit_overrides: dict = field(default_factory=dict)
     continuous: tuple[int, ...] = ()
+    base: str | None = None
+    locked: tuple[int, ...] = ()
 
 
 #: The largest URDF file read [bytes].
@@ -192,6 +197,73 @@ def _urdf_limits(model: pin.Model, description: RobotDescription) -> JointLimits
     return JointLimits(lower, upper, velocity, torque)
 
 
+def _joint_index(model: pin.Model, key: int | str, field: str) -> int:
+    """The 0-based index of a joint given by 0-based index or by name."""
+    if isinstance(key, str):
+        names = list(model.names)[1:]
+        if key not in names:
+            import difflib
+
+            close = difflib.get_close_matches(key, names, n=3)
+            hint = f" (did you mean {', '.join(map(repr, close))}?)" if close else ""
+            raise ValueError(f"field '{field}': no joint named {key!r}{hint}")
+        return names.index(key)
+    return key
+
+
+def _lock_off_chain(model: pin.Model, description: RobotDescription) -> RobotDescription:
+    """Freeze every joint off the chain from the base to the end-effector frame.
+
+    A URDF may be a tree (two arms on a torso, an arm on a mobile base, a hand
+    with fingers): the task moves only the joints between the base (the
+    root, or the frame ``base``) and the end effector. The others are locked
+    at their ``frozen`` value, else at 0 (clipped into their range); frozen
+    joints may be given by name. ``locked`` lists those redopt locked itself.
+    """
+    from redopt.model.robot import _frame_id
+
+    frozen = {_joint_index(model, k, "frozen"): v for k, v in description.frozen.items()}
+    frame = _frame_id(model, description.end_effector)
+    if frame >= len(model.frames):  # the robot's own error lists the frames
+        return dataclasses.replace(description, frozen=frozen)
+    chain = set()
+    joint = model.frames[frame].parentJoint
+    while joint > 0:
+        chain.add(joint - 1)
+        joint = model.parents[joint]
+    if description.base is not None:
+        base = _frame_or_error(model, description.base, "kinematics.urdf.base")
+        above = set()
+        joint = model.frames[base].parentJoint
+        while joint > 0:
+            above.add(joint - 1)
+            joint = model.parents[joint]
+        if not above <= chain:
+            raise ValueError(
+                f"field 'kinematics.urdf.base': frame {description.base!r} is not on the chain "
+                f"from the root to {description.end_effector!r}"
+            )
+        chain -= above
+    locked = {}
+    for index in range(model.nq):
+        if index in chain or index in frozen:
+            continue
+        lower, upper = model.lowerPositionLimit[index], model.upperPositionLimit[index]
+        locked[index] = float(np.clip(0.0, lower, upper)) if lower <= upper else 0.0
+    return dataclasses.replace(description, frozen=frozen | locked, locked=tuple(sorted(locked)))
+
+
+def _frame_or_error(model: pin.Model, name: str, field: str) -> int:
+    from redopt.model.robot import _frame_id
+
+    frame = _frame_id(model, name)
+    if frame >= len(model.frames):
+        raise ValueError(
+            f"field '{field}': no frame named {name!r} (`redopt inspect` lists the frames)"
+        )
+    return frame
+
+
 def build_robot(description: RobotDescription) -> Robot:
     """Build the Pinocchio model of a description, freeze joints, wrap it.
 
@@ -218,6 +290,8 @@ def build_robot(description: RobotDescription) -> Robot:
     if model.nq != model.njoints - 1:
         raise ValueError("only serial chains of one-degree-of-freedom joints are supported")
 
+    if description.urdf is not None:
+        description = _lock_off_chain(model, description)
     limits = description.limits or _urdf_limits(model, description)
     if len(limits.torque) != model.nq:
         raise ValueError(f"{len(limits.torque)} joint limits for a model of {model.nq} joints")
@@ -227,6 +301,7 @@ def build_robot(description: RobotDescription) -> Robot:
             raise ValueError(f"frozen joint {index + 1} is not in 1..{model.nq}")
     if len(description.frozen) >= model.nq:
         raise ValueError("every joint is frozen; at least one must move")
+    full_names = list(model.names)[1:]
     if description.frozen:
         reference = pin.neutral(model)
         for index, value in description.frozen.items():
@@ -251,4 +326,7 @@ def build_robot(description: RobotDescription) -> Robot:
     )
     #: The robot file's 1-based number of each active joint (frozen ones are skipped).
     robot.joint_numbers = [int(i) + 1 for i in np.flatnonzero(active)]
+    #: 1-based numbers of the joints off the base-to-end-effector chain, locked by redopt.
+    robot.locked_joints = [index + 1 for index in description.locked]
+    robot.locked_names = [full_names[index] for index in description.locked]
     return robot

@@ -7,7 +7,7 @@ path at (``path.start: auto`` takes it from q0 too).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
@@ -44,6 +44,8 @@ class RobotReport:
         singular_values: Of the task Jacobian J(q) [m/rad].
         idle_joints: Joints whose column of J(q) is zero at q, by the robot file's
             1-based number, with their angle at q.
+        locked: Names of the joints of a tree URDF off the chain from the base to
+            the end effector, which redopt locked.
     """
 
     name: str
@@ -57,6 +59,7 @@ class RobotReport:
     rotation: np.ndarray
     singular_values: np.ndarray
     idle_joints: dict[int, float]
+    locked: list[str] = field(default_factory=list)
 
     @property
     def rank(self) -> int:
@@ -122,4 +125,5 @@ def inspect_robot(robot: Robot, q: np.ndarray | None = None) -> RobotReport:
         rotation=rotation,
         singular_values=np.linalg.svd(jacobian, compute_uv=False),
         idle_joints={numbers[i]: float(q[i]) for i in idle},
+        locked=list(getattr(robot, "locked_names", [])),
     )

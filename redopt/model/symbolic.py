@@ -4,7 +4,7 @@ The redundancy schemes run their whole path integration inside CasADi (see
 :mod:`redopt.redundancy.scheme`), so they need f(q), J(q) and M(q) as
 expressions. These are built here from the same Pinocchio model that step 2
 and the checks use, and tested against Pinocchio at random configurations.
-Serial chains of revolute joints (RX, RY, RZ, or an unaligned axis) only.
+Chains of revolute and prismatic joints (along x, y, z or an unaligned axis).
 """
 
 from __future__ import annotations
@@ -16,20 +16,19 @@ import numpy as np
 
 from redopt.model.robot import Robot
 
-_AXES = {
-    "JointModelRX": (1.0, 0.0, 0.0),
-    "JointModelRY": (0.0, 1.0, 0.0),
-    "JointModelRZ": (0.0, 0.0, 1.0),
-}
+_AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
 
 
-def _joint_axis(joint) -> np.ndarray:
-    name = joint.shortname()
-    if name in _AXES:
-        return np.array(_AXES[name])
-    if name == "JointModelRevoluteUnaligned":
-        return np.asarray(joint.axis, dtype=float)
-    raise ValueError(f"joint type {name} is not supported: serial revolute chains only")
+def _joint_axis(joint) -> tuple[np.ndarray, bool]:
+    """The joint's axis in its frame, and whether it is prismatic."""
+    name = joint.shortname().removeprefix("JointModel")
+    if len(name) == 2 and name[0] in "RP" and name[1] in _AXES:
+        return np.array(_AXES[name[1]]), name[0] == "P"
+    if name in ("RevoluteUnaligned", "PrismaticUnaligned"):
+        return np.asarray(joint.extract().axis, dtype=float), name.startswith("Prismatic")
+    raise ValueError(
+        f"joint type {name} is not supported: chains of revolute and prismatic joints only"
+    )
 
 
 def _rotation(axis: np.ndarray, angle: ca.SX) -> ca.SX:
@@ -85,12 +84,17 @@ class SymbolicRobot:
         for j in range(1, model.njoints):
             parent = model.parents[j]
             placement = model.jointPlacements[j]
-            axis = _joint_axis(model.joints[j])
+            axis, prismatic = _joint_axis(model.joints[j])
             index = model.joints[j].idx_v
-            rotation = rotations[parent] @ ca.DM(placement.rotation) @ _rotation(axis, q[index])
+            frame_rotation = rotations[parent] @ ca.DM(placement.rotation)
             origin = origins[parent] + rotations[parent] @ ca.DM(placement.translation)
             jac_angular = ca.SX(angular[parent])
-            jac_angular[:, index] = rotation @ ca.DM(axis)
+            if prismatic:  # slides the child along the axis; turns nothing
+                rotation = frame_rotation
+                origin = origin + frame_rotation @ ca.DM(axis) * q[index]
+            else:
+                rotation = frame_rotation @ _rotation(axis, q[index])
+                jac_angular[:, index] = rotation @ ca.DM(axis)
             rotations[j], origins[j], angular[j] = rotation, origin, jac_angular
             inertia = model.inertias[j]
             centre = origin + rotation @ ca.DM(inertia.lever)

@@ -223,6 +223,21 @@ def infeasibility_reason(
                     f"TOPP-RA found no parameterization: at s = {grid[index]:.4f} (grid point "
                     f"{index} of {len(grid)}) {conflict}"
                 )
+    if settings.torque:
+        ends = [(index, label, speed) for index, label, speed in (
+            (0, "start", settings.sd_start), (len(grid) - 1, "end", settings.sd_end)
+        ) if speed == 0.0]  # fmt: skip
+        for index, label, _ in ends:
+            ratio = np.abs(g[index]) / torque_limits
+            if ratio.max() > 1.0:
+                j = int(np.argmax(ratio))
+                return (
+                    f"TOPP-RA found no parameterization: the path must {label} at rest at "
+                    f"s = {grid[index]:g}, but holding the arm still there takes joint {j + 1}'s "
+                    f"gravity torque {g[index][j]:.4g} Nm, {ratio[j]:.4g} of its limit "
+                    f"{torque_limits[j]:.4g} Nm: move the path or q0 so that the arm can rest "
+                    "there"
+                )
     where = ""
     if controllable is not None:
         empty = np.isnan(controllable).any(axis=1) | (controllable[:, 1] < controllable[:, 0])
