@@ -79,9 +79,11 @@ def test_panda_from_example_robot_data():
     panda = load_robot(ROOT / "robots" / "panda.yaml")
     assert panda.n == 6 and panda.m == 3
     np.testing.assert_allclose(panda.limits.torque, [87, 87, 87, 87, 12, 12])
-    # The TCP is on joint 7's axis, which is why joint 7 is frozen.
+    # The TCP is on joint 7's axis, which is why joint 7 is frozen. The finger
+    # joints are off the chain to the TCP: locked even without frozen:.
     full = full_model("panda")
-    q = np.array([0.1, -0.4, 0.2, -2.0, 0.3, 1.8, 0.0, 0.0, 0.0])
+    assert full.locked_names == ["panda_finger_joint1", "panda_finger_joint2"]
+    q = np.array([0.1, -0.4, 0.2, -2.0, 0.3, 1.8, 0.0])
     other = q.copy()
     other[6] = 1.0
     np.testing.assert_allclose(

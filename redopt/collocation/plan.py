@@ -186,8 +186,37 @@ def plan_point_to_point(
                 f"start {index + 1}/{settings.starts}: {solution.status}, "
                 f"t_f = {solution.t_f:.4f} s, {iterations} iterations, {wall:.2f} s"
             )
+    refinements = []
+    while best is None and unverified is not None and len(refinements) < settings.auto_refine:
+        # The fastest solution broke a limit between nodes or drifted when
+        # simulated: the same start on twice the intervals, warm-started.
+        previous = unverified[0]
+        solution = problem.solve(2 * previous.intervals, previous)
+        step = {"intervals": solution.intervals, "status": solution.status, "t_f": None}
+        refinements.append(step)
+        if progress is not None:
+            progress(
+                f"refinement on {solution.intervals} intervals: {solution.status}, "
+                f"t_f = {solution.t_f:.4f} s, {solution.wall_s:.2f} s"
+            )
+        if not solution.success:
+            break
+        verification, motion = verify(robot, solution, goal, limits, tolerances)
+        step.update(t_f=solution.t_f, verified=verification.passed)
+        if verification.passed:
+            best = (solution, verification, motion)
+        else:
+            unverified = (solution, verification, motion)
+    if refinements:
+        passed = best is not None
+        result.notes.append(
+            f"no start passed its verification on {settings.intervals} intervals; the "
+            f"fastest was solved again on {', '.join(str(r['intervals']) for r in refinements)}"
+            f" intervals ({'it passed' if passed else 'it still fails'}; "
+            "collocation.auto_refine, summary.json collocation.refinements)"
+        )
     result.step2_wall_s = time.perf_counter() - start_time
-    result.collocation = {"starts": [r.as_dict() for r in records]}
+    result.collocation = {"starts": [r.as_dict() for r in records], "refinements": refinements}
     if best is None and unverified is None:
         result.status = failure_status([r.status for r in records])
         result.message = (
@@ -214,8 +243,8 @@ def plan_point_to_point(
             f"{verification.terminal_error:.2e} from the goal; along its interpolation, "
             f"{verification.interpolation_torque_ratio:.4f} and "
             f"{verification.interpolation_velocity_ratio:.4f}). Try more intervals "
-            "(collocation.intervals or collocation.refine), collocation.interval_bounds: "
-            "true, or the other transcription."
+            "(collocation.intervals, collocation.refine or collocation.auto_refine), "
+            "collocation.interval_bounds: true, or the other transcription."
         )
     rows = max(1000, int(np.ceil(solution.t_f * 1000.0)) + 1)
     result.trajectory = resample(motion, rows)

@@ -50,6 +50,8 @@ class CollocationSettings:
         seed: Seed of the random perturbations of the guesses.
         max_wall_s: Wall-clock limit of one IPOPT solve [s].
         ipopt: Options passed to IPOPT (e.g. {"tol": 1e-8}).
+        auto_refine: When no start passes its verification, how many times the
+            fastest is solved again on twice the intervals.
         interval_bounds: Also bound torque and velocity at each interval's
             middle, along the transcription's own interpolation (trapezoid);
             without it the motion between nodes can exceed the torque bounds
@@ -64,6 +66,7 @@ class CollocationSettings:
     max_wall_s: float = 60.0
     ipopt: dict[str, Any] = field(default_factory=dict)
     interval_bounds: bool = True
+    auto_refine: int = 2
 
 
 @dataclass
@@ -141,6 +144,20 @@ class StartRecord:
         return dict(self.__dict__)
 
 
+@dataclass
+class _Nlp:
+    """A built NLP: the solver, where each block sits in x, and the bounds."""
+
+    solver: ca.Function
+    controls: ca.Function
+    offsets: np.ndarray
+    lbx: np.ndarray
+    ubx: np.ndarray
+    lbg: np.ndarray
+    ubg: np.ndarray
+    midpoints: bool
+
+
 class PointToPoint:
     """The NLP of eq. (2.31) for one robot, goal, limits and transcription."""
 
@@ -158,9 +175,10 @@ class PointToPoint:
         n = robot.n
         q, qd, qdd = ca.SX.sym("q", n), ca.SX.sym("qd", n), ca.SX.sym("qdd", n)
         self.inverse_dynamics = ca.Function(
-            "rnea", [q, qd, qdd], [sym.inverse_dynamics(q, qd, qdd)]
+            "rnea", [q, qd, qdd], [sym.recursive_inverse_dynamics(q, qd, qdd)]
         )
         self.position = ca.Function("fk", [sym.q], [sym.position])
+        self._nlps: dict[int, _Nlp] = {}
 
     def _interior(self, transcription: Transcription) -> ca.Function | None:
         """Velocities and torques inside one interval, at the transcription's interior phases.
@@ -188,19 +206,21 @@ class PointToPoint:
             torque.append(rnea(q, qd, qdd))
         return ca.Function("interior", inputs, [ca.horzcat(*velocity), ca.horzcat(*torque)])
 
-    def solve(self, intervals: int, guess: Solution) -> Solution:
-        """One IPOPT solve on ``intervals`` intervals from ``guess``."""
+    def _nlp(self, intervals: int) -> _Nlp:
+        """The NLP on ``intervals`` intervals, built once in SX and kept for every start."""
+        if intervals in self._nlps:
+            return self._nlps[intervals]
         robot, n = self.robot, self.robot.n
         transcription = TRANSCRIPTIONS[self.settings.transcription](intervals)
-        opti = ca.Opti()
-        t_f = opti.variable()
+        midpoints = transcription.has_midpoints
+        t_f = ca.SX.sym("t_f")
         # Accelerations are decision variables and torques are expressions of
         # them (inverse dynamics): cheaper derivatives than forward dynamics,
         # and the interpolated torques between nodes stay low-order.
-        X = opti.variable(2 * n, intervals + 1)
-        A = opti.variable(n, intervals + 1)
-        Xm = opti.variable(2 * n, intervals) if transcription.has_midpoints else None
-        Am = opti.variable(n, intervals) if transcription.has_midpoints else None
+        X, A = ca.SX.sym("X", 2 * n, intervals + 1), ca.SX.sym("A", n, intervals + 1)
+        Xm = ca.SX.sym("Xm", 2 * n, intervals) if midpoints else None
+        Am = ca.SX.sym("Am", n, intervals) if midpoints else None
+        blocks = [t_f, X, A] + ([Xm, Am] if midpoints else [])
 
         def torques(states, accelerations):
             rnea = self.inverse_dynamics.map(states.shape[1])
@@ -210,36 +230,26 @@ class PointToPoint:
             return ca.vertcat(states[n:, :], accelerations)
 
         U = torques(X, A)
-        Um = torques(Xm, Am) if Xm is not None else None
+        Um = torques(Xm, Am) if midpoints else None
+        constraints: list[tuple[ca.SX, np.ndarray, np.ndarray]] = []
 
-        opti.minimize(t_f)
-        opti.subject_to(transcription.defects(f, X, A, t_f / intervals, Xm, Am) == 0)
-        opti.subject_to(X[:n, 0] == self.q0)
-        opti.subject_to(X[n:, 0] == 0)
-        opti.subject_to(X[n:, -1] == 0)
+        def bound(expression, lower, upper):
+            rows, cols = expression.shape
+            lower = np.broadcast_to(np.asarray(lower, float).reshape(-1, 1), (rows, cols))
+            upper = np.broadcast_to(np.asarray(upper, float).reshape(-1, 1), (rows, cols))
+            constraints.append((ca.vec(expression), lower.ravel(order="F"), upper.ravel(order="F")))
+
+        defects = transcription.defects(f, X, A, t_f / intervals, Xm, Am)
+        bound(defects, 0.0, 0.0)
         if self.goal.position is not None:
-            opti.subject_to(self.position(X[:n, -1]) == self.goal.position)
-        else:
-            opti.subject_to(X[:n, -1] == self.goal.q)
-        opti.subject_to(opti.bounded(1e-3, t_f, 1e3))
-        lower, upper = robot.limits.position_lower, robot.limits.position_upper
+            goal = np.asarray(self.goal.position, float)
+            bound(self.position(X[:n, -1]), goal, goal)
         velocity = self.limits.velocity_limits(robot) if self.limits.velocity else None
         torque = self.limits.torque_limits(robot) if self.limits.torque else None
-        for states, controls in ((X, U), (Xm, Um)):
-            if states is None:
-                continue
-            columns = states.shape[1]
-
-            def spread(vector, cols=columns):
-                return ca.repmat(ca.DM(vector), 1, cols)
-
-            if self.limits.position:
-                opti.subject_to(opti.bounded(spread(lower), states[:n, :], spread(upper)))
-            if velocity is not None:
-                opti.subject_to(opti.bounded(spread(-velocity), states[n:, :], spread(velocity)))
-            if torque is not None:
-                opti.subject_to(opti.bounded(spread(-torque), controls, spread(torque)))
-
+        if torque is not None:
+            bound(U, -torque, torque)
+            if Um is not None:
+                bound(Um, -torque, torque)
         interior = self._interior(transcription)
         if self.settings.interval_bounds and interior is not None:
             arguments = [X[:, :-1], A[:, :-1], X[:, 1:], A[:, 1:], t_f / intervals]
@@ -247,29 +257,43 @@ class PointToPoint:
                 arguments.append(Am)
             inside_qd, inside_tau = interior.map(intervals)(*arguments)
             if velocity is not None:
-                bound = ca.repmat(ca.DM(velocity), 1, inside_qd.shape[1])
-                opti.subject_to(opti.bounded(-bound, inside_qd, bound))
+                bound(inside_qd, -velocity, velocity)
             if torque is not None:
-                bound = ca.repmat(ca.DM(torque), 1, inside_tau.shape[1])
-                opti.subject_to(opti.bounded(-bound, inside_tau, bound))
+                bound(inside_tau, -torque, torque)
             if torque is not None and Um is not None:
                 # The quadratic control through (u_k, u_m, u_k+1) lies in the
                 # hull of its Bezier points u_k, 2 u_m - (u_k + u_k+1)/2, u_k+1:
                 # bounding the middle one keeps it within bounds everywhere.
-                bezier = 2.0 * Um - 0.5 * (U[:, :-1] + U[:, 1:])
-                bound = ca.repmat(ca.DM(torque), 1, intervals)
-                opti.subject_to(opti.bounded(-bound, bezier, bound))
+                bound(2.0 * Um - 0.5 * (U[:, :-1] + U[:, 1:]), -torque, torque)
 
-        nodes = np.linspace(0.0, 1.0, intervals + 1)
-        guess_q, guess_qd, guess_qdd = guess.states(nodes * guess.t_f)
-        opti.set_initial(t_f, guess.t_f)
-        opti.set_initial(X, np.vstack([guess_q.T, guess_qd.T]))
-        opti.set_initial(A, guess_qdd.T)
-        if Xm is not None:
-            middle = (nodes[:-1] + 0.5 / intervals) * guess.t_f
-            mq, mqd, mqdd = guess.states(middle)
-            opti.set_initial(Xm, np.vstack([mq.T, mqd.T]))
-            opti.set_initial(Am, mqdd.T)
+        # Simple bounds on the variables themselves (states, t_f, boundary conditions).
+        lower_x = np.full((2 * n, intervals + 1), -np.inf)
+        upper_x = np.full((2 * n, intervals + 1), np.inf)
+        if self.limits.position:
+            lower_x[:n] = robot.limits.position_lower[:, None]
+            upper_x[:n] = robot.limits.position_upper[:, None]
+        if velocity is not None:
+            lower_x[n:], upper_x[n:] = -velocity[:, None], velocity[:, None]
+        lower_x[:n, 0] = upper_x[:n, 0] = self.q0
+        lower_x[n:, 0] = upper_x[n:, 0] = 0.0
+        lower_x[n:, -1] = upper_x[n:, -1] = 0.0
+        if self.goal.q is not None:
+            lower_x[:n, -1] = upper_x[:n, -1] = self.goal.q
+        free = np.full(n * (intervals + 1), np.inf)
+        lower = [np.array([1e-3]), lower_x.ravel(order="F"), -free]
+        upper = [np.array([1e3]), upper_x.ravel(order="F"), free]
+        if midpoints:
+            lower_m = np.full((2 * n, intervals), -np.inf)
+            upper_m = np.full((2 * n, intervals), np.inf)
+            if self.limits.position:
+                lower_m[:n] = robot.limits.position_lower[:, None]
+                upper_m[:n] = robot.limits.position_upper[:, None]
+            if velocity is not None:
+                lower_m[n:], upper_m[n:] = -velocity[:, None], velocity[:, None]
+            lower += [lower_m.ravel(order="F"), np.full(n * intervals, -np.inf)]
+            upper += [upper_m.ravel(order="F"), np.full(n * intervals, np.inf)]
+        w = ca.vertcat(*[ca.vec(block) for block in blocks])
+        g = ca.vertcat(*[c[0] for c in constraints])
         options = {
             "print_level": 0,
             "sb": "yes",
@@ -277,43 +301,77 @@ class PointToPoint:
             "max_iter": 3000,
             **self.settings.ipopt,
         }
-        opti.solver("ipopt", {"print_time": False}, options)
+        problem = {"x": w, "f": t_f, "g": g}
+        solver = ca.nlpsol("collocation", "ipopt", problem, {"print_time": False, "ipopt": options})
+        controls = ca.Function("controls", [w], [U, Um if Um is not None else ca.SX(0, 1)])
+        sizes = [block.numel() for block in blocks]
+        nlp = _Nlp(
+            solver=solver,
+            controls=controls,
+            offsets=np.concatenate([[0], np.cumsum(sizes)]).astype(int),
+            lbx=np.concatenate(lower),
+            ubx=np.concatenate(upper),
+            lbg=np.concatenate([c[1] for c in constraints]),
+            ubg=np.concatenate([c[2] for c in constraints]),
+            midpoints=midpoints,
+        )
+        self._nlps[intervals] = nlp
+        return nlp
+
+    def solve(self, intervals: int, guess: Solution) -> Solution:
+        """One IPOPT solve on ``intervals`` intervals from ``guess``."""
+        n = self.robot.n
+        nlp = self._nlp(intervals)
+        nodes = np.linspace(0.0, 1.0, intervals + 1)
+        guess_q, guess_qd, guess_qdd = guess.states(nodes * guess.t_f)
+        blocks = [
+            np.array([guess.t_f]),
+            np.vstack([guess_q.T, guess_qd.T]).ravel(order="F"),
+            guess_qdd.T.ravel(order="F"),
+        ]
+        if nlp.midpoints:
+            middle = (nodes[:-1] + 0.5 / intervals) * guess.t_f
+            mq, mqd, mqdd = guess.states(middle)
+            blocks += [np.vstack([mq.T, mqd.T]).ravel(order="F"), mqdd.T.ravel(order="F")]
+        x0 = np.clip(np.concatenate(blocks), nlp.lbx, nlp.ubx)
         start = time.perf_counter()
         try:
-            solution = opti.solve()
-            values = solution.value
-            success = True
+            answer = nlp.solver(x0=x0, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg, ubg=nlp.ubg)
+            values = np.asarray(answer["x"]).ravel()
         except RuntimeError:
-            values = opti.debug.value
-            success = False
+            values = x0
         # CasADi turns a Ctrl-C during the solve into a status: raise it again.
         interrupts.raise_pending()
-        stats = opti.stats()
-        t_final = float(values(t_f))
-        # opti returns 1-D arrays for single-row variables: keep (rows, nodes).
-        states = np.asarray(values(X)).reshape(2 * n, -1)
-        controls = np.asarray(values(U)).reshape(n, -1)
-        accelerations = np.asarray(values(A)).reshape(n, -1)
+        stats = nlp.solver.stats()
+        wall = time.perf_counter() - start
+
+        def block(index, rows):
+            lo, hi = nlp.offsets[index], nlp.offsets[index + 1]
+            return values[lo:hi].reshape(rows, -1, order="F")
+
+        t_final = float(values[0])
+        states, accelerations = block(1, 2 * n), block(2, n)
+        U, Um = (np.asarray(v) for v in nlp.controls(values))
         middle = None
-        if Xm is not None:
-            mid_states = np.asarray(values(Xm)).reshape(2 * n, -1)
+        if nlp.midpoints:
+            mid_states = block(3, 2 * n)
             middle = (
                 mid_states[:n].T.copy(),
                 mid_states[n:].T.copy(),
-                np.asarray(values(Um)).reshape(n, -1).T.copy(),
-                np.asarray(values(Am)).reshape(n, -1).T.copy(),
+                Um.reshape(n, -1).T.copy(),
+                block(4, n).T.copy(),
             )
         return Solution(
             t_f=t_final,
             t=nodes * t_final,
             q=states[:n].T.copy(),
             qd=states[n:].T.copy(),
-            tau=controls.T.copy(),
+            tau=U.reshape(n, -1).T.copy(),
             intervals=intervals,
             status=str(stats.get("return_status", "unknown")),
-            success=success and bool(stats.get("success", False)),
+            success=bool(stats.get("success", False)),
             iterations=int(stats.get("iter_count", 0)),
-            wall_s=time.perf_counter() - start,
+            wall_s=wall,
             qdd=accelerations.T.copy(),
             middle=middle,
         )

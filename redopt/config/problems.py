@@ -245,6 +245,7 @@ def build_point_to_point_problem(source: TaskSource):
         max_wall_s=c.max_wall_s,
         ipopt=dict(c.ipopt),
         interval_bounds=c.interval_bounds,
+        auto_refine=c.auto_refine,
     )
     return PointToPointProblem(
         name=task.name,

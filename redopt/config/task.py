@@ -303,6 +303,9 @@ class CollocationSpec(StrictModel):
     ipopt: dict[str, float | int | str] = Field(default_factory=dict)
     interval_bounds: bool = True
     """Bound torque and velocity also at interval middles (trapezoid's interpolation)."""
+    auto_refine: int = Field(default=2, ge=0, le=4)
+    """When no start passes its verification: solve the fastest again on twice the
+    intervals, up to this many times."""
 
 
 GridValues = list[Number | str] | str

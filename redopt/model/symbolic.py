@@ -57,6 +57,111 @@ def model_fingerprint(robot: Robot) -> str:
     return digest.hexdigest()
 
 
+def _cross(a: ca.SX, b: ca.SX) -> ca.SX:
+    return ca.vertcat(
+        a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]
+    )
+
+
+class RecursiveDynamics:
+    """Recursive Newton-Euler inverse dynamics in CasADi SX, O(n), from a Pinocchio model.
+
+    Bodies' velocities and accelerations go out from the base, forces come
+    back, each in its joint's frame: (linear, angular) pairs, as Pinocchio
+    orders them. Gravity enters as the base's acceleration -g. The
+    expression is far smaller than the Lagrangian form's (whose Coriolis
+    terms come from derivatives of M), which matters where second
+    derivatives are taken (IPOPT's Hessians in collocation).
+    """
+
+    def __init__(self, robot: Robot) -> None:
+        model = robot.model
+        self.model = model
+        self.joints = []
+        for j in range(1, model.njoints):
+            axis, prismatic = _joint_axis(model.joints[j])
+            placement = model.jointPlacements[j]
+            inertia = model.inertias[j]
+            self.joints.append(
+                (
+                    model.parents[j],
+                    model.joints[j].idx_v,
+                    axis,
+                    prismatic,
+                    np.asarray(placement.rotation, float),
+                    np.asarray(placement.translation, float),
+                    float(inertia.mass),
+                    np.asarray(inertia.lever, float),
+                    np.asarray(inertia.inertia, float),
+                )
+            )
+        self.gravity = np.asarray(model.gravity.linear, float)
+        self.armature = np.asarray(model.armature, float)
+
+    def __call__(self, q: ca.SX, qd: ca.SX, qdd: ca.SX, gravity: bool = True) -> ca.SX:
+        """Tau = M(q) qdd + c(q, qd) + g(q) [Nm] (without g if ``gravity`` is False)."""
+        n = len(self.joints)
+        zero = ca.SX.zeros(3)
+        base_acceleration = ca.DM(-self.gravity) if gravity else zero
+        velocities = {0: (zero, zero)}
+        accelerations = {0: (base_acceleration, zero)}
+        frames, forces = {}, {}
+        for number, joint in enumerate(self.joints, start=1):
+            parent, index, axis, prismatic, rotation0, translation, mass, lever, inertia = joint
+            axis_dm = ca.DM(axis)
+            if prismatic:
+                rotation = ca.DM(rotation0)
+                offset = ca.DM(translation) + ca.DM(rotation0) @ axis_dm * q[index]
+            else:
+                rotation = ca.DM(rotation0) @ _rotation(axis, q[index])
+                offset = ca.DM(translation)
+            frames[number] = (rotation, offset)
+            v_parent, w_parent = velocities[parent]
+            a_parent, alpha_parent = accelerations[parent]
+            # The parent's motion, at this joint's origin, in this joint's frame.
+            w = rotation.T @ w_parent
+            v = rotation.T @ (v_parent + _cross(w_parent, offset))
+            alpha = rotation.T @ alpha_parent
+            a = rotation.T @ (a_parent + _cross(alpha_parent, offset))
+            if prismatic:
+                joint_v, joint_w = axis_dm * qd[index], zero
+                joint_a, joint_alpha = axis_dm * qdd[index], zero
+            else:
+                joint_v, joint_w = zero, axis_dm * qd[index]
+                joint_a, joint_alpha = zero, axis_dm * qdd[index]
+            v_new, w_new = v + joint_v, w + joint_w
+            # a_i = X a_parent + S qdd + v_i x (S qd), with the motion cross product.
+            a = a + joint_a + _cross(w_new, joint_v) + _cross(v_new, joint_w)
+            alpha = alpha + joint_alpha + _cross(w_new, joint_w)
+            velocities[number] = (v_new, w_new)
+            accelerations[number] = (a, alpha)
+            centre, inertia_dm = ca.DM(lever), ca.DM(inertia)
+            momentum = mass * (v_new + _cross(w_new, centre))
+            angular = inertia_dm @ w_new + _cross(centre, momentum)
+            linear_rate = mass * (a + _cross(alpha, centre))
+            force = linear_rate + _cross(w_new, momentum)
+            torque = (
+                inertia_dm @ alpha
+                + _cross(centre, linear_rate)
+                + _cross(w_new, angular)
+                + _cross(v_new, momentum)
+            )
+            forces[number] = [force, torque]
+        tau = [None] * n
+        for number in range(n, 0, -1):
+            parent, index, axis, prismatic = self.joints[number - 1][:4]
+            force, torque = forces[number]
+            axis_dm = ca.DM(axis)
+            projected = ca.dot(axis_dm, force if prismatic else torque)
+            tau[index] = projected + self.armature[index] * qdd[index]
+            if parent > 0:
+                rotation, offset = frames[number]
+                back = rotation @ force
+                forces[parent][0] = forces[parent][0] + back
+                forces[parent][1] = forces[parent][1] + rotation @ torque + _cross(offset, back)
+        return ca.vertcat(*tau)
+
+
 class SymbolicRobot:
     """f(q), J(q) and M(q) of a robot as CasADi expressions in a symbol q.
 
@@ -118,6 +223,7 @@ class SymbolicRobot:
         self.gravity_torque = ca.gradient(potential, q)
         self.torque_limits = np.asarray(robot.limits.torque, dtype=float)
         self.n, self.m = n, robot.m
+        self._robot, self._recursive = robot, None
 
     def coriolis_matrix(self, velocity: ca.SX) -> ca.SX:
         """S(q, v) from the Christoffel symbols: S v = c(q, v) and M' = S + S^T, eq. (1.34).
@@ -135,6 +241,12 @@ class SymbolicRobot:
         """f, J and M at another expression q (e.g. after a step)."""
         values = ca.substitute([self.position, self.jacobian, self.mass_matrix], [self.q], [q])
         return values[0], values[1], values[2]
+
+    def recursive_inverse_dynamics(self, q: ca.SX, velocity: ca.SX, acceleration: ca.SX) -> ca.SX:
+        """Tau of eq. (1.32) by recursive Newton-Euler (:class:`RecursiveDynamics`) [Nm]."""
+        if self._recursive is None:
+            self._recursive = RecursiveDynamics(self._robot)
+        return self._recursive(q, velocity, acceleration)
 
     def inverse_dynamics(self, q: ca.SX, velocity: ca.SX, acceleration: ca.SX) -> ca.SX:
         """Tau = M(q) qdd + c(q, qd) + g(q), eq. (1.32), at expressions q, qd, qdd [Nm].
