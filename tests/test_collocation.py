@@ -152,8 +152,36 @@ def test_interval_bounds_hold_between_nodes(planar3r, transcription):
         assert solution.success
         check, _ = verify(planar3r, solution, goal, limits)
         ratios[bounded] = max(check.interpolation_torque_ratio, check.max_torque_ratio)
+        if bounded:
+            # The velocity's Bezier points bound it along the interpolation.
+            assert check.interpolation_velocity_ratio <= 1.0 + 1e-6
     assert ratios[True] <= 1.01
     assert ratios[False] > ratios[True]
+
+
+@pytest.mark.parametrize("transcription", ["trapezoid", "hermite_simpson"])
+def test_velocity_bezier_points_bound_the_interpolated_velocity(transcription, rng):
+    """The hull of the inner Bezier points and the nodes contains qd along every interval."""
+    import casadi as ca
+
+    from redopt.collocation.solver import _velocity_bezier_points
+    from redopt.collocation.transcription import integrate_acceleration, interval_coefficients
+
+    n, N, h = 2, 5, 0.1
+    X, A = rng.normal(size=(2 * n, N + 1)), rng.normal(size=(n, N + 1))
+    Am = rng.normal(size=(n, N)) if transcription == "hermite_simpson" else None
+    inner = [np.asarray(ca.DM(p)) for p in _velocity_bezier_points(ca.DM(X), ca.DM(A),
+             None if Am is None else ca.DM(Am), h, n)]  # fmt: skip
+    for k in range(N):
+        sigma = np.linspace(0.0, 1.0, 201)[:, None]
+        middle = None if Am is None else Am[:, k]
+        coefficients = interval_coefficients(A[:, k], A[:, k + 1], middle)
+        _, qd, _ = integrate_acceleration(X[:n, k], X[n:, k], coefficients, h, sigma)
+        ends = [X[n:, k], qd[-1]]
+        points = np.array(ends + [p[:, k] for p in inner])
+        assert np.all(qd <= points.max(axis=0) + 1e-12) and np.all(qd >= points.min(axis=0) - 1e-12)
+        # The curve starts at the node's velocity.
+        assert np.allclose(qd[0], X[n:, k])
 
 
 def test_interpolation_matches_the_transcriptions_quadrature():
@@ -177,3 +205,47 @@ def test_interpolation_matches_the_transcriptions_quadrature():
     times = np.linspace(0.0, 0.1, 20001)[:-1] + 0.1 / 40000
     mean = simpson.torque(times).mean(axis=0)
     np.testing.assert_allclose(mean, (tau[0] + 4 * middle_tau[0] + tau[1]) / 6, atol=1e-6)
+
+
+def test_an_unverified_solution_is_solved_again_on_finer_grids():
+    """Table 2.2 task 1 on 5 intervals fails its verification; 10 and 20 pass it."""
+    from redopt.api import load_task
+    from redopt.planner import plan
+
+    task = ROOT / "tasks" / "thesis" / "ch2_3r_ptp_task1.yaml"
+    coarse = plan(
+        load_task(
+            task, ["collocation.intervals=5", "collocation.starts=1", "collocation.auto_refine=0"]
+        )
+    )
+    assert coarse.status == "limit_violation" and coarse.collocation["refinements"] == []
+    result = plan(load_task(task, ["collocation.intervals=5", "collocation.starts=1"]))
+    assert result.status == "ok", result.message
+    steps = result.collocation["refinements"]
+    assert [step["intervals"] for step in steps] == [10, 20]
+    assert [step["verified"] for step in steps] == [False, True]
+    assert result.collocation["intervals"] == 20
+    assert steps[-1]["t_f"] == pytest.approx(0.2420, abs=5e-4)  # Table 2.2's t_f, converging
+    assert any("collocation.auto_refine" in note for note in result.notes)
+
+
+def test_recursive_dynamics_match_pinocchio_and_the_lagrangian_form(rng):
+    """RNEA in SX equals pinocchio.rnea and the Lagrangian form, with a smaller graph."""
+    import casadi as ca
+
+    from redopt.config import load_robot
+    from redopt.model.symbolic import symbolic_robot
+
+    for path in (ROOT / "robots" / "lwr4.yaml", ROOT / "tests" / "data" / "rprr.yaml"):
+        robot = load_robot(path)
+        sym, n = symbolic_robot(robot), robot.n
+        q, v, a = (ca.SX.sym(name, n) for name in "qva")
+        recursive = ca.Function("r", [q, v, a], [sym.recursive_inverse_dynamics(q, v, a)])
+        lagrangian = ca.Function("l", [q, v, a], [sym.inverse_dynamics(q, v, a)])
+        assert recursive.n_instructions() * 5 < lagrangian.n_instructions()
+        for _ in range(10):
+            state = [rng.uniform(-1, 1, n) for _ in range(3)]
+            state[0] = np.clip(state[0], robot.limits.position_lower, robot.limits.position_upper)
+            tau = np.asarray(recursive(*state)).ravel()
+            np.testing.assert_allclose(tau, robot.inverse_dynamics(*state), atol=1e-10)
+            np.testing.assert_allclose(tau, np.asarray(lagrangian(*state)).ravel(), atol=1e-9)

@@ -89,7 +89,7 @@ def test_an_oriented_path_is_linear_in_its_coordinates():
         assert np.allclose(wanted[0], R0 if task.kind == "pose" else z0)
         assert np.allclose(wanted[-1], end)
         for si, orientation in zip(s, wanted, strict=True):
-            R = orientation if task.kind == "pose" else _rotation_with_z(orientation)
+            R = orientation if task.kind == "pose" else basis_around(orientation)
             assert np.allclose(task.coordinates(R), si * path.end_coordinates, atol=1e-12)
         h = 1e-6
         numeric = (path.position(0.4 + h) - path.position(0.4 - h)) / (2 * h)
@@ -98,19 +98,21 @@ def test_an_oriented_path_is_linear_in_its_coordinates():
         assert path.position(s).shape == (11, 3 + task.dim)
 
 
-def _rotation_with_z(z):
-    return basis_around(z)
+def planned(task, method, shape):
+    """The plan of ``task``, whose robot has (n, m) = ``shape``, held to 1e-4 rad."""
+    problem = load_task(task, [], method)
+    assert (problem.robot.n, problem.robot.m) == shape
+    result = plan(problem)
+    assert result.status == "ok", result.message
+    assert result.check.max_orientation_error_rad <= 1e-4
+    return problem, result
 
 
 @pytest.mark.parametrize("method", ["pgv", "wpv", "acc"])
 def test_a_6d_line_on_a_7_joint_arm_holds_its_orientation(method):
     """The acceptance task: orientation error <= 1e-4 rad along the path, all limits met."""
-    problem = load_task(POSE_LINE, [], method)
-    assert (problem.robot.n, problem.robot.m) == (7, 6)
-    result = plan(problem)
-    assert result.status == "ok", result.message
+    problem, result = planned(POSE_LINE, method, (7, 6))
     check = result.check
-    assert check.max_orientation_error_rad <= 1e-4
     assert check.max_path_error_m <= 1e-4
     assert check.min_range_margin_rad > 0.0
     assert check.max_torque_ratio <= 1.01 and check.max_velocity_ratio <= 1.01
@@ -122,11 +124,7 @@ def test_a_6d_line_on_a_7_joint_arm_holds_its_orientation(method):
 
 @pytest.mark.parametrize("method", ["pgv", "wpv", "acc"])
 def test_a_tool_axis_task_leaves_the_roll_free(method):
-    problem = load_task(AXIS_CIRCLE, [], method)
-    assert (problem.robot.n, problem.robot.m) == (6, 5)
-    result = plan(problem)
-    assert result.status == "ok", result.message
-    assert result.check.max_orientation_error_rad <= 1e-4
+    problem, result = planned(AXIS_CIRCLE, method, (6, 5))
     robot, q = problem.robot, result.joint_path.q
     axes = np.array([robot.end_effector_pose(qi)[1][:, 2] for qi in q])
     assert np.abs(axes @ axes[0] - 1.0).max() < 1e-8
@@ -170,20 +168,20 @@ def test_bad_orientations_are_input_errors(tmp_path, changes, message):
         load_task(write_task(tmp_path, changes))
 
 
-def test_orientations_need_a_spatial_task_and_a_plan(tmp_path):
-    data = yaml.safe_load((ROOT / "tasks" / "thesis" / "ch2_3r_line.yaml").read_text())
+@pytest.mark.parametrize(
+    ("thesis_task", "message"),
+    [
+        ("ch2_3r_line", "need a spatial position task"),  # a planar arm's plan
+        ("ch3_3r_short", "orientation tasks are planned"),  # a simulation
+    ],
+)
+def test_orientations_need_a_spatial_task_and_a_plan(tmp_path, thesis_task, message):
+    data = yaml.safe_load((ROOT / "tasks" / "thesis" / f"{thesis_task}.yaml").read_text())
     data["robot"] = "planar3r"
     data["path"]["orientation"] = {"task": "pose"}
-    task = tmp_path / "planar.yaml"
+    task = tmp_path / "task.yaml"
     task.write_text(yaml.safe_dump(data))
-    with pytest.raises(InputError, match="need a spatial position task"):
-        load_task(task)
-    data = yaml.safe_load((ROOT / "tasks" / "thesis" / "ch3_3r_short.yaml").read_text())
-    data["robot"] = "planar3r"
-    data["path"]["orientation"] = {"task": "pose"}
-    task = tmp_path / "sim.yaml"
-    task.write_text(yaml.safe_dump(data))
-    with pytest.raises(InputError, match="orientation tasks are planned"):
+    with pytest.raises(InputError, match=message):
         load_task(task)
 
 

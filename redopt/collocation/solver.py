@@ -58,7 +58,7 @@ class CollocationSettings:
             by several percent next to control switches.
     """
 
-    transcription: str = "trapezoid"
+    transcription: str = "hermite_simpson"
     intervals: int = 50
     refine: tuple[int, ...] = ()
     starts: int = 3
@@ -142,6 +142,21 @@ class StartRecord:
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready record."""
         return dict(self.__dict__)
+
+
+def _velocity_bezier_points(X, A, Am, h, n) -> list:
+    """The inner Bezier points of qd on every interval (columns), for its bounds.
+
+    With qdd = c0 + c1 sigma + c2 sigma^2 (:func:`interval_coefficients`),
+    qd = qd_k + h (c0 sigma + c1 sigma^2 / 2 + c2 sigma^3 / 3): quadratic
+    (c2 = 0, trapezoid) with inner point qd_k + h c0 / 2, or cubic with inner
+    points qd_k + h c0 / 3 and qd_k + h (2 c0 / 3 + c1 / 6).
+    """
+    qd, start = X[n:, :-1], A[:, :-1]
+    if Am is None:
+        return [qd + 0.5 * h * start]
+    c0, c1, _ = interval_coefficients(start, A[:, 1:], Am)
+    return [qd + h * c0 / 3.0, qd + h * (2.0 * c0 / 3.0 + c1 / 6.0)]
 
 
 @dataclass
@@ -260,6 +275,12 @@ class PointToPoint:
                 bound(inside_qd, -velocity, velocity)
             if torque is not None:
                 bound(inside_tau, -torque, torque)
+            if velocity is not None:
+                # Between nodes qd is a polynomial of the phase (quadratic for the
+                # trapezoid, cubic for Hermite-Simpson): it lies in the hull of its
+                # Bezier points, so bounding the inner ones bounds it everywhere.
+                for point in _velocity_bezier_points(X, A, Am, t_f / intervals, n):
+                    bound(point, -velocity, velocity)
             if torque is not None and Um is not None:
                 # The quadratic control through (u_k, u_m, u_k+1) lies in the
                 # hull of its Bezier points u_k, 2 u_m - (u_k + u_k+1)/2, u_k+1:

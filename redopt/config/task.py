@@ -294,7 +294,9 @@ class GoalSpec(StrictModel):
 class CollocationSpec(StrictModel):
     """Direct collocation of a point-to-point task (a ``goal``), OptimTraj-style."""
 
-    transcription: Literal[TRANSCRIPTIONS.names()] = "trapezoid"
+    #: Hermite-Simpson by default: on 6-7 joint arms the trapezoid's open-loop
+    #: re-simulation drifts past the velocity limits unless N is large.
+    transcription: Literal[TRANSCRIPTIONS.names()] = "hermite_simpson"
     intervals: int = Field(default=50, ge=2, le=2000)
     refine: list[Annotated[int, Field(ge=2, le=2000)]] = Field(default_factory=list)
     starts: int = Field(default=3, ge=1, le=100)

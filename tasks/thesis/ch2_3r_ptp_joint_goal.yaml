@@ -14,9 +14,12 @@ q0: ["pi/4", "pi/4", "pi/4"]
 goal: {q: ["pi/2", "-pi/4", "pi/2"]}
 planner:
   method: collocation
+  # For `redopt compare`'s two-step plans: the thesis's schemes as written
+  # (no joint-range term, no damping fallback; docs/files.md).
+  joint_ranges: {gain: 0}
   pgv: {delta: 0}
   wpv: {gamma: 1}
-  acc: {gamma: 1, delta2: 0.1, delta1_max: 100, D: 1}
+  acc: {gamma: 1, delta2: 0.1, delta1_max: 100, D: 1, fallback_D: []}
 collocation:
   transcription: hermite_simpson
   intervals: 40

@@ -13,9 +13,12 @@ q0: ["3*pi/8", "pi/4", "-pi/4"]
 goal: {position: [-0.4, 0.8]}
 planner:
   method: collocation
+  # For `redopt compare`'s two-step plans: the thesis's schemes as written
+  # (no joint-range term, no damping fallback; docs/files.md).
+  joint_ranges: {gain: 0}
   pgv: {delta: 0}
   wpv: {gamma: 0.5}
-  acc: {gamma: 0.655, delta2: 1, delta1_max: 210, D: 2}
+  acc: {gamma: 0.655, delta2: 1, delta1_max: 210, D: 2, fallback_D: []}
 collocation:
   transcription: hermite_simpson
   intervals: 40

@@ -13,9 +13,12 @@ q0: ["pi/4", "pi/4", "pi/4"]
 goal: {position: [-0.4, 0.4]}
 planner:
   method: collocation
+  # For `redopt compare`'s two-step plans: the thesis's schemes as written
+  # (no joint-range term, no damping fallback; docs/files.md).
+  joint_ranges: {gain: 0}
   pgv: {delta: 0.1}
   wpv: {gamma: 1}
-  acc: {gamma: 1, delta2: 0.8, delta1_max: 3500, D: 160}
+  acc: {gamma: 1, delta2: 0.8, delta1_max: 3500, D: 160, fallback_D: []}
 collocation:
   transcription: hermite_simpson
   intervals: 40

@@ -13,9 +13,12 @@ q0: ["pi/4", "pi/4", "pi/4"]
 goal: {position: [0, -1]}
 planner:
   method: collocation
+  # For `redopt compare`'s two-step plans: the thesis's schemes as written
+  # (no joint-range term, no damping fallback; docs/files.md).
+  joint_ranges: {gain: 0}
   pgv: {delta: 1}
   wpv: {gamma: 0.1}
-  acc: {gamma: 0, delta2: 0.6, delta1_max: 300, D: 16}
+  acc: {gamma: 0, delta2: 0.6, delta1_max: 300, D: 16, fallback_D: []}
 collocation:
   transcription: hermite_simpson
   intervals: 40

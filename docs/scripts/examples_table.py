@@ -1,0 +1,99 @@
+"""The example arms of tasks/examples at their defaults: the table of docs/examples.md.
+
+Run: python docs/scripts/examples_table.py [--skip-goals]. Plans every path
+task with PGV, WPV and ACC, simulates every timed path with the four
+controllers, and plans every point-to-point goal by collocation; prints one
+markdown table per kind: arm | task | method | t_f | smallest joint-range
+margin | status, with the notes redopt printed (fallbacks, finer grids).
+The goals take a few minutes (the xArm's refinements on 200 intervals reach
+the wall-time limit).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from redopt.api import load_task, simulate_all
+from redopt.planner import plan
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "tasks" / "examples"
+ARMS = {"xarm7": "xArm 7", "jaco2": "Jaco 2", "z1": "Z1", "panda": "Panda"}
+
+
+def _arm(name: str) -> str:
+    return ARMS.get(name.split("_")[0], name.split("_")[0])
+
+
+def _number(value, digits: int = 4) -> str:
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def paths() -> None:
+    print("| arm | task | n, m | method | t_f [s] | smallest joint-range margin [rad] | "
+          "max orientation error [rad] | status | notes |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|---|")
+    tasks = sorted(p for p in EXAMPLES.glob("*.yaml") if not p.stem.endswith(("_track", "_goal")))
+    for task in tasks:
+        for method in ("pgv", "wpv", "acc"):
+            problem = load_task(task, [], method)
+            result = plan(problem)
+            check = result.check
+            orientation = None if check is None else check.max_orientation_error_rad
+            print(
+                f"| {_arm(task.stem)} | {task.stem} | {problem.robot.n}, {problem.robot.m} | "
+                f"{method} | {_number(result.duration_s)} | "
+                f"{_number(None if check is None else check.min_range_margin_rad, 3)} | "
+                f"{'-' if orientation is None else f'{orientation:.1e}'} | {result.status} | "
+                f"{'; '.join(n.split(' (')[0] for n in result.notes) or '-'} |"
+            )
+
+
+def tracks() -> None:
+    print("| arm | task | controller | status | max qd ratio | max tau ratio | "
+          "out of range [rad] |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|")
+    for task in sorted(EXAMPLES.glob("*_track.yaml")):
+        for method, result in simulate_all(load_task(task)).items():
+            check = result.check
+            print(
+                f"| {_arm(task.stem)} | {task.stem} | {method} | {result.status} | "
+                f"{check.max_velocity_ratio:.3f} | {check.max_torque_ratio:.3f} | "
+                f"{check.max_position_violation_rad:.3g} |"
+            )
+
+
+def goals() -> None:
+    print("| arm | task | t_f [s] | status | intervals | wall [s] | verification |")
+    print("|---|---|---|---|---|---|---|")
+    for task in sorted(EXAMPLES.glob("*_goal.yaml")):
+        start = time.perf_counter()
+        result = plan(load_task(task))
+        wall = time.perf_counter() - start
+        colloc = result.collocation or {}
+        figures = colloc.get("verification", {})
+        summary = (
+            f"simulated qd {figures.get('max_velocity_ratio', float('nan')):.4f}, "
+            f"interpolated qd {figures.get('interpolation_velocity_ratio', float('nan')):.4f}"
+        )
+        print(
+            f"| {_arm(task.stem)} | {task.stem} | {_number(result.duration_s)} | "
+            f"{result.status} | {colloc.get('intervals', '-')} | {wall:.1f} | {summary} |"
+        )
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--skip-goals", action="store_true", help="leave out the collocation goals")
+    args = parser.parse_args()
+    paths()
+    print()
+    tracks()
+    if not args.skip_goals:
+        print()
+        goals()
+
+
+if __name__ == "__main__":
+    main()
