@@ -74,3 +74,16 @@ def test_example_simulations_report_statuses_that_match_their_limits(name):
     # Chapter 3's finding on these arms: only the damped schemes hold the null space.
     assert statuses["mtnd"] == statuses["mbpd"] == "ok", statuses
     assert statuses["mtn"] != "ok" and statuses["mbp"] != "ok", statuses
+
+
+def test_a_goal_example_passes_its_verification():
+    """Collocation at its defaults on a 5-joint URDF arm (the others take minutes)."""
+    problem = load_task(EXAMPLES / "jaco2_goal.yaml")
+    result = plan(problem)
+    assert result.status == "ok", result.message
+    verification = result.collocation["verification"]
+    assert verification["passed"] and verification["terminal_error"] <= 1e-3
+    assert verification["max_velocity_ratio"] <= 1.01
+    assert verification["interpolation_velocity_ratio"] <= 1.01
+    # A global optimum: TOPP-RA on its own joint path is not faster (to 1 %).
+    assert verification["topp_duration_s"] >= 0.99 * result.duration_s
