@@ -432,9 +432,11 @@ def test_simulate_bad_input_exits_2(tmp_path, args, text):
                                            (signal.SIGTERM, 143, "terminated")])  # fmt: skip
 def test_an_interrupt_during_a_collocation_solve_stops_the_plan(tmp_path, sig, code, word):
     # CasADi turns an interrupt during IPOPT into a status; redopt raises it again.
-    task = ROOT / "tasks" / "thesis" / "ch2_3r_ptp_task1.yaml"  # 3 starts of about 4 s
+    task = ROOT / "tasks" / "thesis" / "ch2_3r_ptp_task1.yaml"
+    # 60 starts of about 0.3 s each: the signal lands inside one of the solves.
+    many = ["--set", "collocation.starts=60"]
     process = subprocess.Popen(
-        [sys.executable, "-m", "redopt", "plan", str(task), "--out", str(tmp_path / "r")],
+        [sys.executable, "-m", "redopt", "plan", str(task), *many, "--out", str(tmp_path / "r")],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,

@@ -108,7 +108,7 @@ def test_comparison_procedure_of_fig_2_3(tmp_path):
         f"name: ptp\nrobot: {ROOT / 'robots' / 'planar3r.yaml'}\n"
         "q0: ['3*pi/8', 'pi/4', '-pi/4']\ngoal: {position: [-0.4, 0.8]}\n"
         "planner: {method: collocation, acc: {gamma: 0.655, delta2: 1, delta1_max: 210, D: 2}}\n"
-        "collocation: {intervals: 40, refine: [160], starts: 1}\n"
+        "collocation: {transcription: trapezoid, intervals: 40, refine: [160], starts: 1}\n"
         "limits: {torque: true, velocity: true, position: false}\n"
     )
     out = tmp_path / "out"
