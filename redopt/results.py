@@ -7,7 +7,6 @@ from enum import StrEnum
 from typing import Any
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 
 class PlanStatus(StrEnum):
@@ -43,6 +42,8 @@ class JointPath:
     info: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
+        from scipy.interpolate import CubicSpline  # loaded when a joint path is made
+
         self.spline = CubicSpline(self.s, self.q, axis=0, bc_type="not-a-knot")
         self._d1 = self.spline.derivative(1)
         self._d2 = self.spline.derivative(2)

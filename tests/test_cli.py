@@ -447,3 +447,20 @@ def test_an_interrupt_during_a_collocation_solve_stops_the_plan(tmp_path, sig, c
     assert process.returncode == code, err
     assert f"{word}: no new result was written" in err and "Traceback" not in err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_commands_that_do_not_plan_import_no_solver_or_plotting():
+    """--help loads neither CasADi, Pinocchio nor matplotlib; validating a task adds
+    Pinocchio and CasADi (the robot and the problem) but neither toppra nor matplotlib."""
+    code = (
+        "import sys, redopt.cli, redopt.entry\n"
+        "heavy = ('casadi', 'pinocchio', 'matplotlib', 'toppra', 'scipy.interpolate')\n"
+        "print(sorted(m for m in heavy if m in sys.modules))\n"
+        "from redopt.api import load_task\n"
+        f"load_task({str(TASK_3R_LINE)!r})\n"
+        "print(sorted(m for m in heavy if m in sys.modules))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    parsing, validating = out.stdout.splitlines()
+    assert parsing == "[]"
+    assert validating == "['casadi', 'pinocchio']"

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from redopt.paths.path import CartesianPath
 
@@ -43,13 +42,15 @@ class SplinePath(CartesianPath):
         self._velocity = spline.derivative(1)
         self._acceleration = spline.derivative(2)
 
-    def _fit(self, knots: np.ndarray) -> CubicSpline:
+    def _fit(self, knots: np.ndarray):
+        from scipy.interpolate import CubicSpline  # loaded when a spline is built
+
         # Two points give a straight line; not-a-knot needs at least four.
         bc_type = "not-a-knot" if len(knots) >= 4 else "natural"
         return CubicSpline(knots, self.points, axis=0, bc_type=bc_type)
 
     @staticmethod
-    def _segment_lengths(spline: CubicSpline, knots: np.ndarray) -> np.ndarray:
+    def _segment_lengths(spline, knots: np.ndarray) -> np.ndarray:
         left, right = knots[:-1, None], knots[1:, None]
         half = 0.5 * (right - left)
         nodes = left + half * (_GAUSS_NODES[None, :] + 1.0)

@@ -9,23 +9,13 @@ RNEA; toppra's reachability analysis then finds the fastest rest-to-rest s(t).
 from __future__ import annotations
 
 import dataclasses
-import logging
 from dataclasses import dataclass
 
 import numpy as np
-import toppra
-import toppra.algorithm
-import toppra.constraint
-from toppra.constraint import DiscretizationType, LinearConstraint
-from toppra.constraint.linear_constraint import canlinear_colloc_to_interpolate
-from toppra.interpolator import AbstractGeometricPath
 
 from redopt.model import Robot
 from redopt.model.robot import AppliedLimits
 from redopt.results import JointPath, TimeParameterization
-
-# toppra logs a warning for every failed parameterization; redopt reports it as a status.
-logging.getLogger("toppra").setLevel(logging.ERROR)
 
 #: |a_i(s)| below this is a zero-inertia point of joint i (§2.2) [Nm per unit s-dd].
 ZERO_INERTIA = 1e-12
@@ -63,28 +53,6 @@ class ToppSettings(AppliedLimits):
     sd_end: float = 0.0
 
 
-class _ToppraPath(AbstractGeometricPath):
-    """A :class:`JointPath` seen through toppra's geometric-path interface."""
-
-    def __init__(self, joint_path: JointPath) -> None:
-        self._joint_path = joint_path
-
-    def __call__(self, path_positions, order: int = 0):
-        return self._joint_path(path_positions, order)
-
-    @property
-    def dof(self) -> int:
-        return self._joint_path.dof
-
-    @property
-    def path_interval(self) -> np.ndarray:
-        return np.array([self._joint_path.s[0], self._joint_path.s[-1]])
-
-    @property
-    def waypoints(self):
-        return self._joint_path.s, self._joint_path.q
-
-
 def dynamics_coefficients(
     robot: Robot, joint_path: JointPath, grid: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -100,25 +68,6 @@ def dynamics_coefficients(
     b = np.array([inverse_dynamics(qi, d1, d2) for qi, d1, d2 in zip(q, qp, qpp, strict=True)])
     g = np.array([robot.gravity_torque(qi) for qi in q])
     return a, b, g
-
-
-class _TorqueConstraint(LinearConstraint):
-    """tau_min <= a u + b x + g <= tau_max with precomputed coefficients, eq. (2.4)."""
-
-    def __init__(self, a: np.ndarray, b: np.ndarray, g: np.ndarray, torque_limits: np.ndarray):
-        super().__init__()
-        self.dof = a.shape[1]
-        self._coefficients = (a, b, g)
-        self._F = np.vstack([np.eye(self.dof), -np.eye(self.dof)])
-        self._g = np.concatenate([torque_limits, torque_limits])
-        self.identical = True
-        self.set_discretization_type(DiscretizationType.Interpolation)
-
-    def compute_constraint_params(self, path, gridpoints):
-        a, b, c = self._coefficients
-        return canlinear_colloc_to_interpolate(
-            a, b, c, self._F, self._g, None, None, gridpoints, identical=True
-        )
 
 
 def torque_mvc(
@@ -292,18 +241,19 @@ def _parameterize_on(
     mvc_t = torque_mvc(a, b, g, torque_limits)
     mvc_v = velocity_mvc(joint_path(grid, 1), velocity_limits)
 
+    # toppra (and the matplotlib it imports) loads only when step 2 runs.
+    from redopt.timing import toppra_backend
+
     constraints = []
     if settings.torque:
-        constraints.append(_TorqueConstraint(a, b, g, torque_limits))
+        constraints.append(toppra_backend.TorqueConstraint(a, b, g, torque_limits))
     if settings.velocity:
-        constraints.append(toppra.constraint.JointVelocityConstraint(velocity_limits))
+        constraints.append(toppra_backend.velocity_constraint(velocity_limits))
     if not constraints:
         raise InfeasibleParameterization(
             "no limit applies (torque and velocity are both off): the minimum time is zero"
         )
-    instance = toppra.algorithm.TOPPRA(
-        constraints, _ToppraPath(joint_path), gridpoints=grid, solver_wrapper="seidel"
-    )
+    instance = toppra_backend.toppra_instance(constraints, joint_path, grid)
     _, sd, _, controllable = instance.compute_parameterization(
         settings.sd_start, settings.sd_end, return_data=True
     )
