@@ -92,6 +92,12 @@ def plan(
     """
     if isinstance(problem, PointToPointProblem):
         return solve(problem, progress)
+    # Imported here, not at start-up (validate and --help need neither), and
+    # before the clocks start: an import is not step 1's or step 2's time.
+    import scipy.interpolate  # noqa: F401 - the joint path's spline
+
+    import redopt.timing.toppra_backend  # noqa: F401 - step 2
+
     scheme_class = SCHEMES[problem.method]
     scheme = scheme_class(
         problem.robot, problem.params, problem.min_singular_value, problem.joint_ranges
@@ -138,6 +144,12 @@ def plan(
         return result
     finally:
         result.step1_wall_s = time.perf_counter() - start
+    compile_s = result.joint_path.info.get("compile_wall_s", 0.0)
+    if compile_s > 0.5:
+        result.notes.append(
+            f"step 1 of {problem.method} for {problem.robot.name} was compiled to C in "
+            f"{compile_s:.1f} s, once: later runs load it (REDOPT_COMPILE=off skips it)"
+        )
     fallback = result.joint_path.info.get("damping_fallback")
     if fallback is not None:
         result.notes.append(

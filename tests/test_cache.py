@@ -101,3 +101,28 @@ def test_two_processes_building_at_once_both_succeed(tmp_path):
     assert [p.returncode for p in processes] == [0, 0]
     assert outputs == ["ok\n", "ok\n"]
     assert not list(tmp_path.glob("*/*.tmp"))
+
+
+def test_a_compiled_step_gives_the_same_joint_path(tmp_path, monkeypatch):
+    """The UR10's PGV step compiled to C, against CasADi's own evaluation of it."""
+    from redopt.api import load_task
+    from redopt.redundancy import SCHEMES
+    from redopt.redundancy import scheme as scheme_module
+    from tests.conftest import ROOT
+
+    problem = load_task(ROOT / "tasks" / "thesis" / "ch2_ur10_line.yaml", [], "pgv")
+    q0 = problem.robot.move_to(problem.q0, problem.path.position(0.0))
+    paths = {}
+    for setting in ("off", "auto"):
+        monkeypatch.setenv("REDOPT_CACHE_DIR", str(tmp_path))
+        monkeypatch.setenv("REDOPT_COMPILE", setting)
+        monkeypatch.setattr(cache, "_MEMORY", {})
+        monkeypatch.setattr(scheme_module, "_COMPILED_LOOPS", {})
+        scheme = SCHEMES["pgv"](problem.robot, problem.params, joint_ranges=problem.joint_ranges)
+        paths[setting] = scheme.resolve(problem.path, q0, problem.ds)
+    # Without a C compiler redopt evaluates the step itself: no library, same path.
+    compiled = cache.compiler() is not None
+    assert bool(list(tmp_path.glob("*/lib*.so"))) == compiled
+    assert ("compile_wall_s" in paths["auto"].info) == compiled
+    assert "compile_wall_s" not in paths["off"].info
+    np.testing.assert_allclose(paths["auto"].q, paths["off"].q, rtol=0, atol=1e-12)

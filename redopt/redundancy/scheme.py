@@ -17,7 +17,7 @@ from typing import Any, ClassVar
 import casadi as ca
 import numpy as np
 
-from redopt.cache import cached_function, source_digest
+from redopt.cache import COMPILED, cached_function, compiled_function, source_digest
 from redopt.catalog import SCHEMES  # noqa: F401 - re-exported registry
 from redopt.model import Robot
 from redopt.model.symbolic import SymbolicRobot, model_fingerprint, symbolic_robot
@@ -31,6 +31,9 @@ from redopt.results import JointPath
 
 #: Task error at a sample beyond which the arm has lost the path [m].
 LOST_PATH_ERROR = 1e-3
+
+#: Compiled steps folded over a number of samples, by (step key, samples).
+_COMPILED_LOOPS: dict[tuple, ca.Function] = {}
 
 #: Modules whose code goes into every compiled step (their source keys the cache).
 _SYMBOLIC_MODULES = (
@@ -223,18 +226,23 @@ class RedundancyScheme(ABC):
     def finish(self, joint_path: JointPath, path: CartesianPath, ds: float) -> None:  # noqa: B027
         """Add scheme-specific figures to ``joint_path.info``; nothing by default."""
 
+    #: Robots with at least this many joints get their step compiled to C
+    #: (:func:`redopt.cache.compiled_function`): a step of ACC on six joints is
+    #: some 20 000 instructions, ten times faster compiled; smaller ones are
+    #: not worth the compiler's seconds.
+    COMPILE_FROM_JOINTS: ClassVar[int] = 5
+
     def _functions(self, steps: int) -> tuple[ca.Function, ca.Function]:
         """The step folded over ``steps`` samples, and the per-sample diagnostics."""
         fingerprint = model_fingerprint(self.robot)
 
-        def build_integrator() -> ca.Function:
+        def build_step() -> ca.Function:
             expressions = self.step(symbolic_robot(self.robot))
-            step = ca.Function(
+            return ca.Function(
                 f"{self.name}_step",
                 [expressions.state, expressions.sample, expressions.params],
                 [expressions.next_state, expressions.extras],
             )
-            return step.mapaccum(steps)
 
         def build_diagnostics() -> ca.Function:
             sym = symbolic_robot(self.robot)
@@ -245,10 +253,22 @@ class RedundancyScheme(ABC):
             return ca.Function("diagnostics", [sym.q, target], [errors]).map(steps + 1)
 
         code = source_digest(type(self).__module__, *_SYMBOLIC_MODULES)
+        step_key = (self.name, fingerprint, code, self.structure())
+        step = None
+        if self.robot.n >= self.COMPILE_FROM_JOINTS:
+            step = compiled_function(step_key, build_step)
+        if step is not None:
+            # Folding an external function costs tens of ms: once per process.
+            loop_key = (step_key, steps)
+            if loop_key not in _COMPILED_LOOPS:
+                _COMPILED_LOOPS[loop_key] = step.mapaccum(steps)
+            integrate = _COMPILED_LOOPS[loop_key]
+        else:
+            integrate = cached_function(
+                (*step_key[:2], steps, *step_key[2:]), lambda: build_step().mapaccum(steps)
+            )
         return (
-            cached_function(
-                (self.name, fingerprint, steps, code, self.structure()), build_integrator
-            ),
+            integrate,
             cached_function(("diagnostics", fingerprint, steps, code), build_diagnostics),
         )
 
@@ -260,8 +280,10 @@ class RedundancyScheme(ABC):
         """
         s = path_grid(ds)
         start = time.perf_counter()
+        compiled_before = len(COMPILED)
         integrate, diagnose = self._functions(len(s) - 1)
         build_s = time.perf_counter() - start
+        compile_s = sum(seconds for _, seconds in COMPILED[compiled_before:])
         state0 = self.initial_state(path, q0, ds)
         params = np.concatenate([self.param_vector(ds), self.range_vector()])
         states, extras = integrate(state0, self.sample_data(path, s, ds), params)
@@ -274,6 +296,8 @@ class RedundancyScheme(ABC):
             "max_sample_error_m": float(np.max(diagnostics[1])),
             "build_wall_s": build_s,
         }
+        if compile_s:
+            info["compile_wall_s"] = compile_s
         extras = np.asarray(extras)
         for row, name in enumerate(self.extra_names):
             info[f"{name}_mean"] = float(np.mean(extras[row]))
