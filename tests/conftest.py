@@ -9,6 +9,11 @@ from redopt.config import load_robot, load_task
 
 # Compiled scheme functions go to a cache of this test session, not the user's.
 os.environ["REDOPT_CACHE_DIR"] = tempfile.mkdtemp(prefix="redopt-test-cache-")
+# Compiling each 5+-joint robot's steps to C would cost the fresh cache about
+# 90 s; the compiled step evaluates the same expression, which
+# tests/test_cache.py checks (with REDOPT_COMPILE=auto), and .ci/run's batch
+# plans the thesis tasks with it.
+os.environ.setdefault("REDOPT_COMPILE", "off")
 
 ROOT = Path(__file__).resolve().parents[1]
 TASK_3R_LINE = ROOT / "tasks" / "thesis" / "ch2_3r_line.yaml"
