@@ -98,7 +98,9 @@ def compiled_function(key: tuple, build: Callable[[], ca.Function]) -> ca.Functi
     times faster than CasADi's virtual machine. Libraries are kept in the
     cache folder (a temporary folder when the disk cache is off) under the
     same cap. None when ``REDOPT_COMPILE=off``, when no compiler is found,
-    or when compiling fails: callers then use the function itself.
+    or when compiling fails: callers then use the function itself. ``build``
+    must give a plain SX function (a map or loop would be unrolled): fold it
+    afterwards, e.g. with ``mapaccum``.
     """
     digest = "lib" + hashlib.sha1(repr(("compiled", key)).encode()).hexdigest()
     if digest in _MEMORY:
@@ -111,7 +113,11 @@ def compiled_function(key: tuple, build: Callable[[], ca.Function]) -> ca.Functi
     try:
         if not library.is_file():
             start = time.perf_counter()
-            _compile(build(), library, cc)
+            function = build()
+            if not function.is_a("SXFunction"):
+                # A map or a loop would be unrolled into one huge C function.
+                return None
+            _compile(function, library, cc)
             COMPILED.append((key, time.perf_counter() - start))
         function = ca.external(digest, str(library))
         os.utime(library)

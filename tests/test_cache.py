@@ -126,3 +126,18 @@ def test_a_compiled_step_gives_the_same_joint_path(tmp_path, monkeypatch):
     assert ("compile_wall_s" in paths["auto"].info) == compiled
     assert "compile_wall_s" not in paths["off"].info
     np.testing.assert_allclose(paths["auto"].q, paths["off"].q, rtol=0, atol=1e-12)
+
+
+def test_only_plain_sx_functions_are_compiled(tmp_path, monkeypatch):
+    """A map would be unrolled into one huge C function: it is left to CasADi."""
+    monkeypatch.setenv("REDOPT_CACHE_DIR", str(tmp_path))
+    monkeypatch.setenv("REDOPT_COMPILE", "auto")
+    monkeypatch.setattr(cache, "_MEMORY", {})
+    x = ca.SX.sym("x")
+    square = ca.Function("square", [x], [x**2])
+    assert cache.compiled_function(("mapped",), lambda: square.map(1000)) is None
+    compiled = cache.compiled_function(("plain",), lambda: square)
+    if cache.compiler() is None:
+        assert compiled is None
+    else:
+        assert float(compiled(3.0)) == 9.0 and compiled.is_a("External")
