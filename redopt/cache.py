@@ -205,7 +205,7 @@ def prune(root: Path, keep: Path | None = None, cap: int | None = None) -> int:
 
     Past the cap, files go oldest first (by their last use) until the total is
     under half of it; ``keep`` (the file just written) stays. Temporary files
-    older than an hour are removed. Files that vanish meanwhile (another
+    and compile folders older than an hour are removed. Files that vanish meanwhile (another
     process pruning) are skipped. Returns the bytes left.
     """
     cap = cache_cap_bytes() if cap is None else cap
@@ -214,6 +214,10 @@ def prune(root: Path, keep: Path | None = None, cap: int | None = None) -> int:
         try:
             stat = file.stat()
         except OSError:
+            continue
+        if file.is_dir():  # a compile's work folder, left by a killed process
+            if file.name.startswith("tmp") and now - stat.st_mtime > STALE_TEMPORARY_S:
+                shutil.rmtree(file, ignore_errors=True)
             continue
         if file.suffix == ".tmp":
             if now - stat.st_mtime > STALE_TEMPORARY_S:

@@ -141,3 +141,21 @@ def test_only_plain_sx_functions_are_compiled(tmp_path, monkeypatch):
         assert compiled is None
     else:
         assert float(compiled(3.0)) == 9.0 and compiled.is_a("External")
+
+
+def test_leftovers_of_killed_processes_are_removed(tmp_path):
+    import os
+    import time
+
+    folder = tmp_path / "casadi-0.0-redopt-0.1"
+    work, fresh = folder / "tmpabc", folder / "tmpnew"
+    work.mkdir(parents=True)
+    fresh.mkdir()
+    (work / "lib.c").write_text("int f(void);")
+    (folder / "x.tmp").write_bytes(b"")
+    hours_ago = time.time() - 2 * cache.STALE_TEMPORARY_S
+    for path in (work, folder / "x.tmp"):
+        os.utime(path, (hours_ago, hours_ago))
+    cache.prune(tmp_path)
+    assert not work.exists() and not (folder / "x.tmp").exists()
+    assert fresh.exists()  # another process may be compiling in it now
