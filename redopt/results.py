@@ -2,11 +2,19 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from enum import StrEnum
 from typing import Any
 
 import numpy as np
+
+
+def plain_fields(instance: Any) -> dict[str, Any]:
+    """A dataclass's fields as JSON-ready values (arrays as lists)."""
+    return {
+        key: value.tolist() if isinstance(value, np.ndarray) else value
+        for key, value in asdict(instance).items()
+    }
 
 
 class PlanStatus(StrEnum):

@@ -13,7 +13,7 @@ import numpy as np
 import pinocchio as pin
 
 from redopt.model.dh import END_EFFECTOR_FRAME, DHRow, LinkInertia, build_dh_model
-from redopt.model.robot import JointLimits, Robot
+from redopt.model.robot import JointLimits, Robot, frame_id
 
 
 @dataclass(frozen=True)
@@ -220,10 +220,8 @@ def _lock_off_chain(model: pin.Model, description: RobotDescription) -> RobotDes
     at their ``frozen`` value, else at 0 (clipped into their range); frozen
     joints may be given by name. ``locked`` lists those redopt locked itself.
     """
-    from redopt.model.robot import _frame_id
-
     frozen = {_joint_index(model, k, "frozen"): v for k, v in description.frozen.items()}
-    frame = _frame_id(model, description.end_effector)
+    frame = frame_id(model, description.end_effector)
     if frame >= len(model.frames):  # the robot's own error lists the frames
         return dataclasses.replace(description, frozen=frozen)
     chain = set()
@@ -254,9 +252,7 @@ def _lock_off_chain(model: pin.Model, description: RobotDescription) -> RobotDes
 
 
 def _frame_or_error(model: pin.Model, name: str, field: str) -> int:
-    from redopt.model.robot import _frame_id
-
-    frame = _frame_id(model, name)
+    frame = frame_id(model, name)
     if frame >= len(model.frames):
         raise ValueError(
             f"field '{field}': no frame named {name!r} (`redopt inspect` lists the frames)"

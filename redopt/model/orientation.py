@@ -82,14 +82,7 @@ class OrientationTask:
     def _sine_cosine(self, R: np.ndarray) -> tuple[np.ndarray, float]:
         if self.kind == "pose":
             relative = self.reference.T @ R
-            v = 0.5 * np.array(
-                [
-                    relative[2, 1] - relative[1, 2],
-                    relative[0, 2] - relative[2, 0],
-                    relative[1, 0] - relative[0, 1],
-                ]
-            )
-            return v, 0.5 * (np.trace(relative) - 1.0)
+            return 0.5 * np.array(_axial(relative)), 0.5 * (np.trace(relative) - 1.0)
         z = R @ self.tool_axis
         return self.reference[:, :2].T @ z, float(self.reference[:, 2] @ z)
 
@@ -107,13 +100,7 @@ class OrientationTask:
             dR = skew(w) @ R  # dR/dq_j
             if self.kind == "pose":
                 d_relative = self.reference.T @ dR
-                dv[:, j] = 0.5 * np.array(
-                    [
-                        d_relative[2, 1] - d_relative[1, 2],
-                        d_relative[0, 2] - d_relative[2, 0],
-                        d_relative[1, 0] - d_relative[0, 1],
-                    ]
-                )
+                dv[:, j] = 0.5 * np.array(_axial(d_relative))
                 dc[j] = 0.5 * np.trace(d_relative)
             else:
                 dz = dR @ self.tool_axis
@@ -126,11 +113,7 @@ class OrientationTask:
         reference = ca.DM(self.reference)
         if self.kind == "pose":
             relative = reference.T @ R
-            v = 0.5 * ca.vertcat(
-                relative[2, 1] - relative[1, 2],
-                relative[0, 2] - relative[2, 0],
-                relative[1, 0] - relative[0, 1],
-            )
+            v = 0.5 * ca.vertcat(*_axial(relative))
             c = 0.5 * (ca.trace(relative) - 1.0)
         else:
             z = R @ ca.DM(self.tool_axis)
@@ -140,6 +123,11 @@ class OrientationTask:
         safe = ca.sqrt(ca.fmax(squared, _SMALL))
         gain = ca.if_else(squared > _SMALL, ca.atan2(safe, c) / safe, 1.0 + squared / 6.0)
         return gain * v
+
+
+def _axial(M):
+    """The entries of M - M^T below its diagonal: 2 sin(theta) k for a rotation (numpy or SX)."""
+    return [M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]]
 
 
 def _chart(v: np.ndarray, c: float) -> np.ndarray:
@@ -171,14 +159,8 @@ def orientation_error(kind: str, desired: np.ndarray, reached: np.ndarray) -> fl
     two tool axes. Computed from the matrices (or vectors), not the chart.
     """
     if kind == "pose":
-        cosine = np.clip(0.5 * (np.trace(desired.T @ reached) - 1.0), -1.0, 1.0)
         relative = desired.T @ reached
-        sine = 0.5 * np.linalg.norm(
-            [
-                relative[2, 1] - relative[1, 2],
-                relative[0, 2] - relative[2, 0],
-                relative[1, 0] - relative[0, 1],
-            ]
-        )
+        cosine = np.clip(0.5 * (np.trace(relative) - 1.0), -1.0, 1.0)
+        sine = 0.5 * np.linalg.norm(_axial(relative))
         return float(np.arctan2(sine, cosine))
     return float(np.arctan2(np.linalg.norm(np.cross(desired, reached)), desired @ reached))

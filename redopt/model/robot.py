@@ -69,7 +69,7 @@ class AppliedLimits:
         return self.velocity_scale * robot.limits.velocity
 
 
-def _frame_id(model: pin.Model, name: str) -> int:
+def frame_id(model: pin.Model, name: str) -> int:
     """The frame called ``name``, or ``len(model.frames)`` if none is.
 
     When several frames share the name (a fixed joint and its child link may
@@ -108,7 +108,7 @@ class Robot:
         self.name = name
         self.model = model
         self.data = model.createData()
-        self.frame_id = _frame_id(model, end_effector_frame)
+        self.frame_id = frame_id(model, end_effector_frame)
         if self.frame_id >= len(model.frames):
             import difflib
 

@@ -138,23 +138,22 @@ class ACC(RedundancyScheme):
         retried: damping does not move the arm away from a singularity.
         """
         original = self.params
-        tried: list[dict[str, Any]] = []
-        candidates = [None] + [
-            d for d in original.fallback_damping if d > float(np.max(original.damping))
+        largest = float(np.max(original.damping))
+        candidates = [original] + [
+            dataclasses.replace(original, damping=np.full(self.robot.n, d))
+            for d in original.fallback_damping
+            if d > largest
         ]
+        tried: list[dict[str, Any]] = []
         try:
-            for damping in candidates:
-                if damping is not None:
-                    damping_matrix = np.full(self.robot.n, damping)
-                    self.params = dataclasses.replace(original, damping=damping_matrix)
+            for self.params in candidates:
                 try:
                     joint_path = super().resolve(path, q0, ds)
                 except SingularJacobianError:
                     raise
                 except ResolutionError as exc:
                     tried.append({"damping": self.params.damping.tolist(), "stopped": str(exc)})
-                    if damping == candidates[-1]:
-                        raise
+                    stopped = exc
                     continue
                 if tried:
                     joint_path.info["damping_fallback"] = {
@@ -164,7 +163,7 @@ class ACC(RedundancyScheme):
                 return joint_path
         finally:
             self.params = original
-        raise AssertionError("unreachable")  # pragma: no cover
+        raise stopped
 
     def sample_data(self, path: CartesianPath, s: np.ndarray, ds: float) -> np.ndarray:
         head, tail = s[:-1], s[1:]

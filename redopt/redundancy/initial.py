@@ -22,6 +22,7 @@ from redopt.cache import cached_function, source_digest
 from redopt.model import Robot
 from redopt.model.symbolic import model_fingerprint, symbolic_robot
 from redopt.redundancy.symbolic import WeightedTerms
+from redopt.results import plain_fields
 
 #: Steps integrated per compiled call.
 CHUNK = 1000
@@ -88,17 +89,7 @@ class InitialSearchResult:
 
     def as_dict(self) -> dict:
         """JSON-ready summary."""
-        return {
-            "q0": self.q0.tolist(),
-            "converged": self.converged,
-            "iterations": self.iterations,
-            "final_velocity_norm": self.final_velocity_norm,
-            "error_m": self.error_m,
-            "k1_before": self.k1_before,
-            "k1_after": self.k1_after,
-            "wall_s": self.wall_s,
-            "message": self.message,
-        }
+        return plain_fields(self)
 
 
 def _functions(robot: Robot, reading: str = "matrix") -> tuple[ca.Function, ca.Function]:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import time
 from abc import ABC, abstractmethod
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import casadi as ca
@@ -27,7 +27,7 @@ from redopt.redundancy.symbolic import (
     smallest_singular_value,
     weighted_pseudoinverse,
 )
-from redopt.results import JointPath
+from redopt.results import JointPath, plain_fields
 
 #: Task error at a sample beyond which the arm has lost the path [m].
 LOST_PATH_ERROR = 1e-3
@@ -82,10 +82,7 @@ class SchemeParams:
     """Base of scheme parameters; subclasses add their own fields."""
 
     def as_dict(self) -> dict[str, Any]:
-        return {
-            key: (value.tolist() if isinstance(value, np.ndarray) else value)
-            for key, value in asdict(self).items()
-        }
+        return plain_fields(self)
 
 
 @dataclass(frozen=True)

@@ -27,6 +27,7 @@ from scipy.optimize import least_squares
 
 from redopt.control import CONTROLLERS, ControlParams
 from redopt.model import Robot
+from redopt.results import plain_fields
 from redopt.simulation.simulator import advance
 
 #: The residual of an accepted equilibrium [Nm kg m^2], and of its position on the path [m].
@@ -61,10 +62,7 @@ class RestEquilibrium:
 
     def as_dict(self) -> dict:
         """JSON-ready values."""
-        return {
-            key: value.tolist() if isinstance(value, np.ndarray) else value
-            for key, value in dataclasses.asdict(self).items()
-        }
+        return plain_fields(self)
 
 
 def equilibrium_residual(robot: Robot, q: np.ndarray) -> np.ndarray:
