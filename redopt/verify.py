@@ -31,7 +31,7 @@ def joint_motion(
     q, qp, qpp = joint_path(s), joint_path(s, 1), joint_path(s, 2)
     qd = qp * sd[:, None]
     qdd = qp * sdd[:, None] + qpp * (sd**2)[:, None]
-    tau = np.array([robot.inverse_dynamics(*state) for state in zip(q, qd, qdd, strict=True)])
+    tau = robot.inverse_dynamics_along(q, qd, qdd)
     return q, qd, qdd, tau
 
 
@@ -67,17 +67,15 @@ def check_plan(
     margin = tolerance * (upper - lower)
     excess = np.maximum(lower - margin - q, q - upper - margin)
     worst_sample, worst_joint = np.unravel_index(np.argmax(excess), excess.shape)
-    poses = [robot.end_effector_pose(qi) for qi in q]
-    reached = np.array([position[robot.rows] for position, _ in poses])
+    positions, rotations = robot.end_effector_poses(q)
+    reached = positions[:, robot.rows]
     desired = path.position(s)[:, : len(robot.rows)]
     path_error = float(np.max(np.linalg.norm(reached - desired, axis=1)))
     orientation_error = None
     if isinstance(path, OrientedPath):
         kind = path.task.kind
         wanted = path.orientation(s)
-        got = [
-            rotation if kind == "pose" else rotation @ path.task.tool_axis for _, rotation in poses
-        ]
+        got = rotations if kind == "pose" else rotations @ path.task.tool_axis
         orientation_error = max(
             orientation_angle(kind, w, g) for w, g in zip(wanted, got, strict=True)
         )

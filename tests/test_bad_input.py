@@ -8,7 +8,7 @@ there before is deleted or changed; a rejected input (exit 2) creates
 nothing at all; no staging leftovers; the process stays under 1 GiB of
 address space (``resource.setrlimit``) and a time bound.
 
-The cases run in parallel in one fixture; each is then asserted on its own.
+Each case is one test; pytest-xdist runs them in parallel.
 """
 
 import os
@@ -17,7 +17,6 @@ import subprocess
 import sys
 import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -25,7 +24,7 @@ import yaml
 
 from redopt.config.files import set_fields
 from redopt.config.source import TaskSource
-from tests.conftest import ROOT
+from tests.conftest import ROOT, fast_few
 
 CASES = sorted((Path(__file__).parent / "bad_input").glob("*.yaml"))
 MEMORY_BYTES = 2**30
@@ -115,17 +114,21 @@ def _run_case(path, tmp):
     return case, before, _snapshot(tmp), code, output, peak, wall
 
 
-@pytest.fixture(scope="module")
-def outcomes(tmp_path_factory):
-    base = tmp_path_factory.mktemp("bad_input")
-    with ThreadPoolExecutor(4) as pool:
-        runs = pool.map(lambda path: _run_case(path, base / path.stem), CASES)
-        return dict(zip((path.stem for path in CASES), runs, strict=True))
+#: A case of each kind runs by default; .ci/run runs the whole corpus (-m slow).
+FAST_CASES = {
+    "unknown_field",
+    "yaml_alias_bomb",
+    "task_is_dev_zero",
+    "out_is_a_users_folder",
+    "simulate_breaks_limits_3r",
+    "duplicate_keys",
+}
 
 
-@pytest.mark.parametrize("name", [path.stem for path in CASES])
-def test_bad_input_is_a_clean_error(outcomes, name):
-    case, before, after, code, output, peak, wall = outcomes[name]
+@pytest.mark.parametrize("path", fast_few(CASES, FAST_CASES, [path.stem for path in CASES]))
+def test_bad_input_is_a_clean_error(path, tmp_path):
+    name = path.stem
+    case, before, after, code, output, peak, wall = _run_case(path, tmp_path / name)
     text = " ".join(output.split())
     assert code == case["exit"], output
     assert "Traceback" not in output and "internal error" not in output, output

@@ -429,7 +429,8 @@ def test_simulate_bad_input_exits_2(tmp_path, args, text):
 
 
 @pytest.mark.parametrize("sig,code,word", [(signal.SIGINT, 130, "interrupted"),
-                                           (signal.SIGTERM, 143, "terminated")])  # fmt: skip
+                                           pytest.param(signal.SIGTERM, 143, "terminated",
+                                                        marks=pytest.mark.slow)])  # fmt: skip
 def test_an_interrupt_during_a_collocation_solve_stops_the_plan(tmp_path, sig, code, word):
     # CasADi turns an interrupt during IPOPT into a status; redopt raises it again.
     task = ROOT / "tasks" / "thesis" / "ch2_3r_ptp_task1.yaml"

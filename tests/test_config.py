@@ -182,7 +182,10 @@ def _tune_and_replay(tmp_path, task, grid, method, command):
 
 @pytest.mark.parametrize(
     "grid",
-    [{"planner.wpv.gamma": "0.5,1.3,1.4"}, {"planner.ds": "0.002,0.001"}],
+    [
+        {"planner.wpv.gamma": "0.5,1.3,1.4"},
+        pytest.param({"planner.ds": "0.002,0.001"}, marks=pytest.mark.slow),
+    ],
     ids=["method section", "shared"],
 )
 def test_best_yaml_reproduces_the_best_plan(tmp_path, grid):

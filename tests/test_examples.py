@@ -12,7 +12,7 @@ import pytest
 
 from redopt.api import load_task, simulate_all
 from redopt.planner import plan
-from tests.conftest import ROOT
+from tests.conftest import ROOT, fast_few
 
 EXAMPLES = ROOT / "tasks" / "examples"
 PATH_TASKS = sorted(
@@ -34,9 +34,13 @@ def test_three_arms_of_three_makers_beyond_the_panda():
         assert (EXAMPLES / f"{arm}_goal.yaml").is_file()
 
 
-@pytest.mark.parametrize("method", ["pgv", "wpv", "acc"])
-@pytest.mark.parametrize("name", PATH_TASKS)
-def test_example_paths_plan_within_every_limit(name, method):
+FAST_CASES = {"jaco2_line-acc", "z1_axis_line-wpv", "xarm7_pose_line-pgv"}
+CASES = [(name, method) for name in PATH_TASKS for method in ("pgv", "wpv", "acc")]
+
+
+@pytest.mark.parametrize("case", fast_few(CASES, FAST_CASES, [f"{n}-{m}" for n, m in CASES]))
+def test_example_paths_plan_within_every_limit(case):
+    name, method = case
     problem = load_task(EXAMPLES / f"{name}.yaml", [], method)
     result = plan(problem)
     assert result.status == "ok", result.message
@@ -58,6 +62,7 @@ def test_example_paths_plan_within_every_limit(name, method):
     assert np.max(np.abs(trajectory.qd) / robot.limits.velocity) <= 1.01
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", TRACK_TASKS)
 def test_example_simulations_report_statuses_that_match_their_limits(name):
     problem = load_task(EXAMPLES / f"{name}.yaml")
@@ -76,6 +81,7 @@ def test_example_simulations_report_statuses_that_match_their_limits(name):
     assert statuses["mtn"] != "ok" and statuses["mbp"] != "ok", statuses
 
 
+@pytest.mark.slow
 def test_a_goal_example_passes_its_verification():
     """Collocation at its defaults on a 5-joint URDF arm (the others take minutes)."""
     problem = load_task(EXAMPLES / "jaco2_goal.yaml")

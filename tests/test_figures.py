@@ -13,7 +13,7 @@ from redopt.figures import plot_folder
 from redopt.output import write_plan, write_simulation
 from redopt.planner import plan
 from redopt.simulation import run_simulation
-from tests.conftest import ROOT
+from tests.conftest import ROOT, fast_few
 
 TASKS = sorted((ROOT / "tasks" / "thesis").rglob("*.yaml"))
 #: Collocation tasks run coarse here: the figures, not the optimum, are under test.
@@ -36,7 +36,10 @@ def check_folder(folder, expected):
         assert (folder / reference).is_file(), reference
 
 
-@pytest.mark.parametrize("path", TASKS, ids=[p.stem for p in TASKS])
+@pytest.mark.parametrize(
+    "path",
+    fast_few(TASKS, {"ch2_3r_line", "ch3_3r_short", "ch2_3r_ptp_task2"}, [p.stem for p in TASKS]),
+)
 def test_every_shipped_thesis_task_draws_its_figures(path, tmp_path):
     folder = tmp_path / "result"
     if task_kind(path) == "simulate":
@@ -55,6 +58,7 @@ def test_every_shipped_thesis_task_draws_its_figures(path, tmp_path):
     check_folder(folder, expected)
 
 
+@pytest.mark.slow
 def test_simulate_compare_and_plot_command(tmp_path):
     runner = CliRunner()
     task = ROOT / "tasks" / "thesis" / "ch3_3r_short.yaml"

@@ -17,7 +17,7 @@ from redopt.paths import Line
 from redopt.paths.oriented import OrientedPath
 from redopt.planner import plan
 from redopt.verify import check_plan
-from tests.conftest import ROOT
+from tests.conftest import ROOT, fast_few
 
 EXAMPLES = ROOT / "tasks" / "examples"
 POSE_LINE = EXAMPLES / "xarm7_pose_line.yaml"
@@ -108,7 +108,7 @@ def planned(task, method, shape):
     return problem, result
 
 
-@pytest.mark.parametrize("method", ["pgv", "wpv", "acc"])
+@pytest.mark.parametrize("method", fast_few(["pgv", "wpv", "acc"], {"acc"}))
 def test_a_6d_line_on_a_7_joint_arm_holds_its_orientation(method):
     """The acceptance task: orientation error <= 1e-4 rad along the path, all limits met."""
     problem, result = planned(POSE_LINE, method, (7, 6))
@@ -122,7 +122,7 @@ def test_a_6d_line_on_a_7_joint_arm_holds_its_orientation(method):
     assert np.allclose(pin.log3(R_end @ R_start.T), [0.0, 0.0, 0.5], atol=1e-6)
 
 
-@pytest.mark.parametrize("method", ["pgv", "wpv", "acc"])
+@pytest.mark.parametrize("method", fast_few(["pgv", "wpv", "acc"], {"wpv"}))
 def test_a_tool_axis_task_leaves_the_roll_free(method):
     problem, result = planned(AXIS_CIRCLE, method, (6, 5))
     robot, q = problem.robot, result.joint_path.q

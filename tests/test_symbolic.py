@@ -7,13 +7,21 @@ import pytest
 from redopt.redundancy import symbolic
 from tests import reference
 
+_BUILT = {}
+
 
 def evaluate(build, *values):
-    """Evaluate ``build(*symbols)`` at numeric ``values`` (matrices)."""
-    symbols = [ca.SX.sym(f"a{i}", *np.shape(v)) for i, v in enumerate(values)]
-    outputs = build(*symbols)
-    outputs = outputs if isinstance(outputs, tuple) else (outputs,)
-    result = ca.Function("f", symbols, list(outputs))(*values)
+    """Evaluate ``build(*symbols)`` at numeric ``values`` (matrices).
+
+    The function is built once per ``build`` and shape, then evaluated.
+    """
+    key = (build, tuple(np.shape(v) for v in values))
+    if key not in _BUILT:
+        symbols = [ca.SX.sym(f"a{i}", *np.shape(v)) for i, v in enumerate(values)]
+        outputs = build(*symbols)
+        outputs = outputs if isinstance(outputs, tuple) else (outputs,)
+        _BUILT[key] = ca.Function("f", symbols, list(outputs))
+    result = _BUILT[key](*values)
     result = result if isinstance(result, tuple) else (result,)
     return [np.asarray(r) for r in result]
 
@@ -38,19 +46,17 @@ def test_jacobi_eigen_matches_numpy(rng, n):
         np.testing.assert_allclose(vectors.T @ vectors, np.eye(n), atol=1e-12)
 
 
+def _pseudoinverse_and_projector(j, w):
+    J_pinv = symbolic.weighted_pseudoinverse(j, ca.inv(w))
+    return J_pinv, symbolic.null_space_projector(j, J_pinv)
+
+
 @pytest.mark.parametrize("m,n", [(2, 3), (3, 5), (3, 6)])
 def test_weighted_pseudoinverse_identities(rng, m, n):
     for _ in range(10):
         J = rng.normal(size=(m, n))
         W = random_spd(rng, n)
-        J_pinv, projector = evaluate(
-            lambda j, w: (
-                symbolic.weighted_pseudoinverse(j, ca.inv(w)),
-                symbolic.null_space_projector(j, symbolic.weighted_pseudoinverse(j, ca.inv(w))),
-            ),
-            J,
-            W,
-        )
+        J_pinv, projector = evaluate(_pseudoinverse_and_projector, J, W)
         np.testing.assert_allclose(J @ J_pinv, np.eye(m), atol=1e-10)
         np.testing.assert_allclose(J @ projector, 0.0, atol=1e-10)
         np.testing.assert_allclose(projector @ projector, projector, atol=1e-10)
@@ -66,11 +72,13 @@ def test_weighted_pseudoinverse_identities(rng, m, n):
 @pytest.mark.parametrize("gamma", [0.0, 0.5, 0.8, 1.0, 1.3, 2.0])
 def test_q_gamma_is_expm_of_gamma_logm(rng, gamma):
     limits = np.array([20.0, 10.0, 5.0, 2.0])
+
+    def weights(mass, g):
+        return symbolic.inertia_weights(mass, limits, g)
+
     for _ in range(5):
         M = random_spd(rng, 4, condition=50.0)
-        Q_gamma, Q_gamma_inv = evaluate(
-            lambda mass, g: symbolic.inertia_weights(mass, limits, g), M, np.array(gamma)
-        )
+        Q_gamma, Q_gamma_inv = evaluate(weights, M, np.array(gamma))
         expected = reference.q_gamma(M, limits, gamma)
         np.testing.assert_allclose(
             Q_gamma, expected, rtol=1e-8, atol=1e-12 * np.abs(expected).max()

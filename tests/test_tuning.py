@@ -145,6 +145,7 @@ def _tune_in_background(folder, grid, jobs):
     return process
 
 
+@pytest.mark.slow
 def test_a_killed_run_leaves_a_csv_that_parses_and_resumes(tmp_path):
     folder = tmp_path / "tune"
     process = _tune_in_background(folder, "planner.pgv.delta=0:0.01:0.0005", 1)
@@ -206,6 +207,7 @@ def test_a_crashing_evaluation_is_recorded_and_the_others_go_on():
     assert results == {k: 10 * k for k in range(6) if k != 3}
 
 
+@pytest.mark.slow
 def test_dask_cluster_gives_the_rows_of_the_local_pool(tmp_path):
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(
@@ -261,6 +263,7 @@ def test_tune_bad_input_exits_2(tmp_path, args, message):
     assert "Traceback" not in result.output
 
 
+@pytest.mark.slow
 def test_ctrl_c_exits_130_and_keeps_every_finished_row(tmp_path):
     folder = tmp_path / "tune"
     process = _tune_in_background(folder, "planner.pgv.delta=0:0.01:0.0002", 2)
@@ -291,6 +294,7 @@ def _interrupted_tune(folder, delay):
     return process.returncode, err
 
 
+@pytest.mark.slow
 def test_ctrl_c_never_prints_a_traceback(tmp_path):
     from concurrent.futures import ThreadPoolExecutor
 

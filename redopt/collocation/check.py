@@ -165,7 +165,7 @@ def verify(
     nodes = np.searchsorted(simulated.t, solution.t - 1e-12)
     times = np.linspace(0.0, solution.t_f, tolerances.density * (len(solution.t) - 1) + 1)
     q, qd, qdd = solution.states(times)
-    tau = np.array([robot.inverse_dynamics(*row) for row in zip(q, qd, qdd, strict=True)])
+    tau = robot.inverse_dynamics_along(q, qd, qdd)
     torque_limits, velocity_limits = limits.torque_limits(robot), limits.velocity_limits(robot)
     try:
         topp = parameterize(robot, joint_path_by_length(simulated.q), limits).duration

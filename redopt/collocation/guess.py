@@ -39,7 +39,7 @@ def straight_guess(
     q = q0 + blend[:, None] * delta
     qd = rate[:, None] * delta
     qdd = curvature[:, None] * delta
-    tau = np.array([robot.inverse_dynamics(*row) for row in zip(q, qd, qdd, strict=True)])
+    tau = robot.inverse_dynamics_along(q, qd, qdd)
     return Solution(t_f, t, q, qd, tau, nodes - 1, "guess", False, 0, 0.0)
 
 

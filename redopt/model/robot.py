@@ -162,6 +162,21 @@ class Robot:
         placement = self.data.oMf[self.frame_id]
         return placement.translation.copy(), placement.rotation.copy()
 
+    def end_effector_poses(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Positions (N, 3) [m] and rotations (N, 3, 3) of the end effector at the rows of q.
+
+        Only the end-effector frame is placed (not every frame of the model).
+        """
+        q = np.ascontiguousarray(q, dtype=float)
+        positions, rotations = np.empty((len(q), 3)), np.empty((len(q), 3, 3))
+        model, data, frame = self.model, self.data, self.frame_id
+        for i, qi in enumerate(q):
+            pin.forwardKinematics(model, data, qi)
+            placement = pin.updateFramePlacement(model, data, frame)
+            positions[i] = placement.translation
+            rotations[i] = placement.rotation
+        return positions, rotations
+
     def jacobian(self, q: np.ndarray) -> np.ndarray:
         """Analytic task Jacobian J(q) = df/dq, eq. (1.2), shape (m, n) [m/rad]."""
         return self.kinematics(q)[1]
@@ -215,6 +230,13 @@ class Robot:
     def inverse_dynamics(self, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
         """Joint torques tau = M(q) a + c(q, v) + g(q), eq. (1.32) [Nm]."""
         return pin.rnea(self.model, self.data, q, v, a).copy()
+
+    def inverse_dynamics_along(self, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
+        """Joint torques at each row of the states q, v, a (N, n), eq. (1.32) [Nm]."""
+        model, data, rnea = self.model, self.data, pin.rnea
+        states = (list(np.asarray(x, dtype=float)) for x in (q, v, a))
+        rows = zip(*states, strict=True)
+        return np.array([rnea(model, data, *row) for row in rows]).reshape(np.shape(q))
 
     def inverse_dynamics_without_gravity(
         self, q: np.ndarray, v: np.ndarray, a: np.ndarray
