@@ -1,6 +1,7 @@
 """A robot the project does not ship: clear errors, inspection, f(q0) starts, TOPP reasons."""
 
 import numpy as np
+import pinocchio as pin
 import pytest
 import yaml
 from typer.testing import CliRunner
@@ -279,3 +280,70 @@ def test_a_base_frame_and_joint_names_pick_the_chain(tmp_path):
     tiago["frozen"] = {"arm_7_jont": 0.0}
     with pytest.raises(InputError, match="did you mean 'arm_7_joint'"):
         load_robot(write(tmp_path, "tiago.yaml", tiago))
+
+
+def _pinocchio_poses(robot, q):
+    placements = []
+    for qi in q:
+        pin.framesForwardKinematics(robot.model, robot.data, qi)
+        placement = robot.data.oMf[robot.frame_id]
+        placements.append((placement.translation.copy(), placement.rotation.copy()))
+    return np.array([p for p, _ in placements]), np.array([r for _, r in placements])
+
+
+@pytest.mark.parametrize(
+    "spec",
+    [path.stem for path in sorted((ROOT / "robots").glob("*.yaml"))]
+    + ["rprr", "baxter_left", "tiago"],
+)
+def test_batched_end_effector_poses_match_pinocchio(tmp_path, spec, rng):
+    """The check's batched forward kinematics (redopt.model.chain) at random states."""
+    from redopt.config.robots import load_robot
+    from redopt.model.chain import ChainKinematics
+
+    if spec == "rprr":
+        robot = load_robot(ROOT / "tests" / "data" / "rprr.yaml")
+    elif spec == "baxter_left":
+        robot = load_robot(write(tmp_path, "r.yaml", BAXTER_LEFT))
+    elif spec == "tiago":
+        tiago = {
+            "name": "tiago",
+            "kinematics": {
+                "urdf": {
+                    "example_robot_data": "tiago_description/robots/tiago.urdf",
+                    "end_effector": "arm_tool_link",
+                }
+            },
+            "task": "position",
+        }
+        robot = load_robot(write(tmp_path, "r.yaml", tiago))
+    else:
+        robot = load_robot(ROOT / "robots" / f"{spec}.yaml")
+    assert ChainKinematics.of(robot.model, robot.frame_id) is not None  # not the fallback
+    lower = np.where(np.isfinite(robot.limits.position_lower), robot.limits.position_lower, -4)
+    upper = np.where(np.isfinite(robot.limits.position_upper), robot.limits.position_upper, 4)
+    q = rng.uniform(lower, upper, size=(200, robot.n))
+    positions, rotations = robot.end_effector_poses(q)
+    expected_positions, expected_rotations = _pinocchio_poses(robot, q)
+    np.testing.assert_allclose(positions, expected_positions, atol=1e-12)
+    np.testing.assert_allclose(rotations, expected_rotations, atol=1e-12)
+    one_position, one_rotation = robot.end_effector_pose(q[7])
+    np.testing.assert_allclose(positions[7], one_position, atol=1e-12)
+    np.testing.assert_allclose(rotations[7], one_rotation, atol=1e-12)
+
+
+def test_a_joint_kind_the_batch_does_not_cover_falls_back_to_pinocchio(planar3r, rng):
+    import copy
+
+    from redopt.model.chain import ChainKinematics
+
+    model = pin.Model()
+    ball = model.addJoint(0, pin.JointModelSpherical(), pin.SE3.Identity(), "ball")
+    frame = model.addFrame(pin.Frame("tip", ball, 0, pin.SE3.Identity(), pin.FrameType.OP_FRAME))
+    assert ChainKinematics.of(model, frame) is None
+    fallback = copy.copy(planar3r)
+    fallback._chain = None  # the row-by-row Pinocchio loop of such a chain
+    q = rng.uniform(-3, 3, size=(50, 3))
+    batched, looped = planar3r.end_effector_poses(q), fallback.end_effector_poses(q)
+    np.testing.assert_allclose(batched[0], looped[0], atol=1e-12)
+    np.testing.assert_allclose(batched[1], looped[1], atol=1e-12)

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from redopt.model.chain import ChainKinematics
 from redopt.model.orientation import OrientationTask
 
 #: Rows of the frame's linear velocity that make up each kind of task.
@@ -136,6 +137,7 @@ class Robot:
         self._model_no_gravity = model.copy()
         self._model_no_gravity.gravity.setZero()
         self._data_no_gravity = self._model_no_gravity.createData()
+        self._chain = ChainKinematics.of(model, self.frame_id)
 
     @property
     def n(self) -> int:
@@ -165,9 +167,12 @@ class Robot:
     def end_effector_poses(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Positions (N, 3) [m] and rotations (N, 3, 3) of the end effector at the rows of q.
 
-        Only the end-effector frame is placed (not every frame of the model).
+        All rows at once (:mod:`redopt.model.chain`); a chain with a joint kind
+        it does not cover is placed row by row by Pinocchio.
         """
-        q = np.ascontiguousarray(q, dtype=float)
+        q = np.atleast_2d(np.asarray(q, dtype=float))
+        if self._chain is not None:
+            return self._chain.poses(q)
         positions, rotations = np.empty((len(q), 3)), np.empty((len(q), 3, 3))
         model, data, frame = self.model, self.data, self.frame_id
         for i, qi in enumerate(q):
