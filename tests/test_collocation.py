@@ -249,3 +249,105 @@ def test_recursive_dynamics_match_pinocchio_and_the_lagrangian_form(rng):
             tau = np.asarray(recursive(*state)).ravel()
             np.testing.assert_allclose(tau, robot.inverse_dynamics(*state), atol=1e-10)
             np.testing.assert_allclose(tau, np.asarray(lagrangian(*state)).ravel(), atol=1e-9)
+
+
+def _table_2_2_task_2(settings):
+    from redopt.config import load_task
+
+    _, problem = load_task(ROOT / "tasks" / "thesis" / "ch2_3r_ptp_task2.yaml")
+    return plan_point_to_point(
+        problem.robot, problem.q0, problem.goal, problem.topp, settings
+    ), problem
+
+
+def test_starts_in_worker_processes_give_the_serial_answers():
+    settings = CollocationSettings(intervals=20, starts=3, auto_refine=0)
+    serial, _ = _table_2_2_task_2(replace(settings, jobs=1))
+    parallel, _ = _table_2_2_task_2(replace(settings, jobs=2))
+    assert parallel.status == serial.status == "ok"
+    pairs = zip(serial.collocation["starts"], parallel.collocation["starts"], strict=True)
+    for one, other in pairs:
+        assert one["index"] == other["index"]
+        assert one["iterations"] == other["iterations"]
+        assert other["t_f"] == pytest.approx(one["t_f"], abs=1e-12)
+    assert parallel.collocation["t_f"] == pytest.approx(serial.collocation["t_f"], abs=1e-12)
+
+
+def _dies_after_the_first(index, guess):
+    """Start 1 solves; the workers of starts 2 and 3 die (picklable: module level)."""
+    import os
+
+    from redopt.collocation import plan as collocation_plan
+
+    if os.environ.get("REDOPT_WORKER") and index > 0:
+        os._exit(9)
+    return collocation_plan.__dict__["_solve_start_unpatched"](index, guess)
+
+
+def test_a_start_whose_worker_dies_is_a_failed_start(monkeypatch):
+    from redopt.collocation import plan as collocation_plan
+
+    monkeypatch.setitem(
+        collocation_plan.__dict__, "_solve_start_unpatched", collocation_plan._solve_start
+    )
+    monkeypatch.setattr(collocation_plan, "_solve_start", _dies_after_the_first)
+    result, _ = _table_2_2_task_2(CollocationSettings(intervals=20, starts=3, jobs=2))
+    statuses = [start["status"] for start in result.collocation["starts"]]
+    assert result.status == "ok" and statuses[0] == "Solve_Succeeded"
+    assert all("worker process died" in status for status in statuses[1:]), statuses
+
+
+def test_start_jobs_stay_in_one_process_where_cores_are_taken(monkeypatch):
+    from redopt.collocation.plan import start_jobs
+
+    settings = CollocationSettings(starts=3)
+    monkeypatch.delenv("REDOPT_WORKER", raising=False)
+    assert start_jobs(replace(settings, jobs=2), 3) == 2
+    assert start_jobs(replace(settings, jobs=8), 3) == 3  # at most one per start
+    assert start_jobs(settings, 1) == 1
+    monkeypatch.setenv("REDOPT_WORKER", "1")  # inside a batch or tune worker
+    assert start_jobs(replace(settings, jobs=2), 3) == 1
+
+
+def test_hessian_is_exact_on_few_joints_and_limited_memory_on_many(planar3r):
+    from redopt.config import load_robot
+
+    xarm = load_robot(ROOT / "robots" / "xarm7.yaml")
+    goal = Goal(position=np.zeros(3))
+    settings = CollocationSettings()
+    assert PointToPoint(planar3r, np.zeros(3), Goal(position=np.zeros(2)), ToppSettings(),
+                        settings).hessian(40) == "exact"  # fmt: skip
+    assert PointToPoint(xarm, np.zeros(6), goal, ToppSettings(), settings).hessian(40) == (
+        "limited-memory"
+    )
+    exact = replace(settings, hessian="exact")
+    assert PointToPoint(xarm, np.zeros(6), goal, ToppSettings(), exact).hessian(40) == "exact"
+
+
+def test_variable_units_are_finite_without_torque_limits(planar3r):
+    problem = PointToPoint(
+        planar3r, np.zeros(3), Goal(position=np.array([1.0, 1.0])), TORQUE_ONLY,
+        CollocationSettings(),
+    )  # fmt: skip
+    problem.time_unit = 0.25
+    t_unit, state_unit, acceleration_unit = problem._scales()
+    assert t_unit == 0.25
+    assert np.all(np.isfinite(state_unit)) and np.all(state_unit > 0)
+    # |M(q0)^-1| tau_max: the accelerations the torque limits allow at q0.
+    expected = np.abs(np.linalg.inv(planar3r.mass_matrix(np.zeros(3)))) @ planar3r.limits.torque
+    np.testing.assert_allclose(acceleration_unit, expected)
+    unlimited = replace(planar3r.limits, torque=np.full(3, np.inf))
+    planar3r_unlimited = replace_limits(planar3r, unlimited)
+    problem = PointToPoint(planar3r_unlimited, np.zeros(3), problem.goal, TORQUE_ONLY,
+                           CollocationSettings())  # fmt: skip
+    problem.time_unit = 0.25
+    _, _, acceleration_unit = problem._scales()
+    np.testing.assert_allclose(acceleration_unit, planar3r.limits.velocity / 0.25)
+
+
+def replace_limits(robot, limits):
+    import copy
+
+    other = copy.copy(robot)
+    other.limits = limits
+    return other

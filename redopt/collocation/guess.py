@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from redopt.collocation.solver import Goal, Solution
@@ -44,13 +46,17 @@ def straight_guess(
 
 
 def time_guess(robot: Robot, q0: np.ndarray, qf: np.ndarray, limits: ToppSettings) -> float:
-    """Minimum time of the straight joint path under the limits (TOPP), or 1 s."""
+    """Minimum time of the straight joint path under the limits (TOPP), or 1 s.
+
+    On 100 intervals, not the task's step-2 grid: a guess needs no finer.
+    """
     from redopt.results import JointPath
     from redopt.timing import InfeasibleParameterization, parameterize
 
     s = np.linspace(0.0, 1.0, 101)
     path = JointPath(s, q0 + s[:, None] * (qf - q0))
+    coarse = replace(limits, gridpoints=None, refine_tolerance=None)
     try:
-        return max(parameterize(robot, path, limits).duration, 1e-2)
+        return max(parameterize(robot, path, coarse).duration, 1e-2)
     except InfeasibleParameterization:
         return 1.0

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import multiprocessing
+import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -22,10 +24,12 @@ from redopt.collocation.solver import (
     CollocationSettings,
     Goal,
     PointToPoint,
+    Solution,
     StartRecord,
 )
 from redopt.model import Robot
 from redopt.results import PlanCheck, PlanResult, PlanStatus
+from redopt.runs.executor import WORKER_ENV, Backend, default_jobs, run_all
 from redopt.timing import ToppSettings
 
 #: Spread of the random perturbations of q0 that seed the goal configurations [rad].
@@ -113,6 +117,79 @@ def failure_status(start_statuses: list[str]) -> PlanStatus:
     return next((status for status in _FAILURE_ORDER if status in found), PlanStatus.INFEASIBLE)
 
 
+#: The problem the worker processes of :func:`_solve_starts` solve (fork keeps it).
+_ACTIVE: tuple[PointToPoint, Tolerances] | None = None
+
+
+def _solve_start(index: int, guess: Solution) -> tuple[Solution, int, float, tuple | None]:
+    """Start ``index`` on the active problem: solve, refine, verify (in a worker or here)."""
+    problem, tolerances = _ACTIVE
+    settings = problem.settings
+    solution = problem.solve(settings.intervals, guess)
+    iterations, wall = solution.iterations, solution.wall_s
+    for intervals in settings.refine:
+        solution = problem.solve(intervals, solution)
+        iterations, wall = iterations + solution.iterations, wall + solution.wall_s
+    checked = None
+    if solution.success:
+        checked = verify(problem.robot, solution, problem.goal, problem.limits, tolerances)
+    return solution, iterations, wall, checked
+
+
+def start_jobs(settings: CollocationSettings, starts: int) -> int:
+    """Worker processes for ``starts`` starts: ``settings.jobs``, or one per core.
+
+    One inside a worker process (a batch or tune evaluation already uses
+    every core) and in a daemonic process, which may not start children.
+    """
+    if starts <= 1 or multiprocessing.current_process().daemon or os.environ.get(WORKER_ENV):
+        return 1
+    return max(1, min(starts, settings.jobs or default_jobs()))
+
+
+def _solve_starts(problem, starts, tolerances, progress) -> dict[int, tuple]:
+    """Every start, in worker processes when there are several cores.
+
+    The NLPs are built here first, so that the forked workers share them. A
+    start whose worker dies is reported as ``solver_failed``.
+    """
+    global _ACTIVE
+    settings = problem.settings
+    if starts:
+        problem.time_unit = float(starts[0][2].t_f)
+        for intervals in (settings.intervals, *settings.refine):
+            problem._nlp(intervals)
+    outcomes: dict[int, tuple] = {}
+
+    def report(index, outcome):
+        outcomes[index] = outcome
+        if progress is not None:
+            solution, iterations, wall, _ = outcome
+            progress(
+                f"start {index + 1}/{settings.starts}: {solution.status}, "
+                f"t_f = {solution.t_f:.4f} s, {iterations} iterations, {wall:.2f} s"
+            )
+
+    def crashed(index, message):
+        guess = next(g for i, _, g in starts if i == index)
+        failed = Solution(guess.t_f, guess.t, guess.q, guess.qd, guess.tau, settings.intervals,
+                          f"solver_failed ({message})", False, 0, 0.0)  # fmt: skip
+        report(index, (failed, 0, 0.0, None))
+
+    _ACTIVE = (problem, tolerances)
+    try:
+        jobs = start_jobs(settings, len(starts))
+        if jobs == 1:
+            for index, _, guess in starts:
+                report(index, _solve_start(index, guess))
+        else:
+            work = [(index, (index, guess)) for index, _, guess in starts]
+            run_all(Backend("local", jobs), _solve_start, work, report, crashed)
+    finally:
+        _ACTIVE = None
+    return outcomes
+
+
 def plan_point_to_point(
     robot: Robot,
     q0: np.ndarray,
@@ -143,6 +220,7 @@ def plan_point_to_point(
     result.q0 = np.asarray(q0, float)
     records, best, unverified = [], None, None
     start_time = time.perf_counter()
+    starts = []
     for index in range(settings.starts):
         seed = q0 if index == 0 else q0 + rng.normal(scale=PERTURBATION, size=robot.n)
         kind = (
@@ -157,11 +235,10 @@ def plan_point_to_point(
         guess = straight_guess(
             robot, q0, target, time_guess(robot, q0, target, limits), settings.intervals + 1
         )
-        solution = problem.solve(settings.intervals, guess)
-        iterations, wall = solution.iterations, solution.wall_s
-        for intervals in settings.refine:
-            solution = problem.solve(intervals, solution)
-            iterations, wall = iterations + solution.iterations, wall + solution.wall_s
+        starts.append((index, kind, guess))
+    outcomes = _solve_starts(problem, starts, tolerances, progress)
+    for index, kind, _ in starts:
+        solution, iterations, wall, checked = outcomes[index]
         record = StartRecord(
             index,
             kind,
@@ -172,8 +249,8 @@ def plan_point_to_point(
             wall,
         )
         records.append(record)
-        if solution.success:
-            verification, motion = verify(robot, solution, goal, limits, tolerances)
+        if checked is not None:
+            verification, motion = checked
             record.verified = verification.passed
             record.verification = verification.as_dict()
             candidate = (solution, verification, motion)
@@ -181,11 +258,7 @@ def plan_point_to_point(
                 best = candidate
             if not verification.passed and (unverified is None or solution.t_f < unverified[0].t_f):
                 unverified = candidate
-        if progress is not None:
-            progress(
-                f"start {index + 1}/{settings.starts}: {solution.status}, "
-                f"t_f = {solution.t_f:.4f} s, {iterations} iterations, {wall:.2f} s"
-            )
+    records.sort(key=lambda r: r.index)
     refinements = []
     while best is None and unverified is not None and len(refinements) < settings.auto_refine:
         # The fastest solution broke a limit between nodes or drifted when

@@ -52,6 +52,13 @@ class CollocationSettings:
         ipopt: Options passed to IPOPT (e.g. {"tol": 1e-8}).
         auto_refine: When no start passes its verification, how many times the
             fastest is solved again on twice the intervals.
+        hessian: ``exact`` (IPOPT's Newton steps on the exact Hessian of the
+            Lagrangian), ``limited-memory`` (L-BFGS, 20 pairs), or ``auto``:
+            exact up to 4 joints, limited-memory from 5, where the exact
+            Hessian's graph grows past millions of instructions (xArm: 9.4
+            million, 15-19 s to build, against 5 s for the whole L-BFGS NLP).
+        jobs: Worker processes solving starts at once (None: one per core, at
+            most one per start).
         interval_bounds: Also bound torque and velocity at each interval's
             middle, along the transcription's own interpolation (trapezoid);
             without it the motion between nodes can exceed the torque bounds
@@ -67,6 +74,8 @@ class CollocationSettings:
     ipopt: dict[str, Any] = field(default_factory=dict)
     interval_bounds: bool = True
     auto_refine: int = 2
+    hessian: str = "auto"
+    jobs: int | None = None
 
 
 @dataclass
@@ -171,6 +180,7 @@ class _Nlp:
     lbg: np.ndarray
     ubg: np.ndarray
     midpoints: bool
+    scale: np.ndarray
 
 
 class PointToPoint:
@@ -194,6 +204,10 @@ class PointToPoint:
         )
         self.position = ca.Function("fk", [sym.q], [sym.position])
         self._nlps: dict[int, _Nlp] = {}
+        #: The unit of t_f in the NLP's variables [s] (:meth:`_scales`); every
+        #: NLP of this problem uses the same, so a start's result does not
+        #: depend on which start built it.
+        self.time_unit: float | None = None
 
     def _interior(self, transcription: Transcription) -> ca.Function | None:
         """Velocities and torques inside one interval, at the transcription's interior phases.
@@ -221,6 +235,33 @@ class PointToPoint:
             torque.append(rnea(q, qd, qdd))
         return ca.Function("interior", inputs, [ca.horzcat(*velocity), ca.horzcat(*torque)])
 
+    def hessian(self, intervals: int) -> str:
+        """The Hessian IPOPT uses: ``exact`` or ``limited-memory`` (``settings.hessian``)."""
+        if self.settings.hessian != "auto":
+            return self.settings.hessian
+        return "exact" if self.robot.n <= 4 else "limited-memory"
+
+    def _scales(self) -> tuple[float, np.ndarray, np.ndarray]:
+        """Units of t_f [s], of a state (q [rad], qd [rad/s]) and of an acceleration [rad/s^2].
+
+        IPOPT scales constraints but not variables: on an arm whose
+        accelerations reach thousands of rad/s^2 while t_f is a tenth of a
+        second, unscaled variables cost it two to three times the iterations
+        (xArm goal: 245 against 61). The units are ``time_unit`` (t_f of the
+        first guess unless set), the
+        velocity limits, and the accelerations the torque limits give at q0
+        (|M(q0)^-1| tau_max, gravity left out); a missing limit falls back to 1.
+        """
+        robot, n, time_unit = self.robot, self.robot.n, self.time_unit or 1.0
+        velocity = np.asarray(robot.limits.velocity, float) * self.limits.velocity_scale
+        velocity = np.where(np.isfinite(velocity) & (velocity > 0), velocity, 1.0)
+        torque = np.asarray(robot.limits.torque, float) * self.limits.torque_scale
+        acceleration = np.abs(np.linalg.inv(robot.mass_matrix(self.q0))) @ torque
+        acceleration = np.where(
+            np.isfinite(acceleration) & (acceleration > 0), acceleration, velocity / time_unit
+        )
+        return float(time_unit), np.concatenate([np.ones(n), velocity]), acceleration
+
     def _nlp(self, intervals: int) -> _Nlp:
         """The NLP on ``intervals`` intervals, built once in SX and kept for every start."""
         if intervals in self._nlps:
@@ -228,14 +269,24 @@ class PointToPoint:
         robot, n = self.robot, self.robot.n
         transcription = TRANSCRIPTIONS[self.settings.transcription](intervals)
         midpoints = transcription.has_midpoints
-        t_f = ca.SX.sym("t_f")
+        # The variables are in the units of _scales; the expressions below
+        # see them in SI units.
+        t_unit, state_unit, acceleration_unit = self._scales()
+        units = [np.array([t_unit]), state_unit, acceleration_unit]
+        units += [state_unit, acceleration_unit] if midpoints else []
+        counts = [1, intervals + 1, intervals + 1] + ([intervals, intervals] if midpoints else [])
+        variables = [
+            ca.SX.sym(name, len(unit), count)
+            for name, unit, count in zip(("t_f", "X", "A", "Xm", "Am"), units, counts, strict=False)
+        ]
+        t_f, X, A, *middle = [
+            ca.mtimes(ca.diag(ca.DM(unit)), variable)
+            for unit, variable in zip(units, variables, strict=True)
+        ]
         # Accelerations are decision variables and torques are expressions of
         # them (inverse dynamics): cheaper derivatives than forward dynamics,
         # and the interpolated torques between nodes stay low-order.
-        X, A = ca.SX.sym("X", 2 * n, intervals + 1), ca.SX.sym("A", n, intervals + 1)
-        Xm = ca.SX.sym("Xm", 2 * n, intervals) if midpoints else None
-        Am = ca.SX.sym("Am", n, intervals) if midpoints else None
-        blocks = [t_f, X, A] + ([Xm, Am] if midpoints else [])
+        Xm, Am = middle if midpoints else (None, None)
 
         def torques(states, accelerations):
             rnea = self.inverse_dynamics.map(states.shape[1])
@@ -313,7 +364,8 @@ class PointToPoint:
                 lower_m[n:], upper_m[n:] = -velocity[:, None], velocity[:, None]
             lower += [lower_m.ravel(order="F"), np.full(n * intervals, -np.inf)]
             upper += [upper_m.ravel(order="F"), np.full(n * intervals, np.inf)]
-        w = ca.vertcat(*[ca.vec(block) for block in blocks])
+        w = ca.vertcat(*[ca.vec(variable) for variable in variables])
+        scale = np.concatenate([np.tile(u, c) for u, c in zip(units, counts, strict=True)])
         g = ca.vertcat(*[c[0] for c in constraints])
         options = {
             "print_level": 0,
@@ -322,16 +374,20 @@ class PointToPoint:
             "max_iter": 3000,
             **self.settings.ipopt,
         }
+        if self.hessian(intervals) == "limited-memory":
+            options = {"hessian_approximation": "limited-memory",
+                       "limited_memory_max_history": 20, **options}  # fmt: skip
         problem = {"x": w, "f": t_f, "g": g}
         solver = ca.nlpsol("collocation", "ipopt", problem, {"print_time": False, "ipopt": options})
         controls = ca.Function("controls", [w], [U, Um if Um is not None else ca.SX(0, 1)])
-        sizes = [block.numel() for block in blocks]
+        sizes = [variable.numel() for variable in variables]
         nlp = _Nlp(
             solver=solver,
             controls=controls,
             offsets=np.concatenate([[0], np.cumsum(sizes)]).astype(int),
-            lbx=np.concatenate(lower),
-            ubx=np.concatenate(upper),
+            lbx=np.concatenate(lower) / scale,
+            ubx=np.concatenate(upper) / scale,
+            scale=scale,
             lbg=np.concatenate([c[1] for c in constraints]),
             ubg=np.concatenate([c[2] for c in constraints]),
             midpoints=midpoints,
@@ -342,6 +398,8 @@ class PointToPoint:
     def solve(self, intervals: int, guess: Solution) -> Solution:
         """One IPOPT solve on ``intervals`` intervals from ``guess``."""
         n = self.robot.n
+        if self.time_unit is None:
+            self.time_unit = float(guess.t_f)
         nlp = self._nlp(intervals)
         nodes = np.linspace(0.0, 1.0, intervals + 1)
         guess_q, guess_qd, guess_qdd = guess.states(nodes * guess.t_f)
@@ -354,13 +412,14 @@ class PointToPoint:
             middle = (nodes[:-1] + 0.5 / intervals) * guess.t_f
             mq, mqd, mqdd = guess.states(middle)
             blocks += [np.vstack([mq.T, mqd.T]).ravel(order="F"), mqdd.T.ravel(order="F")]
-        x0 = np.clip(np.concatenate(blocks), nlp.lbx, nlp.ubx)
+        x0 = np.clip(np.concatenate(blocks) / nlp.scale, nlp.lbx, nlp.ubx)
         start = time.perf_counter()
         try:
             answer = nlp.solver(x0=x0, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg, ubg=nlp.ubg)
-            values = np.asarray(answer["x"]).ravel()
+            scaled_values = np.asarray(answer["x"]).ravel()
         except RuntimeError:
-            values = x0
+            scaled_values = x0
+        values = scaled_values * nlp.scale
         # CasADi turns a Ctrl-C during the solve into a status: raise it again.
         interrupts.raise_pending()
         stats = nlp.solver.stats()
@@ -372,7 +431,7 @@ class PointToPoint:
 
         t_final = float(values[0])
         states, accelerations = block(1, 2 * n), block(2, n)
-        U, Um = (np.asarray(v) for v in nlp.controls(values))
+        U, Um = (np.asarray(v) for v in nlp.controls(scaled_values))
         middle = None
         if nlp.midpoints:
             mid_states = block(3, 2 * n)

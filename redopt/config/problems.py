@@ -246,6 +246,8 @@ def build_point_to_point_problem(source: TaskSource):
         ipopt=dict(c.ipopt),
         interval_bounds=c.interval_bounds,
         auto_refine=c.auto_refine,
+        hessian=c.hessian,
+        jobs=c.jobs,
     )
     return PointToPointProblem(
         name=task.name,

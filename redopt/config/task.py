@@ -308,6 +308,10 @@ class CollocationSpec(StrictModel):
     auto_refine: int = Field(default=2, ge=0, le=4)
     """When no start passes its verification: solve the fastest again on twice the
     intervals, up to this many times."""
+    hessian: Literal["auto", "exact", "limited-memory"] = "auto"
+    """IPOPT's Hessian of the Lagrangian: exact, L-BFGS, or auto (exact up to 4 joints)."""
+    jobs: int | None = Field(default=None, ge=1, le=64)
+    """Worker processes solving starts at once (default: one per core, at most one per start)."""
 
 
 GridValues = list[Number | str] | str

@@ -27,6 +27,11 @@ WAKE_S = 0.2
 BACKENDS = ("local", "dask")
 
 
+#: Set in every local worker process, so that the work it runs does not start
+#: processes of its own (collocation starts) on cores its siblings use.
+WORKER_ENV = "REDOPT_WORKER"
+
+
 def _worker_setup(parent: int) -> None:
     """Set up a worker process: Ctrl-C is the parent's, and the parent's death is ours.
 
@@ -34,6 +39,7 @@ def _worker_setup(parent: int) -> None:
     parent is killed outright (kill -9), Linux's parent-death signal ends the
     worker too, so no orphan keeps waiting for work.
     """
+    os.environ[WORKER_ENV] = "1"
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     interrupts.reset()  # an interrupt the parent recorded is the parent's
     # The parent's SIGTERM handler (redopt.interrupts) is not the worker's: SIGTERM ends it.
