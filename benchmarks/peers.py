@@ -1,6 +1,6 @@
 """redopt against its peers on the same problems: collocation and step 2.
 
-Run: python benchmarks/peers.py [--tasks 1,2,3] [--repeat 3].
+Run: python benchmarks/peers.py [--tasks 1,2,3] [--repeat 5].
 
 Collocation (Table 2.2 tasks, Hermite-Simpson, N = 40, one start from the
 same guess): redopt's solve against the same NLP written by hand in CasADi
@@ -11,7 +11,8 @@ install drake``), Drake's DirectCollocation with IPOPT. Each t_f is checked
 by redopt's verification (Pinocchio RNEA, forward simulation). Step 2: redopt's
 TOPP-RA run against plain toppra on the same joint path (the Table 2.1 PGV
 path) with toppra's own joint-torque constraint built from Pinocchio. Prints
-wall times (median of --repeat, build included) and the ratios.
+wall times (median of --repeat, build included; redopt and the hand-written
+NLP interleaved, so that both see the same load) and the ratios.
 """
 
 from __future__ import annotations
@@ -107,10 +108,102 @@ def drake_available() -> bool:
     return True
 
 
+def planar3r_urdf(robot) -> str:
+    """The 3R arm of robots/planar3r.yaml as a URDF (0.5 m, 1 kg rods about vertical axes)."""
+    links, joints = ['<link name="base"/>'], []
+    for i in range(3):
+        links.append(
+            f'<link name="l{i}"><inertial><origin xyz="0.25 0 0"/><mass value="1"/>'
+            f'<inertia ixx="1e-6" iyy="{1 / 48}" izz="{1 / 48}" ixy="0" ixz="0" iyz="0"/>'
+            "</inertial></link>"
+        )
+        parent = "base" if i == 0 else f"l{i - 1}"
+        offset = 0.0 if i == 0 else 0.5
+        joints.append(
+            f'<joint name="j{i}" type="revolute"><parent link="{parent}"/><child link="l{i}"/>'
+            f'<origin xyz="{offset} 0 0"/><axis xyz="0 0 1"/>'
+            f'<limit lower="-3.1416" upper="3.1416" effort="20" velocity="10"/></joint>'
+            f'<transmission name="t{i}"><type>transmission_interface/SimpleTransmission</type>'
+            f'<joint name="j{i}"><hardwareInterface>EffortJointInterface</hardwareInterface>'
+            f'</joint><actuator name="a{i}"/></transmission>'
+        )
+    return f'<robot name="planar3r">{"".join(links)}{"".join(joints)}</robot>'
+
+
+def drake_collocation(problem, guess, intervals: int, solver_name: str):
+    """Drake's DirectCollocation (cubic states, linear inputs) on the same problem.
+
+    Returns (t_f, the largest |qd| / qd_max along Drake's own state trajectory),
+    or None when the solver is not available. Velocity and torque bounds hold
+    at the knots, as Drake's transcription places them.
+    """
+    from pydrake.all import (
+        DirectCollocation,
+        IpoptSolver,
+        MultibodyPlant,
+        Parser,
+        PiecewisePolynomial,
+        SnoptSolver,
+        cos,
+        sin,
+    )
+
+    solver = IpoptSolver() if solver_name == "ipopt" else SnoptSolver()
+    if not solver.available() or not solver.enabled():
+        return None
+    robot, n = problem.robot, problem.robot.n
+    plant = MultibodyPlant(time_step=0.0)
+    Parser(plant).AddModelsFromString(planar3r_urdf(robot), "urdf")
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base"))
+    plant.Finalize()
+    context = plant.CreateDefaultContext()
+    tau_max = problem.topp.torque_limits(robot)
+    qd_max = problem.topp.velocity_limits(robot)
+    dircol = DirectCollocation(
+        plant, context, num_time_samples=intervals + 1, minimum_time_step=1e-4,
+        maximum_time_step=0.1, input_port_index=plant.get_actuation_input_port().get_index(),
+    )  # fmt: skip
+    prog = dircol.prog()
+    dircol.AddEqualTimeIntervalsConstraints()
+    u, x = dircol.input(), dircol.state()
+    for i in range(n):
+        dircol.AddConstraintToAllKnotPoints(u[i] <= tau_max[i])
+        dircol.AddConstraintToAllKnotPoints(-tau_max[i] <= u[i])
+        dircol.AddConstraintToAllKnotPoints(x[n + i] <= qd_max[i])
+        dircol.AddConstraintToAllKnotPoints(-qd_max[i] <= x[n + i])
+    prog.AddBoundingBoxConstraint(
+        np.concatenate([problem.q0, np.zeros(n)]), np.concatenate([problem.q0, np.zeros(n)]),
+        dircol.initial_state(),
+    )  # fmt: skip
+    prog.AddBoundingBoxConstraint(np.zeros(n), np.zeros(n), dircol.final_state()[n:])
+
+    def tip(q):
+        angle = np.cumsum(q)
+        return np.array([sum(0.5 * cos(a) for a in angle), sum(0.5 * sin(a) for a in angle)])
+
+    goal = np.asarray(problem.goal.position, float)
+    prog.AddConstraint(tip, goal, goal, dircol.final_state()[:n])
+    dircol.AddFinalCost(dircol.time())
+    nodes = np.linspace(0.0, guess.t_f, intervals + 1)
+    q, qd, _ = guess.states(nodes)
+    dircol.SetInitialTrajectory(
+        PiecewisePolynomial.FirstOrderHold(nodes, guess.torque(nodes).T),
+        PiecewisePolynomial.FirstOrderHold(nodes, np.hstack([q, qd]).T),
+    )
+    result = solver.Solve(prog)
+    if not result.is_success():
+        return float("nan"), float("nan")
+    states = dircol.ReconstructStateTrajectory(result)
+    times = np.linspace(states.start_time(), states.end_time(), 20 * intervals + 1)
+    velocity = np.array([states.value(t).ravel()[n:] for t in times])
+    return float(states.end_time()), float(np.max(np.abs(velocity) / qd_max))
+
+
 def collocation(tasks: list[str], repeat: int) -> None:
     print("Collocation, Hermite-Simpson, N = 40, one start (median wall, build included)")
     print(f"{'task':<5} {'redopt [s]':>11} {'t_f':>8} {'hand SX [s]':>12} {'t_f':>8} {'ratio':>6}")
     intervals = 40
+    ours_walls = {}
     for task in tasks:
         _, problem = load_task(ROOT / "tasks" / "thesis" / f"ch2_3r_ptp_task{task}.yaml")
         robot = problem.robot
@@ -129,14 +222,45 @@ def collocation(tasks: list[str], repeat: int) -> None:
         def theirs(problem=problem, guess=guess):
             return hand_written(problem, guess, intervals)
 
-        wall, t_f = median_wall(ours, repeat)
-        hand_wall, hand_t_f = median_wall(theirs, repeat)
+        # Interleaved, so that both see the same load on a shared machine.
+        walls, hand_walls = [], []
+        for _ in range(repeat):
+            wall, t_f = median_wall(ours, 1)
+            hand_wall, hand_t_f = median_wall(theirs, 1)
+            walls.append(wall)
+            hand_walls.append(hand_wall)
+        wall, hand_wall = statistics.median(walls), statistics.median(hand_walls)
+        ours_walls[task] = wall
         print(
             f"{task:<5} {wall:>11.3f} {t_f:>8.4f} {hand_wall:>12.3f} {hand_t_f:>8.4f} "
             f"{wall / hand_wall:>6.2f}"
         )
     if not drake_available():
         print("Drake: not installed (pip install drake), left out.")
+        return
+    print()
+    print("Drake DirectCollocation, same N, start and bounds (median wall, build included)")
+    print(f"{'task':<5} {'solver':<7} {'wall [s]':>9} {'t_f':>8} {'max qd ratio':>13} "
+          f"{'redopt / Drake':>15}")  # fmt: skip
+    for task in tasks:
+        _, problem = load_task(ROOT / "tasks" / "thesis" / f"ch2_3r_ptp_task{task}.yaml")
+        robot = problem.robot
+        target = goal_configuration(robot, problem.q0, problem.goal)
+        guess = straight_guess(
+            robot, problem.q0, target, time_guess(robot, problem.q0, target, problem.topp),
+            intervals + 1,
+        )  # fmt: skip
+        for name in ("ipopt", "snopt"):
+            wall, outcome = median_wall(
+                lambda p=problem, g=guess, name=name: drake_collocation(p, g, intervals, name),
+                repeat,
+            )
+            if outcome is None:
+                print(f"{task:<5} {name:<7} not available in this Drake build")
+                continue
+            t_f, ratio = outcome
+            print(f"{task:<5} {name:<7} {wall:>9.3f} {t_f:>8.4f} {ratio:>13.3f} "
+                  f"{ours_walls[task] / wall:>15.2f}")  # fmt: skip
 
 
 def step2(repeat: int) -> None:
@@ -179,7 +303,7 @@ def step2(repeat: int) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", default="1,2,3")
-    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
     collocation(args.tasks.split(","), args.repeat)
     step2(args.repeat)
