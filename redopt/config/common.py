@@ -93,4 +93,4 @@ JointTorque = Annotated[Number, Field(gt=0, le=1e7)]  # [Nm]
 class StrictModel(BaseModel):
     """Base of every file schema: unknown fields are errors, values are checked."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, defer_build=True)

@@ -23,9 +23,12 @@ in rad from the rotation matrices themselves.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
-import casadi as ca
 import numpy as np
+
+if TYPE_CHECKING:
+    import casadi as ca
 
 #: Orientation task kinds and the rows each adds to the task.
 ORIENTATION_ROWS = {"pose": 3, "axis": 2}
@@ -109,6 +112,8 @@ class OrientationTask:
         return _chart_jacobian(v, c, dv, dc)
 
     def symbolic(self, R: ca.SX) -> ca.SX:
+        import casadi as ca  # here: loading a task file needs no CasADi
+
         """The chart coordinates of a symbolic rotation R (CasADi)."""
         reference = ca.DM(self.reference)
         if self.kind == "pose":
