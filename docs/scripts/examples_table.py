@@ -65,8 +65,8 @@ def tracks() -> None:
 
 
 def goals() -> None:
-    print("| arm | task | t_f [s] | status | intervals | wall [s] | verification |")
-    print("|---|---|---|---|---|---|---|")
+    print("| arm | task | t_f [s] | status | intervals | starts [s] | wall [s] | verification |")
+    print("|---|---|---|---|---|---|---|---|")
     for task in sorted(EXAMPLES.glob("*_goal.yaml")):
         start = time.perf_counter()
         result = plan(load_task(task))
@@ -77,9 +77,11 @@ def goals() -> None:
             f"simulated qd {figures.get('max_velocity_ratio', float('nan')):.4f}, "
             f"interpolated qd {figures.get('interpolation_velocity_ratio', float('nan')):.4f}"
         )
+        starts = ", ".join(f"{s['wall_s']:.1f}" for s in colloc.get("starts", []))
         print(
             f"| {_arm(task.stem)} | {task.stem} | {_number(result.duration_s)} | "
-            f"{result.status} | {colloc.get('intervals', '-')} | {wall:.1f} | {summary} |"
+            f"{result.status} | {colloc.get('intervals', '-')} | {starts} | {wall:.1f} | "
+            f"{summary} |"
         )
 
 
