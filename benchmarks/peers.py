@@ -199,19 +199,25 @@ def drake_collocation(problem, guess, intervals: int, solver_name: str):
     return float(states.end_time()), float(np.max(np.abs(velocity) / qd_max))
 
 
+def table_2_2_start(task: str, intervals: int):
+    """Table 2.2 task ``task`` and the first start's guess on ``intervals`` intervals."""
+    _, problem = load_task(ROOT / "tasks" / "thesis" / f"ch2_3r_ptp_task{task}.yaml")
+    robot = problem.robot
+    target = goal_configuration(robot, problem.q0, problem.goal)
+    guess = straight_guess(
+        robot, problem.q0, target, time_guess(robot, problem.q0, target, problem.topp),
+        intervals + 1,
+    )  # fmt: skip
+    return problem, guess
+
+
 def collocation(tasks: list[str], repeat: int) -> None:
     print("Collocation, Hermite-Simpson, N = 40, one start (median wall, build included)")
     print(f"{'task':<5} {'redopt [s]':>11} {'t_f':>8} {'hand SX [s]':>12} {'t_f':>8} {'ratio':>6}")
     intervals = 40
     ours_walls = {}
     for task in tasks:
-        _, problem = load_task(ROOT / "tasks" / "thesis" / f"ch2_3r_ptp_task{task}.yaml")
-        robot = problem.robot
-        target = goal_configuration(robot, problem.q0, problem.goal)
-        guess = straight_guess(
-            robot, problem.q0, target, time_guess(robot, problem.q0, target, problem.topp),
-            intervals + 1,
-        )  # fmt: skip
+        problem, guess = table_2_2_start(task, intervals)
 
         def ours(problem=problem, guess=guess):
             solver = PointToPoint(
@@ -243,13 +249,7 @@ def collocation(tasks: list[str], repeat: int) -> None:
     print(f"{'task':<5} {'solver':<7} {'wall [s]':>9} {'t_f':>8} {'max qd ratio':>13} "
           f"{'redopt / Drake':>15}")  # fmt: skip
     for task in tasks:
-        _, problem = load_task(ROOT / "tasks" / "thesis" / f"ch2_3r_ptp_task{task}.yaml")
-        robot = problem.robot
-        target = goal_configuration(robot, problem.q0, problem.goal)
-        guess = straight_guess(
-            robot, problem.q0, target, time_guess(robot, problem.q0, target, problem.topp),
-            intervals + 1,
-        )  # fmt: skip
+        problem, guess = table_2_2_start(task, intervals)
         for name in ("ipopt", "snopt"):
             wall, outcome = median_wall(
                 lambda p=problem, g=guess, name=name: drake_collocation(p, g, intervals, name),

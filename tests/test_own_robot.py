@@ -251,21 +251,24 @@ def test_a_tree_urdf_moves_only_the_chain_to_the_end_effector(tmp_path):
     )
 
 
+TIAGO = {
+    "name": "tiago",
+    "kinematics": {
+        "urdf": {
+            "example_robot_data": "tiago_description/robots/tiago.urdf",
+            "end_effector": "arm_tool_link",
+        }
+    },
+    "task": "position",
+}
+
+
 def test_a_base_frame_and_joint_names_pick_the_chain(tmp_path):
     """Tiago: a mobile base (wheels locked), a prismatic torso and an arm."""
     from redopt.config.robots import load_robot
 
-    tiago = {
-        "name": "tiago",
-        "kinematics": {
-            "urdf": {
-                "example_robot_data": "tiago_description/robots/tiago.urdf",
-                "end_effector": "arm_tool_link",
-            }
-        },
-        "task": "position",
-        "frozen": {"arm_7_joint": 0.0},
-    }
+    tiago = {**TIAGO, "kinematics": {"urdf": dict(TIAGO["kinematics"]["urdf"])}}
+    tiago["frozen"] = {"arm_7_joint": 0.0}
     robot = load_robot(write(tmp_path, "tiago.yaml", tiago))
     assert robot.model.names[1] == "torso_lift_joint" and robot.n == 7
     assert {"wheel_left_joint", "head_1_joint"} <= set(robot.locked_names)
@@ -306,17 +309,7 @@ def test_batched_end_effector_poses_match_pinocchio(tmp_path, spec, rng):
     elif spec == "baxter_left":
         robot = load_robot(write(tmp_path, "r.yaml", BAXTER_LEFT))
     elif spec == "tiago":
-        tiago = {
-            "name": "tiago",
-            "kinematics": {
-                "urdf": {
-                    "example_robot_data": "tiago_description/robots/tiago.urdf",
-                    "end_effector": "arm_tool_link",
-                }
-            },
-            "task": "position",
-        }
-        robot = load_robot(write(tmp_path, "r.yaml", tiago))
+        robot = load_robot(write(tmp_path, "r.yaml", TIAGO))
     else:
         robot = load_robot(ROOT / "robots" / f"{spec}.yaml")
     assert ChainKinematics.of(robot.model, robot.frame_id) is not None  # not the fallback
