@@ -276,7 +276,10 @@ def step2(repeat: int) -> None:
     )[1]
     joint_path = plan(problem).joint_path
     robot = problem.robot
-    wall, timing = median_wall(lambda: parameterize(robot, joint_path, problem.topp), repeat)
+
+    def ours():
+        return parameterize(robot, joint_path, problem.topp)
+
     tau_max = problem.topp.torque_limits(robot)
 
     def inverse_dynamics(q, qd, qdd):
@@ -293,7 +296,13 @@ def step2(repeat: int) -> None:
         sd = instance.compute_parameterization(0, 0)[1]
         return float(np.sum(2 * np.diff(joint_path.s) / (sd[1:] + sd[:-1])))
 
-    plain_wall, plain_t_f = median_wall(plain, repeat)
+    walls, plain_walls = [], []
+    for _ in range(repeat):  # interleaved, as above
+        wall, timing = median_wall(ours, 1)
+        plain_wall, plain_t_f = median_wall(plain, 1)
+        walls.append(wall)
+        plain_walls.append(plain_wall)
+    wall, plain_wall = statistics.median(walls), statistics.median(plain_walls)
     print()
     print("Step 2, Table 2.1 PGV path, 1001 grid points, torque limits")
     print(f"redopt {wall:.4f} s (t_f {timing.duration:.4f}), plain toppra {plain_wall:.4f} s "
