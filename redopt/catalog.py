@@ -25,6 +25,8 @@ class Entry:
         help: One line for the command line's help and the docs.
         kind: For planner methods, the problem kind they solve.
         color: The method's colour in every figure.
+        params: ``"module:attribute"`` of its parameter class, for the names
+            whose parameters load without their implementation (step-1 schemes).
     """
 
     name: str
@@ -32,11 +34,20 @@ class Entry:
     help: str
     kind: str = ""
     color: str = "tab:gray"
+    params: str = ""
 
     def load(self) -> Any:
         """The implementation (imports its module)."""
-        module, _, attribute = self.target.partition(":")
-        return getattr(importlib.import_module(module), attribute)
+        return _load(self.target)
+
+    def load_params(self) -> Any:
+        """The parameter class (``params``), or the implementation's ``Params``."""
+        return _load(self.params) if self.params else self.load().Params
+
+
+def _load(target: str) -> Any:
+    module, _, attribute = target.partition(":")
+    return getattr(importlib.import_module(module), attribute)
 
 
 class Registry(Mapping[str, Any]):
@@ -89,6 +100,7 @@ PLANNERS = Registry(
         "projected gradient of velocities, eq. (2.12)",
         PATH_TASK,
         "tab:orange",
+        params="redopt.redundancy.params:PGVParams",
     ),
     Entry(
         "wpv",
@@ -96,6 +108,7 @@ PLANNERS = Registry(
         "weighted pseudoinverse of velocities, eq. (2.15)",
         PATH_TASK,
         "tab:green",
+        params="redopt.redundancy.params:WPVParams",
     ),
     Entry(
         "acc",
@@ -103,6 +116,7 @@ PLANNERS = Registry(
         "second-order scheme on accelerations, eq. (2.28)",
         PATH_TASK,
         "tab:blue",
+        params="redopt.redundancy.params:ACCParams",
     ),
     Entry(
         "collocation",

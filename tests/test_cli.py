@@ -452,7 +452,7 @@ def test_an_interrupt_during_a_collocation_solve_stops_the_plan(tmp_path, sig, c
 
 def test_commands_that_do_not_plan_import_no_solver_or_plotting():
     """--help loads neither CasADi, Pinocchio nor matplotlib; validating a task adds
-    Pinocchio and CasADi (the robot and the problem) but neither toppra nor matplotlib."""
+    Pinocchio (the robot) but neither CasADi, toppra nor matplotlib."""
     code = (
         "import sys, redopt.cli, redopt.entry\n"
         "heavy = ('casadi', 'pinocchio', 'matplotlib', 'toppra', 'scipy.interpolate')\n"
@@ -464,4 +464,4 @@ def test_commands_that_do_not_plan_import_no_solver_or_plotting():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     parsing, validating = out.stdout.splitlines()
     assert parsing == "[]"
-    assert validating == "['casadi', 'pinocchio']"
+    assert validating == "['pinocchio']"

@@ -131,15 +131,14 @@ def scheme_params(source: TaskSource, task: TaskFile, n: int, m: int):
         values["damping"] = values.pop("D")
     if "fallback_D" in values:
         values["fallback_damping"] = tuple(values.pop("fallback_D"))
-    return SCHEMES[method].Params(**values)
+    return SCHEMES.entries[method].load_params()(**values)
 
 
 def build_path_problem(source: TaskSource):
     """The :class:`~redopt.planner.PlanningProblem` of a path task."""
     from redopt.paths.oriented import OrientedPath
-    from redopt.planner import PlanningProblem
-    from redopt.redundancy import JointRanges
-    from redopt.redundancy.initial import InitialSearchSettings
+    from redopt.problem import PlanningProblem
+    from redopt.redundancy.params import InitialSearchSettings, JointRanges
 
     task = source.validated(TaskFile)
     intervals = task.topp.gridpoints or round(1.0 / task.planner.ds)

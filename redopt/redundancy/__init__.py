@@ -1,35 +1,38 @@
-"""Step 1: redundancy resolution along a Cartesian path (PGV, WPV, ACC)."""
+"""Step 1: redundancy resolution along a Cartesian path (PGV, WPV, ACC).
 
-#: The symbolic model lives with the model; re-exported here for step 1.
-from redopt.model.symbolic import symbolic_robot  # noqa: E402
-from redopt.redundancy.acc import ACC, ACCParams
-from redopt.redundancy.pgv import PGV, PGVParams
-from redopt.redundancy.scheme import (
-    SCHEMES,
-    JointRanges,
-    PathLostError,
-    RedundancyScheme,
-    ResolutionError,
-    SchemeParams,
-    SingularJacobianError,
-    path_grid,
-)
-from redopt.redundancy.wpv import WPV, WPVParams
+Names load on first use (PEP 562): the parameter classes come without CasADi,
+so that a task file is validated without importing the schemes.
+"""
 
-__all__ = [
-    "ACC",
-    "PGV",
-    "SCHEMES",
-    "WPV",
-    "ACCParams",
-    "JointRanges",
-    "PGVParams",
-    "PathLostError",
-    "RedundancyScheme",
-    "ResolutionError",
-    "SchemeParams",
-    "SingularJacobianError",
-    "WPVParams",
-    "path_grid",
-    "symbolic_robot",
-]
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: Where each exported name lives.
+_HOMES = {
+    "ACC": "acc",
+    "PGV": "pgv",
+    "WPV": "wpv",
+    "SCHEMES": "scheme",
+    "PathLostError": "scheme",
+    "RedundancyScheme": "scheme",
+    "ResolutionError": "scheme",
+    "SingularJacobianError": "scheme",
+    "path_grid": "scheme",
+    "ACCParams": "params",
+    "JointRanges": "params",
+    "PGVParams": "params",
+    "SchemeParams": "params",
+    "WPVParams": "params",
+}
+
+__all__ = [*_HOMES, "symbolic_robot"]
+
+
+def __getattr__(name: str) -> Any:
+    if name == "symbolic_robot":  # the symbolic model lives with the model
+        return importlib.import_module("redopt.model.symbolic").symbolic_robot
+    if name not in _HOMES:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f"{__name__}.{_HOMES[name]}"), name)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, field
 from typing import Any
 
 import casadi as ca
@@ -12,10 +11,10 @@ import numpy as np
 from redopt.cache import cached_function, source_digest
 from redopt.model.symbolic import SymbolicRobot, model_fingerprint, symbolic_robot
 from redopt.paths import CartesianPath
+from redopt.redundancy.params import ACCParams
 from redopt.redundancy.scheme import (
     RedundancyScheme,
     ResolutionError,
-    SchemeParams,
     SingularJacobianError,
     StepExpressions,
     inertia_eigenvectors,
@@ -27,37 +26,6 @@ from redopt.redundancy.symbolic import (
     weighted_pseudoinverse,
 )
 from redopt.results import JointPath
-
-
-@dataclass(frozen=True)
-class ACCParams(SchemeParams):
-    """Parameters of ACC. Gains act on derivatives with respect to s in [0, 1].
-
-    Attributes:
-        gamma: Exponent of the weight Q_gamma, eq. (2.17).
-        q_gamma: How Q_gamma is computed: ``matrix`` or ``entrywise`` (see WPVParams).
-        delta2: Ratio bound delta2 in [0, 1] of eq. (2.25).
-        delta1_max: Upper bound on the gradient gain delta1, eq. (2.25).
-        damping: Diagonal of the null-space damping D of eq. (2.24), shape (n,).
-        kp: Diagonal of K_p of eq. (2.27), shape (m,) [per unit s^2].
-        kd: Diagonal of K_d of eq. (2.27), shape (m,) [per unit s].
-        initial_delta: Gain delta of eq. (2.30) for the initial pseudo-velocity q'(0),
-            per path sample as for PGV (a gain of initial_delta / ds per unit s).
-        fallback_damping: Stronger dampings D = d I tried in turn when step 1
-            loses the path or diverges with ``damping`` (those above its
-            largest entry only); empty for none. The joint path's info says
-            which one was used.
-    """
-
-    gamma: float = 1.0
-    q_gamma: str = "matrix"
-    delta2: float = 0.1
-    delta1_max: float = 100.0
-    damping: np.ndarray = field(default_factory=lambda: np.array([1.0]))
-    kp: np.ndarray = field(default_factory=lambda: np.array([2.5e5]))
-    kd: np.ndarray = field(default_factory=lambda: np.array([1.0e3]))
-    initial_delta: float = 0.0
-    fallback_damping: tuple[float, ...] = (10.0, 100.0)
 
 
 class ACC(RedundancyScheme):

@@ -13,7 +13,7 @@ effector to x(0) and keeps it there, while the null-space part lowers k1
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
@@ -21,45 +21,12 @@ import numpy as np
 from redopt.cache import cached_function, source_digest
 from redopt.model import Robot
 from redopt.model.symbolic import model_fingerprint, symbolic_robot
+from redopt.redundancy.params import InitialSearchSettings
 from redopt.redundancy.symbolic import WeightedTerms
 from redopt.results import plain_fields
 
 #: Steps integrated per compiled call.
 CHUNK = 1000
-
-
-@dataclass(frozen=True)
-class InitialSearchSettings:
-    """Parameters of the search (time domain).
-
-    Attributes:
-        seed: Start of the search [rad], shape (n,).
-        gamma: Exponent of the weight Q_gamma, eq. (2.17).
-        q_gamma: How Q_gamma is computed (``matrix`` or ``entrywise``).
-        delta1: Gain on grad k1 [rad/s^2 per unit of grad k1].
-        damping: Null-space damping D [1/s], shape (n,).
-        kp: Task stiffness K_p [1/s^2], shape (m,).
-        kd: Task damping K_d [1/s], shape (m,).
-        epsilon: The search stops when ||qd|| stays below this for ``settle_time`` [rad/s].
-        dt: Integration step [s].
-        max_time: Longest simulated search [s].
-        tolerance_m: Largest accepted task error at the end [m].
-        settle_time: How long ||qd|| must stay below epsilon [s]; a single dip
-            below it is a turning point of an oscillation, not a rest.
-    """
-
-    seed: np.ndarray
-    gamma: float = 1.0
-    q_gamma: str = "matrix"
-    delta1: float = 100.0
-    damping: np.ndarray = field(default_factory=lambda: np.array([1.0]))
-    kp: np.ndarray = field(default_factory=lambda: np.array([100.0]))
-    kd: np.ndarray = field(default_factory=lambda: np.array([20.0]))
-    epsilon: float = 1e-3
-    dt: float = 5e-3
-    max_time: float = 100.0
-    tolerance_m: float = 1e-6
-    settle_time: float = 0.05
 
 
 @dataclass

@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import casadi as ca
 import numpy as np
 
 from redopt.model.symbolic import SymbolicRobot
 from redopt.paths import CartesianPath
+from redopt.redundancy.params import PGVParams
 from redopt.redundancy.scheme import (
     RedundancyScheme,
-    SchemeParams,
     StepExpressions,
     first_order_step,
     range_symbols,
@@ -21,19 +19,6 @@ from redopt.redundancy.symbolic import (
     null_space_projector,
     weighted_pseudoinverse,
 )
-
-
-@dataclass(frozen=True)
-class PGVParams(SchemeParams):
-    """Parameters of PGV.
-
-    Attributes:
-        delta: Gradient gain delta >= 0 of eq. (2.12), per path sample: each step
-            moves -delta (I - J# J) grad k(q_k), so the gain per unit s is
-            delta / ds. This is the thesis's convention (Table 2.1).
-    """
-
-    delta: float = 0.0
 
 
 class PGV(RedundancyScheme):

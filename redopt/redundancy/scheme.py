@@ -22,12 +22,13 @@ from redopt.catalog import SCHEMES  # noqa: F401 - re-exported registry
 from redopt.model import Robot
 from redopt.model.symbolic import SymbolicRobot, model_fingerprint, symbolic_robot
 from redopt.paths import CartesianPath
+from redopt.redundancy.params import JointRanges, SchemeParams  # noqa: F401 - re-exported
 from redopt.redundancy.symbolic import (
     joint_range_excess,
     smallest_singular_value,
     weighted_pseudoinverse,
 )
-from redopt.results import JointPath, plain_fields
+from redopt.results import JointPath
 
 #: Task error at a sample beyond which the arm has lost the path [m].
 LOST_PATH_ERROR = 1e-3
@@ -75,47 +76,6 @@ class PathLostError(ResolutionError):
             "damping for ACC)",
         )
         self.error = error
-
-
-@dataclass(frozen=True)
-class SchemeParams:
-    """Base of scheme parameters; subclasses add their own fields."""
-
-    def as_dict(self) -> dict[str, Any]:
-        return plain_fields(self)
-
-
-@dataclass(frozen=True)
-class JointRanges:
-    """The joint-range term of step 1 (redopt's, not the thesis's; off with gain 0).
-
-    Inside a buffer at each end of a joint's range, the null-space motion gets
-    a term that pushes the joint back: with e = grad H of
-    :func:`~redopt.redundancy.symbolic.joint_range_excess`, first-order
-    schemes add -gain (I - J+ J) e to q', ACC adds -(I - J+ J) (gain^2 e +
-    2 gain e') to q'' (critically damped). The projector is the plain one in
-    every scheme: it is symmetric, so the term lowers H (a weighted one need
-    not). Outside the buffers the schemes are the thesis's.
-
-    Attributes:
-        gain: Rate lambda of the push [per unit s]; 0 turns the term off.
-        buffer: Width of each buffer, as a fraction of the joint's range.
-    """
-
-    gain: float = 100.0
-    buffer: float = 0.1
-
-    def inner_bounds(self, robot: Robot) -> tuple[np.ndarray, np.ndarray]:
-        """Where the buffers begin [rad]; unbounded joints get none."""
-        lower = np.asarray(robot.limits.position_lower, float)
-        upper = np.asarray(robot.limits.position_upper, float)
-        bounded = np.isfinite(lower) & np.isfinite(upper)
-        width = np.where(bounded, self.buffer * (upper - lower), 0.0)
-        far = 1e12  # stands in for an infinite bound, which CasADi's fmax would carry as nan
-        return (
-            np.where(bounded, lower + width, -far),
-            np.where(bounded, upper - width, far),
-        )
 
 
 @dataclass

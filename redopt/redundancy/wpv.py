@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import casadi as ca
 import numpy as np
 
 from redopt.model.symbolic import SymbolicRobot
 from redopt.paths import CartesianPath
+from redopt.redundancy.params import WPVParams
 from redopt.redundancy.scheme import (
     RedundancyScheme,
-    SchemeParams,
     StepExpressions,
     first_order_step,
     inertia_eigenvectors,
@@ -22,22 +20,6 @@ from redopt.redundancy.symbolic import (
     plain_null_space_projector,
     weighted_pseudoinverse,
 )
-
-
-@dataclass(frozen=True)
-class WPVParams(SchemeParams):
-    """Parameters of WPV.
-
-    Attributes:
-        gamma: Exponent gamma >= 0 of Q_gamma = exp(gamma ln Q), eq. (2.17);
-            0 is the plain pseudoinverse (2.11), 1 the weight Q of eq. (2.16).
-        q_gamma: How Q_gamma is computed: ``matrix`` (the text of 2.17) or
-            ``entrywise`` (the thesis's code, emulated); see
-            :data:`redopt.redundancy.symbolic.Q_GAMMA_READINGS`.
-    """
-
-    gamma: float = 1.0
-    q_gamma: str = "matrix"
 
 
 class WPV(RedundancyScheme):
