@@ -124,9 +124,13 @@ class Backend:
                 # than let them finish evaluations nobody will record.
                 for process in list(getattr(pool, "_processes", {}).values()):
                     process.terminate()
-                raise
-            finally:
                 pool.shutdown(wait=False, cancel_futures=True)
+                raise
+            # The work is done and the workers idle: wait for them, so that the
+            # pool's manager thread ends here. Left running, it can close its
+            # wake-up pipe while CPython 3.11's exit hook writes to it, which
+            # prints "Exception ignored ... Bad file descriptor" at exit.
+            pool.shutdown(wait=True, cancel_futures=True)
             return
         if self.name != "dask":
             raise InputError(f"--backend {self.name!r}: expected one of {', '.join(BACKENDS)}.")
