@@ -465,3 +465,34 @@ def test_commands_that_do_not_plan_import_no_solver_or_plotting():
     parsing, validating = out.stdout.splitlines()
     assert parsing == "[]"
     assert validating == "['pinocchio']"
+
+
+@pytest.mark.parametrize("args", [["-h"], ["plan", "-h"], ["tune", "-h"]])
+def test_dash_h_is_help_on_every_command(args):
+    result = runner.invoke(app, args)
+    assert result.exit_code == 0, result.output
+    assert "Usage:" in result.output and "--help" in result.output
+
+
+def test_an_internal_error_exits_70_apart_from_a_regression(monkeypatch):
+    import redopt.api
+
+    def broken(path):
+        raise ValueError("boom")
+
+    monkeypatch.setattr(redopt.api, "describe_file", broken)
+    result = runner.invoke(app, ["validate", str(TASK_3R_LINE)])
+    assert result.exit_code == 70, result.output
+    text = " ".join(result.output.split())
+    assert "internal error: ValueError: boom" in text and "--debug" in text
+    assert "Traceback" not in result.output
+
+
+def test_no_progress_bar_is_drawn_when_stderr_is_not_a_terminal(tmp_path):
+    task = tmp_path / "t.yaml"
+    task.write_text(f"extends: {TASK_3R_LINE}\nname: t\nplanner: {{method: pgv}}\n")
+    result = runner.invoke(app, ["batch", str(task), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 0, result.output
+    # The bar's count and clock ("batch ━━━ 1/1 0:00:01"); the table is still printed.
+    assert "1/1" not in result.output and "0:00:0" not in result.output
+    assert "as expected" not in result.output and " ok " in result.output

@@ -3,8 +3,9 @@
 Exit codes: 0 success; 2 bad input (files, fields, values, options);
 3 the plan is infeasible, singular, or fails its independent check, a
 simulation diverged or lost rank, no grid point was feasible, or a batch
-task failed; 1 a regression in ``batch --expect``, or an unexpected internal
-error (run with --debug for the traceback); 130 ``tune`` interrupted.
+task failed; 1 a regression in ``batch --expect``; 70 an unexpected internal
+error (sysexits' EX_SOFTWARE; run with --debug for the traceback); 130 and
+143 interrupted (Ctrl-C, SIGTERM).
 
 One module per command; :mod:`redopt.cli.common` holds what they share.
 """
@@ -34,6 +35,8 @@ app = typer.Typer(
     "time (collocation), and torque-control simulation (MTN, MTND, MBP, MBPD).",
     add_completion=False,
     no_args_is_help=True,
+    # -h as well as --help, on every command (subcommands inherit it).
+    context_settings={"help_option_names": ["-h", "--help"]},
     pretty_exceptions_enable=False,
 )
 for command in (plan, compare, simulate, tune, batch, plot, validate, inspect):

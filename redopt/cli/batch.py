@@ -7,10 +7,10 @@ from typing import Annotated
 
 import typer
 from rich.markup import escape
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from redopt.cli.common import console, error_console, reported, results_in
+from redopt.cli.common import console, error_console, progress_bars, reported, results_in
 from redopt.errors import BatchFailure
 
 
@@ -46,13 +46,12 @@ def batch(
     # Tasks are named by their path relative to the expectations file's folder.
     reference = expect if expect is not None else write_expected
     root = None if reference is None else reference.parent
-    with Progress(
+    with progress_bars(
         TextColumn("batch"),
         BarColumn(),
         MofNCompleteColumn(),
         TimeElapsedColumn(),
         TextColumn("{task.fields[last]}"),
-        console=error_console,
     ) as bar:
         job = bar.add_task("batch", total=None, last="")
 

@@ -15,6 +15,7 @@ from typing import Annotated, Any
 import typer
 from rich.console import Console
 from rich.markup import escape
+from rich.progress import Progress
 
 from redopt.errors import RedoptError
 
@@ -28,6 +29,19 @@ class Settings:
 
 console = Console()
 error_console = Console(stderr=True)
+#: Exit code of an unexpected error (sysexits' EX_SOFTWARE), apart from 1, a regression.
+INTERNAL_ERROR = 70
+
+
+def progress_bars(*columns, **options) -> Progress:
+    """Rich progress bars on stderr, drawn only when stderr is a terminal.
+
+    In a log or a pipe they would print their last frame (cut to the width)
+    among the results; there the commands' own lines say what finished.
+    """
+    return Progress(*columns, console=error_console, disable=not error_console.is_terminal,
+                    **options)  # fmt: skip
+
 
 #: Options several commands share.
 PlotOption = Annotated[
@@ -72,7 +86,7 @@ def fail(exc: BaseException, debug: bool = False) -> None:
         highlight=False,
         soft_wrap=True,
     )
-    raise typer.Exit(1)
+    raise typer.Exit(INTERNAL_ERROR)
 
 
 def interrupted(exc: KeyboardInterrupt, outcome: str) -> None:

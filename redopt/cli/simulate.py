@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 from rich.markup import escape
-from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+from rich.progress import BarColumn, TextColumn, TimeRemainingColumn
 from rich.table import Table
 
 from redopt.catalog import CONTROLLERS
@@ -16,9 +16,9 @@ from redopt.cli.common import (
     PlotOption,
     SetOption,
     console,
-    error_console,
     out_option,
     plot,
+    progress_bars,
     reported,
     results_in,
 )
@@ -65,12 +65,11 @@ def simulate(
     name = "compare" if compare_all else problem.method
     folder = out if out is not None else source.output_folder() / name
     api.check_out(folder, source, force)
-    with Progress(
+    with progress_bars(
         TextColumn("{task.description}"),
         BarColumn(),
         TextColumn("{task.percentage:>3.0f} %"),
         TimeRemainingColumn(),
-        console=error_console,
         transient=True,
     ) as bar:
         jobs = {name: bar.add_task(f"{problem.name}: {name}", total=1.0) for name in methods}

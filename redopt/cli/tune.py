@@ -12,7 +12,6 @@ from rich.markup import escape
 from rich.progress import (
     BarColumn,
     MofNCompleteColumn,
-    Progress,
     TextColumn,
     TimeElapsedColumn,
     TimeRemainingColumn,
@@ -27,6 +26,7 @@ from redopt.cli.common import (
     interrupted,
     out_option,
     plot,
+    progress_bars,
     reported,
     results_in,
 )
@@ -142,7 +142,7 @@ class _StageBars:
     """A progress bar per stage, and the callback that moves it."""
 
     def __enter__(self):
-        self.progress = Progress(
+        self.progress = progress_bars(
             TextColumn("{task.description}"),
             BarColumn(),
             MofNCompleteColumn(),
@@ -151,7 +151,6 @@ class _StageBars:
             TextColumn("ETA"),
             TimeRemainingColumn(),
             TextColumn("best {task.fields[best]}"),
-            console=error_console,
         )
         self.progress.__enter__()
         self.bars, self.started = {}, {}
