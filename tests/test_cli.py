@@ -2,6 +2,7 @@
 
 import csv
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -496,3 +497,21 @@ def test_no_progress_bar_is_drawn_when_stderr_is_not_a_terminal(tmp_path):
     # The bar's count and clock ("batch ━━━ 1/1 0:00:01"); the table is still printed.
     assert "1/1" not in result.output and "0:00:0" not in result.output
     assert "as expected" not in result.output and " ok " in result.output
+
+
+@pytest.mark.parametrize("shell", ["bash", "zsh", "fish"])
+def test_a_completion_script_is_written_for_each_shell(shell):
+    result = runner.invoke(app, ["completion", shell])
+    assert result.exit_code == 0, result.output
+    assert "_REDOPT_COMPLETE" in result.output and "redopt" in result.output
+    assert runner.invoke(app, ["completion", "tcsh"]).exit_code == 2
+
+
+def test_the_shell_gets_the_commands_that_complete_a_word():
+    env = {**os.environ, "_REDOPT_COMPLETE": "complete_bash", "COMP_WORDS": "redopt pl",
+           "COMP_CWORD": "1"}  # fmt: skip
+    done = subprocess.run(
+        [sys.executable, "-m", "redopt"], env=env, capture_output=True, text=True, timeout=60
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["plan", "plot"]

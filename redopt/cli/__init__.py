@@ -21,6 +21,7 @@ from redopt import __version__
 from redopt.cli.batch import batch
 from redopt.cli.common import Settings, console, fail
 from redopt.cli.compare import compare
+from redopt.cli.completion import completion, enable_if_asked
 from redopt.cli.inspect import inspect
 from redopt.cli.plan import plan
 from redopt.cli.plot import plot
@@ -39,7 +40,7 @@ app = typer.Typer(
     context_settings={"help_option_names": ["-h", "--help"]},
     pretty_exceptions_enable=False,
 )
-for command in (plan, compare, simulate, tune, batch, plot, validate, inspect):
+for command in (plan, compare, simulate, tune, batch, plot, validate, inspect, completion):
     app.command()(command)
 
 
@@ -62,8 +63,9 @@ def _main(
 
 def main() -> None:
     """Console-script entry point."""
+    enable_if_asked()
     try:
-        app()
+        app(prog_name="redopt")
     except Exception as exc:  # noqa: BLE001 - e.g. a broken install failing at import
         try:
             # Under --debug a command's error comes here to show its traceback.
