@@ -79,3 +79,25 @@ def test_plot_rejects_a_folder_that_is_no_result(tmp_path):
     result = CliRunner().invoke(app, ["plot", str(tmp_path)])
     assert result.exit_code == 2
     assert "not a redopt result folder" in result.output
+
+
+def test_index_links_every_data_file_describes_every_figure_and_cuts_no_number(tmp_path):
+    from redopt.figures.index import write_index
+
+    folder = tmp_path / "r"
+    folder.mkdir()
+    (folder / "summary.json").write_text(
+        '{"status": "ok", "duration_s": 0.89912345678, "params": {"a": 1},'
+        ' "q0": [0.123456789012, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0]}'
+    )
+    (folder / "trajectory.csv").write_text("t,q1\n0,0\n")
+    (folder / ".redopt-result.json").write_text("{}")  # the manifest: not a result to read
+    matplotlib.image.imsave(folder / "profiles.png", np.zeros((4, 4)))
+    matplotlib.image.imsave(folder / "heatmap_stage2.png", np.zeros((4, 4)))
+    index = (write_index(folder, "task")).read_text()
+    links = set(re.findall(r"href='([^']+)'", index))
+    assert links == {"summary.json", "trajectory.csv"}
+    alts = dict(re.findall(r"<img src='([^']+)' alt='([^']+)'>", index))
+    assert alts["profiles.png"].startswith("Joint velocities and torques over time")
+    assert alts["heatmap_stage2.png"].endswith("(a heat map), stage 2")
+    assert "0.89912345678" in index and "0.123456789012" in index and "11.0]" in index

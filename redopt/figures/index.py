@@ -10,6 +10,23 @@ from redopt.folders import write_file
 
 _FIGURES_FIRST = ("phase_plane", "profiles", "stroboscopic", "norms", "joints", "error")
 
+#: What each figure shows, as its alt text (a screen reader's, or a broken image's).
+_ALT_TEXTS = {
+    "phase_plane": "Phase plane: the path velocity s-dot along s, under the maximum "
+    "velocity curves of the torque and velocity limits",
+    "profiles": "Joint velocities and torques over time, each against its limit",
+    "stroboscopic": "The arm drawn at instants along the motion, with the path",
+    "norms": "Norms of the joint velocity and of the torque over time, one curve per method",
+    "joints": "Joint positions over time, one panel per joint",
+    "error": "Task error over time",
+    "limits": "Joint velocities and torques over time, each divided by its limit",
+    "norms_compare": "Joint velocity and torque norms over time, one curve per method",
+    "phase_compare": "Phase planes of the two-step methods on the path of the global optimum",
+    "speed_compare": "Joint velocity norm over time: the global optimum and the two-step methods",
+    "heatmap_stage": "Objective over a stage's two tuned parameters (a heat map)",
+    "line_stage": "Objective against a stage's tuned parameter",
+}
+
 
 def _table(rows: list[dict]) -> str:
     if not rows:
@@ -24,11 +41,27 @@ def _table(rows: list[dict]) -> str:
 
 
 def _cell(value) -> str:
-    if isinstance(value, float):
-        return f"{value:.6g}"
+    # Whole: repr gives a float's shortest exact digits, and lists are not cut.
     if isinstance(value, (list, dict)):
-        return json.dumps(value)[:120]
+        return json.dumps(value)
     return "" if value is None else str(value)
+
+
+def _alt_text(stem: str, title: str) -> str:
+    """What the figure ``stem`` shows (stage figures carry their stage's number)."""
+    kind = stem.rstrip("0123456789")
+    text = _ALT_TEXTS.get(stem) or _ALT_TEXTS.get(kind)
+    if text is None:
+        return f"Figure {stem} of {title}"
+    return f"{text}, stage {stem[len(kind) :]}" if kind != stem else text
+
+
+def _size(count: int) -> str:
+    for unit in ("B", "kB", "MB"):
+        if count < 1000 or unit == "MB":
+            return f"{count:.0f} {unit}" if unit == "B" else f"{count:.1f} {unit}"
+        count /= 1000
+    return f"{count:.1f} MB"
 
 
 def summary_rows(folder: Path) -> list[dict]:
@@ -69,8 +102,22 @@ def write_index(folder: Path, title: str) -> Path:
             for p in subfolders
         )
         parts.append(f"<h2>Results</h2><ul>{links}</ul>")
+    data = sorted(
+        p for p in folder.iterdir()
+        if p.is_file() and p.suffix in (".csv", ".json") and not p.name.startswith(".")
+    )  # fmt: skip
+    if data:
+        links = "".join(
+            f"<li><a href='{html.escape(p.name)}'>{html.escape(p.name)}</a> "
+            f"({_size(p.stat().st_size)})</li>"
+            for p in data
+        )
+        parts.append(f"<h2>Files</h2><ul>{links}</ul>")
     for png in pngs:
-        parts.append(f"<h2>{html.escape(png.stem)}</h2><img src='{html.escape(png.name)}'>")
+        alt = html.escape(_alt_text(png.stem, title), quote=True)
+        parts.append(
+            f"<h2>{html.escape(png.stem)}</h2><img src='{html.escape(png.name)}' alt='{alt}'>"
+        )
     parts.append("</body></html>")
     path = folder / "index.html"
     write_file(path, "\n".join(parts) + "\n")
