@@ -508,10 +508,25 @@ def test_a_completion_script_is_written_for_each_shell(shell):
 
 
 def test_the_shell_gets_the_commands_that_complete_a_word():
-    env = {**os.environ, "_REDOPT_COMPLETE": "complete_bash", "COMP_WORDS": "redopt pl",
-           "COMP_CWORD": "1"}  # fmt: skip
+    assert _complete("redopt pl", 1) == ["plan", "plot"]
+
+
+def _complete(words, index):
+    env = {**os.environ, "_REDOPT_COMPLETE": "complete_bash", "COMP_WORDS": words,
+           "COMP_CWORD": str(index)}  # fmt: skip
     done = subprocess.run(
         [sys.executable, "-m", "redopt"], env=env, capture_output=True, text=True, timeout=60
     )
     assert done.returncode == 0, done.stderr
-    assert done.stdout.split() == ["plan", "plot"]
+    return done.stdout.split()
+
+
+def test_method_names_complete_and_show_in_help():
+    assert _complete("redopt plan t.yaml --method ", 4) == ["pgv", "wpv", "acc", "collocation"]
+    assert _complete("redopt simulate t.yaml -m mb", 4) == ["mbp", "mbpd"]
+    result = runner.invoke(app, ["plan", "-h"], env={"COLUMNS": "120"})
+    text = " ".join(result.output.split())
+    assert "pgv|wpv|acc|collocation" in text and "KEY=VALUE" in text and "DIR" in text
+    assert "<str>" not in text and "<list[str]>" not in text
+    # Rich would read "[default: ...]" as markup and drop it.
+    assert "Result folder [default: <task output>/<method>]" in text

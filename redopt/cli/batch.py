@@ -30,7 +30,7 @@ def batch(
         Path, typer.Option("--out", "-o", help="Folder for batch.csv and batch.json.")
     ] = Path("results/batch"),
     jobs: Annotated[
-        int | None, typer.Option("--jobs", "-j", min=1, help="Parallel tasks [default: cores].")
+        int | None, typer.Option("--jobs", "-j", min=1, help="Parallel tasks \\[default: cores].")
     ] = None,
     write_expected: Annotated[
         Path | None,

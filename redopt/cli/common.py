@@ -45,12 +45,16 @@ def progress_bars(*columns, **options) -> Progress:
 
 #: Options several commands share.
 PlotOption = Annotated[
-    bool, typer.Option("--plot", help="Also draw the figures and index.html in the result folder.")
+    bool,
+    typer.Option(
+        "--plot", metavar="", help="Also draw the figures and index.html in the result folder."
+    ),
 ]
 ForceOption = Annotated[
     bool,
     typer.Option(
         "--force",
+        metavar="",
         help="Write into a result folder redopt did not write (deletes nothing there).",
     ),
 ]
@@ -59,6 +63,7 @@ SetOption = Annotated[
     typer.Option(
         "--set",
         "-s",
+        metavar="KEY=VALUE",
         help="Override a task field: KEY=VALUE (read as YAML), e.g. planner.ds=0.002.",
     ),
 ]
@@ -67,7 +72,23 @@ SetOption = Annotated[
 def out_option(default: str) -> Any:
     """The ``--out`` option, with its default described."""
     return Annotated[
-        Path | None, typer.Option("--out", "-o", help=f"Result folder [default: {default}].")
+        Path | None,
+        typer.Option("--out", "-o", metavar="DIR", help=f"Result folder \\[default: {default}]."),
+    ]
+
+
+def method_option(registry, what: str, kind: str | None = None) -> Any:
+    """``--method``: the registry's names as its metavar, its help and its completions."""
+    names = registry.names(kind)
+    return Annotated[
+        str | None,
+        typer.Option(
+            "--method",
+            "-m",
+            metavar="|".join(names),
+            help=f"{what} (one of the names shown).",
+            autocompletion=lambda: list(names),
+        ),
     ]
 
 

@@ -17,6 +17,7 @@ from redopt.cli.common import (
     compact,
     console,
     error_console,
+    method_option,
     number,
     out_option,
     plot,
@@ -32,10 +33,7 @@ from redopt.errors import PlanFailure
 def plan(
     context: typer.Context,
     task: Annotated[Path, typer.Argument(help="Task file (YAML).")],
-    method: Annotated[
-        str | None,
-        typer.Option("--method", "-m", help=f"Planner method: {PLANNERS.choices()}."),
-    ] = None,
+    method: method_option(PLANNERS, "Planner method") = None,
     set_: SetOption = None,
     out: out_option("<task output>/<method>") = None,
     plot_figures: PlotOption = False,

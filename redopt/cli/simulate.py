@@ -16,6 +16,7 @@ from redopt.cli.common import (
     PlotOption,
     SetOption,
     console,
+    method_option,
     out_option,
     plot,
     progress_bars,
@@ -42,14 +43,12 @@ COLUMNS = (
 def simulate(
     context: typer.Context,
     task: Annotated[Path, typer.Argument(help="Simulation task file (YAML, with 'simulation').")],
-    method: Annotated[
-        str | None,
-        typer.Option("--method", "-m", help=f"Controller: {CONTROLLERS.choices()}."),
-    ] = None,
+    method: method_option(CONTROLLERS, "Controller") = None,
     set_: SetOption = None,
     out: out_option("<task output>/<method> or /compare") = None,
     compare_all: Annotated[
-        bool, typer.Option("--compare", help="Run every controller and print one table.")
+        bool,
+        typer.Option("--compare", metavar="", help="Run every controller and print one table."),
     ] = False,
     plot_figures: PlotOption = False,
     force: ForceOption = False,

@@ -68,13 +68,13 @@ def tune(
         str | None,
         typer.Option(
             "--objective",
-            help="Numeric summary field to minimize [default: duration_s for plans, "
+            help="Numeric summary field to minimize \\[default: duration_s for plans, "
             "mean_torque_norm for simulations].",
         ),
     ] = None,
     jobs: Annotated[
         int | None,
-        typer.Option("--jobs", "-j", min=1, help="Parallel evaluations [default: cores]."),
+        typer.Option("--jobs", "-j", min=1, help="Parallel evaluations \\[default: cores]."),
     ] = None,
     set_: SetOption = None,
     out: out_option("<task output>/tune") = None,
@@ -88,7 +88,9 @@ def tune(
     plot_figures: PlotOption = False,
     max_points: Annotated[
         int | None,
-        typer.Option("--max-points", min=1, help="Allow a grid of more points [default: 100000]."),
+        typer.Option(
+            "--max-points", min=1, help="Allow a grid of more points \\[default: 100000]."
+        ),
     ] = None,
 ) -> None:
     """Grid search over task fields (§2.4): parallel, resumable, staged."""
