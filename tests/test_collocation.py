@@ -316,12 +316,12 @@ def test_hessian_is_exact_on_few_joints_and_limited_memory_on_many(planar3r):
     goal = Goal(position=np.zeros(3))
     settings = CollocationSettings()
     assert PointToPoint(planar3r, np.zeros(3), Goal(position=np.zeros(2)), ToppSettings(),
-                        settings).hessian(40) == "exact"  # fmt: skip
-    assert PointToPoint(xarm, np.zeros(6), goal, ToppSettings(), settings).hessian(40) == (
+                        settings).hessian() == "exact"  # fmt: skip
+    assert PointToPoint(xarm, np.zeros(6), goal, ToppSettings(), settings).hessian() == (
         "limited-memory"
     )
     exact = replace(settings, hessian="exact")
-    assert PointToPoint(xarm, np.zeros(6), goal, ToppSettings(), exact).hessian(40) == "exact"
+    assert PointToPoint(xarm, np.zeros(6), goal, ToppSettings(), exact).hessian() == "exact"
 
 
 def test_variable_units_are_finite_without_torque_limits(planar3r):

@@ -235,7 +235,7 @@ class PointToPoint:
             torque.append(rnea(q, qd, qdd))
         return ca.Function("interior", inputs, [ca.horzcat(*velocity), ca.horzcat(*torque)])
 
-    def hessian(self, intervals: int) -> str:
+    def hessian(self) -> str:
         """The Hessian IPOPT uses: ``exact`` or ``limited-memory`` (``settings.hessian``)."""
         if self.settings.hessian != "auto":
             return self.settings.hessian
@@ -253,9 +253,9 @@ class PointToPoint:
         (|M(q0)^-1| tau_max, gravity left out); a missing limit falls back to 1.
         """
         robot, n, time_unit = self.robot, self.robot.n, self.time_unit or 1.0
-        velocity = np.asarray(robot.limits.velocity, float) * self.limits.velocity_scale
+        velocity = self.limits.velocity_limits(robot)
         velocity = np.where(np.isfinite(velocity) & (velocity > 0), velocity, 1.0)
-        torque = np.asarray(robot.limits.torque, float) * self.limits.torque_scale
+        torque = self.limits.torque_limits(robot)
         acceleration = np.abs(np.linalg.inv(robot.mass_matrix(self.q0))) @ torque
         acceleration = np.where(
             np.isfinite(acceleration) & (acceleration > 0), acceleration, velocity / time_unit
@@ -374,7 +374,7 @@ class PointToPoint:
             "max_iter": 3000,
             **self.settings.ipopt,
         }
-        if self.hessian(intervals) == "limited-memory":
+        if self.hessian() == "limited-memory":
             options = {"hessian_approximation": "limited-memory",
                        "limited_memory_max_history": 20, **options}  # fmt: skip
         problem = {"x": w, "f": t_f, "g": g}
