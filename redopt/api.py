@@ -275,6 +275,41 @@ def summarize(problem: Any, result: Any, task_file: Path | str | None = None):
     return kind.of(problem, result, None if task_file is None else Path(task_file))
 
 
+def check_export(rate_hz: float, fmt: str) -> None:
+    """An InputError unless ``rate_hz`` is a controller rate and ``fmt`` an export format."""
+    from redopt.export import FORMATS, check_rate
+
+    check_rate(rate_hz)
+    if fmt not in FORMATS:
+        raise InputError(f"--format {fmt!r}: expected one of {', '.join(FORMATS)}.")
+
+
+def export(
+    folder: Path | str,
+    rate_hz: float,
+    fmt: str = "csv",
+    out: Path | str | None = None,
+    force: bool = False,
+):
+    """Write a plan folder's motion at a controller's rate; returns (trajectory, file).
+
+    The file is ``folder/trajectory_<rate>hz.<format>`` unless ``out`` is
+    given, written atomically; inside a result folder it joins the folder's
+    manifest. A file redopt did not write is replaced only with ``force``.
+    See :mod:`redopt.export`.
+    """
+    from redopt.export import default_name, export_folder, render
+    from redopt.folders import check_file_target, own, write_file
+
+    check_export(rate_hz, fmt)
+    target = Path(out) if out is not None else Path(folder) / default_name(rate_hz, fmt)
+    check_file_target(target, force)
+    trajectory = export_folder(folder, rate_hz)
+    write_file(target, render(trajectory, fmt))
+    own([target])
+    return trajectory, target
+
+
 def check_out(folder: Path | str, source: TaskSource | None = None, force: bool = False) -> str:
     """An OutputError now if a result could not be written at ``folder`` (before a long run).
 

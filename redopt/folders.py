@@ -343,6 +343,28 @@ def result_folder(target: Path, force: bool = False, inputs: Iterable[Path] = ()
         raise
 
 
+def written_by_redopt(file: Path) -> bool:
+    """Whether ``file`` is listed in the manifest of a result folder above it."""
+    file = Path(file).resolve()
+    for folder in list(file.parents)[:4]:
+        listed = manifest_of(folder)
+        if listed is not None:
+            return file.relative_to(folder).as_posix() in listed
+    return False
+
+
+def check_file_target(target: Path, force: bool = False) -> None:
+    """An OutputError if ``target`` is a folder or a file redopt did not write (and no force)."""
+    target = Path(target)
+    if target.is_dir():
+        raise OutputError(f"{target}: is a folder; expected a file to write.")
+    if target.exists() and not force and not written_by_redopt(target):
+        raise OutputError(
+            f"{target}: exists, and redopt did not write it (no result folder's manifest lists "
+            "it); choose another --out, or add --force to replace it."
+        )
+
+
 def write_file(target: Path, text: str) -> None:
     """Write ``text`` to ``target`` through a temporary sibling and a rename."""
     target = Path(target)

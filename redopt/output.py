@@ -31,9 +31,15 @@ def _folder(target: Path, force: bool, inputs: Iterable[Path], nested: bool) -> 
         yield staging
 
 
-def _write_csv(path: Path, header: list[str], columns: list[np.ndarray]) -> None:
+def _write_csv(
+    path: Path, header: list[str], columns: list[np.ndarray], fmt: str = "%.10g"
+) -> None:
     table = np.column_stack([np.asarray(c, float).reshape(len(columns[0]), -1) for c in columns])
-    np.savetxt(path, table, delimiter=",", header=",".join(header), comments="", fmt="%.10g")
+    np.savetxt(path, table, delimiter=",", header=",".join(header), comments="", fmt=fmt)
+
+
+#: Full precision, for the files `redopt export` rebuilds the planner's interpolation from.
+EXACT = "%.17g"
 
 
 def _write_json(path: Path, data: Any) -> None:
@@ -58,39 +64,60 @@ def write_plan(
     """Write a plan's results to ``folder`` (replaced atomically); returns ``folder``.
 
     Files: summary.json always; joint_path.csv once step 1 succeeded;
-    phase.csv and trajectory.csv once step 2 succeeded.
+    phase.csv and trajectory.csv once step 2 succeeded. joint_path.csv and
+    phase.csv are at full precision: `redopt export` rebuilds the planner's
+    interpolation from them. A collocation plan writes nodes.csv (its nodes,
+    and Hermite-Simpson's midpoints, at full precision) and a trajectory.csv
+    without path columns.
     """
     n = problem.robot.n
+    joints = [*_joint_names("q", n), *_joint_names("dq", n), *_joint_names("ddq", n)]
+    joints += _joint_names("tau", n)
     with _folder(Path(folder), force, inputs, nested) as staging:
         _write_json(staging / "summary.json", PlanSummary.of(problem, result, task_file).as_dict())
         if result.joint_path is not None:
             jp = result.joint_path
-            _write_csv(staging / "joint_path.csv", ["s", *_joint_names("q", n)], [jp.s, jp.q])
+            _write_csv(
+                staging / "joint_path.csv", ["s", *_joint_names("q", n)], [jp.s, jp.q], EXACT
+            )
         if result.timing is not None:
             timing = result.timing
             _write_csv(
                 staging / "phase.csv",
                 ["s", "sd", "mvc_t", "mvc_v"],
                 [timing.grid, timing.sd, timing.mvc_torque, timing.mvc_velocity],
+                EXACT,
             )
+        if result.solution is not None:
+            _write_nodes(staging / "nodes.csv", result.solution, joints)
         if result.trajectory is not None:
             tr = result.trajectory
-            header = [
-                "t",
-                "s",
-                "sd",
-                "sdd",
-                *_joint_names("q", n),
-                *_joint_names("dq", n),
-                *_joint_names("ddq", n),
-                *_joint_names("tau", n),
-            ]
-            _write_csv(
-                staging / "trajectory.csv",
-                header,
-                [tr.t, tr.s, tr.sd, tr.sdd, tr.q, tr.qd, tr.qdd, tr.tau],
-            )
+            if result.solution is not None:  # no path: s and s-dot would be made up
+                _write_csv(
+                    staging / "trajectory.csv", ["t", *joints], [tr.t, tr.q, tr.qd, tr.qdd, tr.tau]
+                )
+            else:
+                _write_csv(
+                    staging / "trajectory.csv",
+                    ["t", "s", "sd", "sdd", *joints],
+                    [tr.t, tr.s, tr.sd, tr.sdd, tr.q, tr.qd, tr.qdd, tr.tau],
+                )
     return folder
+
+
+def _write_nodes(path: Path, solution, joints: list[str]) -> None:
+    """A collocation's nodes and midpoints in time order; ``midpoint`` is 1 on midpoints."""
+    t, q, qd, qdd, tau = solution.t, solution.q, solution.qd, solution.qdd, solution.tau
+    flags = np.zeros(len(t))
+    if solution.middle is not None:
+        mq, mqd, mtau, mqdd = solution.middle
+        order = np.argsort(np.concatenate([t, 0.5 * (t[:-1] + t[1:])]), kind="stable")
+        t = np.concatenate([t, 0.5 * (solution.t[:-1] + solution.t[1:])])[order]
+        q, qd, qdd, tau = (
+            np.concatenate([a, b])[order] for a, b in ((q, mq), (qd, mqd), (qdd, mqdd), (tau, mtau))
+        )
+        flags = np.concatenate([flags, np.ones(len(mq))])[order]
+    _write_csv(path, ["t", "midpoint", *joints], [t, flags, q, qd, qdd, tau], EXACT)
 
 
 def write_comparison(

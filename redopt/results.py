@@ -235,6 +235,8 @@ class PlanResult:
         regrid: (grid points, t_f [s], worst torque or velocity ratio) of each
             step-2 grid, when the check sent step 2 to finer grids (``topp.regrid``).
         notes: What the planner chose on its own (a fallback damping, a finer grid).
+        solution: The collocation solution on its nodes (a collocation plan), which
+            `redopt export` samples.
     """
 
     status: PlanStatus
@@ -251,6 +253,7 @@ class PlanResult:
     q0: np.ndarray | None = None
     initial_search: Any = None
     collocation: dict[str, Any] | None = None
+    solution: Any = None
     regrid: tuple[tuple[int, float, float], ...] = ()
     notes: list[str] = field(default_factory=list)
 

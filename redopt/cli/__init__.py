@@ -22,6 +22,7 @@ from redopt.cli.batch import batch
 from redopt.cli.common import Settings, console, fail
 from redopt.cli.compare import compare
 from redopt.cli.completion import completion, enable_if_asked
+from redopt.cli.export import export
 from redopt.cli.inspect import inspect
 from redopt.cli.plan import plan
 from redopt.cli.plot import plot
@@ -40,7 +41,7 @@ app = typer.Typer(
     context_settings={"help_option_names": ["-h", "--help"]},
     pretty_exceptions_enable=False,
 )
-for command in (plan, compare, simulate, tune, batch, plot, validate, inspect, completion):
+for command in (plan, compare, simulate, tune, batch, export, plot, validate, inspect, completion):
     app.command()(command)
 
 

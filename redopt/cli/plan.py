@@ -26,6 +26,7 @@ from redopt.cli.common import (
     reported,
     results_in,
 )
+from redopt.cli.export import FormatOption
 from redopt.errors import PlanFailure
 
 
@@ -38,10 +39,22 @@ def plan(
     out: out_option("<task output>/<method>") = None,
     plot_figures: PlotOption = False,
     force: ForceOption = False,
+    rate: Annotated[
+        float | None,
+        typer.Option(
+            "--rate",
+            "-r",
+            metavar="HZ",
+            help="Also export the motion at this controller rate [Hz] (as `redopt export`).",
+        ),
+    ] = None,
+    fmt: FormatOption = "csv",
 ) -> None:
     """Plan the minimum-time motion along the task's Cartesian path (or to its goal)."""
     from redopt import api
 
+    if rate is not None:
+        api.check_export(rate, fmt)
     source = api.read_task(task, set_, method)
     problem = source.build()
     for note in api.unused_overrides(source):
@@ -56,6 +69,15 @@ def plan(
     console.print(_table(problem, api.summarize(problem, result, task)))
     for note in result.notes:
         error_console.print(f"note: {note}", highlight=False)
+    if rate is not None and result.status == "ok":
+        trajectory, file = api.export(folder, rate, fmt)
+        console.print(
+            f"exported at {rate:g} Hz: {len(trajectory.t)} samples to t_f = "
+            f"{trajectory.duration_s:.6g} s, max torque ratio "
+            f"{trajectory.max_torque_ratio:.4f}, in {escape(str(file))}"
+        )
+    elif rate is not None:
+        error_console.print(f"note: not exported: the plan's status is {result.status}")
     results_in(folder)
     if result.status != "ok":
         raise PlanFailure(result.message)

@@ -320,6 +320,7 @@ def plan_point_to_point(
             "collocation.interval_bounds: true, or the other transcription."
         )
     rows = max(1000, int(np.ceil(solution.t_f * 1000.0)) + 1)
+    result.solution = solution
     result.trajectory = resample(motion, rows)
     result.joint_path = joint_path_by_length(motion.q)
     result.collocation.update(

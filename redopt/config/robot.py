@@ -168,6 +168,9 @@ class JointSpec(StrictModel):
     position: tuple[Number, Number] | None = None
     velocity: JointSpeed | None = None
     torque: JointTorque | None = None
+    #: A DH joint's name in exports and tables (default ``joint<i>``), e.g. the
+    #: URDF's ``shoulder_pan_joint``; a URDF robot's joints have the URDF's names.
+    name: str | None = Field(default=None, min_length=1, pattern=r"^[A-Za-z_][\w./-]*$")
 
     @model_validator(mode="after")
     def _ordered(self) -> JointSpec:
@@ -228,7 +231,13 @@ class RobotFile(StrictModel):
         elif self.links is not None:
             raise ValueError("a URDF robot takes its inertias from the URDF: remove 'links'")
         if self.kinematics.dh is None:  # a URDF robot: the builder checks the numbers
+            specs = self.joints.values() if isinstance(self.joints, dict) else self.joints or []
+            if any(spec.name is not None for spec in specs):
+                raise ValueError("a URDF robot's joints have the URDF's names: remove 'name'")
             return self
+        given = [joint.name for joint in self.joints if joint.name is not None]
+        if len(set(given)) != len(given):
+            raise ValueError(f"joint names repeat: {given}")
         names = [joint for joint in self.frozen if isinstance(joint, str)]
         if names:
             raise ValueError(
@@ -302,6 +311,9 @@ class RobotFile(StrictModel):
             return RobotDescription(
                 dh=tuple(DHRow(r.a, r.alpha, r.d, r.offset) for r in self.kinematics.dh),
                 links=tuple(link.to_inertia() for link in self.links),
+                joint_names=tuple(
+                    joint.name or f"joint{i}" for i, joint in enumerate(self.joints, start=1)
+                ),
                 **common,
             )
         urdf = self.kinematics.urdf

@@ -41,6 +41,7 @@ class RobotDescription:
             their range may be unbounded.
         base: A URDF frame above which no joint moves (None: the root).
         locked: 0-based indices of the joints locked off the chain (set while building).
+        joint_names: A DH robot's joint names (None: ``joint1`` ..); a URDF names its own.
     """
 
     name: str
@@ -57,6 +58,7 @@ class RobotDescription:
     continuous: tuple[int, ...] = ()
     base: str | None = None
     locked: tuple[int, ...] = ()
+    joint_names: tuple[str, ...] | None = None
 
 
 #: The largest URDF file read [bytes].
@@ -267,7 +269,9 @@ def build_robot(description: RobotDescription) -> Robot:
     given values, so the returned robot has only the active joints.
     """
     if description.dh is not None:
-        model = build_dh_model(description.name, list(description.dh), list(description.links))
+        model = build_dh_model(
+            description.name, list(description.dh), list(description.links), description.joint_names
+        )
     elif description.urdf is not None:
         model, continuous = with_angles(_urdf_model(Path(description.urdf)))
         description = dataclasses.replace(description, continuous=tuple(continuous))
@@ -298,6 +302,7 @@ def build_robot(description: RobotDescription) -> Robot:
     if len(description.frozen) >= model.nq:
         raise ValueError("every joint is frozen; at least one must move")
     full_names = list(model.names)[1:]
+    full_model = model
     if description.frozen:
         reference = pin.neutral(model)
         for index, value in description.frozen.items():
@@ -310,6 +315,7 @@ def build_robot(description: RobotDescription) -> Robot:
             count = len(description.armature)
             raise ValueError(f"{count} armature values for {len(active)} joints")
         # Set on the reduced model, so that frozen joints drop their values.
+        full_model.armature = np.asarray(description.armature, float)
         model.armature = np.asarray(description.armature, float)[active]
     active_limits = JointLimits(
         position_lower=np.asarray(limits.position_lower, float)[active],
@@ -325,4 +331,9 @@ def build_robot(description: RobotDescription) -> Robot:
     #: 1-based numbers of the joints off the base-to-end-effector chain, locked by redopt.
     robot.locked_joints = [index + 1 for index in description.locked]
     robot.locked_names = [full_names[index] for index in description.locked]
+    #: The robot file's whole model (frozen joints included) and its joint names, in order.
+    robot.full_model = full_model
+    robot.full_joint_names = full_names
+    #: The fixed position of each frozen or locked joint [rad or m], by 0-based index.
+    robot.frozen_positions = {int(i): float(v) for i, v in sorted(description.frozen.items())}
     return robot

@@ -60,16 +60,22 @@ class LinkInertia:
         return cls(mass, np.array([-length / 2.0, 0.0, 0.0]), np.diag([0.0, moment, moment]))
 
 
-def build_dh_model(name: str, rows: list[DHRow], links: list[LinkInertia]) -> pin.Model:
+def build_dh_model(
+    name: str,
+    rows: list[DHRow],
+    links: list[LinkInertia],
+    joint_names: tuple[str, ...] | list[str] | None = None,
+) -> pin.Model:
     """Pinocchio model of a serial chain of revolute joints from a DH table.
 
     Args:
         name: Model name.
         rows: DH table, one row per joint, base to tip.
         links: Inertia of each link, in its DH frame.
+        joint_names: The joints' names (None: ``joint1`` .. ``jointN``).
 
     Returns:
-        A model with joints ``joint1`` .. ``jointN`` and an operational frame
+        A model with the named joints and an operational frame
         :data:`END_EFFECTOR_FRAME` at the origin of the last DH frame.
     """
     if len(rows) != len(links):
@@ -79,7 +85,8 @@ def build_dh_model(name: str, rows: list[DHRow], links: list[LinkInertia]) -> pi
     parent, parent_frame = 0, 0
     placement = pin.SE3.Identity()
     for i, (row, link) in enumerate(zip(rows, links, strict=True), start=1):
-        joint_id = model.addJoint(parent, pin.JointModelRZ(), placement, f"joint{i}")
+        joint_name = joint_names[i - 1] if joint_names else f"joint{i}"
+        joint_id = model.addJoint(parent, pin.JointModelRZ(), placement, joint_name)
         joint_frame = model.addJointFrame(joint_id, parent_frame)
         link_frame = row.fixed_transform()
         inertia_in_link = pin.Inertia(link.mass, np.asarray(link.com, float), link.inertia)
