@@ -90,15 +90,36 @@ def tune(
     objective: str | None = None,
     progress: Callable[[Any], None] | None = None,
     max_points: int | None = None,
+    sampler: str = "grid",
+    trials: int | None = None,
+    storage: str | None = None,
+    seed: int | None = None,
+    study: str | None = None,
 ):
-    """A staged grid search over task fields (a TuneResult); see :func:`redopt.tuning.tune`.
+    """A staged grid search, or a sampled one, over task fields (a TuneResult).
 
     ``max_points`` raises the budget of grid points (default 1e5, docs/files.md).
+    ``sampler`` ``tpe`` or ``random`` samples ``trials`` points of the same
+    fields with Optuna, in ``storage`` (:mod:`redopt.tuning.study`). See
+    :func:`redopt.tuning.tune`.
     """
     from redopt.config.budget import MAX_GRID_POINTS
     from redopt.runs.executor import Backend, default_jobs
     from redopt.tuning import tune as run_tune
+    from redopt.tuning.study import SAMPLERS, StudySettings
 
+    if sampler not in SAMPLERS:
+        raise InputError(f"--sampler {sampler!r}: expected one of {', '.join(SAMPLERS)}.")
+    sampled = sampler != "grid"
+    if not sampled and (trials, storage, seed, study) != (None, None, None, None):
+        raise InputError(
+            "--trials, --storage, --seed and --study are for a sampled search: add "
+            "--sampler tpe (or random)."
+        )
+    if sampled and trials is None:
+        raise InputError(f"--sampler {sampler}: give the number of trials, e.g. --trials 100.")
+    if sampled and trials < 1:
+        raise InputError(f"--trials {trials}: expected at least 1.")
     settings = Backend(backend, jobs or default_jobs(), scheduler)
     return run_tune(
         source,
@@ -108,6 +129,7 @@ def tune(
         objective=objective,
         progress=progress,
         max_points=max_points or MAX_GRID_POINTS,
+        study=StudySettings(sampler, trials, storage, seed, study) if sampled else None,
     )
 
 

@@ -92,8 +92,41 @@ def tune(
             "--max-points", min=1, help="Allow a grid of more points \\[default: 100000]."
         ),
     ] = None,
+    sampler: Annotated[
+        str,
+        typer.Option(
+            "--sampler",
+            metavar="grid|tpe|random",
+            help="grid (every point, staged), or tpe / random: --trials points of the "
+            "same fields, all stages at once, with Optuna (pip install 'redopt[tune]') "
+            "\\[default: grid].",
+            autocompletion=lambda: ["grid", "tpe", "random"],
+        ),
+    ] = "grid",
+    trials: Annotated[
+        int | None,
+        typer.Option("--trials", "-n", metavar="N", help="Evaluations the study holds when done."),
+    ] = None,
+    storage: Annotated[
+        str | None,
+        typer.Option(
+            "--storage",
+            metavar="URL",
+            help="Optuna storage; an RDB URL shares the study between machines "
+            "\\[default: sqlite:///<out>/study.db].",
+        ),
+    ] = None,
+    seed: Annotated[
+        int | None, typer.Option("--seed", metavar="N", help="The sampler's seed.")
+    ] = None,
+    study: Annotated[
+        str | None,
+        typer.Option(
+            "--study", metavar="NAME", help="Study name \\[default: <task name>-<sampler>]."
+        ),
+    ] = None,
 ) -> None:
-    """Grid search over task fields (§2.4): parallel, resumable, staged."""
+    """Grid search over task fields (§2.4): parallel, resumable, staged; or TPE / random."""
     from redopt import api
 
     source = api.read_task(task)
@@ -107,13 +140,27 @@ def tune(
     try:
         with _StageBars() as (bar, show):
             result = api.tune(
-                source, stages, folder, backend.value, jobs, scheduler, objective, show, max_points
+                source,
+                stages,
+                folder,
+                backend.value,
+                jobs,
+                scheduler,
+                objective,
+                show,
+                max_points,
+                sampler,
+                trials,
+                storage,
+                seed,
+                study,
             )
     except KeyboardInterrupt as exc:
         interrupted(
             exc,
-            f"the finished evaluations are in {escape(str(folder))}/grid.csv; run the same "
-            "command again to resume.",
+            f"the finished evaluations are in {escape(str(folder))}/grid.csv"
+            + (" and the study's storage" if sampler != "grid" else "")
+            + "; run the same command again to resume.",
         )
     if plot_figures:
         plot(result.folder)
@@ -126,6 +173,11 @@ def tune(
         table.add_row(str(number), escape(values), "-" if row is None else f"{row['value']:.6g}")
     console.print(table)
     console.print(f"{result.evaluated} evaluated, {result.skipped} already in grid.csv")
+    if result.info:
+        console.print(
+            f"study {escape(result.info['study'])} in {escape(result.info['storage'])}",
+            soft_wrap=True,
+        )
     for warning in result.warnings:
         error_console.print(f"[yellow]note:[/] {escape(warning)}", highlight=False, soft_wrap=True)
     results_in(result.folder)

@@ -170,11 +170,25 @@ def run_all(
     ``on_crash`` while the others are reported as usual.
     KeyboardInterrupt propagates after the executor is shut down; results
     already reported stay reported.
+
+    ``work`` is consumed lazily, one item each time a worker is free, so a
+    generator may choose its next item from the results reported so far
+    (a sampler's next trial); the pool and its warm workers are kept
+    throughout.
     """
-    queue = list(work)
-    queue.reverse()
+    source = iter(work)
+    queue: list[tuple[Any, tuple]] = []  # taken from ``source`` and not run yet
+
+    def take() -> tuple[Any, tuple] | None:
+        return queue.pop() if queue else next(source, None)
+
     suspects: list[tuple[Any, tuple]] = []
-    while queue or suspects:
+    while True:
+        if not suspects:
+            item = take()
+            if item is None:
+                break
+            queue.append(item)
         if suspects:
             key, arguments = suspects.pop()
             with replace(backend, jobs=1).executor() as alone:
@@ -195,9 +209,12 @@ def run_all(
         with backend.executor() as executor:
             running: dict[Future, tuple[Any, tuple]] = {}
             broken = False
-            while (queue or running) and not broken:
-                while queue and len(running) < max(1, backend.jobs):
-                    key, arguments = queue.pop()
+            while not broken:
+                while len(running) < max(1, backend.jobs):
+                    item = take()
+                    if item is None:
+                        break
+                    key, arguments = item
                     try:
                         with _interrupts_deferred():
                             future = executor.submit(function, *arguments)

@@ -14,6 +14,21 @@ from redopt.errors import InputError
 MAX_VALUES = 100_000
 
 
+class SpecValues(list):
+    """A SPEC's values, and the range they come from (for samplers, :mod:`.study`).
+
+    Attributes:
+        form: ``list`` (the values as given), ``linear`` (start:stop:step) or ``log``.
+        low, high: The range's ends (the first and the last value).
+        step: The linear step (None for the other forms).
+    """
+
+    def __init__(self, values, form: str = "list", step: float | None = None) -> None:
+        super().__init__(values)
+        self.form, self.step = form, step
+        self.low, self.high = (values[0], values[-1]) if form != "list" else (None, None)
+
+
 def _number(text: str, spec: str) -> float:
     try:
         return float(evaluate_expression(text))
@@ -66,7 +81,7 @@ def parse_values(spec: Any) -> list[Any]:
             return [start]
         values = np.logspace(math.log10(start), math.log10(stop), count)
         # 12 significant digits: 1e-05, not 9.999999999999999e-06.
-        return [float(f"{v:.12g}") for v in values]
+        return SpecValues([float(f"{v:.12g}") for v in values], "log")
     if ":" in text:
         parts = text.split(":")
         if len(parts) != 3:
@@ -80,7 +95,8 @@ def parse_values(spec: Any) -> list[Any]:
         if count > MAX_VALUES:
             raise InputError(f"grid SPEC {spec!r}: {count} values, more than {MAX_VALUES}.")
         # start + i step, rounded so that 0.1 steps print as 0.3, not 0.30000000000000004.
-        return [float(round(start + i * step, 12)) for i in range(count)]
+        values = [float(round(start + i * step, 12)) for i in range(count)]
+        return SpecValues(values, "linear", step) if count > 1 else values
     values = [_item(item.strip()) for item in text.split(",")]
     if any(v == "" for v in values):
         raise InputError(f"grid SPEC {spec!r}: an empty item between commas.")

@@ -25,6 +25,7 @@ from redopt.runs.evaluate import Outcome, evaluate
 from redopt.runs.executor import Backend, run_all
 from redopt.tuning.spec import parse_values
 from redopt.tuning.store import GridStore, best_row
+from redopt.tuning.study import StudySettings
 
 Stage = list[tuple[str, list[Any]]]
 
@@ -55,6 +56,7 @@ class TuneResult:
         statuses: The statuses of grid.csv's rows counted, and a message quoted.
         warnings: Best values that lie on the edge of their grid, in words: the
             optimum may lie beyond it.
+        info: A sampled search's study: its name, storage and sampler.
     """
 
     folder: Path
@@ -66,6 +68,7 @@ class TuneResult:
     figures: list[Path] = field(default_factory=list)
     statuses: str = ""
     warnings: list[str] = field(default_factory=list)
+    info: dict[str, Any] = field(default_factory=dict)
 
 
 def edge_warnings(stages: list[Stage], stage_best: list[dict[str, Any] | None]) -> list[str]:
@@ -132,11 +135,14 @@ def tune(
     overrides: Overrides = None,
     progress: Callable[[Progress], None] | None = None,
     max_points: int = MAX_GRID_POINTS,
+    study: StudySettings | None = None,
 ) -> TuneResult:
     """Run the stages in order, each fixing the best values of the ones before.
 
     Every finished evaluation is appended to ``folder/grid.csv`` at once;
-    evaluations whose task digest is already there are not run again.
+    evaluations whose task digest is already there are not run again. With
+    ``study`` (a sampler other than the grid), the stages' fields are one
+    search space sampled by Optuna instead (:mod:`redopt.tuning.study`).
 
     Args:
         task: The task (a source, or a file read once).
@@ -148,6 +154,7 @@ def tune(
         overrides: Set before the grid's values.
         progress: Called with counts as evaluations finish.
         max_points: The most grid points, over all stages, this run may evaluate.
+        study: A sampled search's settings (None: the grid).
 
     Raises:
         InputError: Bad keys, specs, a grid larger than ``max_points``, a
@@ -165,6 +172,15 @@ def tune(
     if len(set(keys)) != len(keys):
         raise InputError("a task field appears in two grids or stages: " + ", ".join(keys))
     sizes = [math.prod(len(values) for _, values in stage) for stage in stages]
+    if study is not None:
+        # Fail on a bad key or value before starting any worker.
+        base.with_overrides({key: values[0] for stage in stages for key, values in stage}).build()
+        result = TuneResult(folder=Path(folder), objective=objective, best=None)
+        from redopt.tuning.study import run_study
+
+        run_study(base, stages, Path(folder), backend, objective, study, result, progress)
+        _write_best(base, objective, result, stages)
+        return result
     if sum(sizes) > max_points:
         shapes = "; ".join(
             f"stage {number}: " + " x ".join(str(len(values)) for _, values in stage)
@@ -289,6 +305,7 @@ def _write_best(base: TaskSource, objective: str, result: TuneResult, stages) ->
         "best": None,
         "warnings": result.warnings,
         "written": time.strftime("%Y-%m-%dT%H:%M:%S"),
+        **result.info,
     }
     if result.best is not None:
         best = result.best

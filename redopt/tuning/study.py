@@ -1,0 +1,433 @@
+"""Sampled searches on Optuna (TPE or random) over a tune block's fields, resumable.
+
+Where a grid evaluates every point, a sampler draws ``trials`` points from
+the same fields, all stages at once:
+
+* ``start:stop:step`` becomes the interval [start, last value] (integers
+  when start and step are integers), ``log:start:stop:count`` the same
+  interval on a log scale, and a list its values (a categorical choice).
+* The study lives in Optuna's storage: ``sqlite:///<folder>/study.db`` by
+  default, or any RDB URL, which several machines (each running
+  ``redopt tune`` with the same ``--storage`` and study name) share. A run
+  asks for trials until the study holds ``trials`` evaluated ones, so the
+  same command resumes a stopped run, and the machines of a shared study
+  split the budget.
+* Every evaluation is appended to the folder's grid.csv as the grid's are,
+  and best.json and best.yaml hold the study's best trial (from any machine).
+* A trial whose plan is not ok (infeasible, a limit violation, an error) is
+  recorded in grid.csv with its status and told to Optuna as failed: TPE
+  then models the feasible trials only. It counts toward ``trials``.
+* A trial interrupted (Ctrl-C, SIGTERM) is told as failed without a status,
+  and does not count; one of a killed run (still "running" in the storage,
+  its process gone) is settled by the next run on the same host: completed
+  from grid.csv if its evaluation was recorded there, else failed.
+
+Optuna is an optional extra: ``pip install 'redopt[tune]'``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import socket
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from redopt import interrupts
+from redopt.errors import InputError
+from redopt.folders import FolderLock
+from redopt.runs.evaluate import Outcome, evaluate
+from redopt.runs.executor import Backend, run_all
+from redopt.tuning.store import GridStore
+
+#: Samplers ``redopt tune --sampler`` takes (``grid`` is :mod:`.tune`'s own).
+SAMPLERS = ("grid", "tpe", "random")
+
+#: The user attributes a trial carries.
+_OWNER, _STATUS, _DIGEST = "redopt_owner", "redopt_status", "redopt_task_hash"
+
+
+@dataclass(frozen=True)
+class Dimension:
+    """One field of the search space.
+
+    Attributes:
+        key: The dotted task field.
+        form: ``float``, ``int``, ``log`` or ``categorical``.
+        low, high: The interval (numeric forms).
+        step: The integer step (``int``).
+        choices: The values (``categorical``).
+    """
+
+    key: str
+    form: str
+    low: float | None = None
+    high: float | None = None
+    step: int | None = None
+    choices: tuple[Any, ...] = ()
+
+    def distribution(self):
+        """The Optuna distribution of this field."""
+        from optuna.distributions import (
+            CategoricalDistribution,
+            FloatDistribution,
+            IntDistribution,
+        )
+
+        if self.form == "categorical":
+            return CategoricalDistribution(list(self.choices))
+        if self.form == "int":
+            return IntDistribution(int(self.low), int(self.high), step=self.step or 1)
+        return FloatDistribution(self.low, self.high, log=self.form == "log")
+
+    def as_dict(self) -> dict[str, Any]:
+        """JSON-ready, for the study's record of its space."""
+        return {
+            "key": self.key,
+            "form": self.form,
+            "low": self.low,
+            "high": self.high,
+            "step": self.step,
+            "choices": list(self.choices),
+        }
+
+
+def space_of(stages: list[list[tuple[str, list[Any]]]]) -> list[Dimension]:
+    """The search space of every stage's fields (module notes)."""
+    space = []
+    for stage in stages:
+        for key, values in stage:
+            form = getattr(values, "form", "list")
+            if form == "list" or len(values) < 2:
+                choices = tuple(dict.fromkeys(values))  # in order, once each
+                space.append(Dimension(key, "categorical", choices=choices))
+                continue
+            low, high = min(values), max(values)
+            step = abs(values.step) if form == "linear" else None
+            if form == "linear" and float(low).is_integer() and float(step).is_integer():
+                space.append(Dimension(key, "int", int(low), int(high), step=int(step)))
+            else:
+                space.append(Dimension(key, "log" if form == "log" else "float", low, high))
+    return space
+
+
+def _sampler(name: str, seed: int | None):
+    import optuna
+
+    if name == "tpe":
+        return optuna.samplers.TPESampler(seed=seed)
+    if name == "random":
+        return optuna.samplers.RandomSampler(seed=seed)
+    raise InputError(f"--sampler {name!r}: expected one of {', '.join(SAMPLERS)}.")
+
+
+def _import_optuna():
+    try:
+        import optuna
+    except ImportError:
+        raise InputError(
+            "--sampler tpe and random need Optuna: pip install 'redopt[tune]' (or optuna)."
+        ) from None
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    return optuna
+
+
+@dataclass
+class StudySettings:
+    """How a sampled search runs.
+
+    Attributes:
+        sampler: ``tpe`` or ``random``.
+        trials: Evaluated trials the study should hold when the run ends.
+        storage: An Optuna storage URL (None: SQLite in the tuning folder).
+        seed: The sampler's seed (None: random). A resumed run seeds with
+            ``seed + trials already finished``, so it does not draw the same points again.
+        name: The study's name (None: ``<task name>-<sampler>``).
+    """
+
+    sampler: str = "tpe"
+    trials: int = 100
+    storage: str | None = None
+    seed: int | None = None
+    name: str | None = None
+
+
+def _owner() -> str:
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def _alive(owner: str) -> bool:
+    host, _, pid = owner.rpartition(":")
+    if host != socket.gethostname():
+        return True  # another machine's: not ours to settle
+    try:
+        os.kill(int(pid), 0)
+    except (ValueError, ProcessLookupError):
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def _counted(trial) -> bool:
+    """A finished trial that counts toward the budget: evaluated, feasible or not."""
+    from optuna.trial import TrialState
+
+    return trial.state == TrialState.COMPLETE or (
+        trial.state == TrialState.FAIL and _STATUS in trial.user_attrs
+    )
+
+
+def stage_budgets(stages: list[list[tuple[str, list[Any]]]], trials: int) -> list[int]:
+    """Trials per stage, in proportion to the stages' grid sizes (at least one each)."""
+    sizes = [math.prod(len(values) for _, values in stage) for stage in stages]
+    if trials < len(stages):
+        raise InputError(
+            f"--trials {trials}: at least one per stage ({len(stages)} stages) is needed."
+        )
+    budgets = [max(1, math.floor(trials * size / sum(sizes))) for size in sizes]
+    budgets[-1] += trials - sum(budgets)
+    while budgets[-1] < 1:  # the floors of the first stages took too much
+        largest = budgets.index(max(budgets[:-1]))
+        budgets[largest] -= 1
+        budgets[-1] += 1
+    return budgets
+
+
+def run_study(
+    base,
+    stages: list[list[tuple[str, list[Any]]]],
+    folder: Path,
+    backend: Backend,
+    objective: str,
+    settings: StudySettings,
+    result,
+    progress: Callable[[Any], None] | None = None,
+) -> None:
+    """Run (or resume) a sampled search; fills ``result`` (a TuneResult) in place.
+
+    Each stage is one study, sampled with the best values of the stages before
+    it fixed (as the grid does); the trials are split among the stages in
+    proportion to their grid sizes (:func:`stage_budgets`).
+    """
+    optuna = _import_optuna()
+    storage = settings.storage or f"sqlite:///{(Path(folder) / 'study.db').resolve()}"
+    name = settings.name or f"{base.name}-{settings.sampler}"
+    budgets = stage_budgets(stages, settings.trials)
+    keys = [key for stage in stages for key, _ in stage]
+    with FolderLock(Path(folder), "tune"):
+        try:
+            storage_object = optuna.storages.RDBStorage(storage)
+        except Exception as exc:  # noqa: BLE001 - a bad URL, an unreachable database
+            raise InputError(f"--storage {storage!r}: cannot open the study ({exc}).") from None
+        store = GridStore(folder, keys, objective)
+        fixed: dict[str, Any] = {}
+        names = []
+        try:
+            for number, (stage, budget) in enumerate(zip(stages, budgets, strict=True), start=1):
+                study_name = name if len(stages) == 1 else f"{name}-stage{number}"
+                names.append(study_name)
+                study, fixed = _open_study(
+                    optuna, study_name, storage_object, base, stage, objective, fixed
+                )
+                run = _StageRun(base, study, stage, fixed, number, len(stages), budget)
+                best = run.run(store, backend, objective, settings, result, progress)
+                result.stage_best.append(best)
+                if best is None:
+                    break
+                fixed = dict(best["values"])
+        finally:
+            store.close()
+        found = [row for row in result.stage_best if row is not None]
+        result.best = min(found, key=lambda row: row["value"]) if found else None
+        result.statuses = store.failure_summary()
+        result.info = {
+            "study": ", ".join(names),
+            "storage": storage,
+            "sampler": settings.sampler,
+            "trials_per_stage": budgets,
+        }
+
+
+def _open_study(optuna, name, storage, base, stage, objective, fixed):
+    """The stage's study (created, or loaded), and the fixed values it was made with.
+
+    The first run to open a stage's study records the values of the earlier
+    stages it fixed; a later run (a resume, another machine) adopts them, so
+    every machine of a shared study samples the same stage.
+    """
+    space = space_of([stage])
+    record = json.dumps(
+        {"space": [d.as_dict() for d in space], "objective": objective, "task": base.digest()},
+        sort_keys=True,
+    )
+    study = optuna.create_study(
+        study_name=name, storage=storage, direction="minimize", load_if_exists=True
+    )
+    recorded = study.user_attrs.get("redopt_space")
+    if recorded is None:
+        study.set_user_attr("redopt_space", record)
+        study.set_user_attr("redopt_fixed", json.dumps(fixed))
+    elif recorded != record:
+        raise InputError(
+            f"study {name!r} in {storage.url} was made for another task, space or objective; "
+            "give another --study name or --out folder (or remove study.db to start again)."
+        )
+    return study, json.loads(study.user_attrs.get("redopt_fixed", "{}"))
+
+
+@dataclass
+class _StageRun:
+    """One stage's study: ask trials as workers free up, record and tell each."""
+
+    base: Any
+    study: Any
+    stage: list[tuple[str, list[Any]]]
+    fixed: dict[str, Any]
+    number: int
+    stages: int
+    budget: int
+
+    def run(self, store, backend, objective, settings, result, progress):
+        """Evaluate until the study holds ``budget`` counted trials; the stage's best row."""
+        from optuna.trial import TrialState
+
+        from redopt.tuning.tune import Progress
+
+        study, base = self.study, self.base
+        distributions = {d.key: d.distribution() for d in space_of([self.stage])}
+        known = {row["task_hash"]: row for row in store.rows}
+        _settle_stale(study, known, store)
+        finished = [t for t in study.get_trials(deepcopy=False) if _counted(t)]
+        seed = None if settings.seed is None else settings.seed + len(finished)
+        study.sampler = _sampler(settings.sampler, seed)
+        best = _best_of(study, self.fixed)
+        state = Progress(
+            self.number, self.stages, len(finished), self.budget, best and best["value"]
+        )
+        if progress is not None:
+            progress(state)
+        pending: dict[str, Any] = {}
+
+        def ask() -> tuple[str, tuple] | None:
+            """A new trial to evaluate, or None (a repeat, told from grid.csv)."""
+            trial = study.ask(distributions)
+            trial.set_user_attr(_OWNER, _owner())
+            point = base.with_overrides({**self.fixed, **trial.params})
+            digest = point.digest()
+            trial.set_user_attr(_DIGEST, digest)
+            if digest in known or digest in pending:  # drawn before: a repeat
+                row = known.get(digest)
+                if row is None:  # the same point is being evaluated: ask again
+                    study.tell(trial, state=TrialState.FAIL)
+                    return None
+                _tell_from_row(study, trial, store.parsed(row))
+                result.skipped += 1
+                state.done += 1
+                return None
+            pending[digest] = trial
+            return digest, (point, objective)
+
+        def trials():
+            """The next trial to evaluate, asked when a worker is free."""
+            while state.done + len(pending) < self.budget:
+                # A Ctrl-C waits until the trial is asked and listed in ``pending``.
+                with interrupts.deferred():
+                    item = ask()
+                if item is not None:
+                    yield item
+
+        def record(digest: str, outcome: Outcome) -> None:
+            with interrupts.deferred():  # grid.csv and the storage agree
+                _record(digest, outcome)
+
+        def _record(digest: str, outcome: Outcome) -> None:
+            trial = pending.pop(digest)
+            store.append(
+                {
+                    "stage": self.number,
+                    **self.fixed,
+                    **trial.params,
+                    objective: outcome.value,
+                    "status": outcome.status,
+                    "wall_s": round(outcome.wall_s, 4),
+                    "task_hash": digest,
+                    "message": outcome.message[:300],
+                }
+            )
+            known[digest] = store.rows[-1]
+            _tell_from_row(study, trial, store.parsed(store.rows[-1]))
+            result.evaluated += 1
+            state.done += 1
+            if outcome.status == "ok" and outcome.value is not None:
+                state.best = outcome.value if state.best is None else min(state.best, outcome.value)
+            if progress is not None:
+                progress(state)
+
+        def crashed(digest: str, message: str) -> None:
+            record(digest, Outcome(None, "crashed", 0.0, message))
+
+        try:
+            run_all(backend, evaluate, trials(), record, crashed)
+        finally:
+            # Trials asked but not evaluated (an interrupt): failed, not counted.
+            with interrupts.deferred():
+                for trial in pending.values():
+                    study.tell(trial, state=TrialState.FAIL)
+        best = _best_of(study, self.fixed)
+        if best is not None:
+            best["stage"] = self.number
+        return best
+
+
+def _tell_from_row(study, trial, row: dict[str, Any]) -> None:
+    """Tell a trial what its grid.csv row says: its objective, or failed (counted).
+
+    ``trial`` is a Trial of this run, or a stale trial's number: a stale one
+    carries no status attribute, so a failed one is not counted and is drawn again.
+    """
+    from optuna.trial import TrialState
+
+    if not isinstance(trial, int):
+        trial.set_user_attr(_STATUS, row["status"])
+    if row["status"] == "ok" and row["value"] is not None and math.isfinite(row["value"]):
+        study.tell(trial, row["value"])
+    else:
+        study.tell(trial, state=TrialState.FAIL)
+
+
+def _settle_stale(study, known: dict[str, dict[str, str]], store: GridStore) -> None:
+    """Finish the running trials of this host's dead runs (a kill): from grid.csv, or failed."""
+    from optuna.trial import TrialState
+
+    for trial in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
+        owner = trial.user_attrs.get(_OWNER)
+        if owner is None or _alive(owner):
+            continue
+        row = known.get(trial.user_attrs.get(_DIGEST, ""))
+        if row is not None and row["status"] == "ok":
+            _tell_from_row(study, trial.number, store.parsed(row))
+        else:
+            study.tell(trial.number, state=TrialState.FAIL)
+
+
+def _best_of(study, fixed: dict[str, Any]) -> dict[str, Any] | None:
+    """The study's best trial as a grid row (values, value, status, stage, task_hash)."""
+    from optuna.trial import TrialState
+
+    complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    if not complete:
+        return None
+    best = min(complete, key=lambda t: t.value)
+    digest = best.user_attrs.get(_DIGEST, "")
+    return {
+        "values": {**fixed, **best.params},
+        "value": best.value,
+        "status": "ok",
+        "stage": 1,
+        "task_hash": digest,
+        "trial": best.number,
+    }

@@ -1,0 +1,208 @@
+"""`redopt tune --sampler tpe|random`: the space, budgets, resume, interrupts, errors."""
+
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import optuna
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from redopt import api
+from redopt.cli import app
+from redopt.errors import InputError
+from redopt.tuning import parse_values
+from redopt.tuning.study import space_of, stage_budgets
+from tests.conftest import TASK_3R_LINE
+
+runner = CliRunner()
+#: Two stages on ACC, small: 4 x 3 then 5 points of the grid.
+GRIDS = ["--stage", "planner.acc.gamma=0.6:1.2:0.2 planner.acc.D=0,0.5,1",
+         "--stage", "planner.acc.delta2=0.1:0.5:0.1"]  # fmt: skip
+
+
+def read_rows(folder):
+    with (folder / "grid.csv").open() as handle:
+        return list(csv.DictReader(handle))
+
+
+def tune(folder, *args):
+    return runner.invoke(
+        app, ["tune", str(TASK_3R_LINE), "-m", "acc", *GRIDS, "--out", str(folder), *args]
+    )
+
+
+def trials_of(folder, name):
+    study = optuna.load_study(study_name=name, storage=f"sqlite:///{folder / 'study.db'}")
+    return study.get_trials(deepcopy=False)
+
+
+def test_space_of_the_spec_forms():
+    stage = [
+        ("a", parse_values("0.1:2:0.1")),
+        ("b", parse_values("log:10:100000:9")),
+        ("c", parse_values("0,0.25,5")),
+        ("d", parse_values("2:10:2")),
+        ("e", parse_values("1:0:-0.25")),
+    ]
+    a, b, c, d, e = space_of([stage])
+    assert (a.form, a.low, a.high) == ("float", 0.1, 2.0)
+    assert (b.form, b.low, b.high) == ("log", 10.0, 100000.0)
+    assert (c.form, c.choices) == ("categorical", (0.0, 0.25, 5.0))
+    assert (d.form, d.low, d.high, d.step) == ("int", 2, 10, 2)
+    assert (e.form, e.low, e.high) == ("float", 0.0, 1.0)
+    assert b.distribution().log and d.distribution().step == 2
+
+
+def test_stage_budgets_follow_the_grid_sizes():
+    stages = [[("a", list(range(20))), ("b", list(range(6)))], [("c", list(range(180)))]]
+    assert stage_budgets(stages, 100) == [40, 60]
+    assert stage_budgets(stages, 2) == [1, 1]
+    with pytest.raises(InputError, match="at least one per stage"):
+        stage_budgets(stages, 1)
+
+
+def test_tpe_writes_the_grid_files_and_resumes_with_more_trials(tmp_path):
+    folder = tmp_path / "tpe"
+    result = tune(folder, "--sampler", "tpe", "--trials", "10", "--seed", "3", "-j", "1")
+    assert result.exit_code == 0, result.output
+    rows = read_rows(folder)
+    # 12 : 5 grid points split 10 trials as 7 : 3.
+    assert [row["stage"] for row in rows] == ["1"] * 7 + ["2"] * 3
+    gammas = [float(row["planner.acc.gamma"]) for row in rows if row["stage"] == "1"]
+    assert all(0.6 <= g <= 1.2 for g in gammas) and len(set(gammas)) == 7
+    best = json.loads((folder / "best.json").read_text())
+    assert best["sampler"] == "tpe" and best["trials_per_stage"] == [7, 3]
+    feasible = [float(r["duration_s"]) for r in rows if r["status"] == "ok"]
+    assert best["best"]["value"] == min(feasible)
+    # Stage 2 ran with stage 1's best gamma and D fixed.
+    stage1_best = min(
+        (r for r in rows if r["stage"] == "1" and r["status"] == "ok"),
+        key=lambda r: float(r["duration_s"]),
+    )
+    for row in rows[7:]:
+        assert row["planner.acc.gamma"] == stage1_best["planner.acc.gamma"]
+    # best.yaml plans to the best value.
+    source = api.read_task(folder / "best.yaml")
+    planned = api.plan(source.build())
+    assert planned.duration_s == pytest.approx(best["best"]["value"], rel=1e-9)
+    assert yaml.safe_load((folder / "best.yaml").read_text())["planner"]["method"] == "acc"
+    # The same command with more trials evaluates only the new ones.
+    result = tune(folder, "--sampler", "tpe", "--trials", "14", "--seed", "3", "-j", "1")
+    assert result.exit_code == 0, result.output
+    assert "4 evaluated" in result.output
+    stage1 = trials_of(folder, "ch2_3r_line-tpe-stage1")
+    assert len(stage1) == 9 and all(t.state.name in ("COMPLETE", "FAIL") for t in stage1)
+    assert len(read_rows(folder)) == 14
+
+
+def test_one_stage_is_one_study_of_all_its_fields(tmp_path):
+    folder = tmp_path / "random"
+    result = runner.invoke(
+        app,
+        ["tune", str(TASK_3R_LINE), "-m", "pgv", "--grid", "planner.pgv.delta=0:0.01:0.001",
+         "--sampler", "random", "--trials", "6", "--seed", "0", "--out", str(folder)],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    trials = trials_of(folder, "ch2_3r_line-random")
+    assert len(trials) == 6 and {t.state.name for t in trials} == {"COMPLETE"}
+    assert sorted(t.value for t in trials) == sorted(
+        float(r["duration_s"]) for r in read_rows(folder)
+    )
+
+
+def _interrupted(folder, trials):
+    command = [
+        sys.executable, "-m", "redopt", "tune", str(TASK_3R_LINE), "-m", "acc", *GRIDS,
+        "--sampler", "tpe", "--trials", str(trials), "--seed", "1", "--jobs", "2",
+        "--out", str(folder),
+    ]  # fmt: skip
+    process = subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        if (folder / "grid.csv").is_file() and len(read_rows(folder)) >= 3:
+            break
+        time.sleep(0.05)
+    return process
+
+
+@pytest.mark.slow
+def test_ctrl_c_then_the_same_command_resumes_from_the_storage(tmp_path):
+    folder = tmp_path / "tpe"
+    process = _interrupted(folder, 16)
+    os.killpg(process.pid, signal.SIGINT)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 130, err
+    assert "the study's storage; run the same command again to resume" in " ".join(err.split())
+    assert "Traceback" not in err
+    before = len(read_rows(folder))
+    assert 3 <= before < 16
+    # Nothing is left running in the storage; the interrupted trials are failed.
+    stage1 = trials_of(folder, "ch2_3r_line-tpe-stage1")
+    assert all(t.state.name != "RUNNING" for t in stage1)
+    result = tune(folder, "--sampler", "tpe", "--trials", "16", "--seed", "1")
+    assert result.exit_code == 0, result.output
+    rows = read_rows(folder)
+    assert len(rows) == 16 and f"{16 - before} evaluated" in result.output
+    assert len({row["task_hash"] for row in rows}) == 16
+
+
+@pytest.mark.slow
+def test_a_killed_run_s_trials_are_settled_by_the_next(tmp_path):
+    folder = tmp_path / "tpe"
+    process = _interrupted(folder, 16)
+    os.killpg(process.pid, signal.SIGKILL)
+    process.communicate(timeout=60)
+    before = len(read_rows(folder))
+    result = tune(folder, "--sampler", "tpe", "--trials", "16", "--seed", "1")
+    assert result.exit_code == 0, result.output
+    for stage in (1, 2):
+        trials = trials_of(folder, f"ch2_3r_line-tpe-stage{stage}")
+        assert all(t.state.name != "RUNNING" for t in trials)
+    rows = read_rows(folder)
+    assert len(rows) >= 16 and len(rows) - before >= 16 - before
+
+
+@pytest.mark.parametrize(
+    "args,message",
+    [
+        (["--trials", "5"], "are for a sampled search: add --sampler tpe"),
+        (["--sampler", "tpe"], "give the number of trials, e.g. --trials 100"),
+        (["--sampler", "annealing", "--trials", "5"], "expected one of grid, tpe, random"),
+        (["--sampler", "tpe", "--trials", "0"], "--trials 0: expected at least 1"),
+        (["--sampler", "tpe", "--trials", "1"], "at least one per stage (2 stages)"),
+        (["--sampler", "tpe", "--trials", "4", "--storage", "nosuch://x"], "cannot open the study"),
+    ],
+)
+def test_bad_sampler_options_exit_2(tmp_path, args, message):
+    result = tune(tmp_path / "o", *args)
+    assert result.exit_code == 2, result.output
+    assert message in " ".join(result.output.split())
+    assert "Traceback" not in result.output
+
+
+def test_a_study_of_another_space_is_refused(tmp_path):
+    folder = tmp_path / "tpe"
+    assert tune(folder, "--sampler", "random", "--trials", "2", "--seed", "0").exit_code == 0
+    result = runner.invoke(
+        app,
+        ["tune", str(TASK_3R_LINE), "-m", "acc", "--stage", "planner.acc.gamma=0.5:1:0.1 "
+         "planner.acc.D=0,0.5,1", "--stage", "planner.acc.delta2=0.1:0.5:0.1",
+         "--sampler", "random", "--trials", "2", "--out", str(folder)],
+    )  # fmt: skip
+    assert result.exit_code == 2, result.output
+    assert "was made for another task, space or objective" in " ".join(result.output.split())
+
+
+def test_without_optuna_the_error_names_the_extra(tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "optuna", None)
+    result = tune(tmp_path / "o", "--sampler", "tpe", "--trials", "4")
+    assert result.exit_code == 2
+    assert "pip install 'redopt[tune]'" in result.output
