@@ -332,6 +332,25 @@ def export(
     return trajectory, target
 
 
+def schema_text(kind: str) -> str:
+    """The JSON Schema of a kind of file (task, robot, simulation), as JSON text."""
+    import json
+
+    from redopt.config.schema import KINDS, json_schema
+
+    if kind not in KINDS:
+        raise InputError(f"schema {kind!r}: expected one of {', '.join(KINDS)}.")
+    return json.dumps(json_schema(kind), indent=2) + "\n"
+
+
+def write_text_file(target: Path | str, text: str, force: bool = False) -> None:
+    """Write ``text`` to a file atomically; a file redopt did not write only with ``force``."""
+    from redopt.folders import check_file_target, write_file
+
+    check_file_target(Path(target), force)
+    write_file(Path(target), text)
+
+
 def check_out(folder: Path | str, source: TaskSource | None = None, force: bool = False) -> str:
     """An OutputError now if a result could not be written at ``folder`` (before a long run).
 

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/robot.schema.json
 # Kinova Jaco 2 (j2s6s200) from the example-robot-data package (pip install
 # 'redopt[robots]'): kinematics, inertias and limits from its URDF. Joints 1,
 # 4 and 6 are continuous (no range). The task point is the end-effector

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/robot.schema.json
 # Kinova Jaco 2 (j2s6s200) from the example-robot-data package (pip install
 # 'redopt[robots]'), all six joints active, for orientation tasks. For
 # position tasks use jaco2, whose joint 6 is frozen.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/robot.schema.json
 # KUKA LWR IV, DH frames of the thesis's Table B.2 (frame 7 at the flange,
 # d7 = 0.078 m, alpha_7 = pi/2); the base frame sits at the shoulder (no
 # base offset), as in the thesis.

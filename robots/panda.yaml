@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/robot.schema.json
 # Franka Emika Panda from the example-robot-data package (pip install
 # example-robot-data, or pip install 'redopt[robots]'): kinematics, inertias
 # and limits all come from its URDF. The task point is the hand's TCP. It

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/robot.schema.json
 # 3R planar arm of the thesis's §2.4 (Tables 2.1-2.3): three links of 0.5 m,
 # 1 kg uniform rods (I = m l^2 / 12), moving in the horizontal xy plane: the
 # joint axes are vertical, so gravity (along -z) produces no joint torque.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/robot.schema.json
 # 3R planar arm of the thesis's §3.5 (torque-control study): three links of
 # 1 m, 10 kg uniform rods, in the horizontal xy plane (no gravity torque).
 name: planar3r_heavy

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/robot.schema.json
 # UR10 (CB3), in the DH convention of the thesis's Table A.2 (alpha_1 = -pi/2,
 # a_2, a_3 > 0, alpha_4 = -pi/2, alpha_5 = pi/2), so that the thesis's joint
 # configurations (Table 2.4) apply as printed.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/robot.schema.json
 # UFACTORY xArm 7 from the example-robot-data package (pip install
 # 'redopt[robots]'): kinematics, inertias and limits all come from its URDF.
 # The task point is link_eef, on the axis of joint 7: for a position task

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/robot.schema.json
 # UFACTORY xArm 7 from the example-robot-data package (pip install
 # 'redopt[robots]'), all seven joints active: for orientation tasks (a pose,
 # m = 6, leaves one degree of redundancy; a tool axis, m = 5, two). For

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/robot.schema.json
 # Unitree Z1 from the example-robot-data package (pip install
 # 'redopt[robots]'): kinematics, inertias and limits from its URDF. The task
 # point is the gripper frame, on the axis of joint 6 (the wrist roll): for a

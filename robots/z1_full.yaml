@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/robot.schema.json
 # Unitree Z1 from the example-robot-data package (pip install
 # 'redopt[robots]'), its six arm joints active (the gripper joint frozen), for
 # orientation tasks. For position tasks use z1.

@@ -26,6 +26,7 @@ from redopt.cli.export import export
 from redopt.cli.inspect import inspect
 from redopt.cli.plan import plan
 from redopt.cli.plot import plot
+from redopt.cli.schema import schema
 from redopt.cli.simulate import simulate
 from redopt.cli.tune import tune
 from redopt.cli.validate import validate
@@ -41,7 +42,19 @@ app = typer.Typer(
     context_settings={"help_option_names": ["-h", "--help"]},
     pretty_exceptions_enable=False,
 )
-for command in (plan, compare, simulate, tune, batch, export, plot, validate, inspect, completion):
+for command in (
+    plan,
+    compare,
+    simulate,
+    tune,
+    batch,
+    export,
+    plot,
+    validate,
+    inspect,
+    schema,
+    completion,
+):
     app.command()(command)
 
 

@@ -76,8 +76,18 @@ def _number(value: Any) -> Any:
     return value
 
 
+#: What an expression string may hold, for the JSON Schema (editors): the
+#: evaluator above is the full check.
+EXPRESSION_PATTERN = r"^(?:[\s0-9.+\-*/()eE]|pi|sqrt|sin|cos|tan)+$"
+
 #: A float that may be written as an expression string.
-Number = Annotated[float, BeforeValidator(_number)]
+Number = Annotated[
+    float,
+    BeforeValidator(
+        _number,
+        json_schema_input_type=float | Annotated[str, Field(pattern=EXPRESSION_PATTERN)],
+    ),
+]
 
 
 #: Physical quantities of robot files, bounded to what a manipulator can have:

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Kinova Jaco 2 (robots/jaco2.yaml; pip install 'redopt[robots]'): the end
 # effector on a horizontal half circle of radius 0.1 m starting at f(q0), at
 # the defaults.

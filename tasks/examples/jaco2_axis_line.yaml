@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Kinova Jaco 2, all six joints (robots/jaco2_full.yaml; pip install
 # 'redopt[robots]'): the end effector on the 0.2 m line of jaco2_line while
 # its tool axis (the z axis of the end-effector frame) tilts by 0.3 rad

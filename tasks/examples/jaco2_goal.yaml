@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Kinova Jaco 2 (robots/jaco2.yaml; pip install 'redopt[robots]'): the global
 # minimum-time motion from rest at q0 to rest with the end effector at the
 # end of jaco2_line, by direct collocation at its defaults (eq. 2.31).

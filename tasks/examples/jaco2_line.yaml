@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Kinova Jaco 2 (robots/jaco2.yaml; pip install 'redopt[robots]'): the
 # end effector on a 0.2 m line from its position at a bent working pose, at
 # the defaults. Joints 1 and 4 are continuous: they have no range to keep.

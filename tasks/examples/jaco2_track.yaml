@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/simulation.schema.json
 # Kinova Jaco 2 (robots/jaco2.yaml; pip install 'redopt[robots]'): torque
 # control (Chapter 3) along the line of jaco2_line, with a trapezoidal speed
 # profile (v_max 0.1 m/s, a_max 0.2 m/s^2), from rest at q0, with the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # A URDF robot: the Franka Panda of example-robot-data (robots/panda.yaml;
 # pip install 'redopt[robots]'), TCP on a horizontal circle of radius 0.1 m,
 # torque and velocity limits from the URDF, joints 7-9 frozen (n = 6, m = 3).

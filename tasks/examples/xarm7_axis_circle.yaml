@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # xArm 7 (robots/xarm7.yaml, joint 7 frozen; pip install 'redopt[robots]'):
 # the TCP on the vertical circle of xarm7_circle while the tool axis keeps
 # its direction at q0 (m = 5: position and tool-axis direction, the roll

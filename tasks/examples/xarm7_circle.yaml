@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # xArm 7 (robots/xarm7.yaml; pip install 'redopt[robots]'): the TCP on a
 # vertical circle of radius 0.1 m through f(q0), at the defaults. The wrist
 # (joint 5) turns far under WPV's and ACC's inertia weights: the joint-range

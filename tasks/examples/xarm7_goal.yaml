@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # xArm 7 (robots/xarm7.yaml; pip install 'redopt[robots]'): the global
 # minimum-time motion from rest at q0 to rest with the TCP 0.2 m away (the
 # end of xarm7_line), by direct collocation at its defaults (eq. 2.31).

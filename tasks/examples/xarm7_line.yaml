@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # xArm 7 (robots/xarm7.yaml; pip install 'redopt[robots]'): the TCP on a
 # 0.2 m line, down and to the side, from an elbow-up pose, at the defaults.
 #

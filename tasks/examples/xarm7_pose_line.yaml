@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # xArm 7, all seven joints (robots/xarm7_full.yaml; pip install
 # 'redopt[robots]'): a 6-D line. The TCP moves 0.2 m along a line while the
 # tool turns by 0.5 rad about the world's vertical (a slerp at a constant

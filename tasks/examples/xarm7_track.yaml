@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/simulation.schema.json
 # xArm 7 (robots/xarm7.yaml; pip install 'redopt[robots]'): torque control
 # (Chapter 3) of the TCP along the 0.2 m line of xarm7_line, with a
 # trapezoidal speed profile (v_max 0.1 m/s, a_max 0.2 m/s^2), from rest at

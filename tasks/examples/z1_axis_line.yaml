@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Unitree Z1, six arm joints (robots/z1_full.yaml; pip install
 # 'redopt[robots]'): the gripper on the 0.15 m line of z1_line while the z
 # axis of its frame, across the jaws, turns by 0.4 rad about the gripper's

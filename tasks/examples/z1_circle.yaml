@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Unitree Z1 (robots/z1.yaml; pip install 'redopt[robots]'): the gripper on
 # a vertical circle of radius 0.08 m through f(q0), at the defaults.
 #

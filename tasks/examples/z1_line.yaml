@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Unitree Z1 (robots/z1.yaml; pip install 'redopt[robots]'): the gripper on
 # a 0.15 m line from its position at a folded working pose, at the defaults.
 #

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/simulation.schema.json
 # Unitree Z1 (robots/z1.yaml; pip install 'redopt[robots]'): torque
 # control (Chapter 3) along the line of z1_line, with a trapezoidal speed
 # profile (v_max 0.1 m/s, a_max 0.2 m/s^2), from rest at q0, with the

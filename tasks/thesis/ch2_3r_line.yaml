@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Table 2.1 of the thesis: minimum time along the line x(s) = (a s, b - s),
 # s in [0, 1], a = 0.75 m, from q0 = (pi/4, pi/4, pi/4), torque limits only,
 # rest to rest. b = (1 + sqrt 2)/2 ~ 1.2071 m makes x(0) = f(q0) exactly

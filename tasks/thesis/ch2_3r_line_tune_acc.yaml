@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # The Table 2.1 task, tuned for ACC as in §2.4: gamma x D first, then
 # delta2 x delta1_max with the best gamma and D fixed.
 #   redopt tune tasks/thesis/ch2_3r_line_tune_acc.yaml

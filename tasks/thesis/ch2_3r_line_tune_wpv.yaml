@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # The Table 2.1 task, tuned for WPV: its one parameter gamma.
 #   redopt tune tasks/thesis/ch2_3r_line_tune_wpv.yaml
 extends: ch2_3r_line.yaml

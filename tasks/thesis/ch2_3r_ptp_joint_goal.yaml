@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # A joint-goal example of eq. (2.35): the 3R arm from rest at
 # q0 = (pi/4, pi/4, pi/4) to rest at q_f = (pi/2, -pi/4, pi/2) rad, with
 # torque (+-20 Nm) and velocity (+-10 rad/s) bounds (the set-up of the

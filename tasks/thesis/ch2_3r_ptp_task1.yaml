@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Table 2.2, task 1, of the thesis: global point-to-point minimum time (2.31)
 # for the 3R planar arm by direct collocation, with torque (+-20 Nm) and
 # velocity (+-10 rad/s) bounds, from rest at q0 to rest with the end effector

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Table 2.7 of the thesis: KUKA LWR IV, ellipse with semi-axes 0.2 and 0.1 m,
 # from q0 = (1.15, -0.54, 0.10, 1.47, -0.30, 0.76) rad, torque and velocity
 # limits, joint 7 frozen.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Tables 2.6-2.7 of the thesis: KUKA LWR IV, 0.66 m line from
 # x0 = (-0.4, 0.25, 0.3) m, torque and velocity limits (Table B.1), joint 7
 # frozen (n = 6, m = 3), from q0(a) of Table 2.6.

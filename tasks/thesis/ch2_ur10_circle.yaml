@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Table 2.5 of the thesis: UR10, circle of radius 0.25 m in an xz plane,
 # torque and velocity limits (Table A.1), joint 6 frozen, q0 from the search
 # of eq. (2.29).

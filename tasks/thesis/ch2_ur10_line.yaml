@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Tables 2.4-2.5 of the thesis: UR10, 0.75 m line, torque and velocity limits
 # (Table A.1), joint 6 frozen (n = 5, m = 3), from q0(a) of Table 2.4.
 #

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # ch2_ur10_line with q0 found by the search of eq. (2.29), seeded at q0(a).
 extends: ch2_ur10_line.yaml
 name: ch2_ur10_line_auto

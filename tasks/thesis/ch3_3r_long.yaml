@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/simulation.schema.json
 # Chapter 3, §3.5, 3R planar arm on the long path (Fig. 3.1 right, Fig. 3.3):
 # 1 m, 10 kg rods without gravity (Hollerbach and Suh 1987), rest to rest along
 # a straight line of 1.1738 m in the direction (1, 1)/sqrt(2), bang-bang with

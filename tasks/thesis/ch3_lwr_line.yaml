@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/simulation.schema.json
 # Chapter 3, §3.5, KUKA LWR IV (joint 7 frozen, n = 6, m = 3) along a 0.5 m
 # line with a trapezoidal speed profile, v_max = a_max = 0.2 (t_f = 3.5 s),
 # Ts = 10 ms, Kp = 300 I, Kd = 50 I, omega_k = omega_k+1 = 1, T = Ts,

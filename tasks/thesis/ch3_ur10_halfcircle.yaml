@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/simulation.schema.json
 # Chapter 3, §3.5, UR10 (joint 6 frozen, n = 5, m = 3) along a half circle of
 # radius R = 0.6 m (arc 1.885 m) with a trapezoidal speed profile,
 # v_max = a_max = 0.2 (t_f = 10.425 s, the thesis's 10.4 s), Ts = 10 ms,

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # Table 2.8 of the thesis: the LWR line (ch2_lwr_line.yaml) with ACC, 95 % of
 # the nominal velocity limits and 95 % of the nominal torque limits.
 extends: ../ch2_lwr_line.yaml

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/simulation.schema.json
 # Fig. 3.4: MBP on the 3R long path with the preview window T = 10 Ts.
 #   redopt simulate tasks/thesis/ch3_3r_preview/T10.yaml
 extends: ../ch3_3r_long.yaml

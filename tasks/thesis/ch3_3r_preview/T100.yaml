@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/simulation.schema.json
 # Fig. 3.4: MBP on the 3R long path with the preview window T = 100 Ts.
 #   redopt simulate tasks/thesis/ch3_3r_preview/T100.yaml
 extends: ../ch3_3r_long.yaml
