@@ -16,7 +16,7 @@ from typer.testing import CliRunner
 
 from redopt import __version__
 from redopt.cli import app
-from tests.conftest import ROOT, TASK_3R_LINE
+from tests.conftest import ROOT, TASK_3R_LINE, fast_few
 
 runner = CliRunner()
 SIM_LONG = ROOT / "tasks" / "thesis" / "ch3_3r_long.yaml"
@@ -530,3 +530,95 @@ def test_method_names_complete_and_show_in_help():
     assert "<str>" not in text and "<list[str]>" not in text
     # Rich would read "[default: ...]" as markup and drop it.
     assert "Result folder [default: <task output>/<method>]" in text
+
+
+def _redopt(*args, env=None):
+    """redopt in its own process: stdout and stderr apart, as a shell sees them."""
+    return subprocess.run(
+        [sys.executable, "-m", "redopt", *map(str, args)],
+        capture_output=True,
+        text=True,
+        env={**os.environ, **(env or {})},
+        timeout=300,
+    )
+
+
+def test_json_prints_the_summary_alone_on_stdout(tmp_path):
+    run_ = _redopt("plan", TASK_3R_LINE, "--json", "--out", tmp_path / "acc", "--rate", 500)
+    assert run_.returncode == 0, run_.stderr
+    summary = json.loads(run_.stdout)  # nothing but the document
+    assert summary["status"] == "ok" and summary["duration_s"] == pytest.approx(0.3846, abs=1e-4)
+    assert summary["folder"] == str(tmp_path / "acc")
+    assert summary["export"]["rate_hz"] == 500 and summary["export"]["samples"] == 194
+    on_disk = json.loads((tmp_path / "acc" / "summary.json").read_text())
+    assert {k: v for k, v in summary.items() if k in on_disk} == on_disk
+
+
+def test_json_reports_an_error_as_a_document_too(tmp_path):
+    run_ = _redopt("plan", tmp_path / "missing.yaml", "--json")
+    assert run_.returncode == 2
+    assert json.loads(run_.stdout) == {
+        "error": f"{tmp_path / 'missing.yaml'}: no such file.",
+        "exit_code": 2,
+    }
+    assert "error:" in run_.stderr
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["validate", TASK_3R_LINE],
+        ["inspect", ROOT / "robots" / "ur10.yaml"],
+        ["tune", TASK_3R_LINE, "-m", "pgv", "--grid", "planner.pgv.delta=0,0.005"],
+    ],
+    ids=["validate", "inspect", "tune"],
+)
+def test_every_command_has_json(args, tmp_path):
+    extra = ["--out", tmp_path / "o"] if args[0] == "tune" else []
+    result = runner.invoke(app, [str(a) for a in [*args, *extra, "--json"]])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    if args[0] == "validate":
+        assert data["valid"] is True and "ch2_3r_line" in data["description"]
+    elif args[0] == "inspect":
+        assert data["name"] == "ur10" and len(data["joints"]) == 5
+        assert data["joints"][0]["name"] == "shoulder_pan_joint"
+    else:
+        assert data["best"]["values"] == {"planner.pgv.delta": 0.005} and data["evaluated"] == 2
+
+
+def test_quiet_prints_nothing_but_errors(tmp_path):
+    result = run("plan", TASK_3R_LINE, "-q", "--out", tmp_path / "acc")
+    assert result.exit_code == 0 and result.stdout == "" and result.stderr == ""
+    assert (tmp_path / "acc" / "summary.json").is_file()
+    # A plan that fails: the exit code and the error, nothing else.
+    result = run(
+        "plan", TASK_3R_LINE, "-q", "-m", "pgv", "-s", "path.end=[1.5, 1.5]", "-o", tmp_path / "x"
+    )
+    assert result.exit_code == 3 and result.stdout == ""
+    assert result.stderr.startswith("error:")
+
+
+def test_verbose_lists_the_files_written(tmp_path):
+    result = run("plan", TASK_3R_LINE, "-v", "--out", tmp_path / "acc")
+    assert result.exit_code == 0, result.output
+    for name in ("joint_path.csv", "phase.csv", "summary.json", "trajectory.csv"):
+        assert f"{tmp_path / 'acc' / name}  (" in result.output
+
+
+@pytest.mark.parametrize(
+    "command",
+    fast_few([["inspect", ROOT / "robots" / "ur10.yaml"], ["plan", TASK_3R_LINE]], ["inspect"],
+             ids=["inspect", "plan"]),
+)  # fmt: skip
+def test_narrow_terminals_fold_cells_instead_of_cutting_them(command, tmp_path):
+    extra = ["--out", tmp_path / "o"] if command[0] == "plan" else []
+    run_ = _redopt(*command, *extra, env={"COLUMNS": "44"})
+    assert run_.returncode == 0, run_.stderr
+    assert "…" not in run_.stdout and "..." not in run_.stdout
+    table = [line for line in run_.stdout.splitlines() if line[:1] in "┏┃│┡└"]
+    assert table and max(len(line) for line in table) <= 44
+    joined = "".join(run_.stdout.split())
+    assert ("shoulder_pan_joint" if command[0] == "inspect" else "0.3846") in joined.replace(
+        "│", ""
+    )

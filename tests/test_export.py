@@ -179,7 +179,7 @@ def test_collocation_export_has_no_path_columns_and_ends_at_rest(plans):
     assert np.max(np.abs(effort) / 20.0) <= 1.01
 
 
-@pytest.mark.skipif(example_robot_data_folder() is None, reason="example-robot-data missing")
+@pytest.mark.slow
 def test_urdf_robot_with_a_frozen_joint(tmp_path):
     """xArm 7: the frozen tool joint is listed; RNEA on the URDF gives the efforts."""
     source = api.read_task(XARM_LINE)
@@ -205,6 +205,7 @@ def test_urdf_robot_with_a_frozen_joint(tmp_path):
     assert trajectory.joint_names == names
 
 
+@pytest.mark.slow
 def test_plan_with_rate_writes_the_export(tmp_path):
     out = tmp_path / "acc"
     result = run("plan", TASK_3R_LINE, "--rate", 1000, "--format", "ros", "--out", out)

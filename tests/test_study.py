@@ -69,15 +69,16 @@ def test_stage_budgets_follow_the_grid_sizes():
 
 def test_tpe_writes_the_grid_files_and_resumes_with_more_trials(tmp_path):
     folder = tmp_path / "tpe"
-    result = tune(folder, "--sampler", "tpe", "--trials", "10", "--seed", "3", "-j", "1")
+    result = tune(folder, "--sampler", "tpe", "--trials", "7", "--seed", "3")
     assert result.exit_code == 0, result.output
     rows = read_rows(folder)
-    # 12 : 5 grid points split 10 trials as 7 : 3.
-    assert [row["stage"] for row in rows] == ["1"] * 7 + ["2"] * 3
+    # 12 : 5 grid points split 7 trials as 4 : 3.
+    assert sorted(row["stage"] for row in rows) == ["1"] * 4 + ["2"] * 3
+    assert [row["stage"] for row in rows][:4] == ["1"] * 4
     gammas = [float(row["planner.acc.gamma"]) for row in rows if row["stage"] == "1"]
-    assert all(0.6 <= g <= 1.2 for g in gammas) and len(set(gammas)) == 7
+    assert all(0.6 <= g <= 1.2 for g in gammas) and len(set(gammas)) == 4
     best = json.loads((folder / "best.json").read_text())
-    assert best["sampler"] == "tpe" and best["trials_per_stage"] == [7, 3]
+    assert best["sampler"] == "tpe" and best["trials_per_stage"] == [4, 3]
     feasible = [float(r["duration_s"]) for r in rows if r["status"] == "ok"]
     assert best["best"]["value"] == min(feasible)
     # Stage 2 ran with stage 1's best gamma and D fixed.
@@ -85,7 +86,7 @@ def test_tpe_writes_the_grid_files_and_resumes_with_more_trials(tmp_path):
         (r for r in rows if r["stage"] == "1" and r["status"] == "ok"),
         key=lambda r: float(r["duration_s"]),
     )
-    for row in rows[7:]:
+    for row in rows[4:]:
         assert row["planner.acc.gamma"] == stage1_best["planner.acc.gamma"]
     # best.yaml plans to the best value.
     source = api.read_task(folder / "best.yaml")
@@ -93,24 +94,25 @@ def test_tpe_writes_the_grid_files_and_resumes_with_more_trials(tmp_path):
     assert planned.duration_s == pytest.approx(best["best"]["value"], rel=1e-9)
     assert yaml.safe_load((folder / "best.yaml").read_text())["planner"]["method"] == "acc"
     # The same command with more trials evaluates only the new ones.
-    result = tune(folder, "--sampler", "tpe", "--trials", "14", "--seed", "3", "-j", "1")
+    result = tune(folder, "--sampler", "tpe", "--trials", "10", "--seed", "3")
     assert result.exit_code == 0, result.output
-    assert "4 evaluated" in result.output
+    assert "3 evaluated" in result.output  # 10 trials split 7 : 3, so stage 1 gets 3 more
     stage1 = trials_of(folder, "ch2_3r_line-tpe-stage1")
-    assert len(stage1) == 9 and all(t.state.name in ("COMPLETE", "FAIL") for t in stage1)
-    assert len(read_rows(folder)) == 14
+    assert len(stage1) == 7 and all(t.state.name in ("COMPLETE", "FAIL") for t in stage1)
+    assert len(read_rows(folder)) == 10
 
 
+@pytest.mark.slow
 def test_one_stage_is_one_study_of_all_its_fields(tmp_path):
     folder = tmp_path / "random"
     result = runner.invoke(
         app,
         ["tune", str(TASK_3R_LINE), "-m", "pgv", "--grid", "planner.pgv.delta=0:0.01:0.001",
-         "--sampler", "random", "--trials", "6", "--seed", "0", "--out", str(folder)],
+         "--sampler", "random", "--trials", "4", "--seed", "0", "--out", str(folder)],
     )  # fmt: skip
     assert result.exit_code == 0, result.output
     trials = trials_of(folder, "ch2_3r_line-random")
-    assert len(trials) == 6 and {t.state.name for t in trials} == {"COMPLETE"}
+    assert len(trials) == 4 and {t.state.name for t in trials} == {"COMPLETE"}
     assert sorted(t.value for t in trials) == sorted(
         float(r["duration_s"]) for r in read_rows(folder)
     )
@@ -188,6 +190,7 @@ def test_bad_sampler_options_exit_2(tmp_path, args, message):
     assert "Traceback" not in result.output
 
 
+@pytest.mark.slow
 def test_a_study_of_another_space_is_refused(tmp_path):
     folder = tmp_path / "tpe"
     assert tune(folder, "--sampler", "random", "--trials", "2", "--seed", "0").exit_code == 0

@@ -10,7 +10,18 @@ from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from redopt.cli.common import console, error_console, progress_bars, reported, results_in
+from redopt.cli.common import (
+    JsonOption,
+    QuietOption,
+    VerboseOption,
+    console,
+    emit,
+    error_console,
+    progress_bars,
+    reported,
+    results_in,
+    table,
+)
 from redopt.errors import BatchFailure
 
 
@@ -38,6 +49,9 @@ def batch(
             "--write-expected", help="Write the figures measured as an expectations file."
         ),
     ] = None,
+    quiet: QuietOption = False,
+    verbose: VerboseOption = False,
+    json_out: JsonOption = False,
 ) -> None:
     """Run every task found (plan or simulate, by its kind) and check regressions."""
     from redopt import api
@@ -64,9 +78,12 @@ def batch(
     api.write_batch(out, rows, write_expected)
     console.print(_table(rows, expected))
     results_in(out)
+    failed = []
     if expected is not None:
         failed = [f"{r.name}: {', '.join(r.regressions)}" for r in rows if r.regressions]
         failed += api.missing_expected(expected, root, rows)
+    emit({"tasks": [row.as_dict() for row in rows], "regressions": failed, "folder": str(out)})
+    if expected is not None:
         if failed:
             error_console.print(
                 "[bold red]regression:[/] " + escape("; ".join(failed)),
@@ -80,11 +97,11 @@ def batch(
 
 
 def _table(rows, expected) -> Table:
-    table = Table(title=f"batch: {len(rows)} tasks")
-    for column in ("task", "status", "figure", "wall [s]", "check"):
-        justify = "right" if column in ("figure", "wall [s]") else "left"
-        # Fold long names and figures onto two lines rather than cut them.
-        table.add_column(escape(column), justify=justify, overflow="fold")
+    shown = table(
+        f"batch: {len(rows)} tasks",
+        [(c, "right" if c in ("figure", "wall [s]") else "left")
+         for c in ("task", "status", "figure", "wall [s]", "check")],
+    )  # fmt: skip
     for row in rows:
         key = row.headline
         value = row.figures.get(key)
@@ -96,11 +113,11 @@ def _table(rows, expected) -> Table:
             check = (
                 "REGRESSION: " + "; ".join(row.regressions) if row.regressions else "as expected"
             )
-        table.add_row(
+        shown.add_row(
             escape(row.name),
             row.status,
             "-" if value is None else f"{key}={value:.6g}",
             f"{row.wall_s:.2f}",
             escape(check),
         )
-    return table
+    return shown

@@ -7,6 +7,7 @@ The command modules import no numerical code: they call :mod:`redopt.api`
 from __future__ import annotations
 
 import functools
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -16,6 +17,7 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 from rich.progress import Progress
+from rich.table import Table
 
 from redopt.errors import RedoptError
 
@@ -27,8 +29,23 @@ class Settings:
     debug: bool = False
 
 
+@dataclass
+class Output:
+    """How much a command prints: set from ``--quiet``, ``--verbose`` and ``--json``."""
+
+    quiet: bool = False
+    verbose: bool = False
+    json: bool = False
+
+
+#: The running command's output settings (set by :func:`reported`).
+OUTPUT = Output()
+
 console = Console()
+#: Notes, warnings and progress: silent under --quiet.
 error_console = Console(stderr=True)
+#: Errors: printed whatever the options.
+_errors = Console(stderr=True)
 #: Exit code of an unexpected error (sysexits' EX_SOFTWARE), apart from 1, a regression.
 INTERNAL_ERROR = 70
 
@@ -56,6 +73,27 @@ ForceOption = Annotated[
         "--force",
         metavar="",
         help="Write into a result folder redopt did not write (deletes nothing there).",
+    ),
+]
+QuietOption = Annotated[
+    bool,
+    typer.Option(
+        "--quiet", "-q", metavar="", help="Print nothing but errors: the exit code tells."
+    ),
+]
+VerboseOption = Annotated[
+    bool,
+    typer.Option(
+        "--verbose", "-v", metavar="", help="Also list every file written, with its size."
+    ),
+]
+JsonOption = Annotated[
+    bool,
+    typer.Option(
+        "--json",
+        metavar="",
+        help="Print the summary as JSON on stdout, and nothing else there (errors too, "
+        'as {"error": ..., "exit_code": ...}).',
     ),
 ]
 SetOption = Annotated[
@@ -97,17 +135,64 @@ def fail(exc: BaseException, debug: bool = False) -> None:
     if debug:
         raise exc
     if isinstance(exc, RedoptError):
-        error_console.print(
-            f"[bold red]error:[/] {escape(str(exc))}", highlight=False, soft_wrap=True
+        message, code = str(exc), exc.exit_code
+        _errors.print(f"[bold red]error:[/] {escape(message)}", highlight=False, soft_wrap=True)
+    else:
+        message = (
+            f"{type(exc).__name__}: {exc}. Run again with --debug for the traceback, and report it."
         )
-        raise typer.Exit(exc.exit_code)
-    error_console.print(
-        f"[bold red]internal error:[/] {type(exc).__name__}: {escape(str(exc))}. "
-        "Run again with --debug for the traceback, and report it.",
-        highlight=False,
-        soft_wrap=True,
-    )
-    raise typer.Exit(INTERNAL_ERROR)
+        code = INTERNAL_ERROR
+        _errors.print(
+            f"[bold red]internal error:[/] {escape(message)}", highlight=False, soft_wrap=True
+        )
+    if OUTPUT.json and not _emitted:
+        emit({"error": message, "exit_code": code})
+    raise typer.Exit(code)
+
+
+_emitted: list[bool] = []
+
+
+def emit(data: Any) -> None:
+    """Under --json, ``data`` as one JSON document on stdout (once per command)."""
+    if not OUTPUT.json or _emitted:
+        return
+    import json
+
+    _emitted.append(True)
+    sys.stdout.write(json.dumps(data, indent=2, default=_plain) + "\n")
+    sys.stdout.flush()
+
+
+def _plain(value: Any) -> Any:
+    """JSON for what json does not know: paths, numpy numbers and arrays."""
+    if isinstance(value, Path):
+        return str(value)
+    for name in ("tolist", "item"):
+        if hasattr(value, name):
+            return getattr(value, name)()
+    return str(value)
+
+
+def set_output(quiet: bool = False, verbose: bool = False, json_out: bool = False) -> None:
+    """Set the running command's output settings and quiet the consoles they silence."""
+    OUTPUT.quiet, OUTPUT.verbose, OUTPUT.json = quiet, verbose and not quiet, json_out
+    _emitted.clear()
+    console.quiet = quiet or json_out
+    error_console.quiet = quiet
+
+
+def note(text: str) -> None:
+    """A note on stderr (not under --quiet)."""
+    error_console.print(f"note: {escape(text)}", highlight=False, soft_wrap=True)
+
+
+def table(title: str, columns: list[tuple[str, str]]) -> Table:
+    """A Rich table whose cells fold onto more lines instead of being cut ("1.01e-...")."""
+    result = Table(title=escape(title))
+    for name, justify in columns:
+        result.add_column(escape(name), justify=justify, overflow="fold")
+    return result
 
 
 def interrupted(exc: KeyboardInterrupt, outcome: str) -> None:
@@ -131,6 +216,9 @@ def reported(command: Callable) -> Callable:
     @functools.wraps(command)
     def run(*args, **kwargs):
         settings = getattr(kwargs.get("context"), "obj", None)
+        set_output(
+            kwargs.pop("quiet", False), kwargs.pop("verbose", False), kwargs.pop("json_out", False)
+        )
         try:
             return command(*args, **kwargs)
         except typer.Exit:
@@ -166,15 +254,31 @@ def progress_text(status) -> Callable[[str], None]:
     return lambda text: status.console.print(escape(text))
 
 
-def plot(folder: Path) -> None:
-    """Draw a result folder's figures and index.html, and say how many."""
+def plot(folder: Path) -> int:
+    """Draw a result folder's figures and index.html, say how many, and return it."""
     from redopt import api
 
     figures = api.draw(folder)
     noun = "figure" if figures == 1 else "figures"
     console.print(f"{figures} {noun}, shown by {escape(str(folder))}/index.html")
+    return figures
 
 
 def results_in(folder: Path) -> None:
-    """The last line of a command: where its results are."""
-    console.print(f"results in {escape(str(folder))}")
+    """The last line of a command: where its results are (and, --verbose, each file)."""
+    if OUTPUT.verbose:
+        files = sorted(
+            p for p in Path(folder).rglob("*") if p.is_file() and not p.name.startswith(".")
+        )
+        for file in files:
+            size = _size(file.stat().st_size)
+            console.print(f"  {escape(str(file))}  ({size})", highlight=False, soft_wrap=True)
+    console.print(f"results in {escape(str(folder))}", soft_wrap=True)
+
+
+def _size(count: int) -> str:
+    for unit in ("B", "KB", "MB"):
+        if count < 1024 or unit == "MB":
+            return f"{count:.0f} {unit}" if unit == "B" else f"{count:.1f} {unit}"
+        count /= 1024
+    return f"{count} B"

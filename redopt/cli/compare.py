@@ -6,20 +6,23 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-from rich.markup import escape
-from rich.table import Table
 
 from redopt.cli.common import (
     ForceOption,
+    JsonOption,
     PlotOption,
+    QuietOption,
     SetOption,
+    VerboseOption,
     console,
+    emit,
     number,
     out_option,
     plot,
     progress_text,
     reported,
     results_in,
+    table,
 )
 from redopt.errors import PlanFailure
 
@@ -32,6 +35,9 @@ def compare(
     out: out_option("<task output>/compare") = None,
     plot_figures: PlotOption = False,
     force: ForceOption = False,
+    quiet: QuietOption = False,
+    verbose: VerboseOption = False,
+    json_out: JsonOption = False,
 ) -> None:
     """Fig. 2.3: global minimum time by collocation vs PGV, WPV, ACC on its path."""
     from redopt import api
@@ -44,18 +50,20 @@ def compare(
     api.write(folder, comparison.problem, comparison, task, force, source)
     if plot_figures:
         plot(folder)
-    table = Table(title=f"{source.name}: global optimum vs two-step methods (Fig. 2.3)")
-    for column in ("method", "status", "t_f [s]", "above optimum [%]"):
-        table.add_column(escape(column), justify="right")
+    shown = table(
+        f"{source.name}: global optimum vs two-step methods (Fig. 2.3)",
+        [(c, "right") for c in ("method", "status", "t_f [s]", "above optimum [%]")],
+    )
     for row in comparison.rows():
         above = row["above_optimum_percent"]
-        table.add_row(
+        shown.add_row(
             row["method"],
             row["status"],
             number(row["duration_s"], ".4f"),
             "-" if above is None else f"{above:+.1f}",
         )
-    console.print(table)
+    console.print(shown)
     results_in(folder)
+    emit({"task": source.name, "methods": comparison.rows(), "folder": str(folder)})
     if comparison.collocation.status != "ok":
         raise PlanFailure(comparison.collocation.message)

@@ -9,7 +9,16 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from redopt.cli.common import ForceOption, console, reported
+from redopt.cli.common import (
+    ForceOption,
+    JsonOption,
+    QuietOption,
+    VerboseOption,
+    console,
+    emit,
+    reported,
+    table,
+)
 
 FORMAT_NAMES = ("csv", "json", "ros")
 
@@ -51,6 +60,9 @@ def export(
         ),
     ] = None,
     force: ForceOption = False,
+    quiet: QuietOption = False,
+    verbose: VerboseOption = False,
+    json_out: JsonOption = False,
 ) -> None:
     """Resample a plan at a controller's rate, with the robot file's joint names.
 
@@ -63,14 +75,16 @@ def export(
 
     trajectory, file = api.export(result, rate, fmt, out, force)
     console.print(export_table(trajectory, file))
+    emit({**trajectory.summary(), "file": str(file)})
 
 
 def export_table(trajectory, file: Path) -> Table:
     """What an export holds, and its torque and velocity ratios."""
     summary = trajectory.summary()
-    table = Table(title=f"{summary.get('task')}, {summary.get('method')}: export")
-    table.add_column("figure")
-    table.add_column("value", justify="right", overflow="fold")
+    shown = table(
+        f"{summary.get('task')}, {summary.get('method')}: export",
+        [("figure", "left"), ("value", "right")],
+    )
     applied = {True: "", False: " (not applied)"}
     rows = [
         ("file", str(file)),
@@ -94,5 +108,5 @@ def export_table(trajectory, file: Path) -> Table:
         ),
     ]
     for name, value in rows:
-        table.add_row(escape(name), escape(value))
-    return table
+        shown.add_row(escape(name), escape(value))
+    return shown

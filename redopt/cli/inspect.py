@@ -2,14 +2,22 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Annotated
 
 import typer
 from rich.markup import escape
-from rich.table import Table
 
-from redopt.cli.common import console, reported
+from redopt.cli.common import (
+    JsonOption,
+    QuietOption,
+    VerboseOption,
+    console,
+    emit,
+    reported,
+    table,
+)
 
 
 @reported
@@ -20,6 +28,9 @@ def inspect(
         str | None,
         typer.Option("--q", help="Configuration [rad], e.g. '0, -0.3, 0, 0.6, 0, 0.9'."),
     ] = None,
+    quiet: QuietOption = False,
+    verbose: VerboseOption = False,
+    json_out: JsonOption = False,
 ) -> None:
     """Show a robot's joints and limits, its frames, and f(q) with the Jacobian's rank."""
     from redopt import api
@@ -32,11 +43,12 @@ def inspect(
         except ValueError:
             raise InputError(f"--q {q!r}: expected numbers separated by commas.") from None
     report = api.inspect(robot, values)
-    table = Table(title=f"{report.name}: {len(report.joints)} active joints, task {report.task}")
-    for column in ("joint", "name", "type", "range [rad]", "velocity", "torque"):
-        table.add_column(column, overflow="fold")
+    shown = table(
+        f"{report.name}: {len(report.joints)} active joints, task {report.task}",
+        [(c, "left") for c in ("joint", "name", "type", "range [rad]", "velocity", "torque")],
+    )
     for joint in report.joints:
-        table.add_row(
+        shown.add_row(
             str(joint.index),
             escape(joint.name),
             joint.kind,
@@ -48,7 +60,7 @@ def inspect(
             f"{joint.velocity:.4g}",
             f"{joint.torque:.4g}",
         )
-    console.print(table)
+    console.print(shown)
     console.print(f"frames: {escape(', '.join(report.frames))}", soft_wrap=True)
     if report.locked:
         console.print(
@@ -71,3 +83,4 @@ def inspect(
             f"joints {idle} do not move the task point at q: if that holds everywhere, add "
             f"frozen: {{{line}}} to the robot file"
         )
+    emit(dataclasses.asdict(report))

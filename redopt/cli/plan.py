@@ -12,12 +12,16 @@ from rich.table import Table
 from redopt.catalog import PLANNERS
 from redopt.cli.common import (
     ForceOption,
+    JsonOption,
     PlotOption,
+    QuietOption,
     SetOption,
+    VerboseOption,
     compact,
     console,
-    error_console,
+    emit,
     method_option,
+    note,
     number,
     out_option,
     plot,
@@ -25,6 +29,7 @@ from redopt.cli.common import (
     ratio,
     reported,
     results_in,
+    table,
 )
 from redopt.cli.export import FormatOption
 from redopt.errors import PlanFailure
@@ -49,6 +54,9 @@ def plan(
         ),
     ] = None,
     fmt: FormatOption = "csv",
+    quiet: QuietOption = False,
+    verbose: VerboseOption = False,
+    json_out: JsonOption = False,
 ) -> None:
     """Plan the minimum-time motion along the task's Cartesian path (or to its goal)."""
     from redopt import api
@@ -57,36 +65,43 @@ def plan(
         api.check_export(rate, fmt)
     source = api.read_task(task, set_, method)
     problem = source.build()
-    for note in api.unused_overrides(source):
-        error_console.print(f"note: {note}", highlight=False)
+    for text in api.unused_overrides(source):
+        note(text)
     folder = out if out is not None else source.output_folder() / problem.method
     api.check_out(folder, source, force)
     with console.status(f"planning {problem.name} with {problem.method} ...") as status:
         result = api.plan(problem, progress_text(status))
     api.write(folder, problem, result, task, force, source)
-    if plot_figures:
-        plot(folder)
-    console.print(_table(problem, api.summarize(problem, result, task)))
-    for note in result.notes:
-        error_console.print(f"note: {note}", highlight=False)
+    exported = None
     if rate is not None and result.status == "ok":
         trajectory, file = api.export(folder, rate, fmt)
+        exported = {**trajectory.summary(), "file": str(file)}
+    if plot_figures:
+        plot(folder)
+    summary = api.summarize(problem, result, task)
+    console.print(_table(problem, summary))
+    for text in result.notes:
+        note(text)
+    if exported is not None:
         console.print(
-            f"exported at {rate:g} Hz: {len(trajectory.t)} samples to t_f = "
-            f"{trajectory.duration_s:.6g} s, max torque ratio "
-            f"{trajectory.max_torque_ratio:.4f}, in {escape(str(file))}"
+            f"exported at {rate:g} Hz: {exported['samples']} samples to t_f = "
+            f"{exported['duration_s']:.6g} s, max torque ratio "
+            f"{exported['max_torque_ratio']:.4f}, in {escape(exported['file'])}",
+            soft_wrap=True,
         )
     elif rate is not None:
-        error_console.print(f"note: not exported: the plan's status is {result.status}")
+        note(f"not exported: the plan's status is {result.status}")
     results_in(folder)
+    emit({**summary.as_dict(), "folder": str(folder), "export": exported})
     if result.status != "ok":
         raise PlanFailure(result.message)
 
 
 def _table(problem, summary) -> Table:
-    table = Table(title=f"{problem.name}: {problem.robot.name}, {problem.method}")
-    table.add_column("figure")
-    table.add_column("value", justify="right")
+    result = table(
+        f"{problem.name}: {problem.robot.name}, {problem.method}",
+        [("figure", "left"), ("value", "right")],
+    )
     limits = summary.limits
     parameters = ", ".join(f"{key}={compact(value)}" for key, value in summary.params.items())
     rows = [
@@ -121,5 +136,5 @@ def _table(problem, summary) -> Table:
             ("smallest joint-range margin [rad]", number(summary.min_range_margin_rad, ".4f"))
         )
     for name, value in rows:
-        table.add_row(escape(name), escape(value))
-    return table
+        result.add_row(escape(name), escape(value))
+    return result

@@ -7,14 +7,18 @@ from typing import Annotated
 
 import typer
 
+from redopt.cli.common import JsonOption, QuietOption, VerboseOption, emit, reported
 from redopt.cli.common import plot as draw
-from redopt.cli.common import reported
 
 
 @reported
 def plot(
     context: typer.Context,
     folder: Annotated[Path, typer.Argument(help="A result folder written by redopt.")],
+    quiet: QuietOption = False,
+    verbose: VerboseOption = False,
+    json_out: JsonOption = False,
 ) -> None:
     """Draw the figures of a result folder (PNG) and its index.html."""
-    draw(folder)
+    figures = draw(folder)
+    emit({"folder": str(folder), "figures": figures, "index": str(Path(folder) / "index.html")})

@@ -13,9 +13,13 @@ from rich.table import Table
 from redopt.catalog import CONTROLLERS
 from redopt.cli.common import (
     ForceOption,
+    JsonOption,
     PlotOption,
+    QuietOption,
     SetOption,
+    VerboseOption,
     console,
+    emit,
     method_option,
     out_option,
     plot,
@@ -23,6 +27,7 @@ from redopt.cli.common import (
     reported,
     results_in,
 )
+from redopt.cli.common import table as new_table
 from redopt.errors import InputError, SimulationFailure
 
 #: Rows of the table: heading, summary field, format.
@@ -52,6 +57,9 @@ def simulate(
     ] = False,
     plot_figures: PlotOption = False,
     force: ForceOption = False,
+    quiet: QuietOption = False,
+    verbose: VerboseOption = False,
+    json_out: JsonOption = False,
 ) -> None:
     """Simulate torque control along the task's timed Cartesian path (Chapter 3)."""
     from redopt import api
@@ -83,21 +91,19 @@ def simulate(
     summaries = {name: api.summarize(problem, result, task) for name, result in results.items()}
     console.print(_table(title, summaries))
     results_in(folder)
+    figures = {name: summary.as_dict() for name, summary in summaries.items()}
+    emit({**(figures if compare_all else figures[problem.method]), "folder": str(folder)})
     failed = [(name, s) for name, s in summaries.items() if s.status != "ok"]
     if failed:
         raise SimulationFailure("; ".join(f"{n} {s.status}: {s.message}" for n, s in failed) + ".")
 
 
 def _table(title: str, summaries: dict) -> Table:
-    table = Table(
-        title=title,
-        caption="max error: of the end effector, ||x_d - x||; "
-        "real-time factor: simulated s per wall s",
-    )
     # One row per figure and one column per method: it fits 80 columns.
-    table.add_column("figure")
-    for method in summaries:
-        table.add_column(escape(method), justify="right", overflow="fold")
+    table = new_table(title, [("figure", "left")] + [(m, "right") for m in summaries])
+    table.caption = (
+        "max error: of the end effector, ||x_d - x||; real-time factor: simulated s per wall s"
+    )
     table.add_row("status", *(s.status for s in summaries.values()))
     for heading, field, spec in COLUMNS:
         values = (getattr(summary, field) for summary in summaries.values())

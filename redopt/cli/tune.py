@@ -16,19 +16,23 @@ from rich.progress import (
     TimeElapsedColumn,
     TimeRemainingColumn,
 )
-from rich.table import Table
 
 from redopt.cli.common import (
+    JsonOption,
     PlotOption,
+    QuietOption,
     SetOption,
+    VerboseOption,
     console,
-    error_console,
+    emit,
     interrupted,
+    note,
     out_option,
     plot,
     progress_bars,
     reported,
     results_in,
+    table,
 )
 from redopt.errors import TuneFailure
 
@@ -125,6 +129,9 @@ def tune(
             "--study", metavar="NAME", help="Study name \\[default: <task name>-<sampler>]."
         ),
     ] = None,
+    quiet: QuietOption = False,
+    verbose: VerboseOption = False,
+    json_out: JsonOption = False,
 ) -> None:
     """Grid search over task fields (§2.4): parallel, resumable, staged; or TPE / random."""
     from redopt import api
@@ -164,14 +171,14 @@ def tune(
         )
     if plot_figures:
         plot(result.folder)
-    table = Table(title=f"{source.name}: best {result.objective}")
-    table.add_column("stage", justify="right")
-    table.add_column("values")
-    table.add_column(escape(result.objective), justify="right")
+    shown = table(
+        f"{source.name}: best {result.objective}",
+        [("stage", "right"), ("values", "left"), (result.objective, "right")],
+    )
     for number, row in enumerate(result.stage_best, start=1):
         values = "-" if row is None else ", ".join(_setting(k, v) for k, v in row["values"].items())
-        table.add_row(str(number), escape(values), "-" if row is None else f"{row['value']:.6g}")
-    console.print(table)
+        shown.add_row(str(number), escape(values), "-" if row is None else f"{row['value']:.6g}")
+    console.print(shown)
     console.print(f"{result.evaluated} evaluated, {result.skipped} already in grid.csv")
     if result.info:
         console.print(
@@ -179,8 +186,21 @@ def tune(
             soft_wrap=True,
         )
     for warning in result.warnings:
-        error_console.print(f"[yellow]note:[/] {escape(warning)}", highlight=False, soft_wrap=True)
+        note(warning)
     results_in(result.folder)
+    emit(
+        {
+            "task": source.name,
+            "objective": result.objective,
+            "best": result.best,
+            "stage_best": result.stage_best,
+            "evaluated": result.evaluated,
+            "skipped": result.skipped,
+            "warnings": result.warnings,
+            "folder": str(result.folder),
+            **result.info,
+        }
+    )
     if result.best is None:
         raise TuneFailure(
             f"No evaluation of the grid was feasible ({result.statuses}); see grid.csv for "

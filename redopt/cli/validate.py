@@ -7,15 +7,27 @@ from typing import Annotated
 
 import typer
 
-from redopt.cli.common import console, reported
+from redopt.cli.common import (
+    JsonOption,
+    QuietOption,
+    VerboseOption,
+    console,
+    emit,
+    reported,
+)
 
 
 @reported
 def validate(
     context: typer.Context,
     file: Annotated[Path, typer.Argument(help="Task or robot file (YAML).")],
+    quiet: QuietOption = False,
+    verbose: VerboseOption = False,
+    json_out: JsonOption = False,
 ) -> None:
     """Check a task or robot file against its schema, and its robot and start point."""
     from redopt import api
 
-    console.print(f"{file}: {api.describe_file(file)}")
+    description = api.describe_file(file)
+    console.print(f"{file}: {description}")
+    emit({"file": str(file), "valid": True, "description": description})
