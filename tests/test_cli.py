@@ -3,6 +3,7 @@
 import csv
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -532,6 +533,22 @@ def test_method_names_complete_and_show_in_help():
     assert "Result folder [default: <task output>/<method>]" in text
 
 
+COMMANDS = ["plan", "compare", "simulate", "tune", "batch", "export", "plot", "validate",
+            "inspect", "schema", "completion"]  # fmt: skip
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_option_has_a_clean_metavar(command):
+    result = runner.invoke(app, [command, "-h"], env={"COLUMNS": "200"})
+    assert result.exit_code == 0, result.output
+    options = result.output.split("Options")[1]
+    # typer's own value types ("<str>", "<int range>", "<bool>") are not shown for options.
+    assert not re.search(r"--\S+\s+(-\w\s+)?<", options), options
+    assert options.count("[default: csv]") <= 1 and options.count("[default: grid]") <= 1
+    if command == "tune":
+        assert "'redopt[tune]'" in options  # not eaten as Rich markup
+
+
 def _redopt(*args, env=None):
     """redopt in its own process: stdout and stderr apart, as a shell sees them."""
     return subprocess.run(
@@ -566,12 +583,15 @@ def test_json_reports_an_error_as_a_document_too(tmp_path):
 
 @pytest.mark.parametrize(
     "args",
-    [
-        ["validate", TASK_3R_LINE],
-        ["inspect", ROOT / "robots" / "ur10.yaml"],
-        ["tune", TASK_3R_LINE, "-m", "pgv", "--grid", "planner.pgv.delta=0,0.005"],
-    ],
-    ids=["validate", "inspect", "tune"],
+    fast_few(
+        [
+            ["validate", TASK_3R_LINE],
+            ["inspect", ROOT / "robots" / "ur10.yaml"],
+            ["tune", TASK_3R_LINE, "-m", "pgv", "--grid", "planner.pgv.delta=0,0.005"],
+        ],
+        ["validate", "inspect"],
+        ids=["validate", "inspect", "tune"],
+    ),
 )
 def test_every_command_has_json(args, tmp_path):
     extra = ["--out", tmp_path / "o"] if args[0] == "tune" else []
@@ -599,6 +619,7 @@ def test_quiet_prints_nothing_but_errors(tmp_path):
     assert result.stderr.startswith("error:")
 
 
+@pytest.mark.slow
 def test_verbose_lists_the_files_written(tmp_path):
     result = run("plan", TASK_3R_LINE, "-v", "--out", tmp_path / "acc")
     assert result.exit_code == 0, result.output

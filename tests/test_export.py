@@ -34,18 +34,28 @@ def run(*args):
     return runner.invoke(app, [str(a) for a in args])
 
 
+class _Plans:
+    """Result folders of the Table 2.1 plan, a UR10 plan and a collocation plan, made on use."""
+
+    TASKS = {"line": TASK_3R_LINE, "ur10": UR10_LINE, "ptp": PTP_TASK1}
+
+    def __init__(self, root: Path) -> None:
+        self.root, self.folders = root, {}
+
+    def __getitem__(self, name: str) -> Path:
+        if name not in self.folders:
+            task = self.TASKS[name]
+            source = api.read_task(task)
+            problem = source.build()
+            result = api.plan(problem)
+            assert result.status == "ok", result.message
+            self.folders[name] = api.write(self.root / name, problem, result, task, source=source)
+        return self.folders[name]
+
+
 @pytest.fixture(scope="module")
 def plans(tmp_path_factory):
-    """Result folders of the Table 2.1 plan, a UR10 plan and a collocation plan."""
-    root = tmp_path_factory.mktemp("plans")
-    folders = {}
-    for name, task in (("line", TASK_3R_LINE), ("ur10", UR10_LINE), ("ptp", PTP_TASK1)):
-        source = api.read_task(task)
-        problem = source.build()
-        result = api.plan(problem)
-        assert result.status == "ok", result.message
-        folders[name] = api.write(root / name, problem, result, task, source=source)
-    return folders
+    return _Plans(tmp_path_factory.mktemp("plans"))
 
 
 def read_csv(path: Path) -> tuple[list[str], np.ndarray]:
@@ -157,6 +167,7 @@ def test_json_export_matches_the_csv(plans):
     assert data["time_scale"] == pytest.approx(data["duration_s"] / data["plan_duration_s"])
 
 
+@pytest.mark.slow
 def test_collocation_export_has_no_path_columns_and_ends_at_rest(plans):
     folder = plans["ptp"]
     header = (folder / "trajectory.csv").read_text().split("\n", 1)[0].split(",")

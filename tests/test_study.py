@@ -22,8 +22,14 @@ from tests.conftest import TASK_3R_LINE
 
 runner = CliRunner()
 #: Two stages on ACC, small: 4 x 3 then 5 points of the grid.
-GRIDS = ["--stage", "planner.acc.gamma=0.6:1.2:0.2 planner.acc.D=0,0.5,1",
-         "--stage", "planner.acc.delta2=0.1:0.5:0.1"]  # fmt: skip
+GRIDS = [
+    "--stage",
+    "planner.acc.gamma=0.6:1.2:0.2 planner.acc.D=0,0.5,1",
+    "--stage",
+    "planner.acc.delta2=0.1:0.5:0.1",
+    "--set",
+    "topp.gridpoints=null",
+]  # fmt: skip  (TOPP on the 1001 samples: fast)
 
 
 def read_rows(folder):
@@ -90,6 +96,7 @@ def test_tpe_writes_the_grid_files_and_resumes_with_more_trials(tmp_path):
         assert row["planner.acc.gamma"] == stage1_best["planner.acc.gamma"]
     # best.yaml plans to the best value.
     source = api.read_task(folder / "best.yaml")
+    assert source.data["topp"]["gridpoints"] is None
     planned = api.plan(source.build())
     assert planned.duration_s == pytest.approx(best["best"]["value"], rel=1e-9)
     assert yaml.safe_load((folder / "best.yaml").read_text())["planner"]["method"] == "acc"

@@ -16,6 +16,7 @@ import sys
 from typing import Annotated
 
 import typer
+from typer.core import TyperCommand, TyperGroup
 
 from redopt import __version__
 from redopt.cli.batch import batch
@@ -31,8 +32,30 @@ from redopt.cli.simulate import simulate
 from redopt.cli.tune import tune
 from redopt.cli.validate import validate
 
+
+class _Command(TyperCommand):
+    """A command whose -h/--help shows no value type (typer shows ``<bool>``)."""
+
+    def get_help_option(self, ctx):
+        return _without_metavar(super().get_help_option(ctx))
+
+
+class _Group(TyperGroup):
+    """The command group, with the same help option."""
+
+    def get_help_option(self, ctx):
+        return _without_metavar(super().get_help_option(ctx))
+
+
+def _without_metavar(option):
+    if option is not None:
+        option.metavar = ""
+    return option
+
+
 app = typer.Typer(
     name="redopt",
+    cls=_Group,
     help="Optimal redundancy control of robot manipulators: minimum-time planning "
     "along Cartesian paths (PGV, WPV, ACC + TOPP-RA), global point-to-point minimum "
     "time (collocation), and torque-control simulation (MTN, MTND, MBP, MBPD).",
@@ -55,7 +78,7 @@ for command in (
     schema,
     completion,
 ):
-    app.command()(command)
+    app.command(cls=_Command)(command)
 
 
 def _version(value: bool) -> None:

@@ -29,24 +29,31 @@ from redopt.errors import BatchFailure
 def batch(
     context: typer.Context,
     paths: Annotated[
-        list[Path], typer.Argument(help="Task files or folders (searched recursively).")
+        list[Path],
+        typer.Argument(metavar="PATHS", help="Task files or folders (searched recursively)."),
     ],
     expect: Annotated[
         Path | None,
         typer.Option(
-            "--expect", help="JSON of expected figures per task name; exit 1 on a regression."
+            "--expect",
+            metavar="FILE",
+            help="JSON of expected figures per task name; exit 1 on a regression.",
         ),
     ] = None,
     out: Annotated[
-        Path, typer.Option("--out", "-o", help="Folder for batch.csv and batch.json.")
+        Path,
+        typer.Option("--out", "-o", metavar="DIR", help="Folder for batch.csv and batch.json."),
     ] = Path("results/batch"),
     jobs: Annotated[
-        int | None, typer.Option("--jobs", "-j", min=1, help="Parallel tasks \\[default: cores].")
+        int | None,
+        typer.Option("--jobs", "-j", min=1, metavar="N", help="Parallel tasks \\[default: cores]."),
     ] = None,
     write_expected: Annotated[
         Path | None,
         typer.Option(
-            "--write-expected", help="Write the figures measured as an expectations file."
+            "--write-expected",
+            metavar="FILE",
+            help="Write the figures measured as an expectations file.",
         ),
     ] = None,
     quiet: QuietOption = False,

@@ -30,7 +30,7 @@ from redopt.errors import PlanFailure
 @reported
 def compare(
     context: typer.Context,
-    task: Annotated[Path, typer.Argument(help="Point-to-point task (a goal).")],
+    task: Annotated[Path, typer.Argument(metavar="TASK", help="Point-to-point task (a goal).")],
     set_: SetOption = None,
     out: out_option("<task output>/compare") = None,
     plot_figures: PlotOption = False,

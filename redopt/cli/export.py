@@ -38,7 +38,7 @@ FormatOption = Annotated[
         "-f",
         metavar="|".join(FORMAT_NAMES),
         help="csv (a row per sample), json (arrays and figures), or ros (a "
-        "trajectory_msgs/JointTrajectory as YAML, ROS 2 field names) \\[default: csv].",
+        "trajectory_msgs/JointTrajectory as YAML, ROS 2 field names).",
         autocompletion=lambda: list(FORMAT_NAMES),
     ),
 ]
@@ -47,7 +47,9 @@ FormatOption = Annotated[
 @reported
 def export(
     context: typer.Context,
-    result: Annotated[Path, typer.Argument(help="A plan's result folder (redopt plan's).")],
+    result: Annotated[
+        Path, typer.Argument(metavar="RESULT", help="A plan's result folder (redopt plan's).")
+    ],
     rate: RateOption,
     fmt: FormatOption = "csv",
     out: Annotated[

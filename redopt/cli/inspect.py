@@ -23,10 +23,14 @@ from redopt.cli.common import (
 @reported
 def inspect(
     context: typer.Context,
-    robot: Annotated[str, typer.Argument(help="Robot file (YAML) or shipped robot name.")],
+    robot: Annotated[
+        str, typer.Argument(metavar="ROBOT", help="Robot file (YAML) or shipped robot name.")
+    ],
     q: Annotated[
         str | None,
-        typer.Option("--q", help="Configuration [rad], e.g. '0, -0.3, 0, 0.6, 0, 0.9'."),
+        typer.Option(
+            "--q", metavar="Q1,Q2,...", help="Configuration [rad], e.g. '0, -0.3, 0, 0.6, 0, 0.9'."
+        ),
     ] = None,
     quiet: QuietOption = False,
     verbose: VerboseOption = False,

@@ -38,7 +38,7 @@ from redopt.errors import PlanFailure
 @reported
 def plan(
     context: typer.Context,
-    task: Annotated[Path, typer.Argument(help="Task file (YAML).")],
+    task: Annotated[Path, typer.Argument(metavar="TASK", help="Task file (YAML).")],
     method: method_option(PLANNERS, "Planner method") = None,
     set_: SetOption = None,
     out: out_option("<task output>/<method>") = None,

@@ -14,7 +14,9 @@ from redopt.cli.common import plot as draw
 @reported
 def plot(
     context: typer.Context,
-    folder: Annotated[Path, typer.Argument(help="A result folder written by redopt.")],
+    folder: Annotated[
+        Path, typer.Argument(metavar="RESULT", help="A result folder written by redopt.")
+    ],
     quiet: QuietOption = False,
     verbose: VerboseOption = False,
     json_out: JsonOption = False,

@@ -47,7 +47,9 @@ COLUMNS = (
 @reported
 def simulate(
     context: typer.Context,
-    task: Annotated[Path, typer.Argument(help="Simulation task file (YAML, with 'simulation').")],
+    task: Annotated[
+        Path, typer.Argument(metavar="TASK", help="Simulation task file (YAML, with 'simulation').")
+    ],
     method: method_option(CONTROLLERS, "Controller") = None,
     set_: SetOption = None,
     out: out_option("<task output>/<method> or /compare") = None,

@@ -47,12 +47,13 @@ class BackendName(StrEnum):
 @reported
 def tune(
     context: typer.Context,
-    task: Annotated[Path, typer.Argument(help="Task file (plan or simulation).")],
+    task: Annotated[Path, typer.Argument(metavar="TASK", help="Task file (plan or simulation).")],
     grid: Annotated[
         list[str] | None,
         typer.Option(
             "--grid",
             "-g",
+            metavar="KEY=SPEC",
             help="KEY=SPEC: a task field and its values: a,b,c | start:stop:step | "
             "log:start:stop:count. Several --grid make one stage (their product).",
         ),
@@ -61,39 +62,52 @@ def tune(
         list[str] | None,
         typer.Option(
             "--stage",
+            metavar='"KEY=SPEC ..."',
             help='One stage as "KEY=SPEC KEY=SPEC"; stages run in order, each fixing '
             "the best values of the ones before.",
         ),
     ] = None,
     method: Annotated[
-        str | None, typer.Option("--method", "-m", help="Planner method or controller.")
+        str | None,
+        typer.Option("--method", "-m", metavar="METHOD", help="Planner method or controller."),
     ] = None,
     objective: Annotated[
         str | None,
         typer.Option(
             "--objective",
+            metavar="FIELD",
             help="Numeric summary field to minimize \\[default: duration_s for plans, "
             "mean_torque_norm for simulations].",
         ),
     ] = None,
     jobs: Annotated[
         int | None,
-        typer.Option("--jobs", "-j", min=1, help="Parallel evaluations \\[default: cores]."),
+        typer.Option(
+            "--jobs", "-j", min=1, metavar="N", help="Parallel evaluations \\[default: cores]."
+        ),
     ] = None,
     set_: SetOption = None,
     out: out_option("<task output>/tune") = None,
     backend: Annotated[
-        BackendName, typer.Option("--backend", help="local (processes) or dask (a cluster).")
+        BackendName,
+        typer.Option(
+            "--backend", metavar="local|dask", help="local (processes) or dask (a cluster)."
+        ),
     ] = BackendName.local,
     scheduler: Annotated[
         str | None,
-        typer.Option("--scheduler", help="Dask scheduler address (with --backend dask)."),
+        typer.Option(
+            "--scheduler", metavar="ADDRESS", help="Dask scheduler address (with --backend dask)."
+        ),
     ] = None,
     plot_figures: PlotOption = False,
     max_points: Annotated[
         int | None,
         typer.Option(
-            "--max-points", min=1, help="Allow a grid of more points \\[default: 100000]."
+            "--max-points",
+            min=1,
+            metavar="N",
+            help="Allow a grid of more points \\[default: 100000].",
         ),
     ] = None,
     sampler: Annotated[
@@ -102,8 +116,7 @@ def tune(
             "--sampler",
             metavar="grid|tpe|random",
             help="grid (every point, staged), or tpe / random: --trials points of the "
-            "same fields, all stages at once, with Optuna (pip install 'redopt[tune]') "
-            "\\[default: grid].",
+            "same fields, each stage one study, with Optuna (pip install 'redopt\\[tune]').",
             autocompletion=lambda: ["grid", "tpe", "random"],
         ),
     ] = "grid",

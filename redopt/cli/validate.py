@@ -20,7 +20,7 @@ from redopt.cli.common import (
 @reported
 def validate(
     context: typer.Context,
-    file: Annotated[Path, typer.Argument(help="Task or robot file (YAML).")],
+    file: Annotated[Path, typer.Argument(metavar="FILE", help="Task or robot file (YAML).")],
     quiet: QuietOption = False,
     verbose: VerboseOption = False,
     json_out: JsonOption = False,

@@ -181,6 +181,10 @@ def validation_message(path: Path, exc: ValidationError, overridden: Iterable[st
         message = error["msg"].removeprefix("Value error, ")
         if error["type"] == "extra_forbidden":
             message = "unknown field (check its spelling and the schema in docs/)"
+        if error["type"] == "union_tag_not_found":
+            # pydantic's "Unable to extract tag using discriminator 'type'"
+            tag = (error.get("ctx") or {}).get("discriminator", "type").strip("'")
+            message = f"needs a field '{tag}' saying which kind it is (docs/files.md lists them)"
         if error["type"] == "missing":
             parts.append(f"field '{location}' is missing: it is required")
             continue

@@ -14,7 +14,7 @@ from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Executor, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from redopt import interrupts
@@ -90,6 +90,49 @@ def default_jobs() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+def _local_pool(jobs: int) -> ProcessPoolExecutor:
+    # fork keeps the parent's imports: workers start in milliseconds.
+    method = "fork" if sys.platform.startswith("linux") else None
+    return ProcessPoolExecutor(
+        max_workers=jobs,
+        mp_context=multiprocessing.get_context(method),
+        initializer=_worker_setup,
+        initargs=(os.getpid(),),
+    )
+
+
+def _stop(pool: ProcessPoolExecutor) -> None:
+    """Stop the workers now (Ctrl-C or an error in the parent): nobody records their work."""
+    for process in list((getattr(pool, "_processes", None) or {}).values()):
+        process.terminate()
+    pool.shutdown(wait=False, cancel_futures=True)
+
+
+class _KeptPool:
+    """A local pool shared by several :func:`run_all` calls; a broken one is replaced."""
+
+    def __init__(self, jobs: int) -> None:
+        self.jobs, self.pool = jobs, None
+
+    def get(self) -> ProcessPoolExecutor:
+        if self.pool is not None and getattr(self.pool, "_broken", False):
+            _stop(self.pool)
+            self.pool = None
+        if self.pool is None:
+            self.pool = _local_pool(self.jobs)
+        return self.pool
+
+    def stop(self) -> None:
+        if self.pool is not None:
+            _stop(self.pool)
+            self.pool = None
+
+    def close(self) -> None:
+        if self.pool is not None:
+            self.pool.shutdown(wait=True, cancel_futures=True)
+            self.pool = None
+
+
 @dataclass(frozen=True)
 class Backend:
     """How to run evaluations.
@@ -103,28 +146,43 @@ class Backend:
     name: str = "local"
     jobs: int = 1
     scheduler: str | None = None
+    kept_pool: _KeptPool | None = field(default=None, compare=False, repr=False)
+
+    @contextmanager
+    def kept(self) -> Iterator[Backend]:
+        """This backend, with its local workers kept for every :func:`run_all` in the block.
+
+        The stages of a grid or a study then share warm workers, which have
+        loaded the compiled functions already, instead of forking new ones.
+        """
+        if self.name != "local" or self.kept_pool is not None or self.jobs < 2:
+            yield self
+            return
+        holder = _KeptPool(self.jobs)
+        try:
+            yield replace(self, kept_pool=holder)
+        except BaseException:
+            holder.stop()
+            raise
+        holder.close()
 
     @contextmanager
     def executor(self) -> Iterator[Executor]:
-        """A fresh executor, shut down when the block ends."""
-        if self.name == "local":
-            # fork keeps the parent's imports: workers start in milliseconds.
-            method = "fork" if sys.platform.startswith("linux") else None
-            context = multiprocessing.get_context(method)
-            pool = ProcessPoolExecutor(
-                max_workers=self.jobs,
-                mp_context=context,
-                initializer=_worker_setup,
-                initargs=(os.getpid(),),
-            )
+        """A fresh executor, shut down when the block ends (or the kept one, kept)."""
+        if self.name == "local" and self.kept_pool is not None:
+            pool = self.kept_pool.get()
             try:
                 yield pool
             except BaseException:
-                # Ctrl-C (or an error) in the parent: stop the workers now rather
-                # than let them finish evaluations nobody will record.
-                for process in list(getattr(pool, "_processes", {}).values()):
-                    process.terminate()
-                pool.shutdown(wait=False, cancel_futures=True)
+                self.kept_pool.stop()
+                raise
+            return
+        if self.name == "local":
+            pool = _local_pool(self.jobs)
+            try:
+                yield pool
+            except BaseException:
+                _stop(pool)
                 raise
             # The work is done and the workers idle: wait for them, so that the
             # pool's manager thread ends here. Left running, it can close its
@@ -191,7 +249,7 @@ def run_all(
             queue.append(item)
         if suspects:
             key, arguments = suspects.pop()
-            with replace(backend, jobs=1).executor() as alone:
+            with replace(backend, jobs=1, kept_pool=None).executor() as alone:
                 try:
                     with _interrupts_deferred():
                         future = alone.submit(function, *arguments)

@@ -218,7 +218,7 @@ def run_study(
     name = settings.name or f"{base.name}-{settings.sampler}"
     budgets = stage_budgets(stages, settings.trials)
     keys = [key for stage in stages for key, _ in stage]
-    with FolderLock(Path(folder), "tune"):
+    with FolderLock(Path(folder), "tune"), backend.kept() as backend:
         try:
             storage_object = optuna.storages.RDBStorage(storage)
         except Exception as exc:  # noqa: BLE001 - a bad URL, an unreachable database

@@ -193,7 +193,7 @@ def tune(
         )
     # Fail on a bad key or value before starting any worker.
     base.with_overrides({key: values[0] for stage in stages for key, values in stage}).build()
-    with FolderLock(Path(folder), "tune"):  # one run per folder at a time
+    with FolderLock(Path(folder), "tune"), backend.kept() as backend:  # one run per folder
         store = GridStore(folder, keys, objective)
         result = TuneResult(folder=Path(folder), objective=objective, best=None)
         run = _Run(base, objective, store, backend, result, progress)
