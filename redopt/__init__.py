@@ -32,6 +32,8 @@ API = (
     "inspect",
     "summarize",
     "write",
+    "export",
+    "schema_text",
     "TaskSource",
 )
 
