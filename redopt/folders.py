@@ -343,6 +343,15 @@ def result_folder(target: Path, force: bool = False, inputs: Iterable[Path] = ()
         raise
 
 
+def size_text(count: float) -> str:
+    """A file size for people: 812 B, 44.8 kB, 1.2 MB."""
+    for unit in ("B", "kB", "MB"):
+        if count < 1000 or unit == "MB":
+            return f"{count:.0f} {unit}" if unit == "B" else f"{count:.1f} {unit}"
+        count /= 1000
+    return f"{count:.1f} MB"
+
+
 def written_by_redopt(file: Path) -> bool:
     """Whether ``file`` is listed in the manifest of a result folder above it."""
     file = Path(file).resolve()

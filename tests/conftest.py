@@ -53,3 +53,26 @@ def line_problem():
 @pytest.fixture
 def rng():
     return np.random.default_rng(20181)
+
+
+def tune_in_background(folder, *args, rows: int = 3):
+    """`redopt tune TASK_3R_LINE ARGS --out folder` in its own process group, once it
+    has written ``rows`` rows of grid.csv (or after 120 s)."""
+    import csv
+    import subprocess
+    import sys
+    import time
+
+    command = [sys.executable, "-m", "redopt", "tune", str(TASK_3R_LINE), *map(str, args),
+               "--out", str(folder)]  # fmt: skip
+    process = subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        if (folder / "grid.csv").is_file():
+            with (folder / "grid.csv").open() as handle:
+                if len(list(csv.DictReader(handle))) >= rows:
+                    break
+        time.sleep(0.05)
+    return process

@@ -4,9 +4,7 @@ import csv
 import json
 import os
 import signal
-import subprocess
 import sys
-import time
 
 import optuna
 import pytest
@@ -18,7 +16,7 @@ from redopt.cli import app
 from redopt.errors import InputError
 from redopt.tuning import parse_values
 from redopt.tuning.study import space_of, stage_budgets
-from tests.conftest import TASK_3R_LINE
+from tests.conftest import TASK_3R_LINE, tune_in_background
 
 runner = CliRunner()
 #: Two stages on ACC, small: 4 x 3 then 5 points of the grid.
@@ -126,20 +124,11 @@ def test_one_stage_is_one_study_of_all_its_fields(tmp_path):
 
 
 def _interrupted(folder, trials):
-    command = [
-        sys.executable, "-m", "redopt", "tune", str(TASK_3R_LINE), "-m", "acc", *GRIDS,
-        "--sampler", "tpe", "--trials", str(trials), "--seed", "1", "--jobs", "2",
-        "--out", str(folder),
-    ]  # fmt: skip
-    process = subprocess.Popen(
-        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
-    )
-    deadline = time.time() + 120
-    while time.time() < deadline:
-        if (folder / "grid.csv").is_file() and len(read_rows(folder)) >= 3:
-            break
-        time.sleep(0.05)
-    return process
+    """A TPE search of ``trials`` in the background, once it has written 3 rows."""
+    return tune_in_background(
+        folder, "-m", "acc", *GRIDS, "--sampler", "tpe", "--trials", trials, "--seed", 1,
+        "--jobs", 2,
+    )  # fmt: skip
 
 
 @pytest.mark.slow

@@ -18,7 +18,7 @@ from redopt.errors import InputError
 from redopt.planner import plan
 from redopt.runs.executor import run_all
 from redopt.tuning import Backend, parse_grid_option, parse_values, tune
-from tests.conftest import TASK_3R_LINE
+from tests.conftest import TASK_3R_LINE, tune_in_background
 
 runner = CliRunner()
 PGV_GRID = [[("planner.pgv.delta", [0.0, 0.001, 0.002, 0.005])]]
@@ -130,19 +130,7 @@ def test_infeasible_evaluations_are_recorded_and_never_win(tmp_path):
 
 def _tune_in_background(folder, grid, jobs):
     """`redopt tune` on PGV in its own process group, once it has written 3 rows."""
-    command = [
-        sys.executable, "-m", "redopt", "tune", str(TASK_3R_LINE), "-m", "pgv",
-        "--grid", grid, "--jobs", str(jobs), "--out", str(folder),
-    ]  # fmt: skip
-    process = subprocess.Popen(
-        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
-    )
-    deadline = time.time() + 120
-    while time.time() < deadline:
-        if (folder / "grid.csv").is_file() and len(read_rows(folder)) >= 3:
-            break
-        time.sleep(0.05)
-    return process
+    return tune_in_background(folder, "-m", "pgv", "--grid", grid, "--jobs", jobs)
 
 
 @pytest.mark.slow

@@ -267,18 +267,12 @@ def plot(folder: Path) -> int:
 def results_in(folder: Path) -> None:
     """The last line of a command: where its results are (and, --verbose, each file)."""
     if OUTPUT.verbose:
+        from redopt.folders import size_text
+
         files = sorted(
             p for p in Path(folder).rglob("*") if p.is_file() and not p.name.startswith(".")
         )
         for file in files:
-            size = _size(file.stat().st_size)
+            size = size_text(file.stat().st_size)
             console.print(f"  {escape(str(file))}  ({size})", highlight=False, soft_wrap=True)
     console.print(f"results in {escape(str(folder))}", soft_wrap=True)
-
-
-def _size(count: int) -> str:
-    for unit in ("B", "KB", "MB"):
-        if count < 1024 or unit == "MB":
-            return f"{count:.0f} {unit}" if unit == "B" else f"{count:.1f} {unit}"
-        count /= 1024
-    return f"{count} B"

@@ -6,7 +6,7 @@ import html
 import json
 from pathlib import Path
 
-from redopt.folders import write_file
+from redopt.folders import size_text, write_file
 
 _FIGURES_FIRST = ("phase_plane", "profiles", "stroboscopic", "norms", "joints", "error")
 
@@ -56,14 +56,6 @@ def _alt_text(stem: str, title: str) -> str:
     return f"{text}, stage {stem[len(kind) :]}" if kind != stem else text
 
 
-def _size(count: int) -> str:
-    for unit in ("B", "kB", "MB"):
-        if count < 1000 or unit == "MB":
-            return f"{count:.0f} {unit}" if unit == "B" else f"{count:.1f} {unit}"
-        count /= 1000
-    return f"{count:.1f} MB"
-
-
 def summary_rows(folder: Path) -> list[dict]:
     """The table shown: compare.json's rows, or summary.json's scalar fields, or best.json."""
     for name in ("compare.json", "batch.json"):
@@ -109,7 +101,7 @@ def write_index(folder: Path, title: str) -> Path:
     if data:
         links = "".join(
             f"<li><a href='{html.escape(p.name)}'>{html.escape(p.name)}</a> "
-            f"({_size(p.stat().st_size)})</li>"
+            f"({size_text(p.stat().st_size)})</li>"
             for p in data
         )
         parts.append(f"<h2>Files</h2><ul>{links}</ul>")
