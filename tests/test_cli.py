@@ -541,6 +541,8 @@ COMMANDS = ["plan", "compare", "simulate", "tune", "batch", "export", "plot", "v
 def test_every_option_has_a_clean_metavar(command):
     result = runner.invoke(app, [command, "-h"], env={"COLUMNS": "200"})
     assert result.exit_code == 0, result.output
+    usage = result.output.split("Usage:")[1].splitlines()[0]
+    assert "{" not in usage and "}" not in usage, usage
     options = result.output.split("Options")[1]
     # typer's own value types ("<str>", "<int range>", "<bool>") are not shown for options.
     assert not re.search(r"--\S+\s+(-\w\s+)?<", options), options

@@ -34,10 +34,19 @@ from redopt.cli.validate import validate
 
 
 class _Command(TyperCommand):
-    """A command whose -h/--help shows no value type (typer shows ``<bool>``)."""
+    """A command with a plain usage line and a help option without a value type.
+
+    typer shows ``{TASK}`` for a required argument and ``<bool>`` for -h/--help.
+    """
 
     def get_help_option(self, ctx):
         return _without_metavar(super().get_help_option(ctx))
+
+    def collect_usage_pieces(self, ctx):
+        # "TASK", not typer's "{TASK}": the usual convention for a required argument.
+        return [
+            piece.replace("{", "").replace("}", "") for piece in super().collect_usage_pieces(ctx)
+        ]
 
 
 class _Group(TyperGroup):
