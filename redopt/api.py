@@ -332,6 +332,14 @@ def export(
     return trajectory, target
 
 
+def files_in(folder: Path | str) -> list[tuple[Path, str]]:
+    """The files of a result folder (hidden ones aside), each with its size in words."""
+    from redopt.folders import size_text
+
+    files = sorted(p for p in Path(folder).rglob("*") if p.is_file() and not p.name.startswith("."))
+    return [(file, size_text(file.stat().st_size)) for file in files]
+
+
 def schema_text(kind: str) -> str:
     """The JSON Schema of a kind of file (task, robot, simulation), as JSON text."""
     import json

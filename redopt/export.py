@@ -428,12 +428,13 @@ def load_result(folder: Path) -> tuple[Any, Motion, dict[str, Any]]:
     return robot, motion, summary
 
 
-def _read_table(path: Path, columns: int) -> tuple[list[str], np.ndarray]:
+def _read_table(path: Path, columns: int, more: bool = False) -> tuple[list[str], np.ndarray]:
+    """A result CSV of ``columns`` columns (at least that many with ``more``)."""
     if not path.is_file():
         raise InputError(f"{path}: missing; plan the task again to write it.")
     header = path.read_text().split("\n", 1)[0].split(",")
     table = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    if table.shape[1] != columns:
+    if table.shape[1] < columns or (table.shape[1] > columns and not more):
         raise InputError(
             f"{path}: {table.shape[1]} columns, expected {columns} for the robot file's "
             "active joints; the robot file changed since the plan: plan it again."
@@ -445,7 +446,7 @@ def _read_path_motion(folder: Path, n: int) -> PathMotion:
     from redopt.results import JointPath, TimeParameterization
 
     _, joints = _read_table(folder / "joint_path.csv", 1 + n)
-    _, phase = _read_table(folder / "phase.csv", 4)
+    _, phase = _read_table(folder / "phase.csv", 4, more=True)
     grid, sd = phase[:, 0], phase[:, 1]
     timing = TimeParameterization(
         grid=grid,

@@ -82,12 +82,18 @@ def write_plan(
             )
         if result.timing is not None:
             timing = result.timing
+            extra = [(name, values) for name, values in (
+                ("mvc_a", timing.mvc_acceleration),
+                ("mvc_path_v", timing.mvc_path_speed),
+                ("mvc_path_a", timing.mvc_path_acceleration),
+            ) if values is not None]  # fmt: skip
             _write_csv(
                 staging / "phase.csv",
-                ["s", "sd", "mvc_t", "mvc_v"],
-                [timing.grid, timing.sd, timing.mvc_torque, timing.mvc_velocity],
+                ["s", "sd", "mvc_t", "mvc_v", *(name for name, _ in extra)],
+                [timing.grid, timing.sd, timing.mvc_torque, timing.mvc_velocity,
+                 *(values for _, values in extra)],
                 EXACT,
-            )
+            )  # fmt: skip
         if result.solution is not None:
             _write_nodes(staging / "nodes.csv", result.solution, joints)
         if result.trajectory is not None:

@@ -181,9 +181,10 @@ def _check(problem: PlanningProblem, result: PlanResult, topp: ToppSettings):
 
 
 def _between_grid_points(check) -> bool:
-    """Whether every violation is a torque or velocity excess (which a finer grid reduces)."""
+    """Whether every violation is a limit excess step 2 enforces (a finer grid reduces it)."""
     violations = check.violations
-    return bool(violations) and all(v.startswith(("torque", "velocity")) for v in violations)
+    enforced = ("torque", "velocity", "joint acceleration", "path-point")
+    return bool(violations) and all(v.startswith(enforced) for v in violations)
 
 
 def _finer_grid(result: PlanResult, topp: ToppSettings) -> ToppSettings | None:
@@ -208,5 +209,7 @@ def _grid_outcome(result: PlanResult) -> tuple[int, float, float]:
     worst = max(
         check.max_torque_ratio if check.torque_checked else 0.0,
         check.max_velocity_ratio if check.velocity_checked else 0.0,
-    )
+        *(r for r in (check.max_acceleration_ratio, check.max_path_speed_ratio,
+                      check.max_path_acceleration_ratio) if r is not None),
+    )  # fmt: skip
     return (len(result.timing.grid), float(result.timing.duration), float(worst))

@@ -92,6 +92,10 @@ class TimeParameterization:
         mvc_velocity: Maximum velocity curve MVC_v, eq. (2.8) [1/s].
         refinement: (grid points, t_f [s]) of each grid tried when step 2 refines
             its grid until t_f converges (``topp.refine_tolerance``); empty otherwise.
+        mvc_acceleration: The maximum velocity curve of the joint acceleration
+            limits [1/s] (None unless ``limits.acceleration``).
+        mvc_path_speed, mvc_path_acceleration: Those of the path point's speed and
+            acceleration bounds [1/s] (None unless set).
     """
 
     grid: np.ndarray
@@ -100,6 +104,9 @@ class TimeParameterization:
     mvc_torque: np.ndarray
     mvc_velocity: np.ndarray
     refinement: tuple[tuple[int, float], ...] = ()
+    mvc_acceleration: np.ndarray | None = None
+    mvc_path_speed: np.ndarray | None = None
+    mvc_path_acceleration: np.ndarray | None = None
 
     @property
     def interval_times(self) -> np.ndarray:
@@ -168,7 +175,8 @@ class PlanCheck:
     ``min_range_margin_rad`` is the smallest distance of any joint to an end of
     its range over the dense samples (negative outside the range).
     ``max_orientation_error_rad`` is the largest angle between the desired and
-    the reached orientation (None without an orientation task).
+    the reached orientation (None without an orientation task). The joint
+    acceleration and path-point ratios are None where those limits do not apply.
     """
 
     samples: int
@@ -185,6 +193,10 @@ class PlanCheck:
     min_range_margin_rad: float | None = None
     max_orientation_error_rad: float | None = None
     orientation_tolerance_rad: float = 1e-4
+    acceleration_checked: bool = False
+    max_acceleration_ratio: float | None = None
+    max_path_speed_ratio: float | None = None
+    max_path_acceleration_ratio: float | None = None
 
     @property
     def violations(self) -> list[str]:
@@ -194,6 +206,13 @@ class PlanCheck:
             found.append(f"torque reaches {self.max_torque_ratio:.4f} of its limit")
         if self.velocity_checked and self.max_velocity_ratio > 1.0 + self.tolerance:
             found.append(f"velocity reaches {self.max_velocity_ratio:.4f} of its limit")
+        for what, ratio in (
+            ("joint acceleration", self.max_acceleration_ratio),
+            ("path-point speed", self.max_path_speed_ratio),
+            ("path-point acceleration", self.max_path_acceleration_ratio),
+        ):
+            if ratio is not None and ratio > 1.0 + self.tolerance:
+                found.append(f"{what} reaches {ratio:.4f} of its limit")
         if self.position_checked and self.max_position_excess_rad > 0.0:
             found.append(
                 f"{self.worst_position} leaves its position range by "

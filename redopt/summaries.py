@@ -72,6 +72,22 @@ class Summary:
     optional_figures: ClassVar[tuple[str, ...]] = ()
 
 
+def _beyond_limits(problem) -> dict[str, Any]:
+    """The joint acceleration and path-point limits a plan applied (none: nothing)."""
+    topp = problem.topp
+    figures: dict[str, Any] = {}
+    if getattr(topp, "acceleration", False):
+        figures.update(
+            acceleration=True,
+            acceleration_scale=topp.acceleration_scale,
+            acceleration_max_rad_s2=topp.acceleration_limits(problem.robot).tolist(),
+        )
+    for name in ("path_speed", "path_acceleration"):
+        if getattr(topp, name, None) is not None:
+            figures[name] = getattr(topp, name)
+    return figures
+
+
 @dataclass
 class PlanSummary(Summary):
     """summary.json of a plan (a path or a point-to-point task)."""
@@ -91,6 +107,9 @@ class PlanSummary(Summary):
     max_position_excess_rad: float | None = None
     min_range_margin_rad: float | None = None
     max_orientation_error_rad: float | None = None
+    max_acceleration_ratio: float | None = None
+    max_path_speed_ratio: float | None = None
+    max_path_acceleration_ratio: float | None = None
     check_samples: int | None = None
     limits: dict[str, Any] = field(default_factory=dict)
     topp_gridpoints: int | None = None
@@ -133,6 +152,11 @@ class PlanSummary(Summary):
             max_position_excess_rad=None if check is None else check.max_position_excess_rad,
             min_range_margin_rad=None if check is None else check.min_range_margin_rad,
             max_orientation_error_rad=None if check is None else check.max_orientation_error_rad,
+            max_acceleration_ratio=None if check is None else check.max_acceleration_ratio,
+            max_path_speed_ratio=None if check is None else check.max_path_speed_ratio,
+            max_path_acceleration_ratio=(
+                None if check is None else check.max_path_acceleration_ratio
+            ),
             check_samples=None if check is None else check.samples,
             limits={
                 "torque": topp.torque,
@@ -142,6 +166,7 @@ class PlanSummary(Summary):
                 "velocity_scale": topp.velocity_scale,
                 "torque_max_nm": topp.torque_limits(problem.robot).tolist(),
                 "velocity_max_rad_s": topp.velocity_limits(problem.robot).tolist(),
+                **_beyond_limits(problem),
             },
             topp_gridpoints=None if result.timing is None else len(result.timing.grid),
             topp_refinement=(

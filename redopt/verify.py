@@ -54,15 +54,18 @@ def check_plan(
     """
     s = dense_path_positions(timing.grid, density)
     sd, sdd, _ = timing.locate(s)
-    q, qd, _, tau = joint_motion(robot, joint_path, s, sd, sdd)
+    q, qd, qdd, tau = joint_motion(robot, joint_path, s, sd, sdd)
     # At a switch of s-dd the torque jumps; take the larger of the two one-sided
     # values at each grid point by also evaluating the interval ending there.
     ends = timing.grid[1:]
     end_sd = timing.sd[1:]
-    _, _, _, tau_end = joint_motion(robot, joint_path, ends, end_sd, timing.sdd)
+    q_end, qd_end, qdd_end, tau_end = joint_motion(robot, joint_path, ends, end_sd, timing.sdd)
     tau_all = np.vstack([tau, tau_end])
     torque_ratio = float(np.max(np.abs(tau_all) / settings.torque_limits(robot)))
     velocity_ratio = float(np.max(np.abs(qd) / settings.velocity_limits(robot)))
+    beyond = _beyond_the_thesis(
+        robot, settings, np.vstack([q, q_end]), np.vstack([qd, qd_end]), np.vstack([qdd, qdd_end])
+    )
     lower, upper = robot.limits.position_lower, robot.limits.position_upper
     margin = tolerance * (upper - lower)
     excess = np.maximum(lower - margin - q, q - upper - margin)
@@ -94,7 +97,31 @@ def check_plan(
         min_range_margin_rad=range_margin(robot, q),
         max_orientation_error_rad=orientation_error,
         orientation_tolerance_rad=orientation_tolerance_rad,
+        **beyond,
     )
+
+
+def _beyond_the_thesis(robot, settings, q, qd, qdd) -> dict:
+    """Ratios to the joint acceleration and path-point limits, where they apply.
+
+    The path point's velocity and acceleration come from Pinocchio's frame
+    kinematics at (q, qd, qdd), not from step 2's coefficients.
+    """
+    figures: dict = {"acceleration_checked": settings.acceleration}
+    if settings.acceleration:
+        limits = settings.acceleration_limits(robot)
+        figures["max_acceleration_ratio"] = float(np.max(np.abs(qdd) / limits))
+    if settings.path_limited:
+        velocity, acceleration = robot.point_motion(q, qd, qdd)
+        if settings.path_speed is not None:
+            speed = np.linalg.norm(velocity, axis=1)
+            figures["max_path_speed_ratio"] = float(np.max(speed) / settings.path_speed)
+        if settings.path_acceleration is not None:
+            norm = np.linalg.norm(acceleration, axis=1)
+            figures["max_path_acceleration_ratio"] = float(
+                np.max(norm) / settings.path_acceleration
+            )
+    return figures
 
 
 def range_margin(robot: Robot, q: np.ndarray) -> float | None:

@@ -38,13 +38,16 @@ links:   # mass [kg], com [m] and inertia about the com [kg m^2] in the DH frame
   - {mass: 2.0, com: [0, -0.007, 0.018], inertia: {ixx: 0.00296, iyy: 0.00222, izz: 0.00258, ixy: -1e-05, ixz: 0, iyz: 0.00024}}
   - {mass: 2.0, com: [0, -0.007, 0.018], inertia: {ixx: 0.00296, iyy: 0.00222, izz: 0.00258, ixy: -1e-05, ixz: 0, iyz: 0.00024}}
   - {mass: 0.365, com: [0, 0, -0.026], inertia: {ixx: 0.0004, iyy: 0.00041, izz: 0.00034, ixy: 0, ixz: 0, iyz: 0}}
+# Acceleration bounds [rad/s^2] are not in Table A.1 (nor in UR's published
+# data): the values below are illustrative, for `limits.acceleration: true`
+# (tasks/beyond/), and apply to no thesis task.
 joints:   # Table A.1: position [rad], velocity [rad/s], torque [Nm]; names as in the URDF
-  - {name: shoulder_pan_joint, position: ["-2*pi", "2*pi"], velocity: 2.10, torque: 330}
-  - {name: shoulder_lift_joint, position: ["-2*pi", "2*pi"], velocity: 2.10, torque: 330}
-  - {name: elbow_joint, position: ["-2*pi", "2*pi"], velocity: 3.14, torque: 150}
-  - {name: wrist_1_joint, position: ["-2*pi", "2*pi"], velocity: 3.14, torque: 56}
-  - {name: wrist_2_joint, position: ["-2*pi", "2*pi"], velocity: 3.14, torque: 56}
-  - {name: wrist_3_joint, position: ["-2*pi", "2*pi"], velocity: 3.14, torque: 56}
+  - {name: shoulder_pan_joint, position: ["-2*pi", "2*pi"], velocity: 2.10, torque: 330, acceleration: 15}
+  - {name: shoulder_lift_joint, position: ["-2*pi", "2*pi"], velocity: 2.10, torque: 330, acceleration: 15}
+  - {name: elbow_joint, position: ["-2*pi", "2*pi"], velocity: 3.14, torque: 150, acceleration: 15}
+  - {name: wrist_1_joint, position: ["-2*pi", "2*pi"], velocity: 3.14, torque: 56, acceleration: 25}
+  - {name: wrist_2_joint, position: ["-2*pi", "2*pi"], velocity: 3.14, torque: 56, acceleration: 25}
+  - {name: wrist_3_joint, position: ["-2*pi", "2*pi"], velocity: 3.14, torque: 56, acceleration: 25}
 gravity: [0, 0, -9.81]
 task: position
 frozen: {6: 0.0}

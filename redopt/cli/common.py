@@ -267,12 +267,8 @@ def plot(folder: Path) -> int:
 def results_in(folder: Path) -> None:
     """The last line of a command: where its results are (and, --verbose, each file)."""
     if OUTPUT.verbose:
-        from redopt.folders import size_text
+        from redopt import api
 
-        files = sorted(
-            p for p in Path(folder).rglob("*") if p.is_file() and not p.name.startswith(".")
-        )
-        for file in files:
-            size = size_text(file.stat().st_size)
+        for file, size in api.files_in(folder):
             console.print(f"  {escape(str(file))}  ({size})", highlight=False, soft_wrap=True)
     console.print(f"results in {escape(str(folder))}", soft_wrap=True)

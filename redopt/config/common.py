@@ -98,6 +98,7 @@ Distance = Annotated[Number, Field(ge=-1e3, le=1e3)]  # [m]
 Inertia = Annotated[Number, Field(ge=-1e6, le=1e6)]  # [kg m^2]
 JointSpeed = Annotated[Number, Field(gt=0, le=1e4)]  # [rad/s]
 JointTorque = Annotated[Number, Field(gt=0, le=1e7)]  # [Nm]
+JointAcceleration = Annotated[Number, Field(gt=0, le=1e6)]  # [rad/s^2]
 
 
 class StrictModel(BaseModel):

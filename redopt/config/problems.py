@@ -99,6 +99,27 @@ def check_start(source, field, q0, robot, cartesian_path, tolerance_m, on_path=T
         )
 
 
+def check_acceleration_limits(source: TaskSource, robot) -> None:
+    """An InputError if ``limits.acceleration`` is on and an active joint has no bound."""
+    missing = [
+        number
+        for number, bound in zip(
+            getattr(robot, "joint_numbers", range(1, robot.n + 1)),
+            robot.limits.acceleration,
+            strict=True,
+        )
+        if not np.isfinite(bound)
+    ]
+    if missing:
+        names = ", ".join(str(number) for number in missing)
+        raise InputError(
+            f"{source.path}: field 'limits.acceleration' is true, but joints {names} of robot "
+            f"{robot.name!r} have no acceleration limit: give each an 'acceleration' [rad/s^2] "
+            f"in the robot file ({robot.source}), e.g. joints: {{{missing[0]}: "
+            "{acceleration: 10}}, or set limits.acceleration: false."
+        )
+
+
 def topp_settings(task: TaskFile):
     """What step 2 enforces, from ``topp`` and ``limits``."""
     from redopt.timing import ToppSettings
@@ -111,6 +132,10 @@ def topp_settings(task: TaskFile):
         position=limits.position,
         torque_scale=limits.torque_scale,
         velocity_scale=limits.velocity_scale,
+        acceleration=limits.acceleration,
+        acceleration_scale=limits.acceleration_scale,
+        path_speed=limits.path_speed,
+        path_acceleration=limits.path_acceleration,
         sd_start=task.topp.sd_start,
         sd_end=task.topp.sd_end,
         refine_tolerance=task.topp.refine_tolerance,
@@ -165,6 +190,8 @@ def build_path_problem(source: TaskSource):
     if auto is not None:
         steps = auto.max_time / auto.dt
         within(source.path, "q0.auto.max_time / q0.auto.dt", steps, MAX_SIMULATION_STEPS, "steps")
+    if task.limits.acceleration:
+        check_acceleration_limits(source, robot)
     field = "q0.auto.seed" if auto else "q0"
     q0 = np.array(auto.seed if auto else task.q0, float)
     check_start(source, field, q0, robot, cartesian_path, task.start_tolerance_m, auto is None)
@@ -219,6 +246,16 @@ def build_point_to_point_problem(source: TaskSource):
     from redopt.collocation.plan import PointToPointProblem
 
     task = source.validated(TaskFile)
+    beyond = [
+        f"limits.{name}"
+        for name in ("acceleration", "path_speed", "path_acceleration")
+        if getattr(task.limits, name) not in (None, False)
+    ]
+    if beyond:
+        raise InputError(
+            f"{source.path}: field '{beyond[0]}' applies to path tasks (step 2); the "
+            "collocation of a goal task enforces torque and velocity limits only: remove it."
+        )
     robot = _robot(source, task.robot)
     q0 = _joint_vector(source, "q0", task.q0, robot)
     spec = task.goal

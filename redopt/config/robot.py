@@ -40,6 +40,7 @@ from pydantic import Discriminator, Field, Tag, model_validator
 from redopt.config.common import (
     Distance,
     Inertia,
+    JointAcceleration,
     JointSpeed,
     JointTorque,
     Length,
@@ -168,6 +169,9 @@ class JointSpec(StrictModel):
     position: tuple[Number, Number] | None = None
     velocity: JointSpeed | None = None
     torque: JointTorque | None = None
+    #: Bound on |qdd| [rad/s^2] (m/s^2 for a prismatic joint), used with
+    #: ``limits.acceleration: true`` in a task; none by default (URDFs give none).
+    acceleration: JointAcceleration | None = None
     #: A DH joint's name in exports and tables (default ``joint<i>``), e.g. the
     #: URDF's ``shoulder_pan_joint``; a URDF robot's joints have the URDF's names.
     name: str | None = Field(default=None, min_length=1, pattern=r"^[A-Za-z_][\w./-]*$")
@@ -280,6 +284,10 @@ class RobotFile(StrictModel):
                 position_upper=np.array([r[1] for r in ranges], float),
                 velocity=np.array([j.velocity or 1.0 for j in self.joints], float),
                 torque=np.array([j.torque or 1.0 for j in self.joints], float),
+                acceleration=np.array(
+                    [np.inf if j.acceleration is None else j.acceleration for j in self.joints],
+                    float,
+                ),
             )
         elif self.joints is not None:
             items = (
@@ -292,6 +300,7 @@ class RobotFile(StrictModel):
                     None if spec.position is None else tuple(spec.position),
                     spec.velocity,
                     spec.torque,
+                    spec.acceleration,
                 )
                 for key, spec in items
             }

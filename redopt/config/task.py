@@ -219,6 +219,12 @@ class LimitsSpec(StrictModel):
     position: bool = True
     torque_scale: float = Field(default=1.0, gt=0.0, le=10.0)
     velocity_scale: float = Field(default=1.0, gt=0.0, le=10.0)
+    #: Joint acceleration limits (the robot file's ``joints[].acceleration``), path tasks.
+    acceleration: bool = False
+    acceleration_scale: float = Field(default=1.0, gt=0.0, le=10.0)
+    #: Bounds on the path point's speed [m/s] and acceleration [m/s^2], path tasks.
+    path_speed: PositiveFloat | None = Field(default=None, le=1e3)
+    path_acceleration: PositiveFloat | None = Field(default=None, le=1e5)
 
 
 class CheckSpec(StrictModel):

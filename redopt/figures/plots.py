@@ -18,7 +18,10 @@ def _title(summary: dict, what: str) -> str:
 
 
 def phase_plane(folder: Path, summary: dict) -> Path | None:
-    """(s, sd) with MVC_t solid, MVC_v dotted and the optimal profile (Figs. 2.1, 2.4, 2.8)."""
+    """(s, sd) with MVC_t solid, MVC_v dotted and the optimal profile (Figs. 2.1, 2.4, 2.8).
+
+    The curves of joint acceleration and path-point limits are drawn where they apply.
+    """
     path = folder / "phase.csv"
     if not path.is_file():
         return None
@@ -30,8 +33,12 @@ def phase_plane(folder: Path, summary: dict) -> Path | None:
     for column, line, color, width, name, applied in (
         ("mvc_t", "-", "tab:red", 1.5, "MVC_t (torque limits", limits.get("torque", True)),
         ("mvc_v", ":", "tab:purple", 2.0, "MVC_v (velocity limits", limits.get("velocity", True)),
-    ):
-        if np.isfinite(phase[column]).any():
+        ("mvc_a", "--", "tab:orange", 1.5, "MVC_a (joint acceleration limits", True),
+        ("mvc_path_v", "-.", "tab:green", 1.5, "MVC_pv (path-point speed limit", True),
+        ("mvc_path_a", (0, (5, 1, 1, 1)), "tab:blue", 1.5,
+         "MVC_pa (path-point acceleration limit", True),
+    ):  # fmt: skip
+        if column in phase and np.isfinite(phase[column]).any():
             label = name + ("" if applied else ", not applied") + ")"
             curve = np.minimum(phase[column], top)
             ax.plot(phase["s"], curve, line, color=color, lw=width, label=label)

@@ -159,7 +159,8 @@ def _urdf_limits(model: pin.Model, description: RobotDescription) -> JointLimits
     velocity = model.velocityLimit.copy()
     torque = model.effortLimit.copy()
     names = list(model.names)[1:]
-    for key, (position, speed, effort) in description.limit_overrides.items():
+    acceleration = np.full(model.nq, np.inf)
+    for key, (position, speed, effort, *rest) in description.limit_overrides.items():
         if isinstance(key, str) and not key.isdigit():
             if key not in names:
                 raise ValueError(
@@ -176,6 +177,8 @@ def _urdf_limits(model: pin.Model, description: RobotDescription) -> JointLimits
             velocity[index] = speed
         if effort is not None:
             torque[index] = effort
+        if rest and rest[0] is not None:
+            acceleration[index] = rest[0]
     for index in range(model.nq):
         if index in description.frozen:
             continue  # a frozen joint needs no limits
@@ -196,7 +199,7 @@ def _urdf_limits(model: pin.Model, description: RobotDescription) -> JointLimits
                 f"{' or '.join(missing)} limit; give it in the robot file, e.g. joints: "
                 f"{{{names[index]}: {{{fields}}}}}, or freeze the joint"
             )
-    return JointLimits(lower, upper, velocity, torque)
+    return JointLimits(lower, upper, velocity, torque, acceleration)
 
 
 def _joint_index(model: pin.Model, key: int | str, field: str) -> int:
@@ -322,6 +325,7 @@ def build_robot(description: RobotDescription) -> Robot:
         position_upper=np.asarray(limits.position_upper, float)[active],
         velocity=np.asarray(limits.velocity, float)[active],
         torque=np.asarray(limits.torque, float)[active],
+        acceleration=np.asarray(limits.acceleration, float)[active],
     )
     robot = Robot(
         description.name, model, description.end_effector, description.task, active_limits

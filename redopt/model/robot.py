@@ -35,12 +35,19 @@ class JointLimits:
         position_upper: Upper joint positions [rad], shape (n,).
         velocity: Velocity bounds qd_max [rad/s], shape (n,).
         torque: Torque bounds tau_max [Nm], shape (n,).
+        acceleration: Acceleration bounds qdd_max [rad/s^2], shape (n,); inf where
+            the robot file gives none.
     """
 
     position_lower: np.ndarray
     position_upper: np.ndarray
     velocity: np.ndarray
     torque: np.ndarray
+    acceleration: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.acceleration is None:
+            object.__setattr__(self, "acceleration", np.full(len(self.torque), np.inf))
 
 
 @dataclass(frozen=True)
@@ -53,6 +60,12 @@ class AppliedLimits:
         position: Joint position ranges apply.
         torque_scale: Fraction of the nominal torque limits applied.
         velocity_scale: Fraction of the nominal velocity limits applied.
+        acceleration: Joint acceleration limits apply (the robot file's
+            ``joints[].acceleration``).
+        acceleration_scale: Fraction of the nominal acceleration limits applied.
+        path_speed: Bound on the speed of the path point ||x-dot|| [m/s], or None.
+        path_acceleration: Bound on the acceleration of the path point ||x-ddot||
+            [m/s^2], or None.
     """
 
     torque: bool = True
@@ -60,6 +73,10 @@ class AppliedLimits:
     position: bool = True
     torque_scale: float = 1.0
     velocity_scale: float = 1.0
+    acceleration: bool = False
+    acceleration_scale: float = 1.0
+    path_speed: float | None = None
+    path_acceleration: float | None = None
 
     def torque_limits(self, robot: Robot) -> np.ndarray:
         """Applied torque bounds [Nm]."""
@@ -68,6 +85,15 @@ class AppliedLimits:
     def velocity_limits(self, robot: Robot) -> np.ndarray:
         """Applied velocity bounds [rad/s]."""
         return self.velocity_scale * robot.limits.velocity
+
+    def acceleration_limits(self, robot: Robot) -> np.ndarray:
+        """Applied acceleration bounds [rad/s^2] (inf where the robot file gives none)."""
+        return self.acceleration_scale * robot.limits.acceleration
+
+    @property
+    def path_limited(self) -> bool:
+        """Whether the path point's speed or acceleration is bounded."""
+        return self.path_speed is not None or self.path_acceleration is not None
 
 
 def frame_id(model: pin.Model, name: str) -> int:
@@ -213,6 +239,27 @@ class Robot:
             self.model, self.data, self.frame_id, _WORLD_ALIGNED
         )
         return acc.linear[self.rows].copy()
+
+    def point_motion(
+        self, q: np.ndarray, v: np.ndarray, a: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Velocity J v and classical acceleration J a + J' v of the task point, per row.
+
+        q, v, a have shape (T, n); the results (T, number of position rows) are
+        in the base frame [m/s, m/s^2]. With v = q'(s) and a = q''(s) they are the
+        path point's derivatives x'(s) and x''(s) along a joint path.
+        """
+        velocities = np.empty((len(q), len(self.rows)))
+        accelerations = np.empty_like(velocities)
+        for k, (qk, vk, ak) in enumerate(zip(q, v, a, strict=True)):
+            pin.forwardKinematics(self.model, self.data, qk, vk, ak)
+            velocity = pin.getFrameVelocity(self.model, self.data, self.frame_id, _WORLD_ALIGNED)
+            acceleration = pin.getFrameClassicalAcceleration(
+                self.model, self.data, self.frame_id, _WORLD_ALIGNED
+            )
+            velocities[k] = velocity.linear[self.rows]
+            accelerations[k] = acceleration.linear[self.rows]
+        return velocities, accelerations
 
     def move_to(
         self, q: np.ndarray, target: np.ndarray, iterations: int = 10, tolerance: float = 1e-13

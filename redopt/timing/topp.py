@@ -70,6 +70,49 @@ def dynamics_coefficients(
     return a, b, g
 
 
+def linear_mvc(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> np.ndarray:
+    """The maximum velocity curve of rows A u + B x <= C, u = s-dd, x = s-dot^2 [1/s].
+
+    A, B, C have shape (K, r): r rows at each of K grid points. A row with
+    A > 0 bounds u from above by a line in x, one with A < 0 from below; a
+    feasible u exists iff every lower line lies below every upper line, each
+    pair a linear inequality in x (§2.2's alpha_i(x) <= beta_j(x)). Rows with
+    A = 0 bound x directly. The curve is the root of the largest x meeting all
+    of them, and 0 where even x = 0 fails.
+    """
+    upper = A > ZERO_INERTIA
+    lower = A < -ZERO_INERTIA
+    safe = np.where(upper | lower, A, 1.0)
+    # u <= h0 + h1 x (upper rows), u >= l0 + l1 x (lower rows).
+    h0, h1 = C / safe, -B / safe
+    # Pairwise, lower row i and upper row j: (l1_i - h1_j) x <= h0_j - l0_i.
+    slope = h1[:, :, None] - h1[:, None, :]
+    room = h0[:, None, :] - h0[:, :, None]
+    pair = lower[:, :, None] & upper[:, None, :]
+    slope = np.where(pair, slope, 0.0)
+    room = np.where(pair, room, np.inf)
+    x_max = np.where(slope > 0, room / np.where(slope > 0, slope, 1.0), np.inf).min(axis=(1, 2))
+    infeasible_at_rest = (room < 0).any(axis=(1, 2))
+    # Rows without u: B x <= C.
+    direct = ~(upper | lower)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        bound = np.where(direct & (B > 0), C / np.where(B > 0, B, 1.0), np.inf)
+    infeasible_at_rest |= (direct & (C < 0)).any(axis=1)
+    x_max = np.minimum(x_max, bound.min(axis=1))
+    return np.where(infeasible_at_rest, 0.0, np.sqrt(np.maximum(x_max, 0.0)))
+
+
+def symmetric_rows(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, limits: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """|a u + b x + c| <= limits (per column) as rows A u + B x <= C, shape (K, 2n)."""
+    return (
+        np.hstack([a, -a]),
+        np.hstack([b, -b]),
+        np.hstack([limits - c, limits + c]),
+    )
+
+
 def torque_mvc(
     a: np.ndarray, b: np.ndarray, g: np.ndarray, torque_limits: np.ndarray
 ) -> np.ndarray:
@@ -80,32 +123,49 @@ def torque_mvc(
     for every pair (i, j), each a linear inequality in x. MVC_t is the root of
     the largest x meeting all of them, and 0 where even x = 0 fails.
     """
-    tau_max, tau_min = torque_limits, -torque_limits
-    moving = np.abs(a) > ZERO_INERTIA
-    safe_a = np.where(moving, a, 1.0)
-    # s-dd >= low0 + low1 x and s-dd <= high0 + high1 x, per joint with a_i != 0.
-    bound_min = (tau_min - g) / safe_a
-    bound_max = (tau_max - g) / safe_a
-    positive = a > 0
-    low0 = np.where(positive, bound_min, bound_max)
-    high0 = np.where(positive, bound_max, bound_min)
-    low1 = high1 = -b / safe_a
-    # Pairwise: (low1_i - high1_j) x <= high0_j - low0_i.
-    slope = low1[:, :, None] - high1[:, None, :]
-    room = high0[:, None, :] - low0[:, :, None]
-    pair_ok = moving[:, :, None] & moving[:, None, :]
-    slope = np.where(pair_ok, slope, 0.0)
-    room = np.where(pair_ok, room, np.inf)
-    x_max = np.where(slope > 0, room / np.where(slope > 0, slope, 1.0), np.inf).min(axis=(1, 2))
-    infeasible_at_rest = (room < 0).any(axis=(1, 2))
-    # Zero-inertia joints bound x directly: tau_min - g <= b x <= tau_max - g.
-    lower_room, upper_room = tau_min - g, tau_max - g
-    with np.errstate(divide="ignore", invalid="ignore"):
-        direct = np.where(b > 0, upper_room / b, np.where(b < 0, lower_room / b, np.inf))
-    direct = np.where(moving, np.inf, direct)
-    infeasible_at_rest |= (~moving & ((lower_room > 0) | (upper_room < 0))).any(axis=1)
-    x_max = np.minimum(x_max, direct.min(axis=1))
-    return np.where(infeasible_at_rest, 0.0, np.sqrt(np.maximum(x_max, 0.0)))
+    return linear_mvc(*symmetric_rows(a, b, g, torque_limits))
+
+
+#: Sides of the regular polygon inscribed in the disk ||x-ddot|| <= a_max that
+#: step 2 enforces: a linear stand-in for the norm, at most 0.5 % inside it.
+PATH_ACCELERATION_SIDES = 32
+
+
+def path_point_rows(
+    xp: np.ndarray, xpp: np.ndarray, settings: ToppSettings
+) -> list[tuple[np.ndarray, ...]]:
+    """Rows (a, b, c, F, h) of the path point's speed and acceleration bounds, if set.
+
+    Along the path x-dot = x' s-dot and x-ddot = x' u + x'' x (u = s-dd, x =
+    s-dot^2). ||x-dot|| <= v_max is ||x'||^2 x <= v_max^2. x-ddot splits into
+    a tangential part a_t = ||x'|| u + (x'.x''/||x'||) x and a normal part
+    a_n = ||x''_perp|| x >= 0; ||(a_t, a_n)|| <= a_max is enforced as the
+    upper half of a regular PATH_ACCELERATION_SIDES-gon inscribed in that disk.
+    """
+    rows = []
+    speed = np.linalg.norm(xp, axis=1)
+    if settings.path_speed is not None:
+        rows.append(
+            (np.zeros((len(xp), 1)), (speed**2)[:, None], np.zeros((len(xp), 1)),
+             np.ones((1, 1)), np.array([settings.path_speed**2]))
+        )  # fmt: skip
+    if settings.path_acceleration is not None:
+        tangent = xp / speed[:, None]
+        along = np.sum(xpp * tangent, axis=1)
+        normal = np.linalg.norm(xpp - along[:, None] * tangent, axis=1)
+        a = np.column_stack([speed, np.zeros(len(xp))])
+        b = np.column_stack([along, normal])
+        sides = PATH_ACCELERATION_SIDES
+        angles = 2.0 * np.pi * np.arange(sides // 2 + 1) / sides
+        F = np.column_stack([np.cos(angles), np.sin(angles)])
+        h = np.full(len(angles), settings.path_acceleration * np.cos(np.pi / sides))
+        rows.append((a, b, np.zeros_like(a), F, h))
+    return rows
+
+
+def rows_mvc(a, b, c, F, h) -> np.ndarray:
+    """The maximum velocity curve of the rows F (a u + b x + c) <= h [1/s]."""
+    return linear_mvc(a @ F.T, b @ F.T, h[None, :] - c @ F.T)
 
 
 def velocity_mvc(qp: np.ndarray, velocity_limits: np.ndarray) -> np.ndarray:
@@ -246,9 +306,25 @@ def _parameterize_on(
 
     constraints = []
     if settings.torque:
-        constraints.append(toppra_backend.TorqueConstraint(a, b, g, torque_limits))
+        constraints.append(toppra_backend.symmetric_constraint(a, b, g, torque_limits))
     if settings.velocity:
         constraints.append(toppra_backend.velocity_constraint(velocity_limits))
+    extra = {}
+    qp, qpp = joint_path(grid, 1), joint_path(grid, 2)
+    if settings.acceleration:
+        limits = settings.acceleration_limits(robot)
+        zero = np.zeros_like(qp)
+        constraints.append(toppra_backend.symmetric_constraint(qp, qpp, zero, limits))
+        extra["mvc_acceleration"] = linear_mvc(*symmetric_rows(qp, qpp, zero, limits))
+    if settings.path_limited:
+        xp, xpp = robot.point_motion(joint_path(grid), qp, qpp)
+        rows = path_point_rows(xp, xpp, settings)
+        names = [n for n, v in (("mvc_path_speed", settings.path_speed),
+                                ("mvc_path_acceleration", settings.path_acceleration))
+                 if v is not None]  # fmt: skip
+        for name, row in zip(names, rows, strict=True):
+            constraints.append(toppra_backend.RowsConstraint(*row))
+            extra[name] = rows_mvc(*row)
     if not constraints:
         raise InfeasibleParameterization(
             "no limit applies (torque and velocity are both off): the minimum time is zero"
@@ -264,4 +340,6 @@ def _parameterize_on(
     # Path accelerations consistent with the returned velocities (toppra trims
     # each x_i+1 slightly below the greedy value, so its own u_i differ a bit).
     sdd = np.diff(sd**2) / (2.0 * np.diff(grid))
-    return TimeParameterization(grid=grid, sd=sd, sdd=sdd, mvc_torque=mvc_t, mvc_velocity=mvc_v)
+    return TimeParameterization(
+        grid=grid, sd=sd, sdd=sdd, mvc_torque=mvc_t, mvc_velocity=mvc_v, **extra
+    )

@@ -44,15 +44,18 @@ class ToppraPath(AbstractGeometricPath):
         return self._joint_path.s, self._joint_path.q
 
 
-class TorqueConstraint(LinearConstraint):
-    """tau_min <= a u + b x + g <= tau_max with precomputed coefficients, eq. (2.4)."""
+class RowsConstraint(LinearConstraint):
+    """F (a u + b x + c) <= h with coefficients precomputed on the grid (toppra's canonical form).
 
-    def __init__(self, a: np.ndarray, b: np.ndarray, g: np.ndarray, torque_limits: np.ndarray):
+    a, b, c have shape (K, m) on the K grid points; F (r, m) and h (r,) are the
+    same at every point. u = s-dd, x = s-dot^2.
+    """
+
+    def __init__(self, a: np.ndarray, b: np.ndarray, c: np.ndarray, F: np.ndarray, h: np.ndarray):
         super().__init__()
         self.dof = a.shape[1]
-        self._coefficients = (a, b, g)
-        self._F = np.vstack([np.eye(self.dof), -np.eye(self.dof)])
-        self._g = np.concatenate([torque_limits, torque_limits])
+        self._coefficients = (a, b, c)
+        self._F, self._g = F, h
         self.identical = True
         self.set_discretization_type(DiscretizationType.Interpolation)
 
@@ -61,6 +64,14 @@ class TorqueConstraint(LinearConstraint):
         return canlinear_colloc_to_interpolate(
             a, b, c, self._F, self._g, None, None, gridpoints, identical=True
         )
+
+
+def symmetric_constraint(a: np.ndarray, b: np.ndarray, c: np.ndarray, limits: np.ndarray):
+    """|a u + b x + c| <= limits per column: torques, eq. (2.4), or joint accelerations."""
+    dof = a.shape[1]
+    return RowsConstraint(
+        a, b, c, np.vstack([np.eye(dof), -np.eye(dof)]), np.concatenate([limits, limits])
+    )
 
 
 def velocity_constraint(velocity_limits: np.ndarray):
