@@ -122,6 +122,17 @@ def plan(
             return result
         finally:
             result.step2_wall_s += time.perf_counter() - start
+        if topp.duration is not None:
+            shortest = result.timing.duration
+            if topp.duration < shortest * (1.0 - 1e-12):
+                result.status = PlanStatus.INFEASIBLE
+                result.message = (
+                    f"Step 2 failed: topp.duration = {topp.duration:g} s is shorter than the "
+                    f"minimum time along this joint path, t_f* = {shortest:.6f} s, under the "
+                    "applied limits: give a duration of at least that."
+                )
+                return result
+            result.timing = result.timing.slowed_to(topp.duration)
         start = time.perf_counter()
         result.check = _check(problem, result, topp)
         result.check_wall_s += time.perf_counter() - start

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import asdict, dataclass, field
 from enum import StrEnum
 from typing import Any
@@ -96,6 +97,8 @@ class TimeParameterization:
             limits [1/s] (None unless ``limits.acceleration``).
         mvc_path_speed, mvc_path_acceleration: Those of the path point's speed and
             acceleration bounds [1/s] (None unless set).
+        minimum_duration: The minimum time t_f* [s] of a motion slowed to a
+            prescribed duration (None for a minimum-time motion).
     """
 
     grid: np.ndarray
@@ -107,6 +110,24 @@ class TimeParameterization:
     mvc_acceleration: np.ndarray | None = None
     mvc_path_speed: np.ndarray | None = None
     mvc_path_acceleration: np.ndarray | None = None
+    minimum_duration: float | None = None
+
+    def slowed_to(self, duration: float) -> TimeParameterization:
+        """The same motion slowed uniformly to take ``duration`` [s] (>= this t_f).
+
+        s(t) = s*(t / c) with c = duration / t_f*: s-dot scales by 1/c and s-dd
+        by 1/c^2, so joint velocities and accelerations and the path point's
+        speed and acceleration shrink, and each torque moves toward the static
+        torque, tau = g + (tau* - g) / c^2. The extra time is spread over the
+        whole motion in proportion (the rule of ``topp.duration``).
+        """
+        factor = self.duration / duration
+        return dataclasses.replace(
+            self,
+            sd=self.sd * factor,
+            sdd=self.sdd * factor**2,
+            minimum_duration=self.duration,
+        )
 
     @property
     def interval_times(self) -> np.ndarray:

@@ -107,6 +107,7 @@ class PlanSummary(Summary):
     max_position_excess_rad: float | None = None
     min_range_margin_rad: float | None = None
     max_orientation_error_rad: float | None = None
+    minimum_duration_s: float | None = None
     max_acceleration_ratio: float | None = None
     max_path_speed_ratio: float | None = None
     max_path_acceleration_ratio: float | None = None
@@ -152,6 +153,7 @@ class PlanSummary(Summary):
             max_position_excess_rad=None if check is None else check.max_position_excess_rad,
             min_range_margin_rad=None if check is None else check.min_range_margin_rad,
             max_orientation_error_rad=None if check is None else check.max_orientation_error_rad,
+            minimum_duration_s=(None if result.timing is None else result.timing.minimum_duration),
             max_acceleration_ratio=None if check is None else check.max_acceleration_ratio,
             max_path_speed_ratio=None if check is None else check.max_path_speed_ratio,
             max_path_acceleration_ratio=(

@@ -167,3 +167,34 @@ def test_phase_plane_has_the_new_curves(tmp_path):
     phase = np.loadtxt(folder / "phase.csv", delimiter=",", skiprows=1)
     assert np.all(phase[:, 1] <= phase[:, 4] * (1 + 1e-6) + 1e-9)  # s-dot under MVC_a
     assert api.draw(folder) >= 3
+
+
+def test_a_prescribed_duration_is_met_exactly_within_the_limits():
+    problem = load_task(BEYOND / "ur10_line_duration.yaml")
+    result = plan(problem)
+    assert result.status == "ok", result.message
+    assert abs(result.duration_s - 0.6) <= 1e-9
+    assert abs(result.trajectory.t[-1] - 0.6) <= 1e-9
+    assert result.check.max_torque_ratio <= 1.0 and result.check.max_velocity_ratio <= 1.0
+    fastest = plan(load_task(ROOT / "tasks" / "thesis" / "ch2_ur10_line.yaml"))
+    assert result.timing.minimum_duration == pytest.approx(fastest.duration_s, rel=1e-12)
+    # The same joint path, every s-dot scaled by t_f* / T.
+    np.testing.assert_allclose(result.joint_path.q, fastest.joint_path.q, atol=0)
+    np.testing.assert_allclose(result.timing.sd, fastest.timing.sd * fastest.duration_s / 0.6)
+    # The velocities scale by 1/c: the largest ratio falls by that factor.
+    c = 0.6 / fastest.duration_s
+    assert result.check.max_velocity_ratio == pytest.approx(
+        fastest.check.max_velocity_ratio / c, rel=2e-3
+    )
+
+
+def test_a_duration_below_the_minimum_is_infeasible():
+    problem = load_task(BEYOND / "ur10_line_duration.yaml", {"topp.duration": 0.3})
+    result = plan(problem)
+    assert result.status == "infeasible"
+    assert "shorter than the minimum time along this joint path, t_f* = 0.4353" in result.message
+
+
+def test_a_duration_needs_a_rest_to_rest_motion():
+    with pytest.raises(InputError, match="duration needs rest_to_rest: true"):
+        load_task(BEYOND / "ur10_line_duration.yaml", {"topp.rest_to_rest": False})

@@ -141,6 +141,7 @@ def topp_settings(task: TaskFile):
         refine_tolerance=task.topp.refine_tolerance,
         max_gridpoints=task.topp.max_gridpoints,
         regrid=task.topp.regrid,
+        duration=task.topp.duration,
     )
 
 

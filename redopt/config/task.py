@@ -198,11 +198,17 @@ class ToppSpec(StrictModel):
     rest_to_rest: bool = True
     sd_start: NonNegativeFloat = 0.0
     sd_end: NonNegativeFloat = 0.0
+    #: A prescribed motion time T >= t_f* [s]: the minimum-time motion slowed uniformly.
+    duration: PositiveFloat | None = Field(default=None, le=1e5)
 
     @model_validator(mode="after")
     def _rest(self) -> ToppSpec:
         if self.rest_to_rest and (self.sd_start or self.sd_end):
             raise ValueError("sd_start and sd_end need rest_to_rest: false")
+        if self.duration is not None and not self.rest_to_rest:
+            raise ValueError(
+                "duration needs rest_to_rest: true (slowing a motion changes its end speeds)"
+            )
         return self
 
 

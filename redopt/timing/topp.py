@@ -43,6 +43,8 @@ class ToppSettings(AppliedLimits):
             points (:func:`redopt.planner.plan`).
         sd_start: Path velocity at s = 0 [1/s] (0 for a start at rest).
         sd_end: Path velocity at s = 1 [1/s] (0 for a stop at rest).
+        duration: A prescribed motion time T [s], at least the minimum t_f*; None
+            for the minimum time (:meth:`TimeParameterization.slowed_to`).
     """
 
     gridpoints: int | None = None
@@ -51,6 +53,7 @@ class ToppSettings(AppliedLimits):
     regrid: int = 3
     sd_start: float = 0.0
     sd_end: float = 0.0
+    duration: float | None = None
 
 
 def dynamics_coefficients(
