@@ -32,7 +32,7 @@ API = (
     "inspect",
     "summarize",
     "write",
-    "export",
+    "export_plan",  # not "export": that name is the module redopt.export
     "schema_text",
     "TaskSource",
 )

@@ -306,7 +306,7 @@ def check_export(rate_hz: float, fmt: str) -> None:
         raise InputError(f"--format {fmt!r}: expected one of {', '.join(FORMATS)}.")
 
 
-def export(
+def export_plan(
     folder: Path | str,
     rate_hz: float,
     fmt: str = "csv",

@@ -24,16 +24,21 @@ def finite_differences(t, values):
     return np.gradient(values, t, axis=0)
 
 
-@pytest.mark.parametrize("name", SHIPPED)
-def test_each_new_limit_binds_on_its_shipped_task_and_holds(name):
+@pytest.fixture(scope="module")
+def thesis_line():
+    """The thesis's UR10 line at its minimum time (the tasks of tasks/beyond/ extend it)."""
+    return plan(load_task(ROOT / "tasks" / "thesis" / "ch2_ur10_line.yaml"))
+
+
+@pytest.mark.parametrize("name", fast_few(list(SHIPPED), ["ur10_line_path_speed"]))
+def test_each_new_limit_binds_on_its_shipped_task_and_holds(name, thesis_line):
     problem = load_task(BEYOND / f"{name}.yaml")
     result = plan(problem)
     assert result.status == "ok", result.message
     ratio = getattr(result.check, SHIPPED[name])
     # Active: the plan runs at the bound (the polygon of the acceleration disk at 0.9952).
     assert 0.99 <= ratio <= 1.01
-    thesis = plan(load_task(ROOT / "tasks" / "thesis" / "ch2_ur10_line.yaml")).duration_s
-    assert result.duration_s > thesis * 1.05
+    assert result.duration_s > thesis_line.duration_s * 1.05
     # Checked again here, from the trajectory alone: positions of the flange centre
     # by forward kinematics, speeds and accelerations by finite differences.
     trajectory = result.trajectory
@@ -156,6 +161,7 @@ def test_a_goal_task_refuses_the_path_limits():
         load_task(task, {"limits.path_speed": 1.0})
 
 
+@pytest.mark.slow
 def test_phase_plane_has_the_new_curves(tmp_path):
     from redopt import api
 
@@ -169,14 +175,14 @@ def test_phase_plane_has_the_new_curves(tmp_path):
     assert api.draw(folder) >= 3
 
 
-def test_a_prescribed_duration_is_met_exactly_within_the_limits():
+def test_a_prescribed_duration_is_met_exactly_within_the_limits(thesis_line):
     problem = load_task(BEYOND / "ur10_line_duration.yaml")
     result = plan(problem)
     assert result.status == "ok", result.message
     assert abs(result.duration_s - 0.6) <= 1e-9
     assert abs(result.trajectory.t[-1] - 0.6) <= 1e-9
     assert result.check.max_torque_ratio <= 1.0 and result.check.max_velocity_ratio <= 1.0
-    fastest = plan(load_task(ROOT / "tasks" / "thesis" / "ch2_ur10_line.yaml"))
+    fastest = thesis_line
     assert result.timing.minimum_duration == pytest.approx(fastest.duration_s, rel=1e-12)
     # The same joint path, every s-dot scaled by t_f* / T.
     np.testing.assert_allclose(result.joint_path.q, fastest.joint_path.q, atol=0)
@@ -188,6 +194,7 @@ def test_a_prescribed_duration_is_met_exactly_within_the_limits():
     )
 
 
+@pytest.mark.slow
 def test_a_duration_below_the_minimum_is_infeasible():
     problem = load_task(BEYOND / "ur10_line_duration.yaml", {"topp.duration": 0.3})
     result = plan(problem)

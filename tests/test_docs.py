@@ -14,6 +14,8 @@ def test_the_api_example_runs(tmp_path, monkeypatch):
     for name in ("tasks", "robots", "schemas"):
         (tmp_path / name).symlink_to(ROOT / name)
     monkeypatch.chdir(tmp_path)
+    import redopt.export  # noqa: F401 - as another test would: the module must not shadow the API
+
     scope: dict = {}
     exec(compile(code, "docs/api.md", "exec"), scope)  # noqa: S102 - our own docs
     assert scope["result"].status == "ok" and scope["tuned"].best is not None

@@ -198,7 +198,7 @@ def test_urdf_robot_with_a_frozen_joint(tmp_path):
     result = api.plan(problem)
     assert result.status == "ok", result.message
     folder = api.write(tmp_path / "xarm", problem, result, XARM_LINE, source=source)
-    trajectory, file = api.export(folder, 1000.0, "csv")
+    trajectory, file = api.export_plan(folder, 1000.0, "csv")
     header, table = read_csv(file)
     urdf = example_robot_data_folder() / "xarm_description" / "urdf" / "xarm7.urdf"
     model = pin.buildModelFromUrdf(str(urdf))

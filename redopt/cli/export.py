@@ -75,7 +75,7 @@ def export(
     """
     from redopt import api
 
-    trajectory, file = api.export(result, rate, fmt, out, force)
+    trajectory, file = api.export_plan(result, rate, fmt, out, force)
     console.print(export_table(trajectory, file))
     emit({**trajectory.summary(), "file": str(file)})
 

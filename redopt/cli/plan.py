@@ -74,7 +74,7 @@ def plan(
     api.write(folder, problem, result, task, force, source)
     exported = None
     if rate is not None and result.status == "ok":
-        trajectory, file = api.export(folder, rate, fmt)
+        trajectory, file = api.export_plan(folder, rate, fmt)
         exported = {**trajectory.summary(), "file": str(file)}
     if plot_figures:
         plot(folder)
