@@ -158,7 +158,7 @@ def _solve_starts(problem, starts, tolerances, progress) -> dict[int, tuple]:
     if starts:
         problem.time_unit = float(starts[0][2].t_f)
         for intervals in (settings.intervals, *settings.refine):
-            problem._nlp(intervals)
+            problem.build(intervals)
     outcomes: dict[int, tuple] = {}
 
     def report(index, outcome):

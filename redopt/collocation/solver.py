@@ -262,6 +262,10 @@ class PointToPoint:
         )
         return float(time_unit), np.concatenate([np.ones(n), velocity]), acceleration
 
+    def build(self, intervals: int) -> None:
+        """Build the NLP on ``intervals`` intervals now (before forking workers that share it)."""
+        self._nlp(intervals)
+
     def _nlp(self, intervals: int) -> _Nlp:
         """The NLP on ``intervals`` intervals, built once in SX and kept for every start."""
         if intervals in self._nlps:
