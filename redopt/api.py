@@ -332,6 +332,72 @@ def export_plan(
     return trajectory, target
 
 
+def track_plan(
+    folder: Path | str,
+    rate_hz: float = 1000.0,
+    controller: str = "computed_torque",
+    mass_scale: float = 1.0,
+    inertia_scale: float = 1.0,
+    kp: float = 400.0,
+    kd: float = 40.0,
+):
+    """A plan folder's motion executed by a joint controller on the simulated robot.
+
+    The controller runs at ``rate_hz`` with the robot's model perturbed by
+    ``mass_scale`` and ``inertia_scale`` (1, 1: no mismatch); see
+    :mod:`redopt.simulation.tracking`. Writes ``tracking.csv`` and
+    ``tracking.json`` into the folder (its manifest lists them); returns
+    (TrackingResult, figures).
+    """
+    import json
+
+    import numpy as np
+
+    from redopt.export import check_rate, controller_samples, load_result
+    from redopt.folders import own, write_file
+    from redopt.simulation.tracking import CONTROLLERS, track
+
+    check_rate(rate_hz)
+    if controller not in CONTROLLERS:
+        raise InputError(f"--controller {controller!r}: expected one of {', '.join(CONTROLLERS)}.")
+    for name, value in (("--mass-scale", mass_scale), ("--inertia-scale", inertia_scale)):
+        if not 0.1 <= value <= 10.0:
+            raise InputError(f"{name} {value:g}: expected a factor between 0.1 and 10.")
+    for name, value in (("--kp", kp), ("--kd", kd)):
+        if not 0.0 <= value <= 1e6:
+            raise InputError(f"{name} {value:g}: expected a gain between 0 and 1e6.")
+    folder = Path(folder)
+    robot, motion, summary = load_result(folder)
+    t, q, qd, qdd, scale = controller_samples(motion, rate_hz)
+    model = robot.with_scaled_inertia(mass_scale, inertia_scale)
+    result = track(robot, model, t, q, qd, qdd, controller, kp, kd)
+    figures = {
+        "task": summary.get("task"),
+        "method": summary.get("method"),
+        "controller": controller,
+        "rate_hz": rate_hz,
+        "mass_scale": mass_scale,
+        "inertia_scale": inertia_scale,
+        "kp": kp,
+        "kd": kd,
+        "duration_s": float(t[-1]),
+        "plan_duration_s": motion.duration,
+        "max_cartesian_error_m": result.max_cartesian_error_m,
+        "mean_cartesian_error_m": result.mean_cartesian_error_m,
+        "max_joint_error_rad": result.max_joint_error_rad,
+        "saturated_share": result.saturated,
+    }
+    n = robot.n
+    header = ["t", *(f"q_d{i}" for i in range(1, n + 1)), *(f"q{i}" for i in range(1, n + 1)),
+              "joint_error", "cartesian_error"]  # fmt: skip
+    table = np.column_stack([t, q, result.q, result.joint_error, result.cartesian_error])
+    lines = [",".join(header)] + [",".join(f"{v:.12g}" for v in row) for row in table]
+    write_file(folder / "tracking.csv", "\n".join(lines) + "\n")
+    write_file(folder / "tracking.json", json.dumps(figures, indent=2) + "\n")
+    own([folder / "tracking.csv", folder / "tracking.json"])
+    return result, figures
+
+
 def files_in(folder: Path | str) -> list[tuple[Path, str]]:
     """The files of a result folder (hidden ones aside), each with its size in words."""
     from redopt.folders import size_text

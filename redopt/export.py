@@ -189,6 +189,18 @@ def sample_times(duration: float, rate_hz: float) -> tuple[np.ndarray, np.ndarra
     return t, plan_t
 
 
+def controller_samples(motion: Motion, rate_hz: float):
+    """The motion at exactly ``rate_hz``, slowed to whole periods: (t, q, qd, qdd, c).
+
+    q, qd, qdd are the active joints' [rad, rad/s, rad/s^2]; c >= 1 is the
+    uniform slow-down of the module's notes.
+    """
+    t, plan_t = sample_times(motion.duration, rate_hz)
+    scale = (len(t) - 1) / (rate_hz * motion.duration)
+    q, qd, qdd = motion.sample(plan_t)
+    return t, q, qd / scale, qdd / scale**2, scale
+
+
 def check_rate(rate_hz: float) -> None:
     """An InputError unless 0 < rate_hz <= MAX_RATE_HZ."""
     if not (math.isfinite(rate_hz) and 0.0 < rate_hz <= MAX_RATE_HZ):
@@ -222,10 +234,7 @@ def export_motion(
         source: Where the motion came from, for the files' headers.
     """
     duration = motion.duration
-    t, plan_t = sample_times(duration, rate_hz)
-    scale = (len(t) - 1) / (rate_hz * duration)
-    q, qd, qdd = motion.sample(plan_t)
-    qd, qdd = qd / scale, qdd / scale**2
+    t, q, qd, qdd, scale = controller_samples(motion, rate_hz)
     model, names, frozen = _whole_model(robot)
     active = np.ones(model.nq, dtype=bool)
     active[list(frozen)] = False

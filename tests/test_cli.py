@@ -533,7 +533,7 @@ def test_method_names_complete_and_show_in_help():
     assert "Result folder [default: <task output>/<method>]" in text
 
 
-COMMANDS = ["plan", "compare", "simulate", "tune", "batch", "export", "plot", "validate",
+COMMANDS = ["plan", "compare", "simulate", "tune", "batch", "export", "track", "plot", "validate",
             "inspect", "schema", "completion"]  # fmt: skip
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from redopt.api import load_task
-from redopt.export import PathMotion, sample_times
+from redopt.export import PathMotion, controller_samples
 from redopt.planner import plan
 from redopt.simulation.tracking import track
 from tests.conftest import ROOT
@@ -14,11 +14,7 @@ LWR_LINE = ROOT / "tasks" / "thesis" / "ch2_lwr_line.yaml"
 
 def desired(problem, result, rate=1000.0):
     """The plan at ``rate`` (as `redopt export` samples it): t, q, qd, qdd."""
-    motion = PathMotion(result.joint_path, result.timing)
-    t, plan_t = sample_times(motion.duration, rate)
-    c = (len(t) - 1) / (rate * motion.duration)
-    q, qd, qdd = motion.sample(plan_t)
-    return t, q, qd / c, qdd / c**2
+    return controller_samples(PathMotion(result.joint_path, result.timing), rate)[:4]
 
 
 @pytest.fixture(scope="module")
@@ -72,3 +68,27 @@ def test_an_unknown_controller_is_refused(lwr):
     problem, result = lwr
     with pytest.raises(ValueError, match="expected one of computed_torque, pd"):
         track(problem.robot, problem.robot, *desired(problem, result), controller="lqr")
+
+
+def test_the_track_command_writes_its_files(lwr, tmp_path):
+    import json
+
+    from typer.testing import CliRunner
+
+    from redopt import api
+    from redopt.cli import app
+    from redopt.folders import MANIFEST
+
+    problem, result = lwr
+    folder = api.write(tmp_path / "acc", problem, result, LWR_LINE)
+    run = CliRunner().invoke(app, ["track", str(folder), "--mass-scale", "1.1", "--json"])
+    assert run.exit_code == 0, run.output
+    figures = json.loads(run.stdout)
+    on_disk = json.loads((folder / "tracking.json").read_text())
+    assert figures["max_cartesian_error_m"] == on_disk["max_cartesian_error_m"]
+    direct = track(problem.robot, problem.robot.with_scaled_inertia(1.1), *desired(problem, result))
+    assert on_disk["max_cartesian_error_m"] == pytest.approx(direct.max_cartesian_error_m)
+    listed = json.loads((folder / MANIFEST).read_text())["files"]
+    assert {"tracking.csv", "tracking.json"} <= set(listed)
+    bad = CliRunner().invoke(app, ["track", str(folder), "--controller", "lqr"])
+    assert bad.exit_code == 2 and "expected one of computed_torque, pd" in bad.output

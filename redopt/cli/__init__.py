@@ -29,6 +29,7 @@ from redopt.cli.plan import plan
 from redopt.cli.plot import plot
 from redopt.cli.schema import schema
 from redopt.cli.simulate import simulate
+from redopt.cli.track import track
 from redopt.cli.tune import tune
 from redopt.cli.validate import validate
 
@@ -81,6 +82,7 @@ for command in (
     tune,
     batch,
     export,
+    track,
     plot,
     validate,
     inspect,
