@@ -49,6 +49,7 @@ def test_computed_torque_error_grows_with_the_model_mismatch(lwr):
     assert errors[0] < errors[1] < errors[2], errors
 
 
+@pytest.mark.slow
 def test_a_slower_motion_leaves_room_for_feedback(lwr):
     """At the minimum time the torques sit at their limits: feedback saturates; at 3 t_f not."""
     problem, fastest = lwr
@@ -70,6 +71,7 @@ def test_an_unknown_controller_is_refused(lwr):
         track(problem.robot, problem.robot, *desired(problem, result), controller="lqr")
 
 
+@pytest.mark.slow
 def test_the_track_command_writes_its_files(lwr, tmp_path):
     import json
 
