@@ -349,12 +349,8 @@ def track_plan(
     ``tracking.json`` into the folder (its manifest lists them); returns
     (TrackingResult, figures).
     """
-    import json
-
-    import numpy as np
-
     from redopt.export import check_rate, controller_samples, load_result
-    from redopt.folders import own, write_file
+    from redopt.output import write_tracking
     from redopt.simulation.tracking import CONTROLLERS, track
 
     check_rate(rate_hz)
@@ -387,14 +383,7 @@ def track_plan(
         "max_joint_error_rad": result.max_joint_error_rad,
         "saturated_share": result.saturated,
     }
-    n = robot.n
-    header = ["t", *(f"q_d{i}" for i in range(1, n + 1)), *(f"q{i}" for i in range(1, n + 1)),
-              "joint_error", "cartesian_error"]  # fmt: skip
-    table = np.column_stack([t, q, result.q, result.joint_error, result.cartesian_error])
-    lines = [",".join(header)] + [",".join(f"{v:.12g}" for v in row) for row in table]
-    write_file(folder / "tracking.csv", "\n".join(lines) + "\n")
-    write_file(folder / "tracking.json", json.dumps(figures, indent=2) + "\n")
-    own([folder / "tracking.csv", folder / "tracking.json"])
+    write_tracking(folder, q, result, figures)
     return result, figures
 
 

@@ -185,7 +185,7 @@ def sample_times(duration: float, rate_hz: float) -> tuple[np.ndarray, np.ndarra
         )
     k = np.arange(periods + 1)
     t = k / rate_hz
-    plan_t = np.minimum(duration * (k / periods), duration)
+    plan_t = duration * (k / periods)  # k / periods <= 1: the last is t_f exactly
     return t, plan_t
 
 

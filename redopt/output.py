@@ -224,3 +224,26 @@ def write_simulation_comparison(
         for method, result in results.items():
             write_simulation(staging / method, problem, result, task_file, nested=True)
     return folder
+
+
+def write_tracking(folder: Path, q_desired: np.ndarray, result, figures: dict[str, Any]) -> None:
+    """tracking.csv and tracking.json of `redopt track` in a plan's folder, in its manifest.
+
+    tracking.csv columns: t, q_d1..q_dn (desired), q1..qn (reached), joint_error
+    [rad], cartesian_error [m]. Each file is written atomically.
+    """
+    import io
+
+    from redopt.folders import own, write_file
+
+    n = q_desired.shape[1]
+    header = ["t", *_joint_names("q_d", n), *_joint_names("q", n), "joint_error", "cartesian_error"]
+    table = np.column_stack(
+        [result.t, q_desired, result.q, result.joint_error, result.cartesian_error]
+    )
+    text = io.StringIO()
+    np.savetxt(text, table, delimiter=",", header=",".join(header), comments="", fmt="%.12g")
+    folder = Path(folder)
+    write_file(folder / "tracking.csv", text.getvalue())
+    write_file(folder / "tracking.json", json.dumps(figures, indent=2) + "\n")
+    own([folder / "tracking.csv", folder / "tracking.json"])

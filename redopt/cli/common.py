@@ -36,6 +36,8 @@ class Output:
     quiet: bool = False
     verbose: bool = False
     json: bool = False
+    #: Whether the command's JSON document is out (one per command).
+    emitted: bool = False
 
 
 #: The running command's output settings (set by :func:`reported`).
@@ -145,21 +147,18 @@ def fail(exc: BaseException, debug: bool = False) -> None:
         _errors.print(
             f"[bold red]internal error:[/] {escape(message)}", highlight=False, soft_wrap=True
         )
-    if OUTPUT.json and not _emitted:
+    if OUTPUT.json and not OUTPUT.emitted:
         emit({"error": message, "exit_code": code})
     raise typer.Exit(code)
 
 
-_emitted: list[bool] = []
-
-
 def emit(data: Any) -> None:
     """Under --json, ``data`` as one JSON document on stdout (once per command)."""
-    if not OUTPUT.json or _emitted:
+    if not OUTPUT.json or OUTPUT.emitted:
         return
     import json
 
-    _emitted.append(True)
+    OUTPUT.emitted = True
     sys.stdout.write(json.dumps(data, indent=2, default=_plain) + "\n")
     sys.stdout.flush()
 
@@ -177,7 +176,7 @@ def _plain(value: Any) -> Any:
 def set_output(quiet: bool = False, verbose: bool = False, json_out: bool = False) -> None:
     """Set the running command's output settings and quiet the consoles they silence."""
     OUTPUT.quiet, OUTPUT.verbose, OUTPUT.json = quiet, verbose and not quiet, json_out
-    _emitted.clear()
+    OUTPUT.emitted = False
     console.quiet = quiet or json_out
     error_console.quiet = quiet
 
@@ -210,7 +209,9 @@ def reported(command: Callable) -> Callable:
     """A command whose errors are reported by :func:`fail`: the one error handler.
 
     The command takes the Typer context as its parameter ``context``; its
-    ``obj`` holds the global :class:`Settings`.
+    ``obj`` holds the global :class:`Settings`. Its ``quiet``, ``verbose`` and
+    ``json_out`` options (QuietOption, ...) are taken here, into :data:`OUTPUT`,
+    and not passed on.
     """
 
     @functools.wraps(command)

@@ -122,8 +122,8 @@ def track(
         rows_qd.append(qd.copy())
         rows_tau.append(clipped)
     q_all, qd_all = np.array(rows_q), np.array(rows_qd)
-    reached = np.array([plant.forward_kinematics(qi) for qi in q_all])
-    desired = np.array([plant.forward_kinematics(qi) for qi in q_d])
+    reached = plant.end_effector_poses(q_all)[0][:, plant.rows]
+    desired = plant.end_effector_poses(q_d)[0][:, plant.rows]
     return TrackingResult(
         t=np.asarray(t, float),
         q=q_all,

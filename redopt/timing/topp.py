@@ -301,8 +301,9 @@ def _parameterize_on(
     a, b, g = dynamics_coefficients(robot, joint_path, grid)
     torque_limits = settings.torque_limits(robot)
     velocity_limits = settings.velocity_limits(robot)
+    qp, qpp = joint_path(grid, 1), joint_path(grid, 2)
     mvc_t = torque_mvc(a, b, g, torque_limits)
-    mvc_v = velocity_mvc(joint_path(grid, 1), velocity_limits)
+    mvc_v = velocity_mvc(qp, velocity_limits)
 
     # toppra (and the matplotlib it imports) loads only when step 2 runs.
     from redopt.timing import toppra_backend
@@ -313,7 +314,6 @@ def _parameterize_on(
     if settings.velocity:
         constraints.append(toppra_backend.velocity_constraint(velocity_limits))
     extra = {}
-    qp, qpp = joint_path(grid, 1), joint_path(grid, 2)
     if settings.acceleration:
         limits = settings.acceleration_limits(robot)
         zero = np.zeros_like(qp)
