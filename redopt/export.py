@@ -456,14 +456,7 @@ def _read_path_motion(folder: Path, n: int) -> PathMotion:
 
     _, joints = _read_table(folder / "joint_path.csv", 1 + n)
     _, phase = _read_table(folder / "phase.csv", 4, more=True)
-    grid, sd = phase[:, 0], phase[:, 1]
-    timing = TimeParameterization(
-        grid=grid,
-        sd=sd,
-        sdd=np.diff(sd**2) / (2.0 * np.diff(grid)),
-        mvc_torque=phase[:, 2],
-        mvc_velocity=phase[:, 3],
-    )
+    timing = TimeParameterization.from_speeds(phase[:, 0], phase[:, 1], phase[:, 2], phase[:, 3])
     return PathMotion(JointPath(joints[:, 0], joints[:, 1:]), timing)
 
 

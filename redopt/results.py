@@ -112,6 +112,23 @@ class TimeParameterization:
     mvc_path_acceleration: np.ndarray | None = None
     minimum_duration: float | None = None
 
+    @classmethod
+    def from_speeds(
+        cls,
+        grid: np.ndarray,
+        sd: np.ndarray,
+        mvc_torque: np.ndarray,
+        mvc_velocity: np.ndarray,
+        **curves: np.ndarray,
+    ) -> TimeParameterization:
+        """The parameterization of s-dot at the grid points, with s-dd consistent with it.
+
+        On each interval sd^2 is linear in s, so s-dd = (sd_i+1^2 - sd_i^2) / (2 ds_i).
+        """  # fmt: skip
+        sdd = np.diff(sd**2) / (2.0 * np.diff(grid))
+        return cls(grid=grid, sd=sd, sdd=sdd, mvc_torque=mvc_torque, mvc_velocity=mvc_velocity,
+                   **curves)  # fmt: skip
+
     def slowed_to(self, duration: float) -> TimeParameterization:
         """The same motion slowed uniformly to take ``duration`` [s] (>= this t_f).
 

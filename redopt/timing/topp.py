@@ -342,7 +342,4 @@ def _parameterize_on(
         )
     # Path accelerations consistent with the returned velocities (toppra trims
     # each x_i+1 slightly below the greedy value, so its own u_i differ a bit).
-    sdd = np.diff(sd**2) / (2.0 * np.diff(grid))
-    return TimeParameterization(
-        grid=grid, sd=sd, sdd=sdd, mvc_torque=mvc_t, mvc_velocity=mvc_v, **extra
-    )
+    return TimeParameterization.from_speeds(grid, sd, mvc_t, mvc_v, **extra)
