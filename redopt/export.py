@@ -452,11 +452,19 @@ def _read_table(path: Path, columns: int, more: bool = False) -> tuple[list[str]
 
 
 def _read_path_motion(folder: Path, n: int) -> PathMotion:
-    from redopt.results import JointPath, TimeParameterization
+    from redopt.results import CubicTimeParameterization, JointPath, TimeParameterization
 
     _, joints = _read_table(folder / "joint_path.csv", 1 + n)
-    _, phase = _read_table(folder / "phase.csv", 4, more=True)
-    timing = TimeParameterization.from_speeds(phase[:, 0], phase[:, 1], phase[:, 2], phase[:, 3])
+    header, phase = _read_table(folder / "phase.csv", 4, more=True)
+    if "t" in header and "sdd" in header:  # a third-order motion, by its knots
+        column = {name: phase[:, header.index(name)] for name in ("s", "sd", "t", "sdd")}
+        timing = CubicTimeParameterization.from_knots(
+            column["t"], column["s"], column["sd"], column["sdd"], phase[:, 2], phase[:, 3]
+        )
+    else:
+        timing = TimeParameterization.from_speeds(
+            phase[:, 0], phase[:, 1], phase[:, 2], phase[:, 3]
+        )
     return PathMotion(JointPath(joints[:, 0], joints[:, 1:]), timing)
 
 

@@ -86,6 +86,9 @@ def write_plan(
                 ("mvc_a", timing.mvc_acceleration),
                 ("mvc_path_v", timing.mvc_path_speed),
                 ("mvc_path_a", timing.mvc_path_acceleration),
+                # A third-order motion's knots (redopt.timing.torque_rate).
+                ("t", getattr(timing, "knot_times", None)),
+                ("sdd", getattr(timing, "knot_sdd", None)),
             ) if values is not None]  # fmt: skip
             _write_csv(
                 staging / "phase.csv",

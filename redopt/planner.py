@@ -194,7 +194,7 @@ def _check(problem: PlanningProblem, result: PlanResult, topp: ToppSettings):
 def _between_grid_points(check) -> bool:
     """Whether every violation is a limit excess step 2 enforces (a finer grid reduces it)."""
     violations = check.violations
-    enforced = ("torque", "velocity", "joint acceleration", "path-point")
+    enforced = ("torque", "velocity", "joint acceleration", "path-point")  # and "torque rate"
     return bool(violations) and all(v.startswith(enforced) for v in violations)
 
 
@@ -221,6 +221,7 @@ def _grid_outcome(result: PlanResult) -> tuple[int, float, float]:
         check.max_torque_ratio if check.torque_checked else 0.0,
         check.max_velocity_ratio if check.velocity_checked else 0.0,
         *(r for r in (check.max_acceleration_ratio, check.max_path_speed_ratio,
-                      check.max_path_acceleration_ratio) if r is not None),
+                      check.max_path_acceleration_ratio, check.max_torque_rate_ratio)
+          if r is not None),
     )  # fmt: skip
     return (len(result.timing.grid), float(result.timing.duration), float(worst))

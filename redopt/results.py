@@ -170,6 +170,22 @@ class TimeParameterization:
         t = self.times[index] + 2.0 * ds / np.maximum(self.sd[index] + sd, 1e-300)
         return sd, sdd, t
 
+    def dense_samples(self, density: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(s, s-dot, s-dd) at ``density`` points per grid interval, for the check.
+
+        At a switch of s-dd the torque jumps; every grid point after the first
+        is sampled twice, with the s-dd of the interval on either side.
+        """
+        fractions = np.arange(density) / density
+        inner = self.grid[:-1, None] + np.diff(self.grid)[:, None] * fractions[None, :]
+        s = np.concatenate([inner.ravel(), self.grid[-1:]])
+        sd, sdd, _ = self.locate(s)
+        return (
+            np.concatenate([s, self.grid[1:]]),
+            np.concatenate([sd, self.sd[1:]]),
+            np.concatenate([sdd, self.sdd]),
+        )
+
     def sample_in_time(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Path position, velocity and acceleration at times t [s], shape (T,) each."""
         grid_times = self.times
@@ -179,6 +195,107 @@ class TimeParameterization:
         sd = np.maximum(self.sd[index] + sdd * tau, 0.0)
         s = np.minimum(self.grid[index] + self.sd[index] * tau + 0.5 * sdd * tau**2, self.grid[-1])
         return s, sd, sdd
+
+
+@dataclass
+class CubicTimeParameterization(TimeParameterization):
+    """A third-order s(t): a cubic on each of N equal time intervals (constant path jerk).
+
+    Made by :mod:`redopt.timing.torque_rate`. s, s-dot and s-dd are continuous,
+    so the torques are too. ``grid`` and ``sd`` hold s and s-dot at the knots
+    (not a uniform grid in s), ``sdd`` the mean s-dd of each interval, and
+    ``knot_sdd`` s-dd at the knots.
+
+    Attributes:
+        knot_times: Times of the knots [s], shape (N + 1,).
+        knot_sdd: s-dd at the knots [1/s^2], shape (N + 1,).
+    """
+
+    knot_times: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    knot_sdd: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    @classmethod
+    def from_knots(
+        cls,
+        times: np.ndarray,
+        s: np.ndarray,
+        sd: np.ndarray,
+        sdd: np.ndarray,
+        mvc_torque: np.ndarray,
+        mvc_velocity: np.ndarray,
+        **extra: Any,
+    ) -> CubicTimeParameterization:
+        """The motion through (t_k, s_k, s-dot_k, s-dd_k), with constant jerk between knots."""
+        mean_sdd = np.diff(sd) / np.diff(times)
+        return cls(grid=s, sd=sd, sdd=mean_sdd, mvc_torque=mvc_torque, mvc_velocity=mvc_velocity,
+                   knot_times=times, knot_sdd=sdd, **extra)  # fmt: skip
+
+    @property
+    def jerk(self) -> np.ndarray:
+        """Path jerk s-ddd on each interval [1/s^3], shape (N,)."""
+        return np.diff(self.knot_sdd) / np.diff(self.knot_times)
+
+    @property
+    def interval_times(self) -> np.ndarray:
+        """Duration of each interval [s]."""
+        return np.diff(self.knot_times)
+
+    @property
+    def times(self) -> np.ndarray:
+        """Time at each knot [s]."""
+        return self.knot_times
+
+    @property
+    def duration(self) -> float:
+        """Motion time t_f [s]."""
+        return float(self.knot_times[-1] - self.knot_times[0])
+
+    def slowed_to(self, duration: float) -> CubicTimeParameterization:
+        """The same motion slowed uniformly to ``duration`` [s]: s(t) = s*(t / c).
+
+        The jerk scales by 1/c^3, and every torque rate by at most 1/c.
+        """
+        c = duration / self.duration
+        return dataclasses.replace(
+            self,
+            sd=self.sd / c,
+            sdd=self.sdd / c**2,
+            knot_times=self.knot_times * c,
+            knot_sdd=self.knot_sdd / c**2,
+            minimum_duration=self.duration,
+        )
+
+    def sample_in_time(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """s, s-dot and s-dd at times t [s] (exact: the cubic of each interval)."""
+        times = np.asarray(times, float)
+        index = np.clip(
+            np.searchsorted(self.knot_times, times, side="right") - 1, 0, len(self.jerk) - 1
+        )
+        tau = times - self.knot_times[index]
+        s0, v0, w0, j = self.grid[index], self.sd[index], self.knot_sdd[index], self.jerk[index]
+        s = s0 + v0 * tau + w0 * tau**2 / 2 + j * tau**3 / 6
+        sd = v0 + w0 * tau + j * tau**2 / 2
+        sdd = w0 + j * tau
+        return np.minimum(s, self.grid[-1]), np.maximum(sd, 0.0), sdd
+
+    def locate(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """s-dot, s-dd and time at path positions s, by bisection on s(t) (monotone)."""
+        s = np.asarray(s, float)
+        index = np.clip(np.searchsorted(self.grid, s, side="right") - 1, 0, len(self.jerk) - 1)
+        low, high = self.knot_times[index], self.knot_times[index + 1]
+        for _ in range(60):
+            middle = 0.5 * (low + high)
+            below = self.sample_in_time(middle)[0] < s
+            low, high = np.where(below, middle, low), np.where(below, high, middle)
+        t = 0.5 * (low + high)
+        _, sd, sdd = self.sample_in_time(t)
+        return sd, sdd, t
+
+    def dense_samples(self, density: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(s, s-dot, s-dd) at ``density`` instants per interval and the last knot."""
+        fractions = np.arange(density) / density
+        inner = self.knot_times[:-1, None] + self.interval_times[:, None] * fractions[None, :]
+        return self.sample_in_time(np.concatenate([inner.ravel(), self.knot_times[-1:]]))
 
 
 @dataclass
@@ -235,6 +352,7 @@ class PlanCheck:
     max_acceleration_ratio: float | None = None
     max_path_speed_ratio: float | None = None
     max_path_acceleration_ratio: float | None = None
+    max_torque_rate_ratio: float | None = None
 
     @property
     def violations(self) -> list[str]:
@@ -248,6 +366,7 @@ class PlanCheck:
             ("joint acceleration", self.max_acceleration_ratio),
             ("path-point speed", self.max_path_speed_ratio),
             ("path-point acceleration", self.max_path_acceleration_ratio),
+            ("torque rate", self.max_torque_rate_ratio),
         ):
             if ratio is not None and ratio > 1.0 + self.tolerance:
                 found.append(f"{what} reaches {ratio:.4f} of its limit")

@@ -85,6 +85,8 @@ def _beyond_limits(problem) -> dict[str, Any]:
     for name in ("path_speed", "path_acceleration"):
         if getattr(topp, name, None) is not None:
             figures[name] = getattr(topp, name)
+    if getattr(topp, "torque_rate", None) is not None:
+        figures["torque_rate_nm_s"] = topp.torque_rate_limits(problem.robot).tolist()
     return figures
 
 
@@ -111,6 +113,7 @@ class PlanSummary(Summary):
     max_acceleration_ratio: float | None = None
     max_path_speed_ratio: float | None = None
     max_path_acceleration_ratio: float | None = None
+    max_torque_rate_ratio: float | None = None
     check_samples: int | None = None
     limits: dict[str, Any] = field(default_factory=dict)
     topp_gridpoints: int | None = None
@@ -159,6 +162,7 @@ class PlanSummary(Summary):
             max_path_acceleration_ratio=(
                 None if check is None else check.max_path_acceleration_ratio
             ),
+            max_torque_rate_ratio=None if check is None else check.max_torque_rate_ratio,
             check_samples=None if check is None else check.samples,
             limits={
                 "torque": topp.torque,

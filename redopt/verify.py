@@ -17,13 +17,6 @@ from redopt.results import JointPath, PlanCheck, TimeParameterization, Trajector
 from redopt.timing import ToppSettings
 
 
-def dense_path_positions(grid: np.ndarray, density: int) -> np.ndarray:
-    """``density`` evenly spaced points in every grid interval, plus the last point."""
-    fractions = np.arange(density) / density
-    inner = grid[:-1, None] + np.diff(grid)[:, None] * fractions[None, :]
-    return np.concatenate([inner.ravel(), grid[-1:]])
-
-
 def joint_motion(
     robot: Robot, joint_path: JointPath, s: np.ndarray, sd: np.ndarray, sdd: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -52,20 +45,14 @@ def check_plan(
     desired and the reached rotation (or tool axis), from the rotation
     matrices: not from the coordinates step 1 integrated.
     """
-    s = dense_path_positions(timing.grid, density)
-    sd, sdd, _ = timing.locate(s)
+    s, sd, sdd = timing.dense_samples(density)
     q, qd, qdd, tau = joint_motion(robot, joint_path, s, sd, sdd)
-    # At a switch of s-dd the torque jumps; take the larger of the two one-sided
-    # values at each grid point by also evaluating the interval ending there.
-    ends = timing.grid[1:]
-    end_sd = timing.sd[1:]
-    q_end, qd_end, qdd_end, tau_end = joint_motion(robot, joint_path, ends, end_sd, timing.sdd)
-    tau_all = np.vstack([tau, tau_end])
-    torque_ratio = float(np.max(np.abs(tau_all) / settings.torque_limits(robot)))
+    torque_ratio = float(np.max(np.abs(tau) / settings.torque_limits(robot)))
     velocity_ratio = float(np.max(np.abs(qd) / settings.velocity_limits(robot)))
-    beyond = _beyond_the_thesis(
-        robot, settings, np.vstack([q, q_end]), np.vstack([qd, qd_end]), np.vstack([qdd, qdd_end])
-    )
+    beyond = _beyond_the_thesis(robot, settings, q, qd, qdd)
+    if settings.torque_rate is not None:
+        rates = torque_rates(robot, joint_path, timing, density)
+        beyond["max_torque_rate_ratio"] = float(np.max(rates / settings.torque_rate_limits(robot)))
     lower, upper = robot.limits.position_lower, robot.limits.position_upper
     margin = tolerance * (upper - lower)
     excess = np.maximum(lower - margin - q, q - upper - margin)
@@ -83,7 +70,7 @@ def check_plan(
             orientation_angle(kind, w, g) for w, g in zip(wanted, got, strict=True)
         )
     return PlanCheck(
-        samples=len(s) + len(ends),
+        samples=len(s),
         max_torque_ratio=torque_ratio,
         max_velocity_ratio=velocity_ratio,
         max_path_error_m=path_error,
@@ -99,6 +86,24 @@ def check_plan(
         orientation_tolerance_rad=orientation_tolerance_rad,
         **beyond,
     )
+
+
+def torque_rates(
+    robot: Robot, joint_path: JointPath, timing: TimeParameterization, density: int
+) -> np.ndarray:
+    """|d tau_i / dt| [Nm/s] as finite differences of RNEA torques, shape (T - 1, n).
+
+    The motion is sampled at ``density`` equal steps in time per interval of
+    ``timing``: a controller's view of the torques, with no use of the
+    program's own rate expressions.
+    """
+    fractions = np.arange(density) / density
+    times = timing.times
+    inner = times[:-1, None] + np.diff(times)[:, None] * fractions[None, :]
+    t = np.concatenate([inner.ravel(), times[-1:]])
+    s, sd, sdd = timing.sample_in_time(t)
+    tau = joint_motion(robot, joint_path, s, sd, sdd)[3]
+    return np.abs(np.diff(tau, axis=0)) / np.diff(t)[:, None]
 
 
 def _beyond_the_thesis(robot, settings, q, qd, qdd) -> dict:

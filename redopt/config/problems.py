@@ -120,6 +120,37 @@ def check_acceleration_limits(source: TaskSource, robot) -> None:
         )
 
 
+def check_torque_rate(source: TaskSource, task: TaskFile, robot) -> None:
+    """A torque-rate bound: one value or one per active joint, and what it combines with."""
+    rate = task.limits.torque_rate
+    where = f"{source.path}: field 'limits.torque_rate'"
+    if isinstance(rate, list) and len(rate) != robot.n:
+        raise InputError(
+            f"{where} has {len(rate)} values but robot {robot.name!r} has {robot.n} active "
+            "joints: give one bound [Nm/s] for all joints, or one per active joint."
+        )
+    if not task.topp.rest_to_rest:
+        raise InputError(
+            f"{where} needs topp.rest_to_rest: true (the third-order motion starts and ends "
+            "at rest, with the static torques)."
+        )
+    others = [
+        name
+        for name, value in (
+            ("limits.acceleration", task.limits.acceleration),
+            ("limits.path_speed", task.limits.path_speed),
+            ("limits.path_acceleration", task.limits.path_acceleration),
+            ("topp.refine_tolerance", task.topp.refine_tolerance),
+        )
+        if value not in (None, False)
+    ]
+    if others:
+        raise InputError(
+            f"{where} cannot be combined with {', '.join(others)} yet: the third-order step 2 "
+            "enforces torque, joint velocity and torque-rate bounds. Remove one of them."
+        )
+
+
 def topp_settings(task: TaskFile):
     """What step 2 enforces, from ``topp`` and ``limits``."""
     from redopt.timing import ToppSettings
@@ -136,6 +167,12 @@ def topp_settings(task: TaskFile):
         acceleration_scale=limits.acceleration_scale,
         path_speed=limits.path_speed,
         path_acceleration=limits.path_acceleration,
+        torque_rate=(
+            None
+            if limits.torque_rate is None
+            else tuple(np.atleast_1d(np.asarray(limits.torque_rate, float)).tolist())
+        ),
+        rate_intervals=task.topp.rate_intervals,
         sd_start=task.topp.sd_start,
         sd_end=task.topp.sd_end,
         refine_tolerance=task.topp.refine_tolerance,
@@ -193,6 +230,8 @@ def build_path_problem(source: TaskSource):
         within(source.path, "q0.auto.max_time / q0.auto.dt", steps, MAX_SIMULATION_STEPS, "steps")
     if task.limits.acceleration:
         check_acceleration_limits(source, robot)
+    if task.limits.torque_rate is not None:
+        check_torque_rate(source, task, robot)
     field = "q0.auto.seed" if auto else "q0"
     q0 = np.array(auto.seed if auto else task.q0, float)
     check_start(source, field, q0, robot, cartesian_path, task.start_tolerance_m, auto is None)
@@ -249,7 +288,7 @@ def build_point_to_point_problem(source: TaskSource):
     task = source.validated(TaskFile)
     beyond = [
         f"limits.{name}"
-        for name in ("acceleration", "path_speed", "path_acceleration")
+        for name in ("acceleration", "path_speed", "path_acceleration", "torque_rate")
         if getattr(task.limits, name) not in (None, False)
     ]
     if beyond:

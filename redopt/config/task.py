@@ -200,6 +200,8 @@ class ToppSpec(StrictModel):
     sd_end: NonNegativeFloat = 0.0
     #: A prescribed motion time T >= t_f* [s]: the minimum-time motion slowed uniformly.
     duration: PositiveFloat | None = Field(default=None, le=1e5)
+    #: Equal time intervals of the third-order motion of ``limits.torque_rate``.
+    rate_intervals: int = Field(default=160, ge=8, le=4000)
 
     @model_validator(mode="after")
     def _rest(self) -> ToppSpec:
@@ -231,6 +233,9 @@ class LimitsSpec(StrictModel):
     #: Bounds on the path point's speed [m/s] and acceleration [m/s^2], path tasks.
     path_speed: PositiveFloat | None = Field(default=None, le=1e3)
     path_acceleration: PositiveFloat | None = Field(default=None, le=1e5)
+    #: Bound on |dtau_i/dt| [Nm/s]: one number, or one per active joint; path tasks
+    #: (a third-order step 2, :mod:`redopt.timing.torque_rate`).
+    torque_rate: PositiveFloat | list[PositiveFloat] | None = None
 
 
 class CheckSpec(StrictModel):

@@ -66,6 +66,8 @@ class AppliedLimits:
         path_speed: Bound on the speed of the path point ||x-dot|| [m/s], or None.
         path_acceleration: Bound on the acceleration of the path point ||x-ddot||
             [m/s^2], or None.
+        torque_rate: Bounds on |dtau_i/dt| [Nm/s], one for all joints or one per
+            joint, or None (:mod:`redopt.timing.torque_rate`).
     """
 
     torque: bool = True
@@ -77,6 +79,7 @@ class AppliedLimits:
     acceleration_scale: float = 1.0
     path_speed: float | None = None
     path_acceleration: float | None = None
+    torque_rate: tuple[float, ...] | None = None
 
     def torque_limits(self, robot: Robot) -> np.ndarray:
         """Applied torque bounds [Nm]."""
@@ -89,6 +92,12 @@ class AppliedLimits:
     def acceleration_limits(self, robot: Robot) -> np.ndarray:
         """Applied acceleration bounds [rad/s^2] (inf where the robot file gives none)."""
         return self.acceleration_scale * robot.limits.acceleration
+
+    def torque_rate_limits(self, robot: Robot) -> np.ndarray | None:
+        """Applied torque-rate bounds [Nm/s], one per active joint (None if none)."""
+        if self.torque_rate is None:
+            return None
+        return np.broadcast_to(np.asarray(self.torque_rate, float), (robot.n,)).copy()
 
     @property
     def path_limited(self) -> bool:

@@ -45,6 +45,8 @@ class ToppSettings(AppliedLimits):
         sd_end: Path velocity at s = 1 [1/s] (0 for a stop at rest).
         duration: A prescribed motion time T [s], at least the minimum t_f*; None
             for the minimum time (:meth:`TimeParameterization.slowed_to`).
+        rate_intervals: Equal time intervals of the third-order motion when a
+            torque-rate bound applies (:mod:`redopt.timing.torque_rate`).
     """
 
     gridpoints: int | None = None
@@ -54,6 +56,7 @@ class ToppSettings(AppliedLimits):
     sd_start: float = 0.0
     sd_end: float = 0.0
     duration: float | None = None
+    rate_intervals: int = 160
 
 
 def dynamics_coefficients(
@@ -281,6 +284,8 @@ def parameterize(
             the requested velocities within the limits.
     """
     timing = _parameterize_on(robot, joint_path, settings, time_grid(joint_path, settings))
+    if settings.torque_rate is not None:
+        return _rate_limited(robot, joint_path, settings, timing)
     if settings.refine_tolerance is None:
         return timing
     history = [(len(timing.grid), timing.duration)]
@@ -293,6 +298,23 @@ def parameterize(
         if change < settings.refine_tolerance:
             break
     return dataclasses.replace(timing, refinement=tuple(history))
+
+
+def _rate_limited(
+    robot: Robot, joint_path: JointPath, settings: ToppSettings, timing: TimeParameterization
+) -> TimeParameterization:
+    """The minimum time with the torque-rate bound too (:mod:`redopt.timing.torque_rate`)."""
+    from redopt.timing import torque_rate
+
+    problem = torque_rate.rate_problem(robot, joint_path, settings, timing.grid)
+    try:
+        return torque_rate.rate_limited(problem, timing, settings.rate_intervals)
+    except torque_rate.TorqueRateFailure as exc:
+        raise InfeasibleParameterization(
+            f"no third-order motion meets the torque-rate bound limits.torque_rate = "
+            f"{list(settings.torque_rate)} Nm/s with the other limits on "
+            f"{settings.rate_intervals} intervals ({exc})"
+        ) from None
 
 
 def _parameterize_on(
