@@ -22,13 +22,16 @@ from redopt.redundancy import (
     SingularJacobianError,
 )
 from redopt.redundancy.initial import find_initial_configuration
-from redopt.results import PlanResult, PlanStatus
+from redopt.results import IPOPT_OUTCOMES, PlanResult, PlanStatus
 from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize
+from redopt.timing.torque_rate import TorqueRateFailure
 from redopt.verify import check_plan, sample_trajectory
 
 #: Rows of the time-uniform trajectory: at least this many, and 1 kHz at least.
 MIN_TRAJECTORY_ROWS = 1000
 TRAJECTORY_RATE_HZ = 1000.0
+#: The most time intervals regridding gives a third-order motion (topp.rate_intervals' bound).
+MAX_RATE_INTERVALS = 4000
 
 
 def plan(
@@ -120,6 +123,13 @@ def plan(
             result.status = PlanStatus.INFEASIBLE
             result.message = f"Step 2 failed: {exc}."
             return result
+        except TorqueRateFailure as exc:
+            result.status = IPOPT_OUTCOMES.get(exc.return_status, PlanStatus.SOLVER_FAILED)
+            result.message = (
+                f"Step 2 failed: the third-order program of limits.torque_rate did not "
+                f"converge ({exc}); try fewer topp.rate_intervals, or a looser bound."
+            )
+            return result
         finally:
             result.step2_wall_s += time.perf_counter() - start
         if topp.duration is not None:
@@ -141,7 +151,16 @@ def plan(
             break
         result.regrid += (_grid_outcome(result),)
         topp = finer
-    if result.regrid:
+    if result.regrid and topp.torque_rate is not None:
+        result.regrid += (_grid_outcome(result),)
+        first, last = result.regrid[0], result.regrid[-1]
+        result.notes.append(
+            f"the first third-order motion reached {first[2]:.4f} of its limits in the check; "
+            f"step 2 ran {len(result.regrid) - 1} more time(s), on {last[0] - 1} intervals with "
+            f"the program's torque-rate bound at 1/{topp.rate_tightening:.4f} of the task's "
+            f"(worst {last[2]:.4f}; summary.json topp_regrid)"
+        )
+    elif result.regrid:
         result.regrid += (_grid_outcome(result),)
         first, last = result.regrid[0], result.regrid[-1]
         result.notes.append(
@@ -158,7 +177,15 @@ def plan(
         hint = ""
         # The grid explains torque and velocity excesses between grid points; a
         # joint out of its range is the joint path's, whatever the grid.
-        if any(v.startswith(("torque", "velocity")) for v in result.check.violations):
+        if topp.torque_rate is not None and _between_grid_points(result.check):
+            tried = ", ".join(str(points - 1) for points, _, _ in result.regrid)
+            hint = (
+                " Between the knots of the third-order motion the torques change faster than "
+                "its time intervals resolve"
+                + (f" ({tried} intervals were tried)" if tried else "")
+                + ": try more topp.rate_intervals or topp.regrid."
+            )
+        elif any(v.startswith(("torque", "velocity")) for v in result.check.violations):
             tried = ", ".join(str(points) for points, _, _ in result.regrid)
             hint = (
                 " Between grid points the joint path changes faster than the TOPP grid "
@@ -208,10 +235,29 @@ def _finer_grid(result: PlanResult, topp: ToppSettings) -> ToppSettings | None:
     """
     if not _between_grid_points(result.check) or len(result.regrid) >= topp.regrid:
         return None
+    if topp.torque_rate is not None:
+        return _retimed(result.check, topp)
     points = 2 * (len(result.timing.grid) - 1) + 1
     if points > topp.max_gridpoints:
         return None
     return dataclasses.replace(topp, gridpoints=points, refine_tolerance=None)
+
+
+def _retimed(check, topp: ToppSettings) -> ToppSettings | None:
+    """The third-order motion's settings again, when the check finds an excess.
+
+    Torques or velocities above their limits are between the program's points:
+    twice the time intervals. Torque rates above their bound alone come from
+    the program's smooth model of the torques (B-splines through RNEA's values
+    at step 1's samples), which the RNEA torques of the motion depart from:
+    the program's bound is tightened by the ratio the check found (and 0.2 %).
+    """
+    if all(v.startswith("torque rate") for v in check.violations):
+        tightening = topp.rate_tightening * check.max_torque_rate_ratio * 1.002
+        return dataclasses.replace(topp, rate_tightening=tightening)
+    if 2 * topp.rate_intervals > MAX_RATE_INTERVALS:
+        return None
+    return dataclasses.replace(topp, rate_intervals=2 * topp.rate_intervals)
 
 
 def _grid_outcome(result: PlanResult) -> tuple[int, float, float]:

@@ -33,6 +33,18 @@ class PlanStatus(StrEnum):
     SOLVER_FAILED = "solver_failed"  # the solver stopped on a numerical error (collocation)
 
 
+#: IPOPT's return statuses by what they mean for a plan (others: solver_failed).
+IPOPT_OUTCOMES = {
+    "Maximum_WallTime_Exceeded": PlanStatus.TIME_LIMIT,
+    "Maximum_CpuTime_Exceeded": PlanStatus.TIME_LIMIT,
+    "Maximum_Iterations_Exceeded": PlanStatus.ITERATION_LIMIT,
+    "Diverging_Iterates": PlanStatus.DIVERGED,
+    "Infeasible_Problem_Detected": PlanStatus.INFEASIBLE,
+    "Restoration_Failed": PlanStatus.INFEASIBLE,
+    "goal out of reach": PlanStatus.INFEASIBLE,
+}
+
+
 @dataclass
 class JointPath:
     """Joint path q(s) from step 1: samples on the s grid and a C2 interpolant.

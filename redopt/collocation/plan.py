@@ -28,7 +28,7 @@ from redopt.collocation.solver import (
     StartRecord,
 )
 from redopt.model import Robot
-from redopt.results import PlanCheck, PlanResult, PlanStatus
+from redopt.results import IPOPT_OUTCOMES, PlanCheck, PlanResult, PlanStatus
 from redopt.runs.executor import WORKER_ENV, Backend, default_jobs, run_all
 from redopt.timing import ToppSettings
 
@@ -90,16 +90,6 @@ def solve(
     return result
 
 
-#: IPOPT's return statuses by what they mean for a plan (others: solver_failed).
-_IPOPT_OUTCOMES = {
-    "Maximum_WallTime_Exceeded": PlanStatus.TIME_LIMIT,
-    "Maximum_CpuTime_Exceeded": PlanStatus.TIME_LIMIT,
-    "Maximum_Iterations_Exceeded": PlanStatus.ITERATION_LIMIT,
-    "Diverging_Iterates": PlanStatus.DIVERGED,
-    "Infeasible_Problem_Detected": PlanStatus.INFEASIBLE,
-    "Restoration_Failed": PlanStatus.INFEASIBLE,
-    "goal out of reach": PlanStatus.INFEASIBLE,
-}
 #: Which of the starts' outcomes names a failed plan: a limit first (more time
 #: or iterations may find a solution), infeasibility only if every start says so.
 _FAILURE_ORDER = (
@@ -113,7 +103,7 @@ _FAILURE_ORDER = (
 
 def failure_status(start_statuses: list[str]) -> PlanStatus:
     """The status of a plan none of whose starts found a solution."""
-    found = {_IPOPT_OUTCOMES.get(status, PlanStatus.SOLVER_FAILED) for status in start_statuses}
+    found = {IPOPT_OUTCOMES.get(status, PlanStatus.SOLVER_FAILED) for status in start_statuses}
     return next((status for status in _FAILURE_ORDER if status in found), PlanStatus.INFEASIBLE)
 
 

@@ -47,6 +47,9 @@ class ToppSettings(AppliedLimits):
             for the minimum time (:meth:`TimeParameterization.slowed_to`).
         rate_intervals: Equal time intervals of the third-order motion when a
             torque-rate bound applies (:mod:`redopt.timing.torque_rate`).
+        rate_tightening: The program's torque-rate bound is the applied one
+            divided by this (>= 1; set by the planner when the check finds the
+            rates of the motion above the bound).
     """
 
     gridpoints: int | None = None
@@ -57,6 +60,7 @@ class ToppSettings(AppliedLimits):
     sd_end: float = 0.0
     duration: float | None = None
     rate_intervals: int = 160
+    rate_tightening: float = 1.0
 
 
 def dynamics_coefficients(
@@ -306,15 +310,14 @@ def _rate_limited(
     """The minimum time with the torque-rate bound too (:mod:`redopt.timing.torque_rate`)."""
     from redopt.timing import torque_rate
 
-    problem = torque_rate.rate_problem(robot, joint_path, settings, timing.grid)
-    try:
-        return torque_rate.rate_limited(problem, timing, settings.rate_intervals)
-    except torque_rate.TorqueRateFailure as exc:
-        raise InfeasibleParameterization(
-            f"no third-order motion meets the torque-rate bound limits.torque_rate = "
-            f"{list(settings.torque_rate)} Nm/s with the other limits on "
-            f"{settings.rate_intervals} intervals ({exc})"
-        ) from None
+    # The tables at step 1's samples, the knots of the joint path's spline:
+    # between them q''' is constant, so the rates' model follows the motion's
+    # own torques without the kinks a finer table would add.
+    samples = joint_path.s
+    if len(samples) > torque_rate.MAX_TABLE_POINTS:
+        samples = np.linspace(samples[0], samples[-1], torque_rate.MAX_TABLE_POINTS)
+    problem = torque_rate.rate_problem(robot, joint_path, settings, samples)
+    return torque_rate.rate_limited(problem, timing, settings.rate_intervals)
 
 
 def _parameterize_on(

@@ -32,12 +32,13 @@ densely in time and recomputes the torques by RNEA, so a bound that only
 holds where the program looks is caught there; the planner then doubles N
 (``topp.regrid``).
 
-The program, minimum t_f, is solved by IPOPT from TOPP-RA's motion, slowed
-by 5 %.
+The program, minimum t_f, is solved by IPOPT on meshes of 40, 80, ... N
+intervals, the first from TOPP-RA's motion slowed by 5 %.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -48,8 +49,19 @@ from redopt.results import CubicTimeParameterization, JointPath, TimeParameteriz
 DEFAULT_INTERVALS = 160
 
 
+#: The most points of the program's tables of a, b, g and q' along s.
+MAX_TABLE_POINTS = 2001
+
+#: The coarsest mesh of the sequence :func:`rate_limited` solves.
+COARSEST_INTERVALS = 160
+
+
 class TorqueRateFailure(Exception):
-    """IPOPT found no motion meeting the torque-rate bound."""
+    """IPOPT did not converge; ``return_status`` is IPOPT's."""
+
+    def __init__(self, return_status: str, message: str) -> None:
+        super().__init__(message)
+        self.return_status = return_status
 
 
 @dataclass(frozen=True)
@@ -91,7 +103,7 @@ def rate_problem(robot, joint_path: JointPath, settings, grid: np.ndarray) -> Ra
         velocity_limits=(
             settings.velocity_limits(robot) if settings.velocity else np.full(n, np.inf)
         ),
-        rate_limits=settings.torque_rate_limits(robot),
+        rate_limits=settings.torque_rate_limits(robot) / settings.rate_tightening,
     )
 
 
@@ -99,25 +111,52 @@ def rate_limited(
     problem: RateProblem,
     start: TimeParameterization,
     intervals: int = DEFAULT_INTERVALS,
-    max_iterations: int = 3000,
+    max_iterations: int = 500,
+    time_limit_s: float = 120.0,
 ) -> CubicTimeParameterization:
     """The minimum-time third-order motion under the torque, velocity and rate bounds.
 
+    The program is solved on a sequence of meshes, from about
+    :data:`COARSEST_INTERVALS` intervals doubling to ``intervals``, each
+    started from the motion of the one before (sampled at its knots, which
+    is exact): the first, from TOPP-RA's motion slowed by 5 %.
+
     Args:
         problem: Tables and bounds.
-        start: TOPP-RA's motion on the same joint path: the first guess; its
-            t_f is recorded as ``minimum_duration`` (the minimum time without
-            the rate bound).
-        intervals: Number N of equal time intervals.
-        max_iterations: IPOPT's iteration limit.
+        start: TOPP-RA's motion on the same joint path; its t_f is recorded as
+            ``minimum_duration`` (the minimum time without the rate bound).
+        intervals: Number N of equal time intervals of the result.
+        max_iterations: IPOPT's iteration limit, per mesh.
+        time_limit_s: IPOPT's wall-time limit [s], per mesh.
 
     Raises:
-        TorqueRateFailure: IPOPT did not converge.
+        TorqueRateFailure: IPOPT did not converge on a mesh.
     """
+    meshes = [int(intervals)]
+    while meshes[0] >= 2 * COARSEST_INTERVALS:
+        meshes.insert(0, meshes[0] // 2)
+    guess: TimeParameterization = start.slowed_to(1.05 * start.duration)
+    for mesh in meshes:
+        guess = _solve(problem, guess, mesh, max_iterations, time_limit_s)
+    return dataclasses.replace(
+        guess,
+        mvc_torque=np.interp(guess.grid, start.grid, start.mvc_torque),
+        mvc_velocity=np.interp(guess.grid, start.grid, start.mvc_velocity),
+        minimum_duration=start.duration,
+    )
+
+
+def _solve(
+    problem: RateProblem,
+    start: TimeParameterization,
+    N: int,
+    max_iterations: int,
+    time_limit_s: float,
+) -> CubicTimeParameterization:
+    """The program on N intervals, from the motion ``start``."""
     import casadi as ca
 
     grid = problem.grid
-    N = int(intervals)
 
     def spline(name: str, values: np.ndarray):
         return ca.interpolant(name, "bspline", [grid], np.ascontiguousarray(values).ravel())
@@ -137,7 +176,7 @@ def rate_limited(
         "point", [s_sym, v_sym, w_sym, j_sym], [tau_expr, rate_expr, qp_of(s_sym) * v_sym]
     ).map(N)
 
-    t_guess = 1.05 * start.duration
+    t_guess = start.duration
     # Variables scaled to O(1): s-dot in 1/t_guess, s-dd in 1/t_guess^2. MX, so
     # that the B-splines are evaluated as native calls.
     v_unit, w_unit = 1.0 / t_guess, 1.0 / t_guess**2
@@ -193,17 +232,16 @@ def rate_limited(
     nlp = {"x": variables, "f": T / t_guess, "g": ca.vertcat(*constraints)}
     options = {
         "print_time": False,
-        "ipopt": {"print_level": 0, "max_iter": max_iterations, "tol": 1e-9,
+        "ipopt": {"print_level": 0, "max_iter": max_iterations, "max_wall_time": time_limit_s,
+                  "tol": 1e-9,
                   "acceptable_tol": 1e-6, "sb": "yes"},
     }  # fmt: skip
     solver = ca.nlpsol("torque_rate", "ipopt", nlp, options)
 
-    # First guess: TOPP-RA's motion slowed to t_guess, at the knots.
-    s0, sd0, sdd0 = start.sample_in_time(np.linspace(0.0, start.duration, N + 1))
-    slow = start.duration / t_guess
-    guess = np.concatenate([[t_guess], s0, sd0 * slow / v_unit, sdd0 * slow**2 / w_unit])
+    s0, sd0, sdd0 = start.sample_in_time(np.linspace(0.0, t_guess, N + 1))
+    guess = np.concatenate([[t_guess], s0, sd0 / v_unit, sdd0 / w_unit])
     K = N + 1
-    lbx = np.concatenate([[0.05 * start.duration], np.full(K, grid[0]), np.zeros(K),
+    lbx = np.concatenate([[0.01 * t_guess], np.full(K, grid[0]), np.zeros(K),
                           np.full(K, -np.inf)])  # fmt: skip
     ubx = np.concatenate([[np.inf], np.full(K, grid[-1]), np.full(K, np.inf),
                           np.full(K, np.inf)])  # fmt: skip
@@ -222,8 +260,9 @@ def rate_limited(
     stats = solver.stats()
     if not stats.get("success", False):
         raise TorqueRateFailure(
+            stats.get("return_status", "unknown"),
             f"IPOPT stopped with {stats.get('return_status', 'unknown')} after "
-            f"{stats.get('iter_count', 0)} iterations"
+            f"{stats.get('iter_count', 0)} iterations on {N} intervals",
         )
     values = np.asarray(solution["x"]).ravel()
     duration = float(values[0])
@@ -237,5 +276,4 @@ def rate_limited(
         sdd_out,
         mvc_torque=np.interp(s_out, start.grid, start.mvc_torque),
         mvc_velocity=np.interp(s_out, start.grid, start.mvc_velocity),
-        minimum_duration=start.duration,
     )
