@@ -124,6 +124,16 @@ def _table(problem, summary) -> Table:
         ("max |tau_i| / tau_i,max", ratio(summary.max_torque_ratio, limits["torque"])),
         ("max |qd_i| / qd_i,max", ratio(summary.max_velocity_ratio, limits["velocity"])),
     ]
+    for name, value in (
+        ("max |qdd_i| / qdd_i,max", summary.max_acceleration_ratio),
+        ("max ||x-dot|| / path_speed", summary.max_path_speed_ratio),
+        ("max ||x-ddot|| / path_acceleration", summary.max_path_acceleration_ratio),
+        ("max |dtau_i/dt| / torque_rate", summary.max_torque_rate_ratio),
+    ):
+        if value is not None:
+            rows.append((name, f"{value:.4f}"))
+    if summary.minimum_duration_s is not None:
+        rows.append(("TOPP-RA's minimum time t_f* [s]", f"{summary.minimum_duration_s:.4f}"))
     if problem.path is None:
         rows.append(("terminal error", number(summary.verification.get("terminal_error"), ".2e")))
     else:

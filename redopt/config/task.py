@@ -235,7 +235,17 @@ class LimitsSpec(StrictModel):
     path_acceleration: PositiveFloat | None = Field(default=None, le=1e5)
     #: Bound on |dtau_i/dt| [Nm/s]: one number, or one per active joint; path tasks
     #: (a third-order step 2, :mod:`redopt.timing.torque_rate`).
-    torque_rate: PositiveFloat | list[PositiveFloat] | None = None
+    torque_rate: float | list[float] | None = None
+
+    @field_validator("torque_rate")
+    @classmethod
+    def _positive_rates(cls, value):
+        # One check for the number and the list: pydantic's union errors would
+        # name both branches.
+        values = value if isinstance(value, list) else [value]
+        if value is not None and (not values or any(not 0 < v < float("inf") for v in values)):
+            raise ValueError("give a positive bound [Nm/s], or a list of one per active joint")
+        return value
 
 
 class CheckSpec(StrictModel):
