@@ -151,23 +151,22 @@ def plan(
             break
         result.regrid += (_grid_outcome(result),)
         topp = finer
-    if result.regrid and topp.torque_rate is not None:
+    if result.regrid:
         result.regrid += (_grid_outcome(result),)
         first, last = result.regrid[0], result.regrid[-1]
-        result.notes.append(
-            f"the first third-order motion reached {first[2]:.4f} of its limits in the check; "
-            f"step 2 ran {len(result.regrid) - 1} more time(s), on {last[0] - 1} intervals with "
-            f"the program's torque-rate bound at 1/{topp.rate_tightening:.4f} of the task's "
-            f"(worst {last[2]:.4f}; summary.json topp_regrid)"
-        )
-    elif result.regrid:
-        result.regrid += (_grid_outcome(result),)
-        first, last = result.regrid[0], result.regrid[-1]
-        result.notes.append(
-            f"torques or velocities between the {first[0]} TOPP grid points reached "
-            f"{first[2]:.4f} of their limits; step 2 ran again on {last[0]} points "
-            f"(worst {last[2]:.4f}; topp.regrid, summary.json topp_regrid)"
-        )
+        if topp.torque_rate is not None:
+            note = (
+                f"the first third-order motion reached {first[2]:.4f} of its limits in the "
+                f"check; step 2 ran {len(result.regrid) - 1} more time(s), on {last[0] - 1} "
+                f"intervals with the program's torque-rate bound at "
+                f"1/{topp.rate_tightening:.4f} of the task's"
+            )
+        else:
+            note = (
+                f"torques or velocities between the {first[0]} TOPP grid points reached "
+                f"{first[2]:.4f} of their limits; step 2 ran again on {last[0]} points"
+            )
+        result.notes.append(f"{note} (worst {last[2]:.4f}; topp.regrid, summary.json topp_regrid)")
     start = time.perf_counter()
     rows = max(MIN_TRAJECTORY_ROWS, int(np.ceil(result.timing.duration * TRAJECTORY_RATE_HZ)) + 1)
     result.trajectory = sample_trajectory(problem.robot, result.joint_path, result.timing, rows)
