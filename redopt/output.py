@@ -184,7 +184,8 @@ def write_simulation(
     """summary.json and timeseries.csv of a simulation in ``folder`` (replaced atomically).
 
     timeseries.csv columns: t, q1..qn, dq1..dqn, ddq1..ddqn, tau1..taun,
-    x1..xm, x_d1..x_dm, error, dq_norm, tau_norm.
+    x1..xm, x_d1..x_dm, error, dq_norm, tau_norm, and preview [s] when MBP or
+    MBPD chose its window online.
     """
     n, m = problem.robot.n, problem.robot.m
     with _folder(Path(folder), force, inputs, nested) as staging:
@@ -203,6 +204,9 @@ def write_simulation(
         ]
         columns = [result.t, result.q, result.qd, result.qdd, result.tau, result.x, result.x_d]
         columns += [result.error, result.velocity_norm, result.torque_norm]
+        if result.preview_s is not None:
+            header.append("preview")
+            columns.append(result.preview_s)
         _write_csv(staging / "timeseries.csv", header, columns)
     return folder
 

@@ -527,6 +527,8 @@ class SimResult:
         x, x_d: Task positions, actual and desired [m], shape (K, m).
         duration_s: The task's t_f [s].
         wall_s: Wall time of the simulation loop [s].
+        preview_s: The preview window T_k of each sample [s] when MBP or MBPD
+            chose it online (``window: null_space``), else None.
     """
 
     status: SimStatus
@@ -544,6 +546,7 @@ class SimResult:
     message: str = ""
     stopped_at_s: float | None = None
     check: SimCheck | None = None
+    preview_s: np.ndarray | None = None
 
     @property
     def error(self) -> np.ndarray:

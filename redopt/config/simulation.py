@@ -69,12 +69,19 @@ class _PreviewSection(StrictModel):
     T: Positive | None = None
     omega_k: Positive = 1.0
     omega_next: Positive = 1.0
+    #: ``fixed`` (preview_steps or T), or ``null_space``: T chosen at each step
+    #: from the local null-space dynamics (redopt.control.window).
+    window: Literal["fixed", "null_space"] = "fixed"
 
     @model_validator(mode="after")
     def _one_window(self) -> _PreviewSection:
         if self.preview_steps is not None and self.T is not None:
             raise ValueError(
                 "give the preview window as preview_steps (T = p Ts) or T [s], not both"
+            )
+        if self.window == "null_space" and (self.preview_steps is not None or self.T is not None):
+            raise ValueError(
+                "window: null_space chooses T at each step: remove preview_steps and T"
             )
         return self
 

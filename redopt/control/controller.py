@@ -172,6 +172,14 @@ class TorqueController(ABC):
         """The scheme's own parameters as the vector its compiled command takes."""
         return np.zeros(0)
 
+    def window_rule(self, ts: float, longest: float):
+        """An online rule for the preview window, T = rule(q, qd, references); None here."""
+        return None
+
+    def set_preview(self, window: float) -> None:
+        """Use the preview window T [s] from the next command on (schemes with a rule)."""
+        raise NotImplementedError(f"{self.name} has no preview window")
+
     @abstractmethod
     def problem(self, s: Symbols, terms: SymbolicTerms) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX]:
         """Q, r, A, b of the scheme's LQ problem (3.1), as expressions of ``s``."""

@@ -8,6 +8,8 @@ import casadi as ca
 import numpy as np
 
 from redopt.control.controller import ControlParams, SymbolicTerms, Symbols, TorqueController
+from redopt.control.mtn import MTN
+from redopt.control.window import NullSpaceWindow
 
 
 @dataclass(frozen=True)
@@ -20,6 +22,9 @@ class MBPParams(ControlParams):
         omega_next: Weight of ||tau_k+1||^2, > 0.
         damping: Diagonal of D_k of eq. (3.27) [1/s] (MBPD only).
         damping_next: Diagonal of D_k+1 of eq. (3.27) [1/s] (MBPD only).
+        window: How T is chosen: ``fixed`` (``preview``), or ``null_space`` at
+            each step from the local null-space dynamics
+            (:mod:`redopt.control.window`).
     """
 
     preview: float = 1e-3
@@ -27,6 +32,7 @@ class MBPParams(ControlParams):
     omega_next: float = 1.0
     damping: np.ndarray | None = None
     damping_next: np.ndarray | None = None
+    window: str = "fixed"
 
 
 class MBP(TorqueController):
@@ -49,6 +55,27 @@ class MBP(TorqueController):
     def extra_parameters(self) -> np.ndarray:
         p = self.params
         return np.array([p.preview, p.omega_k, p.omega_next], float)
+
+    def window_rule(self, ts: float, longest: float) -> NullSpaceWindow | None:
+        """The online rule for T of ``params.window`` (None for a fixed window).
+
+        It linearizes the scheme without its preview: MTN for MBP.
+        """
+        if self.params.window == "fixed":
+            return None
+        return NullSpaceWindow(self.without_preview(), ts, longest)
+
+    def without_preview(self) -> TorqueController:
+        """The scheme with the same gains and no preview (MTN)."""
+        p = self.params
+        return MTN(self.model, ControlParams(kp=p.kp, kd=p.kd,
+                                             min_singular_value=p.min_singular_value))  # fmt: skip
+
+    def set_preview(self, window: float) -> None:
+        """Use the window T [s] from the next command on."""
+        n, m = self.model.n, self.model.m
+        index = 2 * n + 4 * m + np.size(self.params.kp) + np.size(self.params.kd)
+        self._input[index] = window
 
     def dampings(self, s: Symbols) -> tuple[ca.SX, ca.SX]:
         """D_k and D_k+1 (diagonals); zero for MBP."""

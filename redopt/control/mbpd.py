@@ -7,6 +7,7 @@ import numpy as np
 
 from redopt.control.controller import Symbols
 from redopt.control.mbp import MBP
+from redopt.control.mtnd import MTND, MTNDParams
 
 
 class MBPD(MBP):
@@ -22,6 +23,12 @@ class MBPD(MBP):
     def extra_parameters(self) -> np.ndarray:
         p = self.params
         return np.concatenate([super().extra_parameters(), p.damping, p.damping_next])
+
+    def without_preview(self) -> MTND:
+        """MTND with the damping D_k: the null-space dynamics the window rule linearizes."""
+        p = self.params
+        return MTND(self.model, MTNDParams(kp=p.kp, kd=p.kd, damping=p.damping,
+                                           min_singular_value=p.min_singular_value))  # fmt: skip
 
     def dampings(self, s: Symbols) -> tuple[ca.SX, ca.SX]:
         n = s.q.shape[0]

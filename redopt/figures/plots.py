@@ -138,6 +138,13 @@ def simulation_norms(folder: Path, summary: dict) -> list[Path]:
     ax.set_ylabel("Cartesian error ||x_d - x|| [m]")
     ax.set_title(_title(summary, "Cartesian error"))
     written.append(style.save(fig, folder / "error.png"))
+    if "preview" in columns:  # MBP or MBPD chose its window online
+        fig, ax = style.new()
+        ax.semilogy(t, columns["preview"], color=color)
+        ax.set_xlabel("time t [s]")
+        ax.set_ylabel("preview window T_k [s]")
+        ax.set_title(_title(summary, "preview window along the motion (window: null_space)"))
+        written.append(style.save(fig, folder / "preview_window.png"))
     return written
 
 

@@ -110,6 +110,9 @@ def simulate(
         else reference.acceleration
     )
     references = controller.pack_references(reference, preview)
+    window = controller.window_rule(ts, t_f)
+    windows: list[float] = []
+    m = plant.m
     # Without model mismatch the commanded torque is the plant's own.
     same_model = controller.model is plant
     rows: dict[str, list[np.ndarray]] = {k: [] for k in ("q", "qd", "qdd", "tau", "x")}
@@ -120,6 +123,11 @@ def simulate(
     spans = np.diff(times).tolist()
     for k, t in enumerate(times.tolist()):
         try:
+            if window is not None:  # T_k from the state, and x_d'' at t_k + T_k
+                T = window(q, qd, references[k])
+                controller.set_preview(T)
+                references[k, 3 * m :] = desired.sample(np.array([t + T])).acceleration[0]
+                windows.append(T)
             command = controller.command(q, qd, references[k])
         except RankLoss as exc:
             status, message, stopped = SimStatus.SINGULAR, f"at t = {t:.4f} s, {exc}", float(t)
@@ -166,6 +174,8 @@ def simulate(
     width = {"x": plant.m}
     arrays = {k: np.array(v, float).reshape(count, width.get(k, n)) for k, v in rows.items()}
     arrays["x_d"] = reference.position[:count].copy()
+    if window is not None:
+        arrays["preview_s"] = np.array(windows[:count])
     return SimResult(
         status=status,
         method=controller.name,
