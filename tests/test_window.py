@@ -88,3 +88,16 @@ def test_a_fixed_window_and_the_rule_are_exclusive(tmp_path):
     task.write_text(f"extends: {base}\nsimulation: {{mbp: {{window: null_space}}}}\n")
     with pytest.raises(InputError, match="window: null_space chooses T at each step"):
         load_simulation(task)
+
+
+@pytest.mark.slow
+def test_on_the_ur10_half_circle_the_rule_picks_short_windows_and_completes():
+    """Where long fixed windows diverge (500 Ts), the rule stays in the short regime."""
+    _, problem = load_simulation(ROOT / "tasks" / "beyond" / "ch3_ur10_halfcircle_adaptive.yaml")
+    for method in ("mbp", "mbpd"):
+        run = run_simulation(problem, method)
+        assert run.status == "ok", run.message
+        assert np.max(run.preview_s) < 10 * problem.settings.ts
+        figures = run.indices()
+        # Below MTN's (0.52 rad/s) and 1 Ts's (0.45 rad/s), the sweep's shortest window.
+        assert figures["max_velocity_norm"] < 0.40
