@@ -29,8 +29,11 @@ torques. The torque, velocity and rate bounds hold at every knot (the rate
 with the jerk on both sides) and at every interval's midpoint. The
 independent check (:func:`redopt.verify.check_plan`) resamples the motion
 densely in time and recomputes the torques by RNEA, so a bound that only
-holds where the program looks is caught there; the planner then doubles N
-(``topp.regrid``).
+holds where the program looks is caught there. The planner then runs step 2
+again (``topp.regrid``): on twice the intervals for torques above their
+limits, and with the program's rate bound tightened by the excess found for
+rates above theirs (the B-splines smooth the jumps of the joint path's third
+derivative at step 1's samples, which the motion's own torques keep).
 
 The program, minimum t_f, is solved by IPOPT on meshes of 40, 80, ... N
 intervals, the first from TOPP-RA's motion slowed by 5 %.
@@ -47,7 +50,6 @@ from redopt.results import CubicTimeParameterization, JointPath, TimeParameteriz
 
 #: Time intervals of the program when the task does not give ``topp.rate_intervals``.
 DEFAULT_INTERVALS = 160
-
 
 #: The most points of the program's tables of a, b, g and q' along s.
 MAX_TABLE_POINTS = 2001
