@@ -23,8 +23,8 @@ The torque is eq. (2.4), tau = a(s) s-dd + b(s) s-dot^2 + g(s), and its rate
 
     dtau/dt = (a'(s) s-dd + b'(s) s-dot^2 + g'(s)) s-dot + 2 b(s) s-dot s-dd + a(s) j.
 
-a, b, g and q' are cubic B-splines (CasADi) through RNEA's values on step
-2's grid, so the rates are exact derivatives of a smooth model of the
+a, b, g and q' are cubic B-splines (CasADi) through RNEA's values at step
+1's samples (at most 2001 points), so the rates are exact derivatives of a smooth model of the
 torques. The torque, velocity and rate bounds hold at every knot (the rate
 with the jerk on both sides) and at every interval's midpoint. The
 independent check (:func:`redopt.verify.check_plan`) resamples the motion
@@ -35,8 +35,9 @@ limits, and with the program's rate bound tightened by the excess found for
 rates above theirs (the B-splines smooth the jumps of the joint path's third
 derivative at step 1's samples, which the motion's own torques keep).
 
-The program, minimum t_f, is solved by IPOPT on meshes of 40, 80, ... N
-intervals, the first from TOPP-RA's motion slowed by 5 %.
+The program, minimum t_f, is solved by IPOPT from TOPP-RA's motion slowed by
+5 % on up to 160 intervals; a finer mesh starts from the 160-interval motion
+(160, 320, ... N).
 """
 
 from __future__ import annotations
