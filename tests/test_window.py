@@ -26,21 +26,24 @@ def controller(problem, method):
     return CONTROLLERS[method](problem.model, problem.params[method])
 
 
+def desired_of(problem):
+    return DesiredTrajectory(ArcLengthPath(problem.path), problem.law)
+
+
 def reference_row(problem, t):
-    desired = DesiredTrajectory(ArcLengthPath(problem.path), problem.law)
-    r = desired.sample(np.array([t]))
+    r = desired_of(problem).sample(np.array([t]))
     return np.hstack([r.position[0], r.velocity[0], r.acceleration[0], r.acceleration[0]])
 
 
 def test_the_window_is_one_over_the_null_space_rate_within_its_bounds(problem, rng):
     mbp = controller(problem, "mbp")
-    rule = mbp.window_rule(problem.settings.ts, problem.law.duration)
+    rule = mbp.window_rule(desired_of(problem), problem.settings)
     row = reference_row(problem, 0.3)
     for _ in range(5):
         q = problem.q0 + rng.normal(scale=0.05, size=problem.robot.n)
         qd = rng.normal(scale=0.3, size=problem.robot.n)
         rate = rule.null_space_rate(q, qd, row)
-        T = rule(q, qd, row)
+        T = rule(0.3, q, qd, row)
         assert problem.settings.ts <= T <= problem.law.duration
         if problem.settings.ts < 1.0 / rate < problem.law.duration:
             assert T == pytest.approx(1.0 / rate, rel=1e-12)
@@ -56,9 +59,10 @@ def test_mbpd_linearizes_the_damped_scheme(problem):
     """MBPD's rule looks at MTND (D = 10 1/s): its null-space rate is faster than MTN's."""
     row = reference_row(problem, 0.3)
     qd = np.zeros(problem.robot.n)
-    ts, t_f = problem.settings.ts, problem.law.duration
-    mbp_rate = controller(problem, "mbp").window_rule(ts, t_f).null_space_rate(problem.q0, qd, row)
-    mbpd_rule = controller(problem, "mbpd").window_rule(ts, t_f)
+    desired, settings = desired_of(problem), problem.settings
+    mbp_rule = controller(problem, "mbp").window_rule(desired, settings)
+    mbp_rate = mbp_rule.null_space_rate(problem.q0, qd, row)
+    mbpd_rule = controller(problem, "mbpd").window_rule(desired, settings)
     assert type(mbpd_rule.mtn).__name__ == "MTND"
     assert mbpd_rule.null_space_rate(problem.q0, qd, row) > 5.0 * mbp_rate
 
@@ -101,3 +105,33 @@ def test_on_the_ur10_half_circle_the_rule_picks_short_windows_and_completes():
         figures = run.indices()
         # Below MTN's (0.52 rad/s) and 1 Ts's (0.45 rad/s), the sweep's shortest window.
         assert figures["max_velocity_norm"] < 0.40
+
+
+@pytest.mark.parametrize(
+    "task",
+    ["ch3_3r_long_adaptive", pytest.param("ch3_ur10_halfcircle_adaptive", marks=pytest.mark.slow)],
+)
+def test_the_predictive_window_is_no_worse_than_its_best_fixed_candidate(task):
+    """With the exact model its predictions hold: peak and max ||qd|| at most the best fixed's."""
+    _, base = load_simulation(ROOT / "tasks" / "beyond" / f"{task}.yaml")
+    params = dataclasses.replace(base.params["mbp"], window="predictive")
+    problem = dataclasses.replace(base, params={**base.params, "mbp": params})
+    chosen = run_simulation(problem, "mbp")
+    assert chosen.status == "ok", chosen.message
+    windows = set(np.round(chosen.preview_s / problem.settings.ts).astype(int).tolist())
+    assert windows <= set(params.window_steps)
+    fixed = {}
+    for steps in params.window_steps:
+        T = steps * problem.settings.ts
+        if T > problem.law.duration:
+            continue
+        one = dataclasses.replace(params, window="fixed", preview=T)
+        run = run_simulation(
+            dataclasses.replace(problem, params={**base.params, "mbp": one}), "mbp"
+        )
+        if run.status == "ok":
+            fixed[steps] = run.indices()
+    best = min(fixed.values(), key=lambda f: (f["peak_torque_norm"], f["max_velocity_norm"]))
+    figures = chosen.indices()
+    assert figures["peak_torque_norm"] <= best["peak_torque_norm"] * (1 + 1e-9)
+    assert figures["max_velocity_norm"] <= best["max_velocity_norm"] * (1 + 1e-9)

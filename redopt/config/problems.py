@@ -416,6 +416,8 @@ def build_simulation_problem(source: TaskSource):
             omega_k=sim.mbp.omega_k,
             omega_next=sim.mbp.omega_next,
             window=sim.mbp.window,
+            window_steps=tuple(sim.mbp.window_steps),
+            window_every=sim.mbp.window_every,
         ),
         "mbpd": MBPParams(
             **shared,
@@ -423,6 +425,8 @@ def build_simulation_problem(source: TaskSource):
             omega_k=sim.mbpd.omega_k,
             omega_next=sim.mbpd.omega_next,
             window=sim.mbpd.window,
+            window_steps=tuple(sim.mbpd.window_steps),
+            window_every=sim.mbpd.window_every,
             damping=gain("mbpd.D", sim.mbpd.D, n),
             damping_next=gain("mbpd.D_next", sim.mbpd.D_next, n),
         ),

@@ -69,9 +69,15 @@ class _PreviewSection(StrictModel):
     T: Positive | None = None
     omega_k: Positive = 1.0
     omega_next: Positive = 1.0
-    #: ``fixed`` (preview_steps or T), or ``null_space``: T chosen at each step
-    #: from the local null-space dynamics (redopt.control.window).
-    window: Literal["fixed", "null_space"] = "fixed"
+    #: ``fixed`` (preview_steps or T); ``null_space``: T chosen at each step from
+    #: the local null-space dynamics; ``predictive``: chosen among window_steps
+    #: every window_every periods by simulating the scheme's model ahead
+    #: (redopt.control.window).
+    window: Literal["fixed", "null_space", "predictive"] = "fixed"
+    window_steps: list[PositiveInt] = Field(
+        default=[1, 10, 100, 500, 900, 1000], min_length=1, max_length=20
+    )
+    window_every: PositiveInt = 100
 
     @model_validator(mode="after")
     def _one_window(self) -> _PreviewSection:
@@ -79,9 +85,9 @@ class _PreviewSection(StrictModel):
             raise ValueError(
                 "give the preview window as preview_steps (T = p Ts) or T [s], not both"
             )
-        if self.window == "null_space" and (self.preview_steps is not None or self.T is not None):
+        if self.window != "fixed" and (self.preview_steps is not None or self.T is not None):
             raise ValueError(
-                "window: null_space chooses T at each step: remove preview_steps and T"
+                f"window: {self.window} chooses T at each step: remove preview_steps and T"
             )
         return self
 

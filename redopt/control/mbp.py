@@ -9,7 +9,7 @@ import numpy as np
 
 from redopt.control.controller import ControlParams, SymbolicTerms, Symbols, TorqueController
 from redopt.control.mtn import MTN
-from redopt.control.window import NullSpaceWindow
+from redopt.control.window import NullSpaceWindow, PredictiveWindow
 
 
 @dataclass(frozen=True)
@@ -22,9 +22,11 @@ class MBPParams(ControlParams):
         omega_next: Weight of ||tau_k+1||^2, > 0.
         damping: Diagonal of D_k of eq. (3.27) [1/s] (MBPD only).
         damping_next: Diagonal of D_k+1 of eq. (3.27) [1/s] (MBPD only).
-        window: How T is chosen: ``fixed`` (``preview``), or ``null_space`` at
-            each step from the local null-space dynamics
-            (:mod:`redopt.control.window`).
+        window: How T is chosen: ``fixed`` (``preview``); ``null_space``, at
+            each step from the local null-space dynamics; or ``predictive``,
+            by simulating the scheme's model ahead (:mod:`redopt.control.window`).
+        window_steps: The candidate windows of ``predictive`` [periods Ts].
+        window_every: Periods between the choices of ``predictive``.
     """
 
     preview: float = 1e-3
@@ -33,6 +35,8 @@ class MBPParams(ControlParams):
     damping: np.ndarray | None = None
     damping_next: np.ndarray | None = None
     window: str = "fixed"
+    window_steps: tuple[int, ...] = (1, 10, 100, 500, 900, 1000)
+    window_every: int = 100
 
 
 class MBP(TorqueController):
@@ -56,14 +60,21 @@ class MBP(TorqueController):
         p = self.params
         return np.array([p.preview, p.omega_k, p.omega_next], float)
 
-    def window_rule(self, ts: float, longest: float) -> NullSpaceWindow | None:
+    def window_rule(self, desired, settings) -> NullSpaceWindow | PredictiveWindow | None:
         """The online rule for T of ``params.window`` (None for a fixed window).
 
-        It linearizes the scheme without its preview: MTN for MBP.
+        ``null_space`` linearizes the scheme without its preview (MTN for MBP);
+        ``predictive`` simulates a copy of this scheme on its model.
         """
-        if self.params.window == "fixed":
-            return None
-        return NullSpaceWindow(self.without_preview(), ts, longest)
+        p = self.params
+        if p.window == "null_space":
+            return NullSpaceWindow(self.without_preview(), settings.ts, desired.duration)
+        if p.window == "predictive":
+            candidates = [steps * settings.ts for steps in p.window_steps]
+            candidates = [T for T in candidates if T <= desired.duration] or [settings.ts]
+            return PredictiveWindow(type(self)(self.model, p), desired, settings, candidates,
+                                    p.window_every)  # fmt: skip
+        return None
 
     def without_preview(self) -> TorqueController:
         """The scheme with the same gains and no preview (MTN)."""

@@ -30,7 +30,7 @@ import numpy as np
 STEP = 1e-6
 
 #: The rules ``simulation.mbp.window`` takes.
-WINDOW_RULES = ("fixed", "null_space")
+WINDOW_RULES = ("fixed", "null_space", "predictive")
 
 
 class NullSpaceWindow:
@@ -65,9 +65,103 @@ class NullSpaceWindow:
             )
         return float(np.max(np.abs(np.linalg.eigvals(A))))
 
-    def __call__(self, q: np.ndarray, qd: np.ndarray, references: np.ndarray) -> float:
-        """The window T_k [s] at (q, qd)."""
+    def __call__(self, t: float, q: np.ndarray, qd: np.ndarray, references: np.ndarray) -> float:
+        """The window T_k [s] at (q, qd) (t_k = t is not used)."""
         rate = self.null_space_rate(q, qd, references)
         if not rate > 0.0:
             return self.longest
         return float(min(max(self.ts, 1.0 / rate), self.longest))
+
+
+class PredictiveWindow:
+    """T_k from the candidates by simulating the scheme's own model ahead (``predictive``).
+
+    Every ``every`` periods the rule runs, for each candidate window T, the
+    scheme with the fixed window T on its model (not the plant) from the
+    current state to t_f, with the loop's integrator, and predicts the
+    motion's peak ||tau|| and max ||qd|| (with the part already run). The
+    first choice is the candidate of the lowest predicted peak (then max
+    ||qd||). Later it moves only to a candidate predicted no worse on both
+    figures than keeping its window, the lowest of those by the same order.
+    With an exact model the predictions are what happens, so the run's peak
+    ||tau|| and max ||qd|| are at most those of the best fixed candidate by
+    peak; with a model mismatch that holds only as far as the model does.
+
+    Args:
+        scheme: A copy of the scheme (its own buffers) on the controller's model.
+        desired: The desired task trajectory x_d(t).
+        settings: The loop's settings (Ts, integrator, max ||qd||).
+        candidates: The windows to choose from [s].
+        every: Periods between choices.
+    """
+
+    def __init__(self, scheme, desired, settings, candidates, every: int) -> None:
+        self.scheme, self.desired, self.settings = scheme, desired, settings
+        self.candidates = sorted({float(T) for T in candidates})
+        self.every = max(1, int(every))
+        self.steps = 0
+        self.window: float | None = None
+        self.peak_so_far = self.speed_so_far = 0.0
+
+    def predict(self, t0: float, q: np.ndarray, qd: np.ndarray, window: float):
+        """Peak ||tau|| and max ||qd|| from t0 to t_f with ``window`` fixed.
+
+        Returns (peak, max speed, the same two over the next ``every``
+        periods); inf where the run fails (a rank loss, a divergence).
+        """
+        from redopt.simulation.simulator import advance, step_dynamics
+
+        settings, desired, scheme = self.settings, self.desired, self.scheme
+        remaining = int(np.ceil((desired.duration - t0) / settings.ts - 1e-9))
+        times = np.minimum(t0 + np.arange(remaining + 1) * settings.ts, desired.duration)
+        reference = desired.sample(times)
+        preview = desired.sample(times + window).acceleration
+        rows = scheme.pack_references(reference, preview)
+        scheme.set_preview(window)
+        peak = speed = 0.0
+        near = None
+        failed = (np.inf, np.inf, np.inf, np.inf)
+        for k in range(len(times)):
+            if near is None and k >= self.every:
+                near = (peak, speed)
+            try:
+                command = scheme.command(q, qd, rows[k])
+            except Exception:  # a rank loss or a non-finite model: this window fails
+                return failed
+            speed = max(speed, float(np.sqrt(qd @ qd)))
+            peak = max(peak, float(np.linalg.norm(command.tau)))
+            if not (np.isfinite(peak) and speed <= settings.max_velocity_norm):
+                return failed
+            if k + 1 < len(times):
+                h = times[k + 1] - times[k]
+                if settings.integrator in ("kinematic", "semi_implicit"):
+                    q, qd = advance(q, qd, command.qdd, h, settings.integrator)
+                else:
+                    q, qd = step_dynamics(scheme.model, q, qd, command.tau, h, settings.substeps)
+        near = near or (peak, speed)
+        return peak, speed, near[0], near[1]
+
+    def __call__(self, t: float, q: np.ndarray, qd: np.ndarray, references: np.ndarray) -> float:
+        """The window T_k [s] at t_k = t."""
+        due = self.window is None or self.steps % self.every == 0
+        self.steps += 1
+        if not due:
+            return self.window
+        outcomes = {}
+        for window in self.candidates:
+            peak, speed, near_peak, near_speed = self.predict(t, q.copy(), qd.copy(), window)
+            whole = (max(peak, self.peak_so_far), max(speed, self.speed_so_far))
+            outcomes[window] = (whole, (near_peak, near_speed))
+        if self.window is None:
+            allowed = list(outcomes)
+        else:
+            keep = outcomes[self.window][0]
+            allowed = [w for w, (whole, _) in outcomes.items()
+                       if whole[0] <= keep[0] and whole[1] <= keep[1]]  # fmt: skip
+            allowed = allowed or [self.window]
+        self.window = min(allowed, key=lambda w: outcomes[w][0])
+        near_peak, near_speed = outcomes[self.window][1]
+        if np.isfinite(near_peak):
+            self.peak_so_far = max(self.peak_so_far, near_peak)
+            self.speed_so_far = max(self.speed_so_far, near_speed)
+        return self.window

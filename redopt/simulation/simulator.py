@@ -64,7 +64,8 @@ class SimulationSettings:
     max_velocity_norm: float = 100.0
 
 
-def _rk4(plant: Robot, q, qd, tau, h, substeps):
+def step_dynamics(plant: Robot, q, qd, tau, h, substeps):
+    """One period h [s] of the dynamic integrator: RK4 in ``substeps`` steps, tau held."""
     step = h / substeps
     for _ in range(substeps):
         q, qd, _ = plant.rk4_step(q, qd, step, tau)
@@ -110,7 +111,7 @@ def simulate(
         else reference.acceleration
     )
     references = controller.pack_references(reference, preview)
-    window = controller.window_rule(ts, t_f)
+    window = controller.window_rule(desired, settings)
     windows: list[float] = []
     m = plant.m
     # Without model mismatch the commanded torque is the plant's own.
@@ -124,7 +125,7 @@ def simulate(
     for k, t in enumerate(times.tolist()):
         try:
             if window is not None:  # T_k from the state, and x_d'' at t_k + T_k
-                T = window(q, qd, references[k])
+                T = window(t, q, qd, references[k])
                 controller.set_preview(T)
                 references[k, 3 * m :] = desired.sample(np.array([t + T])).acceleration[0]
                 windows.append(T)
@@ -153,7 +154,7 @@ def simulate(
         if kinematic:
             q, qd = advance(q, qd, command.qdd, h, settings.integrator)
         else:
-            q, qd = _rk4(plant, q, qd, tau, h, settings.substeps)
+            q, qd = step_dynamics(plant, q, qd, tau, h, settings.substeps)
         # Finite qdd (checked above) keeps q finite when qd is.
         speed = math.sqrt(qd @ qd)
         if not math.isfinite(speed):
