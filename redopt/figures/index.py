@@ -21,8 +21,8 @@ _ALT_TEXTS = {
     "error": "Task error over time",
     "limits": "Joint velocities and torques over time, each divided by its limit",
     "norms_compare": "Joint velocity and torque norms over time, one curve per method",
-    "preview_window": "The preview window T_k that MBP or MBPD chose at each step from the "
-    "local null-space dynamics (window: null_space)",
+    "preview_window": "The preview window T_k that MBP or MBPD chose online at each step "
+    "(simulation.mbp.window: null_space or predictive)",
     "phase_compare": "Phase planes of the two-step methods on the path of the global optimum",
     "speed_compare": "Joint velocity norm over time: the global optimum and the two-step methods",
     "heatmap_stage": "Objective over a stage's two tuned parameters (a heat map)",

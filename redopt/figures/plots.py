@@ -143,7 +143,8 @@ def simulation_norms(folder: Path, summary: dict) -> list[Path]:
         ax.semilogy(t, columns["preview"], color=color)
         ax.set_xlabel("time t [s]")
         ax.set_ylabel("preview window T_k [s]")
-        ax.set_title(_title(summary, "preview window along the motion (window: null_space)"))
+        rule = (summary.get("params") or {}).get("window", "online")
+        ax.set_title(_title(summary, f"preview window along the motion (window: {rule})"))
         written.append(style.save(fig, folder / "preview_window.png"))
     return written
 
