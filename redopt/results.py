@@ -182,6 +182,13 @@ class TimeParameterization:
         t = self.times[index] + 2.0 * ds / np.maximum(self.sd[index] + sd, 1e-300)
         return sd, sdd, t
 
+    def uniform_times(self, density: int) -> np.ndarray:
+        """``density`` equal steps in time over every interval, and t_f [s]."""
+        times = self.times
+        fractions = np.arange(density) / density
+        inner = times[:-1, None] + np.diff(times)[:, None] * fractions[None, :]
+        return np.concatenate([inner.ravel(), times[-1:]])
+
     def dense_samples(self, density: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(s, s-dot, s-dd) at ``density`` points per grid interval, for the check.
 
@@ -305,9 +312,7 @@ class CubicTimeParameterization(TimeParameterization):
 
     def dense_samples(self, density: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(s, s-dot, s-dd) at ``density`` instants per interval and the last knot."""
-        fractions = np.arange(density) / density
-        inner = self.knot_times[:-1, None] + self.interval_times[:, None] * fractions[None, :]
-        return self.sample_in_time(np.concatenate([inner.ravel(), self.knot_times[-1:]]))
+        return self.sample_in_time(self.uniform_times(density))
 
 
 @dataclass

@@ -97,10 +97,7 @@ def torque_rates(
     ``timing``: a controller's view of the torques, with no use of the
     program's own rate expressions.
     """
-    fractions = np.arange(density) / density
-    times = timing.times
-    inner = times[:-1, None] + np.diff(times)[:, None] * fractions[None, :]
-    t = np.concatenate([inner.ravel(), times[-1:]])
+    t = timing.uniform_times(density)
     s, sd, sdd = timing.sample_in_time(t)
     tau = joint_motion(robot, joint_path, s, sd, sdd)[3]
     return np.abs(np.diff(tau, axis=0)) / np.diff(t)[:, None]

@@ -63,7 +63,7 @@ def test_mbpd_linearizes_the_damped_scheme(problem):
     mbp_rule = controller(problem, "mbp").window_rule(desired, settings)
     mbp_rate = mbp_rule.null_space_rate(problem.q0, qd, row)
     mbpd_rule = controller(problem, "mbpd").window_rule(desired, settings)
-    assert type(mbpd_rule.mtn).__name__ == "MTND"
+    assert type(mbpd_rule.scheme).__name__ == "MTND"
     assert mbpd_rule.null_space_rate(problem.q0, qd, row) > 5.0 * mbp_rate
 
 

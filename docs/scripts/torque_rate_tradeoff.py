@@ -43,6 +43,7 @@ def main() -> None:
     parser.add_argument("--figure", type=Path, help="also draw the trade-off into this file")
     args = parser.parse_args()
     points: dict[str, list[tuple[float, float, str]]] = {}
+    names = {value: name for name, value in MISMATCHES.items()}
     columns = [f"{who} {name} mean / max [mm]" for name in MISMATCHES for who in ("CT", "PD")]
     print("| rate bound [Nm/s] | t_f [s] | max \\|dtau/dt\\| at 1 kHz [Nm/s] | "
           + " | ".join(columns) + " | status |")  # fmt: skip
@@ -56,7 +57,6 @@ def main() -> None:
             print(f"| {label} | - | - | {' | '.join('-' for _ in columns)} | {result.status} |")
             continue
         robot = problem.robot
-        names = {value: name for name, value in MISMATCHES.items()}
         t, q, qd, qdd, _ = controller_samples(PathMotion(result.joint_path, result.timing), 1e3)
         tau = robot.inverse_dynamics_along(q, qd, qdd)
         rate = float(np.max(np.abs(np.diff(tau, axis=0)) / np.diff(t)[:, None]))

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import casadi as ca
 import numpy as np
@@ -72,8 +72,9 @@ class MBP(TorqueController):
         if p.window == "predictive":
             candidates = [steps * settings.ts for steps in p.window_steps]
             candidates = [T for T in candidates if T <= desired.duration] or [settings.ts]
-            return PredictiveWindow(type(self)(self.model, p), desired, settings, candidates,
-                                    p.window_every)  # fmt: skip
+            schemes = {T: type(self)(self.model, replace(p, window="fixed", preview=T))
+                       for T in candidates}  # fmt: skip
+            return PredictiveWindow(schemes, desired, settings, p.window_every)
         return None
 
     def without_preview(self) -> TorqueController:

@@ -1,4 +1,8 @@
-"""The preview window of MBP and MBPD chosen online from the local null-space dynamics.
+"""The preview window of MBP and MBPD chosen online: ``null_space`` and ``predictive``.
+
+``null_space`` (:class:`NullSpaceWindow`) reads the window off the local
+null-space dynamics; ``predictive`` (:class:`PredictiveWindow`) simulates the
+scheme's model ahead with each candidate window.
 
 MBP previews the torque T ahead with the first-order prediction
 q_k+ = q_k + qd_k T (eqs. 3.15-3.16). A short window sees too little of what
@@ -29,40 +33,37 @@ import numpy as np
 #: Step of the finite differences along the null-space basis [rad, rad/s].
 STEP = 1e-6
 
-#: The rules ``simulation.mbp.window`` takes.
-WINDOW_RULES = ("fixed", "null_space", "predictive")
-
 
 class NullSpaceWindow:
     """T_k = 1 / rho(A) of the linearized null-space dynamics (module notes).
 
     Args:
-        mtn: The scheme without preview (MTN or MTND) on the scheme's model.
+        scheme: The scheme without preview (MTN or MTND) on the scheme's model.
         ts: Control period Ts [s], the shortest window.
         longest: The longest window [s] (the task's t_f).
     """
 
-    def __init__(self, mtn, ts: float, longest: float) -> None:
-        self.mtn, self.ts, self.longest = mtn, float(ts), float(longest)
+    def __init__(self, scheme, ts: float, longest: float) -> None:
+        self.scheme, self.ts, self.longest = scheme, float(ts), float(longest)
 
     def null_space_rate(self, q: np.ndarray, qd: np.ndarray, references: np.ndarray) -> float:
         """rho(A) [1/s] at (q, qd) with the reference row of t_k."""
-        model, mtn = self.mtn.model, self.mtn
-        jacobian = model.jacobian(q)
+        scheme = self.scheme
+        jacobian = scheme.model.jacobian(q)
         _, singular, vt = np.linalg.svd(jacobian)
         basis = vt[len(singular) :].T
         size = basis.shape[1]
         if size == 0:
             return 0.0
-        base = mtn.command(q, qd, references).qdd
+        base = scheme.command(q, qd, references).qdd
         A = np.zeros((2 * size, 2 * size))
         A[:size, size:] = np.eye(size)
         for j in range(size):
             direction = STEP * basis[:, j]
-            A[size:, j] = basis.T @ (mtn.command(q + direction, qd, references).qdd - base) / STEP
-            A[size:, size + j] = (
-                basis.T @ (mtn.command(q, qd + direction, references).qdd - base) / STEP
-            )
+            along_q = scheme.command(q + direction, qd, references).qdd
+            along_qd = scheme.command(q, qd + direction, references).qdd
+            A[size:, j] = basis.T @ (along_q - base) / STEP
+            A[size:, size + j] = basis.T @ (along_qd - base) / STEP
         return float(np.max(np.abs(np.linalg.eigvals(A))))
 
     def __call__(self, t: float, q: np.ndarray, qd: np.ndarray, references: np.ndarray) -> float:
@@ -78,26 +79,25 @@ class PredictiveWindow:
 
     Every ``every`` periods the rule runs, for each candidate window T, the
     scheme with the fixed window T on its model (not the plant) from the
-    current state to t_f, with the loop's integrator, and predicts the
-    motion's peak ||tau|| and max ||qd|| (with the part already run). The
-    first choice is the candidate of the lowest predicted peak (then max
-    ||qd||). Later it moves only to a candidate predicted no worse on both
-    figures than keeping its window, the lowest of those by the same order.
-    With an exact model the predictions are what happens, so the run's peak
-    ||tau|| and max ||qd|| are at most those of the best fixed candidate by
-    peak; with a model mismatch that holds only as far as the model does.
+    current state to t_f, in the loop itself
+    (:func:`redopt.simulation.simulator.simulate`), and predicts the motion's
+    peak ||tau|| and max ||qd|| (with the part already run). The first choice
+    is the candidate of the lowest predicted peak (then max ||qd||). Later it
+    moves only to a candidate predicted no worse on both figures than keeping
+    its window, the lowest of those by the same order. With an exact model
+    the predictions are what happens, so the run's peak ||tau|| and max
+    ||qd|| are at most those of the best fixed candidate by peak; with a
+    model mismatch that holds only as far as the model does.
 
     Args:
-        scheme: A copy of the scheme (its own buffers) on the controller's model.
+        schemes: The scheme with each candidate window fixed, by window [s].
         desired: The desired task trajectory x_d(t).
         settings: The loop's settings (Ts, integrator, max ||qd||).
-        candidates: The windows to choose from [s].
         every: Periods between choices.
     """
 
-    def __init__(self, scheme, desired, settings, candidates, every: int) -> None:
-        self.scheme, self.desired, self.settings = scheme, desired, settings
-        self.candidates = sorted({float(T) for T in candidates})
+    def __init__(self, schemes: dict, desired, settings, every: int) -> None:
+        self.schemes, self.desired, self.settings = dict(sorted(schemes.items())), desired, settings
         self.every = max(1, int(every))
         self.steps = 0
         self.window: float | None = None
@@ -109,37 +109,17 @@ class PredictiveWindow:
         Returns (peak, max speed, the same two over the next ``every``
         periods); inf where the run fails (a rank loss, a divergence).
         """
-        from redopt.simulation.simulator import advance, step_dynamics
+        from redopt.results import SimStatus
+        from redopt.simulation.simulator import simulate
 
-        settings, desired, scheme = self.settings, self.desired, self.scheme
-        remaining = int(np.ceil((desired.duration - t0) / settings.ts - 1e-9))
-        times = np.minimum(t0 + np.arange(remaining + 1) * settings.ts, desired.duration)
-        reference = desired.sample(times)
-        preview = desired.sample(times + window).acceleration
-        rows = scheme.pack_references(reference, preview)
-        scheme.set_preview(window)
-        peak = speed = 0.0
-        near = None
-        failed = (np.inf, np.inf, np.inf, np.inf)
-        for k in range(len(times)):
-            if near is None and k >= self.every:
-                near = (peak, speed)
-            try:
-                command = scheme.command(q, qd, rows[k])
-            except Exception:  # a rank loss or a non-finite model: this window fails
-                return failed
-            speed = max(speed, float(np.sqrt(qd @ qd)))
-            peak = max(peak, float(np.linalg.norm(command.tau)))
-            if not (np.isfinite(peak) and speed <= settings.max_velocity_norm):
-                return failed
-            if k + 1 < len(times):
-                h = times[k + 1] - times[k]
-                if settings.integrator in ("kinematic", "semi_implicit"):
-                    q, qd = advance(q, qd, command.qdd, h, settings.integrator)
-                else:
-                    q, qd = step_dynamics(scheme.model, q, qd, command.tau, h, settings.substeps)
-        near = near or (peak, speed)
-        return peak, speed, near[0], near[1]
+        scheme = self.schemes[window]
+        run = simulate(scheme.model, scheme, self.desired, q, self.settings,
+                       start_time=t0, qd0=qd)  # fmt: skip
+        if run.status != SimStatus.OK:
+            return np.inf, np.inf, np.inf, np.inf
+        torque, speed = run.torque_norm, run.velocity_norm
+        near = slice(0, self.every)
+        return torque.max(), speed.max(), torque[near].max(), speed[near].max()
 
     def __call__(self, t: float, q: np.ndarray, qd: np.ndarray, references: np.ndarray) -> float:
         """The window T_k [s] at t_k = t."""
@@ -148,8 +128,8 @@ class PredictiveWindow:
         if not due:
             return self.window
         outcomes = {}
-        for window in self.candidates:
-            peak, speed, near_peak, near_speed = self.predict(t, q.copy(), qd.copy(), window)
+        for window in self.schemes:
+            peak, speed, near_peak, near_speed = self.predict(t, q, qd, window)
             whole = (max(peak, self.peak_so_far), max(speed, self.speed_so_far))
             outcomes[window] = (whole, (near_peak, near_speed))
         if self.window is None:

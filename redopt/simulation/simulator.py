@@ -80,29 +80,36 @@ def simulate(
     settings: SimulationSettings,
     params: dict | None = None,
     progress: Callable[[float], None] | None = None,
+    start_time: float = 0.0,
+    qd0: np.ndarray | None = None,
 ) -> SimResult:
-    """Run ``controller`` on ``plant`` along ``desired`` from rest at q0.
+    """Run ``controller`` on ``plant`` along ``desired`` from (q0, qd0) at ``start_time``.
 
-    The loop samples t_k = k Ts up to t_f (the last period shortened to end at
-    t_f) and stops early, with the data so far, when ||qd|| exceeds
-    ``max_velocity_norm``, a value becomes non-finite, or the task loses rank.
+    The loop samples t_k = start_time + k Ts up to t_f (the last period
+    shortened to end at t_f) and stops early, with the data so far, when
+    ||qd|| exceeds ``max_velocity_norm``, a value becomes non-finite, or the
+    task loses rank. A task run starts at rest at t = 0; the ``predictive``
+    window (redopt.control.window) runs the rest of a motion from mid-way.
 
     Args:
         plant: The simulated robot.
         controller: The scheme, with its own (possibly perturbed) model.
         desired: x_d(t) with its timing law.
-        q0: Start configuration [rad] (at rest).
+        q0: Start configuration [rad].
         settings: Loop settings.
         params: Parameters to record in the result.
         progress: Called with the fraction done, about every 2 % of the run.
+        start_time: The first instant [s].
+        qd0: Start joint velocities [rad/s] (default: at rest).
     """
     if settings.integrator not in INTEGRATORS:
         raise ValueError(f"unknown integrator {settings.integrator!r}")
     t_f, ts = desired.duration, settings.ts
-    steps = max(1, math.ceil(t_f / ts - 1e-9))
-    times = np.minimum(np.arange(steps + 1) * ts, t_f)
+    steps = max(1, math.ceil((t_f - start_time) / ts - 1e-9))
+    times = np.minimum(start_time + np.arange(steps + 1) * ts, t_f)
     n = plant.n
-    q, qd = np.array(q0, float), np.zeros(n)
+    q = np.array(q0, float)
+    qd = np.zeros(n) if qd0 is None else np.array(qd0, float)
     # The reference at every instant, and its acceleration T ahead, in one pass.
     reference = desired.sample(times)
     preview = (
