@@ -13,6 +13,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from redopt.collocation.path_plan import WarmStart, plan_along_path
 from redopt.collocation.plan import PointToPointProblem, solve
 from redopt.problem import PlanningProblem  # noqa: F401 - part of the planner's API
 from redopt.redundancy import (
@@ -48,6 +49,8 @@ def plan(
     """
     if isinstance(problem, PointToPointProblem):
         return solve(problem, progress)
+    if problem.collocation is not None:
+        return path_optimum(problem, progress)
     # Imported here, not at start-up (validate and --help need neither), and
     # before the clocks start: an import is not step 1's or step 2's time.
     import scipy.interpolate  # noqa: F401 - the joint path's spline
@@ -194,6 +197,42 @@ def plan(
             )
         violations = "; ".join(result.check.violations)
         result.message = f"The plan fails its independent check: {violations}.{hint}"
+    return result
+
+
+def path_optimum(
+    problem: PlanningProblem, progress: Callable[[str], None] | None = None
+) -> PlanResult:
+    """The minimum time along the path with the joint path free (``method: collocation``).
+
+    The two-step plans of ``problem.warm_starts`` seed the NLP
+    (:func:`redopt.collocation.path_plan.plan_along_path`); a plan that failed
+    its check still seeds it, a plan without a motion does not.
+    """
+    start = time.perf_counter()
+    starts, failures, q0 = [], [], None
+    for warm in problem.warm_starts:
+        two_step = plan(warm)
+        if two_step.trajectory is None:
+            failures.append(f"{warm.method}: {two_step.status} ({two_step.message})")
+            continue
+        q0 = two_step.q0 if q0 is None else q0
+        starts.append(WarmStart(warm.method, two_step.duration_s, two_step.trajectory))
+        if progress is not None:
+            progress(f"warm start {warm.method.upper()}: {two_step.status}, "
+                     f"t_f = {two_step.duration_s:.4f} s")  # fmt: skip
+    step1_wall = time.perf_counter() - start
+    if not starts:
+        result = PlanResult(status=PlanStatus.DIVERGED, method=problem.method, params={})
+        result.message = "No two-step plan gave the path optimum a warm start: " + "; ".join(
+            failures
+        )
+        result.step1_wall_s = step1_wall
+        return result
+    optimum = dataclasses.replace(problem, q0=q0)
+    result = plan_along_path(optimum, starts, problem.collocation, progress)
+    result.step1_wall_s = step1_wall
+    result.notes.extend(f"warm start {failure}" for failure in failures)
     return result
 
 

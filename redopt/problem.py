@@ -15,6 +15,7 @@ from redopt.timing import ToppSettings
 if TYPE_CHECKING:
     import numpy as np
 
+    from redopt.collocation.solver import CollocationSettings
     from redopt.model import Robot
     from redopt.paths import CartesianPath
     from redopt.redundancy.params import InitialSearchSettings, SchemeParams
@@ -42,6 +43,10 @@ class PlanningProblem:
         initial_search: Search q0 from a seed with eq. (2.29) first (then ``q0``
             is the seed).
         source: The task source it was built from (None if built by hand).
+        collocation: For ``method: collocation``, the path optimum's mesh and
+            IPOPT's settings (``params`` is then None).
+        warm_starts: For ``method: collocation``, the two-step problems whose
+            plans seed it (the same task with PGV, WPV, ACC).
     """
 
     name: str
@@ -60,3 +65,5 @@ class PlanningProblem:
     joint_ranges: JointRanges = JointRanges()
     initial_search: InitialSearchSettings | None = None
     source: Any = None
+    collocation: CollocationSettings | None = None
+    warm_starts: tuple[PlanningProblem, ...] = ()

@@ -20,12 +20,17 @@ from redopt.timing import ToppSettings
 def joint_motion(
     robot: Robot, joint_path: JointPath, s: np.ndarray, sd: np.ndarray, sdd: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """q, qd = q' sd, qdd = q' sdd + q'' sd^2 (eq. 2.2), and tau from RNEA."""
+    """q, qd, qdd of :func:`joint_states`, and tau from RNEA."""
+    q, qd, qdd = joint_states(joint_path, s, sd, sdd)
+    return q, qd, qdd, robot.inverse_dynamics_along(q, qd, qdd)
+
+
+def joint_states(
+    joint_path: JointPath, s: np.ndarray, sd: np.ndarray, sdd: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """q, qd = q' sd, qdd = q' sdd + q'' sd^2 (eq. 2.2)."""
     q, qp, qpp = joint_path(s), joint_path(s, 1), joint_path(s, 2)
-    qd = qp * sd[:, None]
-    qdd = qp * sdd[:, None] + qpp * (sd**2)[:, None]
-    tau = robot.inverse_dynamics_along(q, qd, qdd)
-    return q, qd, qdd, tau
+    return q, qp * sd[:, None], qp * sdd[:, None] + qpp * (sd**2)[:, None]
 
 
 def check_plan(
@@ -46,13 +51,42 @@ def check_plan(
     matrices: not from the coordinates step 1 integrated.
     """
     s, sd, sdd = timing.dense_samples(density)
-    q, qd, qdd, tau = joint_motion(robot, joint_path, s, sd, sdd)
+    q, qd, qdd = joint_states(joint_path, s, sd, sdd)
+    rates = None
+    if settings.torque_rate is not None:
+        rates = torque_rates(robot, joint_path, timing, density)
+    return check_motion(
+        robot, path, settings, s, q, qd, qdd, rates, tolerance, path_tolerance_m,
+        orientation_tolerance_rad,
+    )  # fmt: skip
+
+
+def check_motion(
+    robot: Robot,
+    path: CartesianPath,
+    settings: ToppSettings,
+    s: np.ndarray,
+    q: np.ndarray,
+    qd: np.ndarray,
+    qdd: np.ndarray,
+    torque_rates: np.ndarray | None = None,
+    tolerance: float = 0.01,
+    path_tolerance_m: float = 1e-4,
+    orientation_tolerance_rad: float = 1e-4,
+) -> PlanCheck:
+    """The check of :func:`check_plan` on a motion sampled densely: s, q, qd, qdd.
+
+    Torques come from Pinocchio's RNEA at the samples, task positions from
+    its forward kinematics; ``torque_rates`` [Nm/s] are the motion's own
+    (shape (T - 1, n)), when a bound applies.
+    """
+    tau = robot.inverse_dynamics_along(q, qd, qdd)
     torque_ratio = float(np.max(np.abs(tau) / settings.torque_limits(robot)))
     velocity_ratio = float(np.max(np.abs(qd) / settings.velocity_limits(robot)))
     beyond = _beyond_the_thesis(robot, settings, q, qd, qdd)
-    if settings.torque_rate is not None:
-        rates = torque_rates(robot, joint_path, timing, density)
-        beyond["max_torque_rate_ratio"] = float(np.max(rates / settings.torque_rate_limits(robot)))
+    if torque_rates is not None:
+        limits = settings.torque_rate_limits(robot)
+        beyond["max_torque_rate_ratio"] = float(np.max(torque_rates / limits))
     lower, upper = robot.limits.position_lower, robot.limits.position_upper
     margin = tolerance * (upper - lower)
     excess = np.maximum(lower - margin - q, q - upper - margin)

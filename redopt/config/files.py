@@ -14,7 +14,7 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from redopt.catalog import PLANNERS, SIMULATION
+from redopt.catalog import PATH_TASK, PLANNERS, SIMULATION
 from redopt.errors import InputError
 
 #: The largest task or robot file redopt reads [bytes]: a task's own points fit many
@@ -299,14 +299,18 @@ def kind_of(data: Mapping[str, Any]) -> str:
 
     A ``simulation`` section makes a simulation task; otherwise the planner
     method's registered kind decides (a path task for the step-1 schemes, a
-    point-to-point task for the global solver).
+    point-to-point task for the global solver), except that the global solver
+    on a task with a ``path`` and no ``goal`` solves along that path (the path
+    optimum).
     """
     if "simulation" in data:
         return SIMULATION
     planner = data.get("planner")
     method = planner.get("method", "acc") if isinstance(planner, dict) else "acc"
     entry = PLANNERS.entries.get(method) if isinstance(method, str) else None
-    return entry.kind if entry is not None else PLANNERS.entries["acc"].kind
+    if entry is None or ("path" in data and "goal" not in data):
+        return PATH_TASK
+    return entry.kind
 
 
 def task_kind(path: Path | str) -> str:

@@ -14,6 +14,7 @@ import numpy as np
 
 from redopt.catalog import SCHEMES
 from redopt.config.budget import MAX_CHECK_SAMPLES, MAX_SIMULATION_STEPS, within
+from redopt.config.path_optimum import path_collocation_settings
 from redopt.config.paths import build_orientation, build_path
 from redopt.config.robots import load_robot, resolve_robot_reference
 from redopt.config.simulation import RestEquilibriumSpec, SimulationTaskFile
@@ -252,13 +253,14 @@ def build_path_problem(source: TaskSource):
             max_time=auto.max_time,
             tolerance_m=auto.tolerance_m,
         )
+    optimum = task.planner.method not in SCHEMES
     return PlanningProblem(
         name=task.name,
         robot=robot,
         path=cartesian_path,
         q0=q0,
         method=task.planner.method,
-        params=scheme_params(source, task, robot.n, robot.m),
+        params=None if optimum else scheme_params(source, task, robot.n, robot.m),
         ds=task.planner.ds,
         topp=topp_settings(task),
         min_singular_value=task.planner.min_singular_value,
@@ -271,6 +273,10 @@ def build_path_problem(source: TaskSource):
         ),
         initial_search=initial_search,
         source=source,
+        collocation=path_collocation_settings(source, task) if optimum else None,
+        warm_starts=tuple(source.with_method(name).build() for name in task.collocation.warm_starts)
+        if optimum
+        else (),
     )
 
 

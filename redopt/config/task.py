@@ -45,7 +45,7 @@ from pydantic import (
     model_validator,
 )
 
-from redopt.catalog import PLANNERS, POINT_TO_POINT, TRANSCRIPTIONS
+from redopt.catalog import PLANNERS, POINT_TO_POINT, SCHEMES, TRANSCRIPTIONS
 from redopt.config.budget import MAX_PATH_SAMPLES
 from redopt.config.common import Number, StrictModel
 from redopt.config.paths import PathSpec, SplineSpec, Vector  # noqa: F401 - re-exported
@@ -319,7 +319,7 @@ class GoalSpec(StrictModel):
 
 
 class CollocationSpec(StrictModel):
-    """Direct collocation of a point-to-point task (a ``goal``), OptimTraj-style."""
+    """Direct collocation: of a point-to-point task (a ``goal``), or along a ``path``."""
 
     #: Hermite-Simpson by default: on 6-7 joint arms the trapezoid's open-loop
     #: re-simulation drifts past the velocity limits unless N is large.
@@ -339,6 +339,8 @@ class CollocationSpec(StrictModel):
     """IPOPT's Hessian of the Lagrangian: exact, L-BFGS, or auto (exact up to 4 joints)."""
     jobs: int | None = Field(default=None, ge=1, le=64)
     """Worker processes solving starts at once (default: one per core, at most one per start)."""
+    warm_starts: list[Literal[SCHEMES.names()]] = Field(default=list(SCHEMES.names()), min_length=1)
+    """Along a path: the two-step plans that seed the path optimum (docs/files.md)."""
 
 
 GridValues = list[Number | str] | str
@@ -382,10 +384,10 @@ class TaskFile(StrictModel):
     @model_validator(mode="after")
     def _path_or_goal(self) -> TaskFile:
         method = self.planner.method
-        if PLANNERS.entries[method].kind == POINT_TO_POINT:
+        if PLANNERS.entries[method].kind == POINT_TO_POINT and self.path is None:
             if self.goal is None:
                 raise ValueError(
-                    f"method {method} needs a 'goal' ({{position: ...}} or {{q: ...}})"
+                    f"method {method} needs a 'goal' ({{position: ...}} or {{q: ...}}) or a 'path'"
                 )
             if isinstance(self.q0, AutoQ0Spec):
                 raise ValueError(f"method {method} needs q0 as joint angles, not a search")

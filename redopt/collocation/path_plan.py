@@ -1,0 +1,241 @@
+"""The path optimum: minimum time along a Cartesian path, the joint path free.
+
+Each warm start is a two-step plan (PGV, WPV, ACC) of the same task: its
+motion, sampled at the mesh's knots, starts IPOPT on the NLP of
+:mod:`redopt.collocation.along_path`. The starts are solved at once on the
+first mesh (in worker processes when there are cores to spare), since they
+can land in different local optima; the fastest one that passes the
+independent check is refined, each finer mesh warm-started from the last, and
+the fastest verified solution of any mesh is the plan.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from redopt.collocation.along_path import AlongPath, PathSolution, guess_from_samples
+from redopt.collocation.check import joint_path_by_length
+from redopt.collocation.plan import failure_status, start_jobs
+from redopt.collocation.solver import CollocationSettings
+from redopt.results import PlanCheck, PlanResult, PlanStatus, Trajectory
+from redopt.runs.executor import Backend, run_all
+from redopt.verify import check_motion
+
+#: Rows of the time-uniform trajectory: 1 kHz, and at least this many.
+MIN_ROWS = 1000
+
+
+@dataclass(frozen=True)
+class WarmStart:
+    """A two-step plan that seeds the NLP: its scheme and its time-uniform motion."""
+
+    scheme: str
+    duration_s: float
+    trajectory: Trajectory
+
+
+def check(problem: Any, solution: PathSolution) -> PlanCheck:
+    """The independent check of a solution at ``check_density`` samples per interval.
+
+    The motion is the solution's own interpolation (linear accelerations
+    between knots, integrated exactly); torques are Pinocchio's RNEA on it
+    and the path error is forward kinematics against x(s(t)), as for every
+    two-step plan (:func:`redopt.verify.check_motion`).
+    """
+    times = np.linspace(0.0, solution.t_f, problem.check_density * solution.intervals + 1)
+    q, qd, qdd = solution.states(times)
+    s = solution.path_states(times)[0]
+    return check_motion(
+        problem.robot, problem.path, problem.topp, s, q, qd, qdd,
+        tolerance=problem.limit_tolerance, path_tolerance_m=problem.path_tolerance_m,
+        orientation_tolerance_rad=problem.orientation_tolerance_rad,
+    )  # fmt: skip
+
+
+#: The NLP the worker processes solve (fork keeps it), and its problem.
+_ACTIVE: tuple[AlongPath, Any] | None = None
+
+
+def _solve_start(guess: PathSolution) -> tuple[PathSolution, PlanCheck | None]:
+    nlp, problem = _ACTIVE
+    solution = nlp.solve(guess)
+    return solution, check(problem, solution) if solution.success else None
+
+
+def _record(name: str, solution: PathSolution, verified: PlanCheck | None) -> dict[str, Any]:
+    return {
+        "start": name,
+        "intervals": solution.intervals,
+        "status": solution.status,
+        "t_f": solution.t_f if solution.success else None,
+        "iterations": solution.iterations,
+        "wall_s": solution.wall_s,
+        "verified": verified is not None and verified.passed,
+    }
+
+
+def plan_along_path(
+    problem: Any,
+    starts: list[WarmStart],
+    settings: CollocationSettings,
+    progress: Callable[[str], None] | None = None,
+) -> PlanResult:
+    """The minimum time along ``problem.path`` from rest at ``problem.q0`` to rest.
+
+    Args:
+        problem: A path problem (:class:`~redopt.problem.PlanningProblem`), q0 on the path.
+        starts: The two-step plans that seed the NLP (at least one).
+        settings: The first mesh (``intervals``), the refinements, IPOPT's options.
+        progress: Called with one line per solve.
+    """
+    global _ACTIVE
+    result = PlanResult(
+        status=PlanStatus.OK,
+        method="collocation",
+        params={
+            "intervals": [settings.intervals, *settings.refine],
+            "warm_starts": [start.scheme for start in starts],
+        },
+    )
+    result.q0 = np.asarray(problem.q0, float)
+    begin = time.perf_counter()
+    time_unit = min(start.duration_s for start in starts)
+    nlp = AlongPath(problem.robot, problem.path, problem.q0, problem.topp, settings, time_unit)
+    fields = ("t", "q", "qd", "qdd", "s", "sd", "sdd")
+    guesses = {
+        start.scheme: guess_from_samples(
+            *(getattr(start.trajectory, name) for name in fields), settings.intervals
+        )
+        for start in starts
+    }
+    nlp.build(settings.intervals)  # before forking: the workers share it
+    records: list[dict[str, Any]] = []
+    candidates: list[tuple[str, PathSolution, PlanCheck]] = []
+
+    def report(name, outcome):
+        solution, verified = outcome
+        records.append(_record(name, solution, verified))
+        if verified is not None:
+            candidates.append((name, solution, verified))
+        if progress is not None:
+            progress(
+                f"path optimum from the {name.upper()} plan on {solution.intervals} intervals: "
+                f"{solution.status}, t_f = {solution.t_f:.4f} s, {solution.iterations} "
+                f"iterations, {solution.wall_s:.2f} s"
+            )
+
+    def crashed(name, message):
+        records.append({"start": name, "status": f"solver_failed ({message})", "t_f": None,
+                        "intervals": settings.intervals, "verified": False})  # fmt: skip
+
+    _ACTIVE = (nlp, problem)
+    try:
+        jobs = start_jobs(settings, len(guesses))
+        if jobs == 1:
+            for name, guess in guesses.items():
+                report(name, _solve_start(guess))
+        else:
+            work = [(name, (guess,)) for name, guess in guesses.items()]
+            run_all(Backend("local", jobs), _solve_start, work, report, crashed)
+    finally:
+        _ACTIVE = None
+    order = {start.scheme: index for index, start in enumerate(starts)}
+    records.sort(key=lambda record: order[record["start"]])
+    if not candidates:
+        result.status = failure_status([record["status"] for record in records])
+        result.message = (
+            "Collocation along the path found no solution from any warm start: "
+            + "; ".join(f"{r['start']}: {r['status']}" for r in records)
+            + ". Try more collocation.intervals, or collocation.max_wall_s."
+        )
+        result.step2_wall_s = time.perf_counter() - begin
+        result.collocation = {"starts": records, "refinements": []}
+        return result
+    # The fastest start is refined first (a finer mesh usually removes what
+    # its check found between knots); if no mesh of its passes, the fastest
+    # verified start is refined too. Any verified mesh of either may win.
+    candidates.sort(key=lambda c: c[1].t_f)
+    verified = [c for c in candidates if c[2].passed]
+    chains = [candidates[0], *(c for c in verified[:1] if c is not candidates[0])]
+    refinements: list[dict[str, Any]] = []
+    for name, solution, _ in chains:
+        chain = _refine(nlp, problem, solution, settings.refine, progress)
+        refinements += [_record(name, mesh, mesh_check) for mesh, mesh_check in chain]
+        verified += [(name, mesh, mesh_check) for mesh, mesh_check in chain if mesh_check.passed]
+        if any(mesh_check.passed for _, mesh_check in chain) or not settings.refine:
+            break
+    winner, best, best_check = min(verified or candidates, key=lambda c: c[1].t_f)
+    result.step2_wall_s = time.perf_counter() - begin
+    result.collocation = {
+        "starts": records,
+        "refinements": refinements,
+        "winner": winner,
+        "t_f": best.t_f,
+        "intervals": best.intervals,
+    }
+    found = ", ".join(f"{r['start']}: {_seconds(r['t_f'])}" for r in records)
+    result.notes.append(
+        f"the path optimum came from the {winner.upper()} plan's motion ({found} on "
+        f"{settings.intervals} intervals; t_f = {best.t_f:.4f} s on {best.intervals})"
+    )
+    _finish(problem, result, best, best_check)
+    return result
+
+
+def _refine(
+    nlp: AlongPath,
+    problem: Any,
+    solution: PathSolution,
+    meshes: tuple[int, ...],
+    progress: Callable[[str], None] | None,
+) -> list[tuple[PathSolution, PlanCheck]]:
+    """The solution solved again on each finer mesh, warm-started from the last.
+
+    Stops at a mesh where IPOPT fails (its solution would not be a plan).
+    """
+    chain = []
+    for intervals in meshes:
+        while solution.intervals < intervals:
+            solution = solution.refined()
+        solution = nlp.solve(solution, warm=True)
+        if progress is not None:
+            progress(
+                f"refined on {solution.intervals} intervals: {solution.status}, "
+                f"t_f = {solution.t_f:.4f} s, {solution.iterations} iterations, "
+                f"{solution.wall_s:.2f} s"
+            )
+        if not solution.success:
+            break
+        chain.append((solution, check(problem, solution)))
+    return chain
+
+
+def _seconds(value: float | None) -> str:
+    return "failed" if value is None else f"{value:.4f} s"
+
+
+def _finish(problem: Any, result: PlanResult, solution: PathSolution, verified: PlanCheck) -> None:
+    """The plan's files from the solution: its motion at 1 kHz, its joint path, the check."""
+    rows = max(MIN_ROWS, int(np.ceil(solution.t_f * 1000.0)) + 1)
+    t = np.linspace(0.0, solution.t_f, rows)
+    q, qd, qdd = solution.states(t)
+    s, sd, sdd = solution.path_states(t)
+    tau = problem.robot.inverse_dynamics_along(q, qd, qdd)
+    solution.tau = problem.robot.inverse_dynamics_along(solution.q, solution.qd, solution.qdd)
+    result.solution = solution
+    result.trajectory = Trajectory(t=t, s=s, sd=sd, sdd=sdd, q=q, qd=qd, qdd=qdd, tau=tau)
+    # q(s) is no function where the arm moves in its null space at s = 0: the
+    # joint path is written by its own length (as for a point-to-point plan).
+    result.joint_path = joint_path_by_length(q)
+    result.check = verified
+    if not verified.passed:
+        result.status = PlanStatus.LIMIT_VIOLATION
+        result.message = (
+            f"The path optimum fails its independent check: {'; '.join(verified.violations)}. "
+            "Try more intervals (collocation.intervals, collocation.refine)."
+        )

@@ -1,0 +1,62 @@
+"""The settings of ``method: collocation`` on a path task (the path optimum)."""
+
+from __future__ import annotations
+
+from redopt.config.budget import MAX_CHECK_SAMPLES, within
+from redopt.config.source import TaskSource
+from redopt.config.task import TaskFile
+from redopt.errors import InputError
+
+#: ``collocation`` fields that shape the point-to-point solver only.
+POINT_TO_POINT_ONLY = ("transcription", "starts", "seed", "interval_bounds", "auto_refine")
+
+
+def path_collocation_settings(source: TaskSource, task: TaskFile):
+    """The path optimum's mesh and IPOPT settings, or an InputError for what does not apply.
+
+    The first mesh is ``collocation.intervals`` (50 unless given); without a
+    ``refine`` list, the winner is refined once on twice the intervals.
+    """
+    from redopt.collocation.solver import CollocationSettings
+
+    c = task.collocation
+    given = [name for name in POINT_TO_POINT_ONLY if name in c.model_fields_set]
+    if given:
+        raise InputError(
+            f"{source.path}: field 'collocation.{given[0]}' applies to a point-to-point task "
+            "(a 'goal'); along a path, collocation is seeded by the two-step plans "
+            "(collocation.warm_starts) on its own transcription: remove it."
+        )
+    unsupported = [
+        (field, reason)
+        for field, reason, applies in (
+            ("limits.torque_rate", "bounds torque rates", task.limits.torque_rate is not None),
+            ("topp.duration", "prescribes the motion time", task.topp.duration is not None),
+            ("topp.rest_to_rest", "starts or ends in motion", not task.topp.rest_to_rest),
+        )
+        if applies
+    ]
+    if unsupported:
+        field, reason = unsupported[0]
+        raise InputError(
+            f"{source.path}: field '{field}' {reason}, which the path optimum (method "
+            "collocation) does not support yet: plan it with pgv, wpv or acc."
+        )
+    refine = tuple(c.refine) if "refine" in c.model_fields_set else (2 * c.intervals,)
+    if any(b != 2 * a for a, b in zip((c.intervals, *refine), refine, strict=False)):
+        raise InputError(
+            f"{source.path}: field 'collocation.refine' is {list(refine)}: along a path each "
+            f"mesh doubles the last (from collocation.intervals = {c.intervals}), e.g. "
+            f"[{2 * c.intervals}, {4 * c.intervals}]."
+        )
+    fields = "check.density x collocation intervals (collocation.intervals, refine)"
+    most = max(c.intervals, *refine)
+    within(source.path, fields, task.check.density * most, MAX_CHECK_SAMPLES, "check samples")
+    return CollocationSettings(
+        intervals=c.intervals,
+        refine=refine,
+        max_wall_s=c.max_wall_s,
+        ipopt=dict(c.ipopt),
+        hessian="exact" if c.hessian == "auto" else c.hessian,
+        jobs=c.jobs,
+    )
