@@ -67,8 +67,8 @@ def write_plan(
     phase.csv and trajectory.csv once step 2 succeeded. joint_path.csv and
     phase.csv are at full precision: `redopt export` rebuilds the planner's
     interpolation from them. A collocation plan writes nodes.csv (its nodes,
-    and Hermite-Simpson's midpoints, at full precision) and a trajectory.csv
-    without path columns.
+    and Hermite-Simpson's midpoints, at full precision); a point-to-point
+    plan's trajectory.csv has no path columns.
     """
     n = problem.robot.n
     joints = [*_joint_names("q", n), *_joint_names("dq", n), *_joint_names("ddq", n)]
@@ -101,7 +101,7 @@ def write_plan(
             _write_nodes(staging / "nodes.csv", result.solution, joints)
         if result.trajectory is not None:
             tr = result.trajectory
-            if result.solution is not None:  # no path: s and s-dot would be made up
+            if problem.path is None:  # no path: s and s-dot would be made up
                 _write_csv(
                     staging / "trajectory.csv", ["t", *joints], [tr.t, tr.q, tr.qd, tr.qdd, tr.tau]
                 )

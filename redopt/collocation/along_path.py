@@ -31,6 +31,7 @@ import casadi as ca
 import numpy as np
 
 from redopt import interrupts
+from redopt.collocation.lagrangian import Piece, lagrangian_hessian
 from redopt.collocation.path_expression import path_expression
 from redopt.collocation.solver import CollocationSettings, Solution
 from redopt.collocation.transcription import integrate_acceleration, interval_coefficients
@@ -110,6 +111,7 @@ WARM_START = {"mu_init": 1e-6, "bound_push": 1e-8, "bound_frac": 1e-8}
 class _Nlp:
     solver: ca.Function
     torques: ca.Function
+    constraints: ca.Function
     lbx: np.ndarray
     ubx: np.ndarray
     lbg: np.ndarray
@@ -204,9 +206,10 @@ class AlongPath:
         interval_function = ca.Function("interval", [z0, z1, h], [ca.vertcat(*interval)])
         return knot_function, interval_function
 
-    def _nlp(self, intervals: int, warm: bool = False) -> _Nlp:
-        if (intervals, warm) in self._nlps:
-            return self._nlps[intervals, warm]
+    def _nlp(self, intervals: int, warm: bool = False, barrier: float | None = None) -> _Nlp:
+        key = (intervals, warm, barrier)
+        if key in self._nlps:
+            return self._nlps[key]
         robot, n, limits, width = self.robot, self.robot.n, self.limits, self.width
         units = self.units()
         scale = np.concatenate([[self.time_unit], np.tile(units, intervals + 1)])
@@ -275,33 +278,66 @@ class AlongPath:
             "sb": "yes",
             "max_wall_time": float(self.settings.max_wall_s),
             "max_iter": 3000,
-            **(WARM_START if warm else {}),
+            **(WARM_START if warm else {} if barrier is None else {"mu_init": barrier}),
             **self.settings.ipopt,
         }
+        extra = {}
         if self.settings.hessian == "limited-memory":
             options = {"hessian_approximation": "limited-memory", **options}
+        else:
+            extra["hess_lag"] = self._hessian(intervals, scale, knots.shape[0], g.numel())
         solver = ca.nlpsol(
             "along_path", "ipopt", {"x": w, "f": w[0], "g": g},
-            {"print_time": False, "ipopt": options},
+            {"print_time": False, "ipopt": options, **extra},
         )  # fmt: skip
         torques = ca.Function("torques", [w], [knots[m : m + n, :]])
-        nlp = _Nlp(solver, torques, lbx, ubx, lbg, ubg, scale)
-        self._nlps[intervals, warm] = nlp
+        constraints = ca.Function("constraints", [w], [g])
+        nlp = _Nlp(solver, torques, constraints, lbx, ubx, lbg, ubg, scale)
+        self._nlps[key] = nlp
         return nlp
 
-    def build(self, intervals: int, warm: bool = False) -> None:
-        """Build the NLP on ``intervals`` intervals now (before forking workers)."""
-        self._nlp(intervals, warm)
+    def _hessian(self, intervals: int, scale: np.ndarray, knot_rows: int, constraints: int):
+        """The Lagrangian's Hessian from the knot and interval pieces (:mod:`.lagrangian`)."""
+        width = self.width
+        y = ca.SX.sym("y", 2 * width + 1)
+        interval = ca.Function(
+            "interval", [y], [self._interval(y[:width], y[width : 2 * width], y[2 * width])]
+        )
+        interval_rows = (constraints - knot_rows * (intervals + 1)) // intervals
+        knot_columns = 1 + width * np.arange(intervals + 1)[:, None] + np.arange(width)
+        interval_columns = np.hstack(
+            [knot_columns[:-1], knot_columns[1:], np.zeros((intervals, 1), int)]
+        )
+        interval_factors = scale[interval_columns]
+        interval_factors[:, -1] = self.time_unit / intervals  # h = T / N
+        pieces = [
+            Piece(self._knot, knot_columns, scale[knot_columns],
+                  knot_rows * np.arange(intervals + 1)[:, None] + np.arange(knot_rows)),
+            Piece(interval, interval_columns, interval_factors,
+                  knot_rows * (intervals + 1) + interval_rows * np.arange(intervals)[:, None]
+                  + np.arange(interval_rows)),
+        ]  # fmt: skip
+        return lagrangian_hessian(len(scale), constraints, pieces)
 
-    def solve(self, guess: PathSolution, warm: bool = False) -> PathSolution:
+    def build(self, intervals: int, warm: bool = False, barrier: float | None = None) -> None:
+        """Build the NLP on ``intervals`` intervals now (before forking workers)."""
+        self._nlp(intervals, warm, barrier)
+
+    def solve(
+        self, guess: PathSolution, warm: bool = False, barrier: float | None = None
+    ) -> PathSolution:
         """One IPOPT solve on the guess's mesh.
 
-        ``warm``: the guess is a solution (on a refined mesh): IPOPT starts with
-        a small barrier parameter and pushes nothing off its bounds, so that it
-        keeps the guess's active set instead of wandering to another basin.
+        Args:
+            guess: The start.
+            warm: The guess is a solution (on a refined mesh): IPOPT starts with
+                a small barrier parameter and pushes nothing off its bounds, so
+                that it keeps the guess's active set instead of wandering to
+                another basin.
+            barrier: IPOPT's initial barrier parameter mu_init (None: its default).
         """
         n, intervals = self.robot.n, guess.intervals
-        nlp = self._nlp(intervals, warm)
+        nlp = self._nlp(intervals, warm, barrier)
         knots = np.hstack([guess.q, guess.qd, guess.qdd, guess.s[:, None], guess.sd[:, None],
                            guess.sdd[:, None]])  # fmt: skip
         x0 = np.concatenate([[guess.t_f], knots.ravel()]) / nlp.scale

@@ -29,6 +29,13 @@ from redopt.verify import check_motion
 #: Rows of the time-uniform trajectory: 1 kHz, and at least this many.
 MIN_ROWS = 1000
 
+#: IPOPT's initial barrier parameters each warm start is solved with. The NLP
+#: has several local optima, and which one IPOPT reaches from the same start
+#: depends on its first steps: on the UR10 line (50 intervals) mu_init = 0.1,
+#: its default, reaches 0.3926 s from every scheme's plan, and 0.01 reaches
+#: 0.3703 s.
+BARRIERS = (0.1, 0.01)
+
 
 @dataclass(frozen=True)
 class WarmStart:
@@ -61,9 +68,9 @@ def check(problem: Any, solution: PathSolution) -> PlanCheck:
 _ACTIVE: tuple[AlongPath, Any] | None = None
 
 
-def _solve_start(guess: PathSolution) -> tuple[PathSolution, PlanCheck | None]:
+def _solve_start(guess: PathSolution, barrier: float) -> tuple[PathSolution, PlanCheck | None]:
     nlp, problem = _ACTIVE
-    solution = nlp.solve(guess)
+    solution = nlp.solve(guess, barrier=barrier)
     return solution, check(problem, solution) if solution.success else None
 
 
@@ -113,39 +120,43 @@ def plan_along_path(
         )
         for start in starts
     }
-    nlp.build(settings.intervals)  # before forking: the workers share it
+    for barrier in BARRIERS:  # before forking: the workers share them
+        nlp.build(settings.intervals, barrier=barrier)
     records: list[dict[str, Any]] = []
     candidates: list[tuple[str, PathSolution, PlanCheck]] = []
 
-    def report(name, outcome):
-        solution, verified = outcome
-        records.append(_record(name, solution, verified))
+    def report(key, outcome):
+        (name, barrier), (solution, verified) = key, outcome
+        records.append({**_record(name, solution, verified), "mu_init": barrier})
         if verified is not None:
             candidates.append((name, solution, verified))
         if progress is not None:
             progress(
-                f"path optimum from the {name.upper()} plan on {solution.intervals} intervals: "
+                f"path optimum from the {name.upper()} plan (mu_init {barrier:g}) on "
+                f"{solution.intervals} intervals: "
                 f"{solution.status}, t_f = {solution.t_f:.4f} s, {solution.iterations} "
                 f"iterations, {solution.wall_s:.2f} s"
             )
 
-    def crashed(name, message):
-        records.append({"start": name, "status": f"solver_failed ({message})", "t_f": None,
-                        "intervals": settings.intervals, "verified": False})  # fmt: skip
+    def crashed(key, message):
+        status = f"solver_failed ({message})"
+        records.append({"start": key[0], "mu_init": key[1], "t_f": None, "verified": False,
+                        "status": status, "intervals": settings.intervals})  # fmt: skip
 
     _ACTIVE = (nlp, problem)
     try:
-        jobs = start_jobs(settings, len(guesses))
+        work = [((name, barrier), (guess, barrier))
+                for barrier in BARRIERS for name, guess in guesses.items()]  # fmt: skip
+        jobs = start_jobs(settings, len(work))
         if jobs == 1:
-            for name, guess in guesses.items():
-                report(name, _solve_start(guess))
+            for key, arguments in work:
+                report(key, _solve_start(*arguments))
         else:
-            work = [(name, (guess,)) for name, guess in guesses.items()]
             run_all(Backend("local", jobs), _solve_start, work, report, crashed)
     finally:
         _ACTIVE = None
     order = {start.scheme: index for index, start in enumerate(starts)}
-    records.sort(key=lambda record: order[record["start"]])
+    records.sort(key=lambda record: (order[record["start"]], -record["mu_init"]))
     if not candidates:
         result.status = failure_status([record["status"] for record in records])
         result.message = (
@@ -178,7 +189,9 @@ def plan_along_path(
         "t_f": best.t_f,
         "intervals": best.intervals,
     }
-    found = ", ".join(f"{r['start']}: {_seconds(r['t_f'])}" for r in records)
+    found = ", ".join(
+        f"{r['start']} (mu_init {r['mu_init']:g}): {_seconds(r['t_f'])}" for r in records
+    )
     result.notes.append(
         f"the path optimum came from the {winner.upper()} plan's motion ({found} on "
         f"{settings.intervals} intervals; t_f = {best.t_f:.4f} s on {best.intervals})"

@@ -1,0 +1,98 @@
+"""The exact Hessian of a separable NLP's Lagrangian, assembled from its pieces.
+
+A collocation NLP's constraints are a few small functions repeated over the
+mesh: c_k(y_k), where y_k gathers some of the variables (a knot's, an
+interval's), each times a constant. The Hessian of the Lagrangian is then the
+sum of the pieces' Hessians, sum_k d^2 (lambda_k^T c_k) / dy_k^2, placed at
+y_k's variables. Each piece's Hessian is differentiated symbolically once (SX)
+and mapped over its instances, and one constant sparse matrix adds the blocks
+into the upper triangle IPOPT takes. CasADi's own Hessian of the same MX
+graph (forward over reverse through the maps) costs three times as much per
+evaluation on a 7-joint arm, and expanding the graph into SX instead costs
+10-30 s to build.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+import scipy.sparse
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One constraint function and where its instances sit in the NLP.
+
+    Attributes:
+        function: y (one input, ny) -> c (one output, r), in SX.
+        columns: (count, ny) the NLP variable of each input of each instance.
+        factors: (count, ny) y = factors * x[columns] (the variables' units).
+        rows: (count, r) the constraint (multiplier) of each output of each instance.
+    """
+
+    function: ca.Function
+    columns: np.ndarray
+    factors: np.ndarray
+    rows: np.ndarray
+
+
+def lagrangian_hessian(variables: int, constraints: int, pieces: list[Piece]) -> ca.Function:
+    """IPOPT's ``hess_lag``: (x, p, lam_f, lam_g) -> the upper triangle of the Hessian.
+
+    The objective must be linear (minimum time: its Hessian is zero).
+    """
+    x = ca.MX.sym("x", variables)
+    lam_g = ca.MX.sym("lam_g", constraints)
+    values, triplets = [], []
+    offset = 0
+    for piece in pieces:
+        count, width = piece.columns.shape
+        y = ca.SX.sym("y", width)
+        lam = ca.SX.sym("lam", piece.rows.shape[1])
+        hessian = ca.triu(ca.hessian(ca.dot(lam, piece.function(y)), y)[0])
+        local_rows, local_cols = hessian.sparsity().get_triplet()
+        local_rows, local_cols = np.asarray(local_rows, int), np.asarray(local_cols, int)
+        blocks = ca.Function("hessian_block", [y, lam], [hessian.nz[:]])
+        inputs = _gather(x, piece.columns, piece.factors)
+        multipliers = _gather(lam_g, piece.rows, np.ones(piece.rows.shape))
+        values.append(ca.vec(blocks.map(count)(inputs, multipliers)))
+        nonzeros = len(local_rows)
+        first, second = piece.columns[:, local_rows], piece.columns[:, local_cols]
+        weight = piece.factors[:, local_rows] * piece.factors[:, local_cols]
+        # An off-diagonal local entry on one global variable is its two halves.
+        weight = np.where((first == second) & (local_rows != local_cols), 2 * weight, weight)
+        value_index = offset + np.arange(count * nonzeros).reshape(count, nonzeros)
+        triplets.append((np.minimum(first, second), np.maximum(first, second), value_index, weight))
+        offset += count * nonzeros
+    upper_row, upper_col, value_index, weight = (
+        np.concatenate([t[i].ravel() for t in triplets]) for i in range(4)
+    )
+    # Nonzeros in CasADi's order (by column, then row).
+    pairs, position = np.unique(
+        upper_col.astype(np.int64) * variables + upper_row, return_inverse=True
+    )
+    rows, cols = (pairs % variables).astype(int), (pairs // variables).astype(int)
+    sparsity = ca.Sparsity.triplet(variables, variables, rows.tolist(), cols.tolist())
+    assembly = scipy.sparse.csc_matrix(
+        (weight, (position, value_index)), shape=(len(pairs), offset)
+    )
+    assembly.sum_duplicates()
+    matrix = ca.DM(
+        ca.Sparsity(len(pairs), offset, assembly.indptr.tolist(), assembly.indices.tolist()),
+        assembly.data,
+    )
+    hessian = ca.MX(sparsity, ca.mtimes(matrix, ca.vertcat(*values)))
+    p, lam_f = ca.MX.sym("p", 0, 1), ca.MX.sym("lam_f")
+    return ca.Function(
+        "nlp_hess_l", [x, p, lam_f, lam_g], [hessian],
+        ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"],
+    )  # fmt: skip
+
+
+def _gather(vector: ca.MX, index: np.ndarray, factors: np.ndarray) -> ca.MX:
+    """The (ny, count) matrix factors * vector[index], one instance per column."""
+    count, width = index.shape
+    picked = vector[index.T.ravel(order="F").tolist()]
+    return ca.reshape(picked, width, count) * ca.DM(factors.T)
