@@ -13,7 +13,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from redopt.collocation.path_plan import WarmStart, plan_along_path
+from redopt.collocation.path_plan import WarmStart, plan_along_path, slow_motion
 from redopt.collocation.plan import PointToPointProblem, solve
 from redopt.problem import PlanningProblem  # noqa: F401 - part of the planner's API
 from redopt.redundancy import (
@@ -210,20 +210,34 @@ def path_optimum(
     its check still seeds it, a plan without a motion does not.
     """
     start = time.perf_counter()
-    starts, failures, q0 = [], [], None
+    starts, failures, q0, first_failure = [], [], None, None
     for warm in problem.warm_starts:
         two_step = plan(warm)
-        if two_step.trajectory is None:
+        motion = two_step.trajectory
+        if motion is None and two_step.joint_path is not None:
+            # Step 2 found no timing on this joint path; the NLP may still
+            # find a motion near it (the joints move off it as they must).
+            velocity = problem.topp.velocity_limits(problem.robot)
+            motion = slow_motion(two_step.joint_path, velocity)
+        if motion is None:
+            first_failure = first_failure or two_step.status
             failures.append(f"{warm.method}: {two_step.status} ({two_step.message})")
             continue
         q0 = two_step.q0 if q0 is None else q0
-        starts.append(WarmStart(warm.method, two_step.duration_s, two_step.trajectory))
+        starts.append(WarmStart(warm.method, float(motion.t[-1]), motion))
         if progress is not None:
-            progress(f"warm start {warm.method.upper()}: {two_step.status}, "
-                     f"t_f = {two_step.duration_s:.4f} s")  # fmt: skip
+            what = (
+                f"t_f = {two_step.duration_s:.4f} s"
+                if two_step.trajectory is not None
+                else ("no timing on its joint path: started from a slow motion along it")
+            )
+            progress(f"warm start {warm.method.upper()}: {two_step.status}, {what}")
+        if two_step.trajectory is None:
+            failures.append(f"{warm.method}: {two_step.status}, its joint path seeded a slow "
+                            "start")  # fmt: skip
     step1_wall = time.perf_counter() - start
     if not starts:
-        result = PlanResult(status=PlanStatus.DIVERGED, method=problem.method, params={})
+        result = PlanResult(status=first_failure, method=problem.method, params={})
         result.message = "No two-step plan gave the path optimum a warm start: " + "; ".join(
             failures
         )

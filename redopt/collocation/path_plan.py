@@ -46,6 +46,24 @@ class WarmStart:
     trajectory: Trajectory
 
 
+def slow_motion(joint_path: Any, velocity_limits: np.ndarray, samples: int = 1001) -> Trajectory:
+    """A rest-to-rest motion along a joint path whose timing step 2 did not find.
+
+    s(t) = 3 tau^2 - 2 tau^3 (tau = t / T), with T twice what keeps every joint
+    within its velocity limit (peak s-dot = 1.5 / T): a start for the NLP, not
+    a plan (its torques are not looked at).
+    """
+    grid = np.linspace(0.0, 1.0, samples)
+    slope = np.max(np.abs(joint_path(grid, 1)) / velocity_limits[None, :])
+    T = max(3.0 * slope, 0.1)
+    t = np.linspace(0.0, T, samples)
+    tau = t / T
+    s, sd, sdd = 3 * tau**2 - 2 * tau**3, 6 * (tau - tau**2) / T, 6 * (1 - 2 * tau) / T**2
+    q, qp, qpp = joint_path(s), joint_path(s, 1), joint_path(s, 2)
+    qd, qdd = qp * sd[:, None], qp * sdd[:, None] + qpp * (sd**2)[:, None]
+    return Trajectory(t=t, s=s, sd=sd, sdd=sdd, q=q, qd=qd, qdd=qdd, tau=np.zeros_like(q))
+
+
 def check(problem: Any, solution: PathSolution) -> PlanCheck:
     """The independent check of a solution at ``check_density`` samples per interval.
 
@@ -159,10 +177,17 @@ def plan_along_path(
     records.sort(key=lambda record: (order[record["start"]], -record["mu_init"]))
     if not candidates:
         result.status = failure_status([record["status"] for record in records])
+        hint = (
+            " IPOPT found the constraints infeasible: along this path the arm may not hold "
+            "itself within its limits in any posture (step 2 of a scheme names where)."
+            if result.status == PlanStatus.INFEASIBLE
+            else " Try more collocation.intervals, or a larger collocation.max_wall_s."
+        )
         result.message = (
             "Collocation along the path found no solution from any warm start: "
-            + "; ".join(f"{r['start']}: {r['status']}" for r in records)
-            + ". Try more collocation.intervals, or collocation.max_wall_s."
+            + "; ".join(f"{r['start']} (mu_init {r['mu_init']:g}): {r['status']}" for r in records)
+            + "."
+            + hint
         )
         result.step2_wall_s = time.perf_counter() - begin
         result.collocation = {"starts": records, "refinements": []}
