@@ -119,17 +119,26 @@ PLANNERS = Registry(
         params="redopt.redundancy.params:ACCParams",
     ),
     Entry(
+        "auto",
+        "redopt.planner:best_of_schemes",
+        "PGV, WPV and ACC, each with its section's parameters: the fastest plan that passes",
+        PATH_TASK,
+        "tab:brown",
+    ),
+    Entry(
         "collocation",
         "redopt.collocation.plan:solve",
-        "global point-to-point minimum time by direct collocation, eq. (2.31)",
+        "minimum time by direct collocation: point-to-point (eq. 2.31), or along a path "
+        "with the joint path free (the path optimum)",
         POINT_TO_POINT,
         "black",
     ),
 )
 
-#: The step-1 schemes alone: name -> RedundancyScheme subclass.
+#: The step-1 schemes alone (the planners with a parameter class): name -> RedundancyScheme.
 SCHEMES = Registry(
-    "redundancy scheme", *(e for e in PLANNERS.entries.values() if e.kind == PATH_TASK)
+    "redundancy scheme",
+    *(e for e in PLANNERS.entries.values() if e.kind == PATH_TASK and e.params),
 )
 
 #: ``simulation.method``: torque controllers of Chapter 3, name -> TorqueController subclass.

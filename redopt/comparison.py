@@ -15,14 +15,14 @@ from typing import Any
 
 import numpy as np
 
-from redopt.catalog import PATH_TASK, PLANNERS, POINT_TO_POINT
+from redopt.catalog import PLANNERS, POINT_TO_POINT, SCHEMES
 from redopt.config.source import TaskSource
 from redopt.config.task import POINT_TO_POINT_FIELDS
 from redopt.planner import PlanningProblem, plan
 from redopt.results import PlanResult
 
 #: The two-step methods compared with the global optimum, in their registration's order.
-METHODS = PLANNERS.names(PATH_TASK)
+METHODS = SCHEMES.names()
 
 
 @dataclass

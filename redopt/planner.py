@@ -51,6 +51,8 @@ def plan(
         return solve(problem, progress)
     if problem.collocation is not None:
         return path_optimum(problem, progress)
+    if problem.params is None:
+        return best_of_schemes(problem, progress)
     # Imported here, not at start-up (validate and --help need neither), and
     # before the clocks start: an import is not step 1's or step 2's time.
     import scipy.interpolate  # noqa: F401 - the joint path's spline
@@ -205,13 +207,13 @@ def path_optimum(
 ) -> PlanResult:
     """The minimum time along the path with the joint path free (``method: collocation``).
 
-    The two-step plans of ``problem.warm_starts`` seed the NLP
+    The two-step plans of ``problem.schemes`` seed the NLP
     (:func:`redopt.collocation.path_plan.plan_along_path`); a plan that failed
     its check still seeds it, a plan without a motion does not.
     """
     start = time.perf_counter()
     starts, failures, q0, first_failure = [], [], None, None
-    for warm in problem.warm_starts:
+    for warm in problem.schemes:
         two_step = plan(warm)
         motion = two_step.trajectory
         if motion is None and two_step.joint_path is not None:
@@ -248,6 +250,39 @@ def path_optimum(
     result.step1_wall_s = step1_wall
     result.notes.extend(f"warm start {failure}" for failure in failures)
     return result
+
+
+def best_of_schemes(
+    problem: PlanningProblem, progress: Callable[[str], None] | None = None
+) -> PlanResult:
+    """``method: auto``: every scheme of ``problem.schemes``; the fastest plan that passes.
+
+    Without a plan that passes, the fastest motion that failed its check is
+    kept (its status says so), else the first scheme's failure.
+    """
+    results = []
+    for scheme in problem.schemes:
+        result = plan(scheme)
+        results.append(result)
+        if progress is not None:
+            duration = "-" if result.duration_s is None else f"{result.duration_s:.4f} s"
+            progress(f"{scheme.method.upper()}: {result.status}, t_f = {duration}")
+    passed = [r for r in results if r.status == PlanStatus.OK]
+    moving = [r for r in results if r.duration_s is not None]
+    best = min(passed or moving or results[:1], key=lambda r: r.duration_s or 0.0)
+    outcomes = ", ".join(
+        f"{r.method.upper()} {'-' if r.duration_s is None else f'{r.duration_s:.4f} s'} "
+        f"({r.status})"
+        for r in results
+    )
+    best.notes.insert(
+        0,
+        f"method auto: {outcomes}; kept {best.method.upper()}, the fastest that passed its "
+        "check (--method pgv|wpv|acc runs one; --method collocation the path optimum)",
+    )
+    best.step1_wall_s = sum(r.step1_wall_s for r in results)
+    best.step2_wall_s = sum(r.step2_wall_s for r in results)
+    return best
 
 
 def _compact_damping(damping: list[float]) -> str:

@@ -44,9 +44,11 @@ class PlanningProblem:
             is the seed).
         source: The task source it was built from (None if built by hand).
         collocation: For ``method: collocation``, the path optimum's mesh and
-            IPOPT's settings (``params`` is then None).
-        warm_starts: For ``method: collocation``, the two-step problems whose
-            plans seed it (the same task with PGV, WPV, ACC).
+            IPOPT's settings.
+        schemes: For ``method: auto`` and ``collocation`` (whose ``params``
+            are None), the two-step problems run first: the same task with
+            PGV, WPV, ACC, of which auto keeps the best and which seed the
+            path optimum.
     """
 
     name: str
@@ -66,4 +68,4 @@ class PlanningProblem:
     initial_search: InitialSearchSettings | None = None
     source: Any = None
     collocation: CollocationSettings | None = None
-    warm_starts: tuple[PlanningProblem, ...] = ()
+    schemes: tuple[PlanningProblem, ...] = ()

@@ -523,11 +523,17 @@ def _complete(words, index):
 
 
 def test_method_names_complete_and_show_in_help():
-    assert _complete("redopt plan t.yaml --method ", 4) == ["pgv", "wpv", "acc", "collocation"]
+    assert _complete("redopt plan t.yaml --method ", 4) == [
+        "pgv",
+        "wpv",
+        "acc",
+        "auto",
+        "collocation",
+    ]
     assert _complete("redopt simulate t.yaml -m mb", 4) == ["mbp", "mbpd"]
     result = runner.invoke(app, ["plan", "-h"], env={"COLUMNS": "120"})
     text = " ".join(result.output.split())
-    assert "pgv|wpv|acc|collocation" in text and "KEY=VALUE" in text and "DIR" in text
+    assert "pgv|wpv|acc|auto|collocation" in text and "KEY=VALUE" in text and "DIR" in text
     assert "<str>" not in text and "<list[str]>" not in text
     # Rich would read "[default: ...]" as markup and drop it.
     assert "Result folder [default: <task output>/<method>]" in text

@@ -87,9 +87,11 @@ def test_gain_times_ds_above_one_is_an_input_error():
 
 
 def test_acc_falls_back_to_stronger_damping_and_says_so():
-    lost = plan(load_task(XARM_CIRCLE, ["planner.acc.fallback_D=[]"], "acc"))
+    # The defaults before 0.8 (gamma = 1, D = 1): the xArm wrist loses the path.
+    weighted = ["planner.acc.gamma=1", "planner.acc.D=1"]
+    lost = plan(load_task(XARM_CIRCLE, [*weighted, "planner.acc.fallback_D=[]"], "acc"))
     assert lost.status == "path_lost"
-    result = plan(load_task(XARM_CIRCLE, [], "acc"))
+    result = plan(load_task(XARM_CIRCLE, [*weighted, "planner.acc.fallback_D=[10, 100]"], "acc"))
     assert result.status == "ok", result.message
     fallback = result.joint_path.info["damping_fallback"]
     assert fallback["used"] == [10.0] * 6
@@ -101,12 +103,12 @@ def test_acc_falls_back_to_stronger_damping_and_says_so():
 
 
 def test_tune_grids_run_without_the_fallback(tmp_path):
-    source = _without_fallback(TaskSource.from_file(XARM_CIRCLE))
+    source = _without_fallback(TaskSource.from_file(XARM_CIRCLE).with_method("acc"))
     assert source.build().params.fallback_damping == ()
     task = tmp_path / "t.yaml"
     text = XARM_CIRCLE.read_text().replace(
         "\noutput:", "\nplanner: {acc: {fallback_D: [50]}}\noutput:"
     )
     task.write_text(text.replace("robot: xarm7", f"robot: {ROOT / 'robots' / 'xarm7.yaml'}"))
-    kept = _without_fallback(TaskSource.from_file(task))
+    kept = _without_fallback(TaskSource.from_file(task).with_method("acc"))
     assert kept.build().params.fallback_damping == (50.0,)

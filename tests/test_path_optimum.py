@@ -36,14 +36,14 @@ def optimum(optimum_problem):
 def test_a_path_task_with_collocation_is_seeded_by_the_three_schemes(optimum_problem):
     assert isinstance(optimum_problem, PlanningProblem)
     assert optimum_problem.params is None
-    assert [w.method for w in optimum_problem.warm_starts] == ["pgv", "wpv", "acc"]
+    assert [w.method for w in optimum_problem.schemes] == ["pgv", "wpv", "acc"]
     assert optimum_problem.collocation.intervals == 50
     assert optimum_problem.collocation.refine == (100,)
 
 
 def test_the_optimum_beats_every_two_step_plan_and_holds_every_limit(optimum, optimum_problem):
     assert optimum.status == "ok", optimum.message
-    two_step = [plan(warm).duration_s for warm in optimum_problem.warm_starts]
+    two_step = [plan(warm).duration_s for warm in optimum_problem.schemes]
     # Table 2.1's best two-step plan (ACC) is 0.3846 s; the optimum along the
     # same line is more than 10 % faster.
     assert optimum.duration_s < 0.9 * min(two_step)
@@ -173,7 +173,7 @@ def test_without_redundancy_the_optimum_is_toppras_time(two_joints):
 
 @pytest.mark.parametrize("scheme", ["pgv", "wpv", "acc"])
 def test_each_scheme_alone_seeds_an_optimum_faster_than_its_plan(optimum_problem, scheme):
-    warm = next(w for w in optimum_problem.warm_starts if w.method == scheme)
+    warm = next(w for w in optimum_problem.schemes if w.method == scheme)
     two_step = plan(warm)
     settings = replace(optimum_problem.collocation, jobs=1)
     start_plan = WarmStart(scheme, two_step.duration_s, two_step.trajectory)

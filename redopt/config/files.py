@@ -306,7 +306,7 @@ def kind_of(data: Mapping[str, Any]) -> str:
     if "simulation" in data:
         return SIMULATION
     planner = data.get("planner")
-    method = planner.get("method", "acc") if isinstance(planner, dict) else "acc"
+    method = planner.get("method", "auto") if isinstance(planner, dict) else "auto"
     entry = PLANNERS.entries.get(method) if isinstance(method, str) else None
     if entry is None or ("path" in data and "goal" not in data):
         return PATH_TASK

@@ -273,11 +273,21 @@ def build_path_problem(source: TaskSource):
         ),
         initial_search=initial_search,
         source=source,
-        collocation=path_collocation_settings(source, task) if optimum else None,
-        warm_starts=tuple(source.with_method(name).build() for name in task.collocation.warm_starts)
-        if optimum
-        else (),
+        collocation=(
+            path_collocation_settings(source, task)
+            if task.planner.method == "collocation"
+            else None
+        ),
+        schemes=tuple(source.with_method(name).build() for name in _schemes_run(task)),
     )
+
+
+def _schemes_run(task: TaskFile) -> tuple[str, ...]:
+    """The two-step schemes a method runs first: all (auto), the warm starts (collocation)."""
+    method = task.planner.method
+    if method in SCHEMES:
+        return ()
+    return SCHEMES.names() if method == "auto" else tuple(task.collocation.warm_starts)
 
 
 def _origin(source: TaskSource, robot, q0) -> np.ndarray | None:

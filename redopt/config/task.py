@@ -91,17 +91,22 @@ class WPVSection(_WeightedSection):
 
 
 class ACCSection(_WeightedSection):
-    """ACC, eqs. (2.24)-(2.28), (2.30): gains on derivatives with respect to s in [0, 1]."""
+    """ACC, eqs. (2.24)-(2.28), (2.30): gains on derivatives with respect to s in [0, 1].
 
+    The defaults (gamma = 0, D = 100) are for arms the thesis did not tune:
+    docs/files.md, "ACC's defaults", says why.
+    """
+
+    gamma: NonNegativeFloat = 0.0
     delta2: float = Field(default=0.1, ge=0.0, le=1.0)
     delta1_max: NonNegativeFloat = 100.0
-    D: DiagonalGain = 1.0
+    D: DiagonalGain = 100.0
     kp: DiagonalGain = 2.5e5
     kd: DiagonalGain = 1.0e3
     initial_delta: NonNegativeFloat = 0.0
     #: Stronger dampings D = d I tried in turn if step 1 loses the path with D
     #: ([] for none; the thesis tasks and tune grids use none).
-    fallback_D: list[PositiveFloat] = [10.0, 100.0]  # noqa: N815 - the thesis writes D
+    fallback_D: list[PositiveFloat] = [1000.0]  # noqa: N815 - the thesis writes D
 
 
 #: The section of each step-1 scheme: its parameters have this one home.
@@ -131,7 +136,7 @@ class PlannerSpec(StrictModel):
     spelled the same in a file, in ``--set``, in a tune grid and in best.yaml.
     """
 
-    method: Literal[PLANNERS.names()] = "acc"
+    method: Literal[PLANNERS.names()] = "auto"
     ds: PositiveFloat = Field(default=0.001, le=0.5)
     min_singular_value: PositiveFloat = 1e-4
     joint_ranges: JointRangeSection = JointRangeSection()

@@ -107,15 +107,15 @@ class ACCParams(SchemeParams):
             which one was used.
     """
 
-    gamma: float = 1.0
+    gamma: float = 0.0
     q_gamma: str = "matrix"
     delta2: float = 0.1
     delta1_max: float = 100.0
-    damping: np.ndarray = field(default_factory=lambda: np.array([1.0]))
+    damping: np.ndarray = field(default_factory=lambda: np.array([100.0]))
     kp: np.ndarray = field(default_factory=lambda: np.array([2.5e5]))
     kd: np.ndarray = field(default_factory=lambda: np.array([1.0e3]))
     initial_delta: float = 0.0
-    fallback_damping: tuple[float, ...] = (10.0, 100.0)
+    fallback_damping: tuple[float, ...] = (1000.0,)
 
 
 @dataclass(frozen=True)
