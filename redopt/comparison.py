@@ -1,10 +1,16 @@
-"""The comparison procedure of Fig. 2.3: global optimum vs two-step methods.
+"""The comparison procedure of Fig. 2.3: an optimum vs the two-step methods.
+
+On a point-to-point task (a ``goal``):
 
 1. Solve the point-to-point task by collocation (2.31): q*(t), t_f*.
 2. Map q*(t) to the Cartesian path it traces, x(t) = f(q*(t)), and fit a
    cubic spline by normalized arc length: the derived path x(s).
 3. Plan the derived path from the same q0 with PGV, WPV and ACC (each with
    the task's parameters) and compare their durations with t_f*.
+
+On a path task, the fair bar is the optimum along that same path (the path
+optimum, ``method: collocation``): PGV, WPV and ACC plan the task's path, their
+plans seed the path optimum, and each is compared with it.
 """
 
 from __future__ import annotations
@@ -18,7 +24,7 @@ import numpy as np
 from redopt.catalog import PLANNERS, POINT_TO_POINT, SCHEMES
 from redopt.config.source import TaskSource
 from redopt.config.task import POINT_TO_POINT_FIELDS
-from redopt.planner import PlanningProblem, plan
+from redopt.planner import PlanningProblem, path_optimum, plan
 from redopt.results import PlanResult
 
 #: The two-step methods compared with the global optimum, in their registration's order.
@@ -108,14 +114,16 @@ def derived_source(source: TaskSource, points: np.ndarray) -> TaskSource:
 
 
 def compare(source: TaskSource, progress: Callable[[str], None] | None = None) -> Comparison:
-    """Run the procedure of Fig. 2.3 for a point-to-point task.
+    """Run the procedure of Fig. 2.3 for a point-to-point task, or its path form.
 
     Args:
-        source: A task with a ``goal`` (its method is set to the point-to-point solver).
+        source: A task with a ``goal`` or a ``path`` (its method is set to collocation).
         progress: Optional callable taking a line of progress text.
     """
     source = source.with_method(PLANNERS.names(POINT_TO_POINT)[0])
     problem = source.build()
+    if isinstance(problem, PlanningProblem):
+        return _along_path(problem, progress)
     collocation = plan(problem, progress)
     comparison = Comparison(problem=problem, collocation=collocation)
     if collocation.trajectory is None:
@@ -130,4 +138,20 @@ def compare(source: TaskSource, progress: Callable[[str], None] | None = None) -
             result = comparison.two_step[method]
             duration = "-" if result.duration_s is None else f"{result.duration_s:.4f} s"
             progress(f"{method}: {result.status}, t_f = {duration}")
+    for result in comparison.two_step.values():
+        result.optimum_s = collocation.duration_s
     return comparison
+
+
+def _along_path(problem: PlanningProblem, progress: Callable[[str], None] | None) -> Comparison:
+    """The two-step plans of a path task against the path optimum they seed."""
+    two_step = {scheme.method: plan(scheme) for scheme in problem.schemes}
+    optimum = path_optimum(problem, progress, two_step)
+    for result in two_step.values():
+        result.optimum_s = optimum.duration_s
+    return Comparison(
+        problem=problem,
+        collocation=optimum,
+        two_step=two_step,
+        two_step_problems={scheme.method: scheme for scheme in problem.schemes},
+    )

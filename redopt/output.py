@@ -138,9 +138,9 @@ def write_comparison(
 ) -> Path:
     """A comparison's folder (replaced atomically); returns ``folder``.
 
-    Files: compare.json and compare.csv; points.csv (the traced path) and
-    task.yaml (the derived task, complete, as it was planned); one plan
-    folder per method.
+    Files: compare.json and compare.csv; one plan folder per method; for a
+    point-to-point task, points.csv (the traced path) and task.yaml (the
+    derived task, complete, as it was planned).
     """
     rows = comparison.rows()
     with result_folder(folder, force, inputs) as staging:
@@ -152,7 +152,11 @@ def write_comparison(
         write_plan(
             staging / problem.method, problem, comparison.collocation, task_file, nested=True
         )
-        if comparison.points is None:
+        for method, result in comparison.two_step.items():
+            problem = comparison.two_step_problems[method]
+            task = task_file if comparison.derived is None else Path(folder) / "task.yaml"
+            write_plan(staging / method, problem, result, task, nested=True)
+        if comparison.points is None:  # a path task: the two-step plans are of its own path
             return folder
         header = "x,y" if comparison.points.shape[1] == 2 else "x,y,z"
         np.savetxt(
@@ -166,9 +170,6 @@ def write_comparison(
         derived_file = staging / "task.yaml"
         note = f"# The path traced by the global optimum of {task_file} (redopt compare).\n"
         derived_file.write_text(comparison.derived.to_yaml(note))
-        for method, result in comparison.two_step.items():
-            problem = comparison.two_step_problems[method]
-            write_plan(staging / method, problem, result, Path(folder) / "task.yaml", nested=True)
     return folder
 
 

@@ -203,18 +203,22 @@ def plan(
 
 
 def path_optimum(
-    problem: PlanningProblem, progress: Callable[[str], None] | None = None
+    problem: PlanningProblem,
+    progress: Callable[[str], None] | None = None,
+    plans: dict[str, PlanResult] | None = None,
 ) -> PlanResult:
     """The minimum time along the path with the joint path free (``method: collocation``).
 
-    The two-step plans of ``problem.schemes`` seed the NLP
+    The two-step plans of ``problem.schemes`` (or ``plans``, by scheme, when
+    they were made already) seed the NLP
     (:func:`redopt.collocation.path_plan.plan_along_path`); a plan that failed
-    its check still seeds it, a plan without a motion does not.
+    its check still seeds it, and so does a joint path that step 2 could not
+    time (a slow motion along it).
     """
     start = time.perf_counter()
     starts, failures, q0, first_failure = [], [], None, None
     for warm in problem.schemes:
-        two_step = plan(warm)
+        two_step = plans[warm.method] if plans is not None else plan(warm)
         motion = two_step.trajectory
         if motion is None and two_step.joint_path is not None:
             # Step 2 found no timing on this joint path; the NLP may still
@@ -248,6 +252,7 @@ def path_optimum(
     optimum = dataclasses.replace(problem, q0=q0)
     result = plan_along_path(optimum, starts, problem.collocation, progress)
     result.step1_wall_s = step1_wall
+    result.optimum_s = result.duration_s
     result.notes.extend(f"warm start {failure}" for failure in failures)
     return result
 

@@ -49,6 +49,7 @@ class PlanningProblem:
             are None), the two-step problems run first: the same task with
             PGV, WPV, ACC, of which auto keeps the best and which seed the
             path optimum.
+        optimum_s: The path optimum's t_f [s] (``check.optimum_s``), for the gap.
     """
 
     name: str
@@ -69,3 +70,4 @@ class PlanningProblem:
     source: Any = None
     collocation: CollocationSettings | None = None
     schemes: tuple[PlanningProblem, ...] = ()
+    optimum_s: float | None = None

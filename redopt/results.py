@@ -430,6 +430,8 @@ class PlanResult:
         notes: What the planner chose on its own (a fallback damping, a finer grid).
         solution: The collocation solution on its nodes (a collocation plan), which
             `redopt export` samples.
+        optimum_s: The path optimum's t_f on the same task [s], when known
+            (``check.optimum_s``, ``redopt compare``): the summary gives the gap.
     """
 
     status: PlanStatus
@@ -449,6 +451,7 @@ class PlanResult:
     solution: Any = None
     regrid: tuple[tuple[int, float, float], ...] = ()
     notes: list[str] = field(default_factory=list)
+    optimum_s: float | None = None
 
     @property
     def duration_s(self) -> float | None:

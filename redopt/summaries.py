@@ -123,6 +123,8 @@ class PlanSummary(Summary):
     notes: list[str] = field(default_factory=list)
     step1_info: dict[str, Any] = field(default_factory=dict)
     collocation: dict[str, Any] | None = None
+    optimum_s: float | None = None
+    gap_percent: float | None = None
     redopt_version: str = __version__
 
     optional_figures: ClassVar[tuple[str, ...]] = (
@@ -131,12 +133,21 @@ class PlanSummary(Summary):
         "max_velocity_ratio",
         "max_path_error_m",
         "joint_path_length_rad",
+        "gap_percent",
     )
 
     @classmethod
     def of(cls, problem, result, task_file: Path | None = None) -> PlanSummary:
-        """The summary of ``result``, a plan of ``problem``."""
+        """The summary of ``result``, a plan of ``problem``.
+
+        ``gap_percent`` is t_f's excess over the path optimum's, 100 (t_f /
+        t_f,opt - 1), when the optimum is known (``result.optimum_s``, or
+        the task's ``check.optimum_s``).
+        """
         check, joint_path, topp = result.check, result.joint_path, problem.topp
+        optimum = result.optimum_s or getattr(problem, "optimum_s", None)
+        duration = result.duration_s if str(result.status) == "ok" else None
+        gap = None if not optimum or duration is None else 100.0 * (duration / optimum - 1.0)
         return cls(
             **cls.common(problem, result, task_file),
             ds=problem.ds,
@@ -189,6 +200,8 @@ class PlanSummary(Summary):
             notes=list(getattr(result, "notes", [])),
             step1_info={} if joint_path is None else joint_path.info,
             collocation=result.collocation,
+            optimum_s=optimum,
+            gap_percent=gap,
         )
 
     @property

@@ -209,8 +209,8 @@ def test_what_the_path_optimum_does_not_take_is_an_input_error(override, field):
         source.build()
 
 
-def test_the_assembled_hessian_is_casadis_own(optimum_problem, rng):
-    """The Lagrangian's Hessian from its pieces equals CasADi's AD of the whole NLP."""
+def test_the_assembled_derivatives_are_casadis_own(optimum_problem, rng):
+    """The Jacobian and the Lagrangian's Hessian from the pieces equal CasADi's AD of the NLP."""
     import casadi as ca
 
     limits = ToppSettings(torque=True, velocity=True, position=True)
@@ -228,3 +228,10 @@ def test_the_assembled_hessian_is_casadis_own(optimum_problem, rng):
     got = np.asarray(ca.densify(mine(x, [], 1.0, multipliers)))
     assert np.max(np.abs(expected)) > 1.0
     np.testing.assert_allclose(got, expected, rtol=1e-9, atol=1e-9)
+    values, jacobian = built.solver.get_function("nlp_jac_g")(x, [])
+    np.testing.assert_allclose(np.asarray(values).ravel(), np.asarray(built.constraints(x)).ravel())
+    reference_jacobian = ca.Function("reference_jacobian", [w], [ca.jacobian(g, w)])
+    np.testing.assert_allclose(
+        np.asarray(ca.densify(jacobian)), np.asarray(ca.densify(reference_jacobian(x))),
+        rtol=1e-9, atol=1e-9,
+    )  # fmt: skip

@@ -1,4 +1,4 @@
-"""`redopt compare`: the global optimum against the two-step methods (Fig. 2.3)."""
+"""`redopt compare`: an optimum against the two-step methods (Fig. 2.3)."""
 
 from __future__ import annotations
 
@@ -30,7 +30,12 @@ from redopt.errors import PlanFailure
 @reported
 def compare(
     context: typer.Context,
-    task: Annotated[Path, typer.Argument(metavar="TASK", help="Point-to-point task (a goal).")],
+    task: Annotated[
+        Path,
+        typer.Argument(
+            metavar="TASK", help="A point-to-point task (a goal) or a path task (a path)."
+        ),
+    ],
     set_: SetOption = None,
     out: out_option("<task output>/compare") = None,
     plot_figures: PlotOption = False,
@@ -39,7 +44,7 @@ def compare(
     verbose: VerboseOption = False,
     json_out: JsonOption = False,
 ) -> None:
-    """Fig. 2.3: global minimum time by collocation vs PGV, WPV, ACC on its path."""
+    """Fig. 2.3: PGV, WPV and ACC against the optimum (point-to-point, or along the path)."""
     from redopt import api
 
     source = api.read_task(task, set_)
@@ -50,8 +55,9 @@ def compare(
     api.write(folder, comparison.problem, comparison, task, force, source)
     if plot_figures:
         plot(folder)
+    kind = "global optimum" if comparison.problem.path is None else "path optimum"
     shown = table(
-        f"{source.name}: global optimum vs two-step methods (Fig. 2.3)",
+        f"{source.name}: {kind} vs two-step methods (Fig. 2.3)",
         [(c, "right") for c in ("method", "status", "t_f [s]", "above optimum [%]")],
     )
     for row in comparison.rows():

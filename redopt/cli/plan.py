@@ -54,6 +54,15 @@ def plan(
         ),
     ] = None,
     fmt: FormatOption = "csv",
+    optimum: Annotated[
+        Path | None,
+        typer.Option(
+            "--optimum",
+            metavar="RESULT",
+            help="A path optimum's result folder (`redopt plan TASK -m collocation`) of the "
+            "same task: the table and summary.json give the plan's gap to it.",
+        ),
+    ] = None,
     quiet: QuietOption = False,
     verbose: VerboseOption = False,
     json_out: JsonOption = False,
@@ -64,6 +73,8 @@ def plan(
     if rate is not None:
         api.check_export(rate, fmt)
     source = api.read_task(task, set_, method)
+    if optimum is not None:
+        source = source.with_overrides({"check.optimum_s": api.optimum_of(optimum, source)})
     problem = source.build()
     for text in api.unused_overrides(source):
         note(text)
@@ -134,6 +145,9 @@ def _table(problem, summary) -> Table:
             rows.append((name, f"{value:.4f}"))
     if summary.minimum_duration_s is not None:
         rows.append(("TOPP-RA's minimum time t_f* [s]", f"{summary.minimum_duration_s:.4f}"))
+    if summary.gap_percent is not None and summary.method != "collocation":
+        gap = f"{summary.gap_percent:+.2f} (optimum {summary.optimum_s:.4f} s)"
+        rows.append(("above the path optimum [%]", gap))
     if problem.path is None:
         rows.append(("terminal error", number(summary.verification.get("terminal_error"), ".2e")))
     else:

@@ -31,8 +31,8 @@ import casadi as ca
 import numpy as np
 
 from redopt import interrupts
-from redopt.collocation.lagrangian import Piece, lagrangian_hessian
 from redopt.collocation.path_expression import path_expression
+from redopt.collocation.separable import Piece, constraint_jacobian, lagrangian_hessian
 from redopt.collocation.solver import CollocationSettings, Solution
 from redopt.collocation.transcription import integrate_acceleration, interval_coefficients
 from redopt.model import Robot
@@ -284,8 +284,10 @@ class AlongPath:
         extra = {}
         if self.settings.hessian == "limited-memory":
             options = {"hessian_approximation": "limited-memory", **options}
-        else:
-            extra["hess_lag"] = self._hessian(intervals, scale, knots.shape[0], g.numel())
+        pieces = self._pieces(intervals, scale, knots.shape[0], g.numel())
+        extra["jac_g"] = constraint_jacobian(len(scale), g.numel(), pieces)
+        if self.settings.hessian != "limited-memory":
+            extra["hess_lag"] = lagrangian_hessian(len(scale), g.numel(), pieces)
         solver = ca.nlpsol(
             "along_path", "ipopt", {"x": w, "f": w[0], "g": g},
             {"print_time": False, "ipopt": options, **extra},
@@ -296,8 +298,10 @@ class AlongPath:
         self._nlps[key] = nlp
         return nlp
 
-    def _hessian(self, intervals: int, scale: np.ndarray, knot_rows: int, constraints: int):
-        """The Lagrangian's Hessian from the knot and interval pieces (:mod:`.lagrangian`)."""
+    def _pieces(
+        self, intervals: int, scale: np.ndarray, knot_rows: int, constraints: int
+    ) -> list[Piece]:
+        """The knot and interval functions and where they sit (:mod:`.separable`)."""
         width = self.width
         y = ca.SX.sym("y", 2 * width + 1)
         interval = ca.Function(
@@ -317,7 +321,7 @@ class AlongPath:
                   knot_rows * (intervals + 1) + interval_rows * np.arange(intervals)[:, None]
                   + np.arange(interval_rows)),
         ]  # fmt: skip
-        return lagrangian_hessian(len(scale), constraints, pieces)
+        return pieces
 
     def build(self, intervals: int, warm: bool = False, barrier: float | None = None) -> None:
         """Build the NLP on ``intervals`` intervals now (before forking workers)."""

@@ -279,6 +279,7 @@ def build_path_problem(source: TaskSource):
             else None
         ),
         schemes=tuple(source.with_method(name).build() for name in _schemes_run(task)),
+        optimum_s=task.check.optimum_s,
     )
 
 

@@ -261,7 +261,8 @@ class CheckSpec(StrictModel):
     a limit that fails; ``path_tolerance_m``: the path error that fails [m];
     ``orientation_tolerance_rad``: the orientation error of an oriented path
     that fails [rad]; ``goal_tolerance``: the terminal error of a point-to-point plan that fails
-    [m for a position goal, rad for a joint goal].
+    [m for a position goal, rad for a joint goal]; ``optimum_s``: the path optimum's t_f
+    [s] (``redopt plan --optimum RESULT`` sets it), which summaries measure the gap to.
     """
 
     density: PositiveInt = Field(default=10, ge=10, le=10_000)
@@ -269,6 +270,7 @@ class CheckSpec(StrictModel):
     path_tolerance_m: PositiveFloat = 1e-4
     orientation_tolerance_rad: PositiveFloat = 1e-4
     goal_tolerance: PositiveFloat = 1e-3
+    optimum_s: PositiveFloat | None = None
 
 
 class AutoSearchSpec(StrictModel):

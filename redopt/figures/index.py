@@ -23,7 +23,8 @@ _ALT_TEXTS = {
     "norms_compare": "Joint velocity and torque norms over time, one curve per method",
     "preview_window": "The preview window T_k that MBP or MBPD chose online at each step "
     "(simulation.mbp.window: null_space or predictive)",
-    "phase_compare": "Phase planes of the two-step methods on the path of the global optimum",
+    "phase_compare": "Phase planes of the two-step methods and the optimum",
+    "joint_paths_compare": "Joint paths q(s) of the two-step methods and the path optimum",
     "speed_compare": "Joint velocity norm over time: the global optimum and the two-step methods",
     "heatmap_stage": "Objective over a stage's two tuned parameters (a heat map)",
     "line_stage": "Objective against a stage's tuned parameter",

@@ -190,28 +190,42 @@ def simulation_comparison(folder: Path, methods: list[str]) -> Path:
 
 
 def plan_comparison(folder: Path, methods: list[str]) -> list[Path]:
-    """Collocation and the two-step methods: phase planes and normalized speed (Fig. 2.3)."""
+    """The optimum and the two-step methods: phase planes, speeds, joint paths (Fig. 2.3).
+
+    On a path task the optimum (along the same path) has a phase plane too,
+    s-dot over s from its trajectory, and every method's joint path q(s) is
+    drawn over the others, one panel per joint.
+    """
     written = []
     task = read_summary(folder / methods[0]).get("task", "?") if methods else "?"
-    phases = [m for m in methods if (folder / m / "phase.csv").is_file()]
     trajectories = [m for m in methods if (folder / m / "trajectory.csv").is_file()]
     if not trajectories:  # no method found a motion: nothing to draw
         return written
+    tables = {m: read_csv(folder / m / "trajectory.csv") for m in trajectories}
+    along_path = [m for m in trajectories if "s" in tables[m]]
+    bar = "the optimum along the path" if along_path else "the path of the global optimum"
     fig, ax = style.new()
-    for method in phases:
-        columns = read_csv(folder / method / "phase.csv")
+    drawn = False
+    for method in methods:
+        if (folder / method / "phase.csv").is_file():
+            columns = read_csv(folder / method / "phase.csv")
+        elif method in along_path:
+            columns = tables[method]
+        else:
+            continue
         ax.plot(columns["s"], columns["sd"], color=style.color(method), label=method.upper())
+        drawn = True
     ax.set_xlabel("path parameter s [-]")
     ax.set_ylabel("path speed ds/dt [1/s]")
-    ax.set_title(f"{task}: two-step methods on the path of the global optimum, phase planes")
-    if phases:
+    ax.set_title(f"{task}: two-step methods and {bar}, phase planes")
+    if drawn:
         ax.legend()
         written.append(style.save(fig, folder / "phase_compare.png"))
     else:
         style.close(fig)
     fig, ax = style.new()
     for method in trajectories:
-        columns = read_csv(folder / method / "trajectory.csv")
+        columns = tables[method]
         speed = np.linalg.norm(stacked(columns, "dq"), axis=1)
         duration = columns["t"][-1]
         ax.plot(
@@ -222,10 +236,34 @@ def plan_comparison(folder: Path, methods: list[str]) -> list[Path]:
         )
     ax.set_xlabel("time t [s]")
     ax.set_ylabel("||qd|| [rad/s]")
-    ax.set_title(f"{task}: global optimum vs two-step methods, joint velocity norm")
+    ax.set_title(f"{task}: two-step methods and {bar}, joint velocity norm")
     ax.legend()
     written.append(style.save(fig, folder / "speed_compare.png"))
+    if len(along_path) == len(trajectories):
+        written.append(_joint_paths(folder, task, tables))
     return written
+
+
+def _joint_paths(folder: Path, task: str, tables: dict[str, dict]) -> Path:
+    """Every method's q_i(s), one panel per joint: where the optimum leaves the schemes' paths."""
+    joints = stacked(next(iter(tables.values())), "q").shape[1]
+    columns = min(joints, 3)
+    rows = -(-joints // columns)
+    fig, axes = style.new(rows, columns, squeeze=False)
+    fig.set_size_inches(4 * columns, 2.6 * rows)
+    for index, ax in enumerate(axes.flat):
+        if index >= joints:
+            ax.set_visible(False)
+            continue
+        for method, table in tables.items():
+            ax.plot(table["s"], stacked(table, "q")[:, index], color=style.color(method),
+                    label=method.upper())  # fmt: skip
+        ax.set_title(f"joint {index + 1}", fontsize=9)
+        ax.set_xlabel("s [-]")
+        ax.set_ylabel("q [rad]")
+    axes.flat[0].legend(fontsize=8)
+    fig.suptitle(f"{task}: joint paths q(s) of the two-step methods and the path optimum")
+    return style.save(fig, folder / "joint_paths_compare.png")
 
 
 def comparison_methods(folder: Path) -> list[str]:

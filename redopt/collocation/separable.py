@@ -1,15 +1,15 @@
-"""The exact Hessian of a separable NLP's Lagrangian, assembled from its pieces.
+"""The constraint Jacobian and the Lagrangian's Hessian of a separable NLP, from its pieces.
 
 A collocation NLP's constraints are a few small functions repeated over the
 mesh: c_k(y_k), where y_k gathers some of the variables (a knot's, an
-interval's), each times a constant. The Hessian of the Lagrangian is then the
-sum of the pieces' Hessians, sum_k d^2 (lambda_k^T c_k) / dy_k^2, placed at
-y_k's variables. Each piece's Hessian is differentiated symbolically once (SX)
-and mapped over its instances, and one constant sparse matrix adds the blocks
-into the upper triangle IPOPT takes. CasADi's own Hessian of the same MX
-graph (forward over reverse through the maps) costs three times as much per
-evaluation on a 7-joint arm, and expanding the graph into SX instead costs
-10-30 s to build.
+interval's), each times a constant. The Jacobian's rows of instance k are
+dc_k/dy_k at y_k's variables, and the Hessian of the Lagrangian is the sum of
+the pieces' Hessians, sum_k d^2 (lambda_k^T c_k) / dy_k^2, placed likewise.
+Each piece is differentiated symbolically once (SX) and mapped over its
+instances, and a constant sparse matrix puts the blocks in place (adding
+where they overlap). CasADi's own derivatives of the same MX graph (through
+the maps) cost two to three times as much per evaluation on a 7-joint arm,
+and expanding the graph into SX instead costs 10-30 s to build.
 """
 
 from __future__ import annotations
@@ -75,20 +75,57 @@ def lagrangian_hessian(variables: int, constraints: int, pieces: list[Piece]) ->
     )
     rows, cols = (pairs % variables).astype(int), (pairs // variables).astype(int)
     sparsity = ca.Sparsity.triplet(variables, variables, rows.tolist(), cols.tolist())
-    assembly = scipy.sparse.csc_matrix(
-        (weight, (position, value_index)), shape=(len(pairs), offset)
-    )
-    assembly.sum_duplicates()
-    matrix = ca.DM(
-        ca.Sparsity(len(pairs), offset, assembly.indptr.tolist(), assembly.indices.tolist()),
-        assembly.data,
-    )
+    matrix = _assembly(position, value_index, weight, len(pairs), offset)
     hessian = ca.MX(sparsity, ca.mtimes(matrix, ca.vertcat(*values)))
     p, lam_f = ca.MX.sym("p", 0, 1), ca.MX.sym("lam_f")
     return ca.Function(
         "nlp_hess_l", [x, p, lam_f, lam_g], [hessian],
         ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"],
     )  # fmt: skip
+
+
+def constraint_jacobian(variables: int, constraints: int, pieces: list[Piece]) -> ca.Function:
+    """IPOPT's ``jac_g``: (x, p) -> (g, dg/dx), g in the order of the pieces' ``rows``."""
+    x = ca.MX.sym("x", variables)
+    outputs, blocks, g_rows, triplets = [], [], [], []
+    offset = 0
+    for piece in pieces:
+        count, width = piece.columns.shape
+        y = ca.SX.sym("y", width)
+        c = piece.function(y)
+        jacobian = ca.jacobian(c, y)
+        local_rows, local_cols = (np.asarray(i, int) for i in jacobian.sparsity().get_triplet())
+        functions = ca.Function("piece", [y], [c, jacobian.nz[:]]).map(count)
+        values, entries = functions(_gather(x, piece.columns, piece.factors))
+        outputs.append(ca.vec(values))
+        blocks.append(ca.vec(entries))
+        g_rows.append(piece.rows.ravel())  # instance by instance, as vec() stacks them
+        nonzeros = len(local_rows)
+        value_index = offset + np.arange(count * nonzeros).reshape(count, nonzeros)
+        weight = piece.factors[:, local_cols]
+        triplets.append((piece.rows[:, local_rows], piece.columns[:, local_cols], value_index,
+                         weight))  # fmt: skip
+        offset += count * nonzeros
+    row, col, value_index, weight = (
+        np.concatenate([t[i].ravel() for t in triplets]) for i in range(4)
+    )
+    pairs, position = np.unique(col.astype(np.int64) * constraints + row, return_inverse=True)
+    rows, cols = (pairs % constraints).astype(int), (pairs // constraints).astype(int)
+    sparsity = ca.Sparsity.triplet(constraints, variables, rows.tolist(), cols.tolist())
+    jacobian = ca.MX(sparsity, ca.mtimes(_assembly(position, value_index, weight, len(pairs),
+                                                   offset), ca.vertcat(*blocks)))  # fmt: skip
+    order = np.concatenate(g_rows)
+    g = ca.vertcat(*outputs)[np.argsort(order).tolist()]
+    p = ca.MX.sym("p", 0, 1)
+    return ca.Function("nlp_jac_g", [x, p], [g, jacobian], ["x", "p"], ["g", "jac_g_x"])
+
+
+def _assembly(position, value_index, weight, rows: int, columns: int) -> ca.DM:
+    """The constant sparse matrix that adds each block value to its nonzero."""
+    matrix = scipy.sparse.csc_matrix((weight, (position, value_index)), shape=(rows, columns))
+    matrix.sum_duplicates()
+    return ca.DM(ca.Sparsity(rows, columns, matrix.indptr.tolist(), matrix.indices.tolist()),
+                 matrix.data)  # fmt: skip
 
 
 def _gather(vector: ca.MX, index: np.ndarray, factors: np.ndarray) -> ca.MX:
