@@ -77,7 +77,8 @@ def tune(
             "--objective",
             metavar="FIELD",
             help="Numeric summary field to minimize \\[default: duration_s for plans, "
-            "mean_torque_norm for simulations].",
+            "mean_torque_norm for simulations]; gap: a path plan's gap to the path optimum "
+            "[%], planned once first unless check.optimum_s is set.",
         ),
     ] = None,
     jobs: Annotated[

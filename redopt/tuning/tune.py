@@ -19,8 +19,10 @@ from typing import Any
 from redopt.catalog import PATH_TASK, PROBLEM_KINDS
 from redopt.config.budget import MAX_GRID_POINTS
 from redopt.config.source import Overrides, TaskSource
+from redopt.config.task import TaskFile
 from redopt.errors import InputError
 from redopt.folders import FolderLock, write_file
+from redopt.planner import plan
 from redopt.runs.evaluate import Outcome, evaluate
 from redopt.runs.executor import Backend, run_all
 from redopt.tuning.spec import parse_values
@@ -112,6 +114,35 @@ def stages_from_task(task: Path | str) -> tuple[list[Stage], str | None, str | N
     return stages_of(TaskSource.from_file(task))
 
 
+#: Objective names that stand for a summary field.
+OBJECTIVE_ALIASES = {"gap": "gap_percent"}
+
+
+def with_path_optimum(source: TaskSource) -> TaskSource:
+    """The source with ``check.optimum_s`` set, planning the path optimum once if it is not.
+
+    Every evaluation's summary then has ``gap_percent``, its t_f over the
+    optimum along the same path, in %.
+
+    Raises:
+        InputError: Not a path task, or its path optimum failed.
+    """
+    if source.kind != PATH_TASK:
+        raise InputError(
+            f"{source.path}: objective 'gap' is a path plan's gap to the path optimum; this "
+            "task has no path."
+        )
+    if source.validated(TaskFile).check.optimum_s is not None:
+        return source
+    optimum = plan(source.with_method("collocation").build())
+    if optimum.status != "ok":
+        raise InputError(
+            f"{source.path}: objective 'gap' needs the path optimum, which failed "
+            f"({optimum.status}: {optimum.message}); give check.optimum_s instead."
+        )
+    return source.with_overrides({"check.optimum_s": optimum.duration_s})
+
+
 def _without_fallback(source: TaskSource) -> TaskSource:
     """The task with ACC's damping fallback off, unless the task sets it.
 
@@ -163,7 +194,10 @@ def tune(
     if not isinstance(task, TaskSource):
         task = TaskSource.from_file(task)
     base = _without_fallback(task.with_overrides(overrides).with_method(method))
+    objective = OBJECTIVE_ALIASES.get(objective, objective)
     objective = objective or PROBLEM_KINDS.entries[base.kind].objective
+    if objective == "gap_percent":
+        base = with_path_optimum(base)
     if not stages:
         raise InputError(
             f"{task.path}: nothing to tune: give --grid KEY=SPEC (or --stage), or a 'tune:' block."
