@@ -298,33 +298,10 @@ def summarize(problem: Any, result: Any, task_file: Path | str | None = None):
 
 
 def optimum_of(folder: Path | str, source: TaskSource) -> float:
-    """The path optimum's t_f [s] in ``folder``, a ``method: collocation`` plan of ``source``.
+    """The path optimum's t_f [s] in result ``folder`` (:func:`redopt.summaries.optimum_of`)."""
+    from redopt.summaries import optimum_of as read_optimum
 
-    Raises:
-        InputError: Not a plan folder, not a path optimum that passed, or of another task.
-    """
-    import json
-
-    summary_file = Path(folder) / "summary.json"
-    try:
-        summary = json.loads(summary_file.read_text())
-    except (OSError, ValueError) as exc:
-        raise InputError(
-            f"{folder}: not a plan's result folder ({exc}); give the folder of "
-            f"`redopt plan {source.path} -m collocation`."
-        ) from None
-    method, status, task = summary.get("method"), summary.get("status"), summary.get("task")
-    if method != "collocation" or summary.get("max_path_error_m") is None or status != "ok":
-        raise InputError(
-            f"{summary_file}: a {method!r} plan with status {status!r}; --optimum takes a path "
-            f"optimum that passed its check (`redopt plan {source.path} -m collocation`)."
-        )
-    if task != source.name:
-        raise InputError(
-            f"{summary_file}: the path optimum of task {task!r}, not of {source.name!r}: a gap "
-            "is measured on the same task."
-        )
-    return float(summary["duration_s"])
+    return read_optimum(Path(folder), source.name, source.path)
 
 
 def check_export(rate_hz: float, fmt: str) -> None:

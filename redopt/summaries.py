@@ -6,12 +6,14 @@ are all read from these, so each figure is computed in one place.
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, ClassVar
 
 from redopt import __version__
+from redopt.errors import InputError
 
 
 def _numeric(value: Any) -> bool:
@@ -298,3 +300,31 @@ class SimSummary(Summary):
 def finite_or_none(values) -> list[float | None]:
     """The values as a list, with None for infinite ones (JSON has no infinity)."""
     return [float(v) if math.isfinite(v) else None for v in values]
+
+
+def optimum_of(folder: Path, name: str, task_file: Path) -> float:
+    """The path optimum's t_f [s] in ``folder``, a ``method: collocation`` plan of task ``name``.
+
+    Raises:
+        InputError: Not a plan folder, not a path optimum that passed, or of another task.
+    """
+    summary_file = Path(folder) / "summary.json"
+    try:
+        summary = json.loads(summary_file.read_text())
+    except (OSError, ValueError) as exc:
+        raise InputError(
+            f"{folder}: not a plan's result folder ({exc}); give the folder of "
+            f"`redopt plan {task_file} -m collocation`."
+        ) from None
+    method, status, task = summary.get("method"), summary.get("status"), summary.get("task")
+    if method != "collocation" or summary.get("max_path_error_m") is None or status != "ok":
+        raise InputError(
+            f"{summary_file}: a {method!r} plan with status {status!r}; --optimum takes a path "
+            f"optimum that passed its check (`redopt plan {task_file} -m collocation`)."
+        )
+    if task != name:
+        raise InputError(
+            f"{summary_file}: the path optimum of task {task!r}, not of {name!r}: a gap "
+            "is measured on the same task."
+        )
+    return float(summary["duration_s"])

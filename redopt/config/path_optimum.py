@@ -1,7 +1,8 @@
-"""The settings of ``method: collocation`` on a path task (the path optimum)."""
+"""The settings of ``method: collocation`` on a path task (the path optimum), and of auto."""
 
 from __future__ import annotations
 
+from redopt.catalog import SCHEMES
 from redopt.config.budget import MAX_CHECK_SAMPLES, within
 from redopt.config.source import TaskSource
 from redopt.config.task import TaskFile
@@ -60,3 +61,11 @@ def path_collocation_settings(source: TaskSource, task: TaskFile):
         hessian="exact" if c.hessian == "auto" else c.hessian,
         jobs=c.jobs,
     )
+
+
+def schemes_run(task: TaskFile) -> tuple[str, ...]:
+    """The two-step schemes a method runs first: all (auto), the warm starts (collocation)."""
+    method = task.planner.method
+    if method in SCHEMES:
+        return ()
+    return SCHEMES.names() if method == "auto" else tuple(task.collocation.warm_starts)

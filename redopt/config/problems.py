@@ -14,7 +14,7 @@ import numpy as np
 
 from redopt.catalog import SCHEMES
 from redopt.config.budget import MAX_CHECK_SAMPLES, MAX_SIMULATION_STEPS, within
-from redopt.config.path_optimum import path_collocation_settings
+from redopt.config.path_optimum import path_collocation_settings, schemes_run
 from redopt.config.paths import build_orientation, build_path
 from redopt.config.robots import load_robot, resolve_robot_reference
 from redopt.config.simulation import RestEquilibriumSpec, SimulationTaskFile
@@ -278,17 +278,9 @@ def build_path_problem(source: TaskSource):
             if task.planner.method == "collocation"
             else None
         ),
-        schemes=tuple(source.with_method(name).build() for name in _schemes_run(task)),
+        schemes=tuple(source.with_method(name).build() for name in schemes_run(task)),
         optimum_s=task.check.optimum_s,
     )
-
-
-def _schemes_run(task: TaskFile) -> tuple[str, ...]:
-    """The two-step schemes a method runs first: all (auto), the warm starts (collocation)."""
-    method = task.planner.method
-    if method in SCHEMES:
-        return ()
-    return SCHEMES.names() if method == "auto" else tuple(task.collocation.warm_starts)
 
 
 def _origin(source: TaskSource, robot, q0) -> np.ndarray | None:
