@@ -104,3 +104,18 @@ def test_a_joint_path_without_timing_becomes_a_slow_start(optimum_problem_pgv):
 @pytest.fixture(scope="module")
 def optimum_problem_pgv():
     return TaskSource.from_file(TASK_3R_LINE).with_method("pgv").build()
+
+
+def test_warm_starts_with_one_motion_are_solved_once(optimum_problem_pgv):
+    from dataclasses import replace as copy
+
+    from redopt.collocation.path_plan import WarmStart, distinct
+
+    motion = plan(optimum_problem_pgv).trajectory
+    nudged = copy(motion, q=motion.q + 0.001)
+    other = copy(motion, q=motion.q + np.linspace(0, 0.5, len(motion.t))[:, None])
+    starts = [WarmStart("pgv", 0.55, motion), WarmStart("acc", 0.551, nudged),
+              WarmStart("wpv", 0.55, other)]  # fmt: skip
+    kept, same = distinct(starts)
+    assert [start.scheme for start in kept] == ["pgv", "wpv"]
+    assert same == {"acc": "pgv"}

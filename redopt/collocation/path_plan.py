@@ -46,6 +46,36 @@ class WarmStart:
     trajectory: Trajectory
 
 
+#: Two warm starts whose joint positions, at the same share of their motion
+#: time, stay this close [rad] (and whose durations agree within 1 %) are one.
+SAME_MOTION_RAD = 0.01
+
+
+def distinct(starts: list[WarmStart]) -> tuple[list[WarmStart], dict[str, str]]:
+    """The starts without those that repeat an earlier one's motion, and which those were.
+
+    ACC at its defaults follows PGV's joint path on most arms: solving both
+    would land twice in one basin.
+    """
+    kept: list[WarmStart] = []
+    same: dict[str, str] = {}
+    phases = np.linspace(0.0, 1.0, 101)
+
+    def positions(start):
+        t = start.trajectory.t
+        return np.array([np.interp(phases * t[-1], t, q) for q in start.trajectory.q.T]).T
+
+    for start in starts:
+        for other in kept:
+            close = np.max(np.abs(positions(start) - positions(other))) < SAME_MOTION_RAD
+            if close and abs(start.duration_s / other.duration_s - 1.0) < 0.01:
+                same[start.scheme] = other.scheme
+                break
+        else:
+            kept.append(start)
+    return kept, same
+
+
 def slow_motion(joint_path: Any, velocity_limits: np.ndarray, samples: int = 1001) -> Trajectory:
     """A rest-to-rest motion along a joint path whose timing step 2 did not find.
 
@@ -129,6 +159,7 @@ def plan_along_path(
     )
     result.q0 = np.asarray(problem.q0, float)
     begin = time.perf_counter()
+    starts, same = distinct(starts)
     time_unit = min(start.duration_s for start in starts)
     nlp = AlongPath(problem.robot, problem.path, problem.q0, problem.topp, settings, time_unit)
     fields = ("t", "q", "qd", "qdd", "s", "sd", "sdd")
@@ -211,15 +242,23 @@ def plan_along_path(
         "starts": records,
         "refinements": refinements,
         "winner": winner,
+        "same_motion": same,
         "t_f": best.t_f,
         "intervals": best.intervals,
     }
-    found = ", ".join(
-        f"{r['start']} (mu_init {r['mu_init']:g}): {_seconds(r['t_f'])}" for r in records
+    fastest: dict[str, float | None] = {}
+    for r in records:
+        known = fastest.get(r["start"])
+        fastest[r["start"]] = r["t_f"] if known is None else min(known, r["t_f"] or known)
+    found = ", ".join(f"{name.upper()} {_seconds(t_f)}" for name, t_f in fastest.items())
+    repeated = "".join(
+        f"; {name.upper()}'s motion is {other.upper()}'s, solved once"
+        for name, other in same.items()
     )
     result.notes.append(
-        f"the path optimum came from the {winner.upper()} plan's motion ({found} on "
-        f"{settings.intervals} intervals; t_f = {best.t_f:.4f} s on {best.intervals})"
+        f"the path optimum came from the {winner.upper()} plan's motion (from each plan on "
+        f"{settings.intervals} intervals: {found}{repeated}; t_f = {best.t_f:.4f} s on "
+        f"{best.intervals} intervals)"
     )
     _finish(problem, result, best, best_check)
     return result
