@@ -144,7 +144,7 @@ class AlongPath:
     ) -> None:
         self.robot, self.path, self.q0 = robot, path, np.asarray(q0, float)
         self.limits, self.settings, self.time_unit = limits, settings, float(time_unit)
-        self._nlps: dict[int, _Nlp] = {}
+        self._nlps: dict[tuple[int, bool, float | None], _Nlp] = {}
         self._knot, self._interval = self._functions()
 
     @property
@@ -348,11 +348,13 @@ class AlongPath:
         x0 = np.clip(x0, nlp.lbx, nlp.ubx)
         arguments = {"x0": x0, "lbx": nlp.lbx, "ubx": nlp.ubx, "lbg": nlp.lbg, "ubg": nlp.ubg}
         start = time.perf_counter()
-        answer = nlp.solver(**arguments)
+        try:
+            scaled = np.asarray(nlp.solver(**arguments)["x"]).ravel()
+            stats = nlp.solver.stats()
+        except RuntimeError as exc:  # an evaluation error CasADi raises: a failed solve
+            scaled, stats = x0, {"return_status": f"solver_failed ({exc})"[:200]}
         interrupts.raise_pending()
         wall = time.perf_counter() - start
-        stats = nlp.solver.stats()
-        scaled = np.asarray(answer["x"]).ravel()
         values = scaled * nlp.scale
         t_f = float(values[0])
         knots = values[1:].reshape(intervals + 1, self.width)
