@@ -231,16 +231,13 @@ def path_optimum(
             continue
         q0 = two_step.q0 if q0 is None else q0
         starts.append(WarmStart(warm.method, float(motion.t[-1]), motion))
-        if progress is not None:
-            what = (
-                f"t_f = {two_step.duration_s:.4f} s"
-                if two_step.trajectory is not None
-                else ("no timing on its joint path: started from a slow motion along it")
-            )
-            progress(f"warm start {warm.method.upper()}: {two_step.status}, {what}")
         if two_step.trajectory is None:
-            failures.append(f"{warm.method}: {two_step.status}, its joint path seeded a slow "
-                            "start")  # fmt: skip
+            what = "no timing on its joint path: a slow motion along it seeds the optimum"
+            failures.append(f"{warm.method}: {two_step.status}, {what}")
+        else:
+            what = f"t_f = {two_step.duration_s:.4f} s"
+        if progress is not None:
+            progress(f"warm start {warm.method.upper()}: {two_step.status}, {what}")
     step1_wall = time.perf_counter() - start
     if not starts:
         result = PlanResult(status=first_failure, method=problem.method, params={})
@@ -280,10 +277,11 @@ def best_of_schemes(
         f"({r.status})"
         for r in results
     )
+    kept = "the fastest that passed its check" if passed else "none passed its check"
     best.notes.insert(
         0,
-        f"method auto: {outcomes}; kept {best.method.upper()}, the fastest that passed its "
-        "check (--method pgv|wpv|acc runs one; --method collocation the path optimum)",
+        f"method auto: {outcomes}; kept {best.method.upper()} ({kept}; --method pgv|wpv|acc "
+        "runs one, --method collocation the path optimum)",
     )
     best.step1_wall_s = sum(r.step1_wall_s for r in results)
     best.step2_wall_s = sum(r.step2_wall_s for r in results)

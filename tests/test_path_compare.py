@@ -119,3 +119,15 @@ def test_warm_starts_with_one_motion_are_solved_once(optimum_problem_pgv):
     kept, same = distinct(starts)
     assert [start.scheme for start in kept] == ["pgv", "wpv"]
     assert same == {"acc": "pgv"}
+
+
+@pytest.mark.slow
+def test_the_path_optimum_of_an_orientation_task():
+    """m = 5: the Z1's gripper on a line with its tool axis turning (tasks/examples)."""
+    source = TaskSource.from_file(ROOT / "tasks" / "examples" / "z1_axis_line.yaml")
+    optimum = plan(source.with_method("collocation").build())
+    pgv = plan(source.with_method("pgv").build())
+    assert optimum.status == "ok", optimum.message
+    assert optimum.duration_s < pgv.duration_s
+    assert optimum.check.max_orientation_error_rad < 1e-4
+    assert optimum.check.max_path_error_m < 1e-4

@@ -235,3 +235,41 @@ def test_the_assembled_derivatives_are_casadis_own(optimum_problem, rng):
         np.asarray(ca.densify(jacobian)), np.asarray(ca.densify(reference_jacobian(x))),
         rtol=1e-9, atol=1e-9,
     )  # fmt: skip
+
+
+def test_a_spline_through_the_line_has_the_lines_optimum(tmp_path, optimum_problem):
+    """A path without a closed form (a spline, through CasADi's B-spline interpolant).
+
+    Both from the PGV plan alone: the NLP has several local optima, and which
+    one a start reaches may change with the path's expression.
+    """
+    import yaml
+
+    from redopt.collocation.path_expression import path_expression
+
+    b = (1 + np.sqrt(2)) / 2
+    s = np.linspace(0, 1, 6)
+    data = yaml.safe_load(TASK_3R_LINE.read_text())
+    data["robot"] = str(ROOT / "robots" / "planar3r.yaml")
+    data["path"] = {"type": "spline", "points": np.column_stack([0.75 * s, b - s]).tolist()}
+    (tmp_path / "task.yaml").write_text(yaml.safe_dump(data))
+    problem = TaskSource.from_file(tmp_path / "task.yaml").with_method("collocation").build()
+    import casadi as ca
+
+    symbol = ca.SX.sym("s")
+    x, x_s, _ = (ca.Function("f", [symbol], [e]) for e in path_expression(problem.path, symbol))
+    for value in (0.0, 0.37, 1.0):
+        np.testing.assert_allclose(np.asarray(x(value)).ravel(), problem.path.position(value),
+                                   atol=1e-9)  # fmt: skip
+        np.testing.assert_allclose(np.asarray(x_s(value)).ravel(), problem.path.velocity(value),
+                                   atol=1e-6)  # fmt: skip
+
+    def from_pgv(problem):
+        two_step = plan(next(w for w in problem.schemes if w.method == "pgv"))
+        start = WarmStart("pgv", two_step.duration_s, two_step.trajectory)
+        settings = replace(problem.collocation, jobs=1)
+        return plan_along_path(replace(problem, q0=two_step.q0), [start], settings)
+
+    spline, line = from_pgv(problem), from_pgv(optimum_problem)
+    assert spline.status == "ok" and line.status == "ok", spline.message
+    assert spline.duration_s == pytest.approx(line.duration_s, rel=1e-3)
