@@ -70,6 +70,8 @@ def test_compare_on_a_path_task_gives_every_gap_and_the_figures(tmp_path):
     for figure in ("phase_compare.png", "speed_compare.png", "joint_paths_compare.png"):
         assert (out / figure).stat().st_size > 10_000
     assert not (out / "task.yaml").exists()  # the task's own path: no derived task
+    # The optimum's own folder: its s-dot(s), without MVCs (its joint path is free).
+    assert (out / "collocation" / "phase_plane.png").stat().st_size > 10_000
 
     # The plan table shows the gap to a path optimum given with --optimum.
     shown = cli("plan", TASK_3R_LINE, "-m", "wpv", "--optimum", out / "collocation",

@@ -21,10 +21,12 @@ def phase_plane(folder: Path, summary: dict) -> Path | None:
     """(s, sd) with MVC_t solid, MVC_v dotted and the optimal profile (Figs. 2.1, 2.4, 2.8).
 
     The curves of joint acceleration and path-point limits are drawn where they apply.
+    A path optimum has no MVCs (its joint path is free): its profile alone is
+    drawn, from trajectory.csv.
     """
     path = folder / "phase.csv"
     if not path.is_file():
-        return None
+        return _optimum_phase(folder, summary)
     phase = read_csv(path)
     fig, ax = style.new()
     finite = np.concatenate([phase["sd"], phase["mvc_t"][np.isfinite(phase["mvc_t"])]])
@@ -47,6 +49,22 @@ def phase_plane(folder: Path, summary: dict) -> Path | None:
     ax.set_xlabel("path parameter s [-]")
     ax.set_ylabel("path speed ds/dt [1/s]")
     ax.set_title(_title(summary, f"phase plane, t_f = {summary.get('duration_s', 0):.4f} s"))
+    ax.legend()
+    return style.save(fig, folder / "phase_plane.png")
+
+
+def _optimum_phase(folder: Path, summary: dict) -> Path | None:
+    """(s, sd) of a plan without a fixed joint path (the path optimum), or None."""
+    table = folder / "trajectory.csv"
+    columns = read_csv(table) if table.is_file() else {}
+    if "s" not in columns:
+        return None
+    fig, ax = style.new()
+    ax.plot(columns["s"], columns["sd"], "-", color="black", lw=2.0, label="optimal s'(s)")
+    ax.set_xlabel("path parameter s [-]")
+    ax.set_ylabel("path speed ds/dt [1/s]")
+    what = f"phase profile, t_f = {summary.get('duration_s', 0):.4f} s (joint path free: no MVC)"
+    ax.set_title(_title(summary, what))
     ax.legend()
     return style.save(fig, folder / "phase_plane.png")
 

@@ -1,11 +1,12 @@
 # yaml-language-server: $schema=../../schemas/task.schema.json
 # xArm 7 (robots/xarm7.yaml; pip install 'redopt[robots]'): the TCP on a
 # vertical circle of radius 0.1 m through f(q0), at the defaults. The wrist
-# (joint 5) turns far under WPV's and ACC's inertia weights: the joint-range
-# term of step 1 keeps it in its range, ACC falls back to D = 10, and step 2
-# refines its grid once (see the notes that `redopt plan` prints).
+# (joint 5) turns far under WPV's inertia weight: the joint-range term of
+# step 1 keeps it in its range, and step 2 refines its grid once (see the
+# notes that `redopt plan` prints). Without a method, auto keeps the fastest
+# of PGV, WPV and ACC; -m collocation gives the path optimum (0.4102 s).
 #
-#   redopt plan tasks/examples/xarm7_circle.yaml -m pgv|wpv|acc
+#   redopt plan tasks/examples/xarm7_circle.yaml [-m pgv|wpv|acc|collocation]
 name: xarm7_circle
 description: xArm 7 TCP on a vertical 0.1 m circle through f(q0), defaults of every scheme
 robot: xarm7
