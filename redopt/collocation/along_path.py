@@ -15,7 +15,8 @@ the start). The transcription, on N intervals of equal length h = T / N:
   middle; joint velocities and positions at the knots and at the inner
   Bezier points of each interval (qd is quadratic there and q cubic: the
   hull of its Bezier points bounds each); joint accelerations (linear) and
-  the path point's speed and acceleration at the knots.
+  the path point's speed at the knots, and its acceleration (from the joint
+  motion, J a + J' qd) at the knots and the middles.
 
 The NLP is built in MX from per-knot and per-interval SX functions mapped
 over the mesh, so its size and build time grow with N only through the map,
@@ -32,73 +33,14 @@ import numpy as np
 
 from redopt import interrupts
 from redopt.collocation.path_expression import path_expression
+from redopt.collocation.path_solution import PathSolution
 from redopt.collocation.separable import Piece, constraint_jacobian, lagrangian_hessian
-from redopt.collocation.solver import CollocationSettings, Solution
+from redopt.collocation.solver import CollocationSettings
 from redopt.collocation.transcription import integrate_acceleration, interval_coefficients
 from redopt.model import Robot
 from redopt.model.symbolic import symbolic_robot
 from redopt.paths import CartesianPath
 from redopt.timing import ToppSettings
-
-
-@dataclass
-class PathSolution(Solution):
-    """A collocation solution along a path: the joint nodes and s, sd, sdd at them.
-
-    ``qdd`` holds the knots' joint accelerations (linear between knots).
-    """
-
-    s: np.ndarray | None = None
-    sd: np.ndarray | None = None
-    sdd: np.ndarray | None = None
-
-    def path_states(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """S, sd, sdd at ``times``, integrating the linear sdd from the knots."""
-        k, h, sigma = self._locate(times)
-        coefficients = interval_coefficients(self.sdd[k, None], self.sdd[k + 1, None])
-        s, sd, sdd = integrate_acceleration(
-            self.s[k, None], self.sd[k, None], coefficients, h, sigma
-        )
-        return s[:, 0], sd[:, 0], sdd[:, 0]
-
-    def refined(self) -> PathSolution:
-        """The same motion on twice the intervals (each one split at its middle)."""
-        middle = 0.5 * (self.t[:-1] + self.t[1:])
-        q, qd, qdd = self.states(middle)
-        s, sd, sdd = self.path_states(middle)
-
-        def interleave(nodes, middles):
-            values = np.empty((2 * len(nodes) - 1, *nodes.shape[1:]))
-            values[0::2], values[1::2] = nodes, middles
-            return values
-
-        t = interleave(self.t, middle)
-        return PathSolution(
-            t_f=self.t_f, t=t, q=interleave(self.q, q), qd=interleave(self.qd, qd),
-            tau=np.zeros((len(t), self.q.shape[1])), intervals=2 * self.intervals,
-            status="refined", success=self.success, iterations=0, wall_s=0.0,
-            qdd=interleave(self.qdd, qdd), s=interleave(self.s, s),
-            sd=interleave(self.sd, sd), sdd=interleave(self.sdd, sdd),
-        )  # fmt: skip
-
-
-def guess_from_samples(t, q, qd, qdd, s, sd, sdd, intervals: int) -> PathSolution:
-    """A start for the NLP from a motion sampled in time (a two-step plan's trajectory)."""
-    t = np.asarray(t, float)
-    knots = np.linspace(0.0, t[-1], intervals + 1)
-
-    def at(values):
-        values = np.asarray(values, float)
-        if values.ndim == 1:
-            return np.interp(knots, t, values)
-        return np.array([np.interp(knots, t, column) for column in values.T]).T
-
-    return PathSolution(
-        t_f=float(t[-1]), t=knots, q=at(q), qd=at(qd), tau=np.zeros((len(knots), q.shape[1])),
-        intervals=intervals, status="guess", success=True, iterations=0, wall_s=0.0,
-        qdd=at(qdd), s=at(s), sd=at(sd), sdd=at(sdd),
-    )  # fmt: skip
-
 
 #: IPOPT's options when the guess is a solution on a coarser mesh: a small
 #: barrier parameter, and no push away from the bounds the guess sits on
@@ -181,14 +123,29 @@ class AlongPath:
         def rnea(q, qd, a):
             return sym.recursive_inverse_dynamics(q, qd, a) / ca.DM(torque_unit)
 
+        def point_acceleration(q, qd, a):
+            """The task point's squared acceleration [m^2/s^4] from the joint motion.
+
+            J a + J' qd, as the check measures it: between knots the joints
+            are not tied to x(s(t)), and a bound on x' s-dd + x'' s-dot^2
+            alone lets the motion exceed it by 2 % (UR10 line). Its
+            derivatives are costly (the UR10 line's optimum takes 136 s
+            instead of 8 s).
+            """
+            if limits.path_acceleration is None:
+                return []
+            jacobian = ca.substitute(sym.jacobian, sym.q, q)[:3, :]
+            return [ca.sumsqr(jacobian @ a + sym.drift(q, qd)[:3])]
+
         q, qd, a, s, sd, sdd = parts(z0)
-        x, x_s, x_ss = path_expression(self.path, s)
+        x, x_s, _ = path_expression(self.path, s)
         position = ca.substitute(sym.position, sym.q, q)
         knot = [position - x, rnea(q, qd, a)]
         if limits.path_speed is not None:
+            # At the knots, where f(q) = x(s): the check finds at most 0.5 % more
+            # between them on the UR10 line.
             knot.append(ca.sumsqr(x_s[:3] * sd))
-        if limits.path_acceleration is not None:
-            knot.append(ca.sumsqr((x_s * sdd + x_ss * sd**2)[:3]))
+        knot += point_acceleration(q, qd, a)
         knot_function = ca.Function("knot", [z0], [ca.vertcat(*knot)])
 
         q1, qd1, a1, s1, sd1, sdd1 = parts(z1)
@@ -202,6 +159,7 @@ class AlongPath:
             qd + 0.5 * h * a,  # the inner Bezier point of the quadratic qd
             q + h * qd / 3.0,  # the inner Bezier points of the cubic q
             q1 - h * qd1 / 3.0,
+            *point_acceleration(middle_q, middle_qd, middle_a),
         ]
         interval_function = ca.Function("interval", [z0, z1, h], [ca.vertcat(*interval)])
         return knot_function, interval_function
@@ -238,11 +196,19 @@ class AlongPath:
         lowest, highest = -infinite, infinite
         if limits.position:
             lowest, highest = robot.limits.position_lower, robot.limits.position_upper
+        accelerated = [limits.path_acceleration**2] if limits.path_acceleration is not None else []
         interval_lower = np.concatenate(
-            [np.zeros(2 * n + 2), -torque_bound, -velocity, lowest, lowest]
+            [
+                np.zeros(2 * n + 2),
+                -torque_bound,
+                -velocity,
+                lowest,
+                lowest,
+                np.zeros(len(accelerated)),
+            ]
         )
         interval_upper = np.concatenate(
-            [np.zeros(2 * n + 2), torque_bound, velocity, highest, highest]
+            [np.zeros(2 * n + 2), torque_bound, velocity, highest, highest, accelerated]
         )
         lbg = np.concatenate([np.tile(np.concatenate(rows_lower), intervals + 1),
                               np.tile(interval_lower, intervals)])  # fmt: skip

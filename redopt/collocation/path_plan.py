@@ -18,8 +18,9 @@ from typing import Any
 
 import numpy as np
 
-from redopt.collocation.along_path import AlongPath, PathSolution, guess_from_samples
+from redopt.collocation.along_path import AlongPath
 from redopt.collocation.check import joint_path_by_length
+from redopt.collocation.path_solution import PathSolution, guess_from_samples
 from redopt.collocation.plan import failure_status, start_jobs
 from redopt.collocation.solver import CollocationSettings
 from redopt.results import PlanCheck, PlanResult, PlanStatus, Trajectory
