@@ -133,3 +133,15 @@ def test_the_path_optimum_of_an_orientation_task():
     assert optimum.duration_s < pgv.duration_s
     assert optimum.check.max_orientation_error_rad < 1e-4
     assert optimum.check.max_path_error_m < 1e-4
+
+
+def test_a_grid_over_one_schemes_section_tunes_that_scheme_under_auto():
+    from redopt.tuning.tune import _scheme_of_grid
+
+    source = TaskSource.from_file(Z1_LINE)  # no method: auto
+    assert _scheme_of_grid(source, ["planner.acc.gamma", "planner.acc.D"]).build().method == "acc"
+    assert _scheme_of_grid(source, ["limits.torque_scale"]).build().method == "auto"
+    both = ["planner.acc.gamma", "planner.wpv.gamma"]
+    assert _scheme_of_grid(source, both).build().method == "auto"
+    explicit = TaskSource.from_file(TASK_3R_LINE)  # method: acc in the file
+    assert _scheme_of_grid(explicit, ["planner.wpv.gamma"]) is explicit

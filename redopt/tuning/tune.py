@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from redopt.catalog import PATH_TASK, PROBLEM_KINDS
+from redopt.catalog import PATH_TASK, PROBLEM_KINDS, SCHEMES
 from redopt.config.budget import MAX_GRID_POINTS
 from redopt.config.source import Overrides, TaskSource
 from redopt.config.task import TaskFile
@@ -143,6 +143,21 @@ def with_path_optimum(source: TaskSource) -> TaskSource:
     return source.with_overrides({"check.optimum_s": optimum.duration_s})
 
 
+def _scheme_of_grid(source: TaskSource, keys: list[str]) -> TaskSource:
+    """The scheme a grid tunes, when the task runs ``auto`` and the grid is one scheme's.
+
+    Auto keeps the fastest of the three schemes, so a grid over
+    ``planner.acc.*`` would mostly report PGV's or WPV's time: such a grid
+    runs ACC alone.
+    """
+    planner = source.data.get("planner")
+    method = planner.get("method", "auto") if isinstance(planner, dict) else "auto"
+    if source.kind != PATH_TASK or method != "auto":
+        return source
+    schemes = {key.split(".")[1] for key in keys if key.startswith("planner.")} & set(SCHEMES)
+    return source.with_method(schemes.pop()) if len(schemes) == 1 else source
+
+
 def _without_fallback(source: TaskSource) -> TaskSource:
     """The task with ACC's damping fallback off, unless the task sets it.
 
@@ -203,6 +218,7 @@ def tune(
             f"{task.path}: nothing to tune: give --grid KEY=SPEC (or --stage), or a 'tune:' block."
         )
     keys = [key for stage in stages for key, _ in stage]
+    base = _scheme_of_grid(base, keys)
     if len(set(keys)) != len(keys):
         raise InputError("a task field appears in two grids or stages: " + ", ".join(keys))
     sizes = [math.prod(len(values) for _, values in stage) for stage in stages]
