@@ -9,6 +9,7 @@ from redopt.model import (
     RobotDescription,
     build_robot,
 )
+from tests.conftest import ROOT
 
 
 def planar_closed_form(q, length=0.5, mass=1.0):
@@ -285,3 +286,25 @@ def test_fingerprint_tells_robots_apart_by_gravity(tmp_path):
     path.write_text(yaml.safe_dump(data))
     plain = load_robot(ROOT / "robots" / "lwr4.yaml")
     assert model_fingerprint(load_robot(path)) != model_fingerprint(plain)
+
+
+@pytest.mark.parametrize(
+    "robot_file", ["ur10.yaml", "planar3r.yaml", "xarm7.yaml"], ids=["ur10", "3r", "xarm7"]
+)
+def test_task_point_acceleration_matches_pinocchio(robot_file, rng):
+    """J qdd + J' qd by the recursive forward pass, against Pinocchio's frame kinematics."""
+    import casadi as ca
+
+    from redopt.config.robots import load_robot
+    from redopt.model.symbolic import symbolic_robot
+
+    robot = load_robot(ROOT / "robots" / robot_file)
+    sym, n = symbolic_robot(robot), robot.n
+    q, v, a = ca.SX.sym("q", n), ca.SX.sym("v", n), ca.SX.sym("a", n)
+    function = ca.Function("f", [q, v, a], [sym.task_point_acceleration(q, v, a)])
+    for _ in range(5):
+        Q, V, A = rng.normal(size=(3, n))
+        _, expected = robot.point_motion(Q[None], V[None], A[None])
+        got = np.asarray(function(Q, V, A)).ravel()[robot.rows]
+        assert np.max(np.abs(expected[0])) > 0.1
+        np.testing.assert_allclose(got, expected[0][: len(got)], atol=1e-12)

@@ -126,16 +126,14 @@ class AlongPath:
         def point_acceleration(q, qd, a):
             """The task point's squared acceleration [m^2/s^4] from the joint motion.
 
-            J a + J' qd, as the check measures it: between knots the joints
-            are not tied to x(s(t)), and a bound on x' s-dd + x'' s-dot^2
-            alone lets the motion exceed it by 2 % (UR10 line). Its
-            derivatives are costly (the UR10 line's optimum takes 136 s
-            instead of 8 s).
+            J a + J' qd (by the recursive forward pass), as the check
+            measures it: between knots the joints are not tied to x(s(t)),
+            and a bound on x' s-dd + x'' s-dot^2 alone lets the motion
+            exceed it by 2 % (UR10 line).
             """
             if limits.path_acceleration is None:
                 return []
-            jacobian = ca.substitute(sym.jacobian, sym.q, q)[:3, :]
-            return [ca.sumsqr(jacobian @ a + sym.drift(q, qd)[:3])]
+            return [ca.sumsqr(sym.task_point_acceleration(q, qd, a))]
 
         q, qd, a, s, sd, sdd = parts(z0)
         x, x_s, _ = path_expression(self.path, s)

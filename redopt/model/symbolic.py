@@ -98,16 +98,20 @@ class RecursiveDynamics:
         self.gravity = np.asarray(model.gravity.linear, float)
         self.armature = np.asarray(model.armature, float)
 
-    def __call__(self, q: ca.SX, qd: ca.SX, qdd: ca.SX, gravity: bool = True) -> ca.SX:
-        """Tau = M(q) qdd + c(q, qd) + g(q) [Nm] (without g if ``gravity`` is False)."""
-        n = len(self.joints)
+    def _forward(self, q: ca.SX, qd: ca.SX, qdd: ca.SX, gravity: bool):
+        """The forward pass: each joint frame's placement in its parent, velocity and acceleration.
+
+        Returns (frames, velocities, accelerations), by joint number: (R, p) of
+        the frame in its parent's, and spatial (linear, angular) pairs in the
+        joint's own frame.
+        """
         zero = ca.SX.zeros(3)
         base_acceleration = ca.DM(-self.gravity) if gravity else zero
         velocities = {0: (zero, zero)}
         accelerations = {0: (base_acceleration, zero)}
-        frames, forces = {}, {}
+        frames = {}
         for number, joint in enumerate(self.joints, start=1):
-            parent, index, axis, prismatic, rotation0, translation, mass, lever, inertia = joint
+            parent, index, axis, prismatic, rotation0, translation = joint[:6]
             axis_dm = ca.DM(axis)
             if prismatic:
                 rotation = ca.DM(rotation0)
@@ -135,6 +139,38 @@ class RecursiveDynamics:
             alpha = alpha + joint_alpha + _cross(w_new, joint_w)
             velocities[number] = (v_new, w_new)
             accelerations[number] = (a, alpha)
+        return frames, velocities, accelerations
+
+    def point_acceleration(
+        self, q: ca.SX, qd: ca.SX, qdd: ca.SX, joint: int, point: np.ndarray
+    ) -> ca.SX:
+        """The acceleration [m/s^2] of a point fixed in a joint's frame, in the base frame.
+
+        J qdd + J' qd of that point, from the forward pass (gravity left out):
+        a + alpha x p + w x (v + w x p) in the joint's frame, then rotated.
+        """
+        frames, velocities, accelerations = self._forward(q, qd, qdd, gravity=False)
+        p = ca.DM(np.asarray(point, float))
+        (v, w), (a, alpha) = velocities[joint], accelerations[joint]
+        local = a + _cross(alpha, p) + _cross(w, v + _cross(w, p))
+        rotation, number = ca.DM.eye(3), joint
+        chain = []
+        while number > 0:
+            chain.append(frames[number][0])
+            number = self.joints[number - 1][0]
+        for step in reversed(chain):
+            rotation = rotation @ step
+        return rotation @ local
+
+    def __call__(self, q: ca.SX, qd: ca.SX, qdd: ca.SX, gravity: bool = True) -> ca.SX:
+        """Tau = M(q) qdd + c(q, qd) + g(q) [Nm] (without g if ``gravity`` is False)."""
+        n = len(self.joints)
+        frames, velocities, accelerations = self._forward(q, qd, qdd, gravity)
+        forces = {}
+        for number, joint in enumerate(self.joints, start=1):
+            mass, lever, inertia = joint[6:]
+            v_new, w_new = velocities[number]
+            a, alpha = accelerations[number]
             centre, inertia_dm = ca.DM(lever), ca.DM(inertia)
             momentum = mass * (v_new + _cross(w_new, centre))
             angular = inertia_dm @ w_new + _cross(centre, momentum)
@@ -259,6 +295,21 @@ class SymbolicRobot:
         coriolis = ca.jacobian(M @ v, self.q) @ v - 0.5 * ca.gradient(v.T @ M @ v, self.q)
         tau = M @ acceleration + coriolis + self.gravity_torque
         return ca.substitute(ca.substitute(tau, v, velocity), self.q, q)
+
+    def task_point_acceleration(self, q: ca.SX, velocity: ca.SX, acceleration: ca.SX) -> ca.SX:
+        """The task point's acceleration J qdd + J' qd [m/s^2], by the recursive forward pass.
+
+        The same as ``J @ qdd + drift`` on the position rows, in a far smaller
+        expression (no derivative of J), whose own derivatives stay cheap.
+        """
+        if self._recursive is None:
+            self._recursive = RecursiveDynamics(self._robot)
+        model, robot = self._robot.model, self._robot
+        frame = model.frames[robot.frame_id]
+        point = np.asarray(frame.placement.translation, float)
+        return self._recursive.point_acceleration(
+            q, velocity, acceleration, frame.parentJoint, point
+        )
 
     def drift(self, q: ca.SX, velocity: ca.SX) -> ca.SX:
         """J'(q, v) v = (dJ/dq . v) v, eqs. (1.29)/(2.18), at expressions q and v."""
