@@ -25,7 +25,7 @@ from redopt.collocation.plan import failure_status, start_jobs
 from redopt.collocation.solver import CollocationSettings
 from redopt.results import PlanCheck, PlanResult, PlanStatus, Trajectory
 from redopt.runs.executor import Backend, run_all
-from redopt.verify import check_motion
+from redopt.verify import check_motion, joint_states
 
 #: Rows of the time-uniform trajectory: 1 kHz, and at least this many.
 MIN_ROWS = 1000
@@ -90,8 +90,7 @@ def slow_motion(joint_path: Any, velocity_limits: np.ndarray, samples: int = 100
     t = np.linspace(0.0, T, samples)
     tau = t / T
     s, sd, sdd = 3 * tau**2 - 2 * tau**3, 6 * (tau - tau**2) / T, 6 * (1 - 2 * tau) / T**2
-    q, qp, qpp = joint_path(s), joint_path(s, 1), joint_path(s, 2)
-    qd, qdd = qp * sd[:, None], qp * sdd[:, None] + qpp * (sd**2)[:, None]
+    q, qd, qdd = joint_states(joint_path, s, sd, sdd)
     return Trajectory(t=t, s=s, sd=sd, sdd=sdd, q=q, qd=qd, qdd=qdd, tau=np.zeros_like(q))
 
 
