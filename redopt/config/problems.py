@@ -183,10 +183,33 @@ def topp_settings(task: TaskFile):
     )
 
 
+def acc_step_defaults(values: dict, ds: float) -> dict:
+    """ACC's unset gains from the step ds [per unit s] (docs/files.md, "ACC's defaults").
+
+    Step 1 integrates q' explicitly, q'_k+1 = q'_k + ds q''_k, so the damping
+    alone scales the null-space speed by (1 - ds D) per sample: D = 1/ds
+    removes it in one sample (deadbeat; ds D > 2 is unstable), the strongest
+    damping the step allows and the one nearest the plain pseudoinverse. The
+    task error is damped critically at 0.5/ds: kp = (0.5/ds)^2, kd = 1/ds.
+    """
+    derived = {
+        "D": 1.0 / ds,
+        "kp": (0.5 / ds) ** 2,
+        "kd": 1.0 / ds,
+        "fallback_D": [1.0 / ds],
+    }
+    return {
+        name: derived[name] if values.get(name) is None and name in derived else value
+        for name, value in values.items()
+    }
+
+
 def scheme_params(source: TaskSource, task: TaskFile, n: int, m: int):
     """The parameters of the planner's scheme, from its section, sized to the robot."""
     method = task.planner.method
     values = task.planner.scheme(method).model_dump()
+    if method == "acc":
+        values = acc_step_defaults(values, task.planner.ds)
     sizes = {"D": n, "kp": m, "kd": m}
     for name, size in sizes.items():
         if name in values:

@@ -93,20 +93,21 @@ class WPVSection(_WeightedSection):
 class ACCSection(_WeightedSection):
     """ACC, eqs. (2.24)-(2.28), (2.30): gains on derivatives with respect to s in [0, 1].
 
-    The defaults (gamma = 0, D = 100) are for arms the thesis did not tune:
-    docs/files.md, "ACC's defaults", says why.
+    The defaults (gamma = 0; D, kp, kd and fallback_D from the step ds:
+    D = 1/ds, kp = (0.5/ds)^2, kd = 1/ds) are for arms the thesis did not tune:
+    docs/files.md, "ACC's defaults", says why. ``None`` means "from ds".
     """
 
     gamma: NonNegativeFloat = 0.0
     delta2: float = Field(default=0.1, ge=0.0, le=1.0)
     delta1_max: NonNegativeFloat = 100.0
-    D: DiagonalGain = 100.0
-    kp: DiagonalGain = 2.5e5
-    kd: DiagonalGain = 1.0e3
+    D: DiagonalGain | None = None
+    kp: DiagonalGain | None = None
+    kd: DiagonalGain | None = None
     initial_delta: NonNegativeFloat = 0.0
     #: Stronger dampings D = d I tried in turn if step 1 loses the path with D
-    #: ([] for none; the thesis tasks and tune grids use none).
-    fallback_D: list[PositiveFloat] = [1000.0]  # noqa: N815 - the thesis writes D
+    #: ([] for none; the thesis tasks and tune grids use none; None: [1/ds]).
+    fallback_D: list[PositiveFloat] | None = None  # noqa: N815 - the thesis writes D
 
 
 #: The section of each step-1 scheme: its parameters have this one home.
