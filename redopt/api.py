@@ -225,7 +225,7 @@ def write_batch(folder: Path | str, rows: list, expected_file: Path | str | None
     """batch.csv and batch.json, and (if given) the figures as an expectations file."""
     import json
 
-    from redopt.folders import write_file
+    from redopt.file_output import write_file
     from redopt.runs.batch import expectations_from
     from redopt.runs.batch import write_batch as write_rows
 
@@ -238,10 +238,14 @@ def write_batch(folder: Path | str, rows: list, expected_file: Path | str | None
 def draw(folder: Path | str) -> int:
     """Draw a result folder's figures and index.html; the number of figures there."""
     from redopt.figures import plot_folder
-    from redopt.folders import own
+    from redopt.manifest import own
 
-    own(plot_folder(Path(folder)))  # the figures belong to the result folder now
+    own(plot_folder(Path(folder)), "plot")  # the figures belong to the result folder now
     return len(list(Path(folder).rglob("*.png")))
+
+
+#: The largest joint value ``inspect --q`` takes [rad]: beyond any joint's range.
+MAX_ANGLE_RAD = 1e4
 
 
 def inspect(robot: Path | str, q: Iterable[float] | None = None):
@@ -263,6 +267,12 @@ def inspect(robot: Path | str, q: Iterable[float] | None = None):
             f"--q has {len(values)} values but robot {model.name!r} has {model.n} active "
             "joints: give one angle [rad] per active joint."
         )
+    for i, value in enumerate(values or []):
+        if not abs(value) <= MAX_ANGLE_RAD:  # also nan
+            raise InputError(
+                f"--q: value {i + 1} is {value!r}; expected a finite angle [rad] (at most "
+                f"{MAX_ANGLE_RAD:g} in magnitude) for each active joint."
+            )
     return inspect_robot(model, values)
 
 
@@ -323,19 +333,21 @@ def export_plan(
     """Write a plan folder's motion at a controller's rate; returns (trajectory, file).
 
     The file is ``folder/trajectory_<rate>hz.<format>`` unless ``out`` is
-    given, written atomically; inside a result folder it joins the folder's
-    manifest. A file redopt did not write is replaced only with ``force``.
-    See :mod:`redopt.export`.
+    given, written atomically by the rule of :mod:`redopt.file_output`: never
+    over a result's own files or another result's; inside ``folder`` it joins
+    the manifest. A file redopt did not write is replaced only with
+    ``force``. See :mod:`redopt.export`.
     """
-    from redopt.export import default_name, export_folder, render
-    from redopt.folders import check_file_target, own, write_file
+    from redopt.export import default_name, export_folder, render, result_inputs
+    from redopt.file_output import check_file_target, write_owned_file
 
     check_export(rate_hz, fmt)
-    target = Path(out) if out is not None else Path(folder) / default_name(rate_hz, fmt)
-    check_file_target(target, force)
+    folder = Path(folder)
+    target = Path(out) if out is not None else folder / default_name(rate_hz, fmt)
+    inputs = result_inputs(folder)
+    check_file_target(target, "export", force, inputs, home=folder)
     trajectory = export_folder(folder, rate_hz)
-    write_file(target, render(trajectory, fmt))
-    own([target])
+    target = write_owned_file(target, render(trajectory, fmt), "export", force, inputs, folder)
     return trajectory, target
 
 
@@ -414,11 +426,14 @@ def schema_text(kind: str) -> str:
 
 
 def write_text_file(target: Path | str, text: str, force: bool = False) -> None:
-    """Write ``text`` to a file atomically; a file redopt did not write only with ``force``."""
-    from redopt.folders import check_file_target, write_file
+    """Write ``text`` to a file atomically (``schema --out``), by :mod:`redopt.file_output`'s rule.
 
-    check_file_target(Path(target), force)
-    write_file(Path(target), text)
+    A file redopt did not write is replaced only with ``force``; a result's
+    files never.
+    """
+    from redopt.file_output import write_owned_file
+
+    write_owned_file(Path(target), text, "schema", force)
 
 
 def check_out(folder: Path | str, source: TaskSource | None = None, force: bool = False) -> str:

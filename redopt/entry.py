@@ -20,6 +20,9 @@ from redopt.interrupts import Terminated
 
 #: Exit codes of a run ended by Ctrl-C (SIGINT) and by SIGTERM.
 INTERRUPTED, TERMINATED = 130, 143
+#: Exit code when stdout was closed under redopt (``redopt ... | head``): 128 + SIGPIPE,
+#: as a shell reports a program the pipe ended.
+CLOSED_PIPE = 141
 
 
 def _leave(code: int) -> None:
@@ -38,6 +41,12 @@ def main() -> None:
         from redopt.cli import main as run
 
         run()
+    except BrokenPipeError:
+        # Nothing more can be said on stdout; point it at /dev/null so that the
+        # final flush does not fail again.
+        with open(os.devnull, "w") as sink:
+            os.dup2(sink.fileno(), sys.stdout.fileno())
+        _leave(CLOSED_PIPE)
     except Terminated:
         _leave(TERMINATED)
     except KeyboardInterrupt:

@@ -17,6 +17,10 @@ class InputError(RedoptError):
     exit_code = 2
 
 
+class OutputError(InputError):
+    """An output asked for cannot be written there (exit 2)."""
+
+
 class ResultFailure(RedoptError):
     """A run finished without the result asked for (its files are still written)."""
 

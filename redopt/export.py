@@ -34,6 +34,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from redopt.errors import InputError
+from redopt.manifest import verify_files
 
 #: Export formats and the file suffix each writes.
 FORMATS = {"csv": ".csv", "json": ".json", "ros": "_ros.yaml"}
@@ -387,6 +388,16 @@ def _ros(trajectory: ExportedTrajectory) -> str:
 # Reading a result folder ---------------------------------------------------------------
 
 
+#: How a plan folder's files are made again.
+RERUN = "`redopt plan` on its task"
+
+
+def result_inputs(folder: Path) -> list[Path]:
+    """The files of a plan folder that export and track read (those present)."""
+    names = ("summary.json", "joint_path.csv", "phase.csv", "nodes.csv")
+    return [Path(folder) / name for name in names if (Path(folder) / name).exists()]
+
+
 def load_result(folder: Path) -> tuple[Any, Motion, dict[str, Any]]:
     """The robot, the motion and the summary of a plan's result folder.
 
@@ -401,6 +412,7 @@ def load_result(folder: Path) -> tuple[Any, Motion, dict[str, Any]]:
             f"{folder}: not a plan's result folder (no summary.json); give the folder "
             "`redopt plan` wrote, e.g. results/ch2_3r_line/acc."
         )
+    verify_files(folder, [path.name for path in result_inputs(folder)], RERUN)
     try:
         summary = json.loads(summary_file.read_text())
     except (OSError, ValueError) as exc:
@@ -425,10 +437,16 @@ def load_result(folder: Path) -> tuple[Any, Motion, dict[str, Any]]:
     from redopt.config.robots import load_robot
 
     robot = load_robot(robot_file)
-    if summary["method"] == "collocation":
-        motion: Motion = NodeMotion(_read_nodes(folder, robot.n))
-    else:
-        motion = _read_path_motion(folder, robot.n)
+    try:
+        if summary["method"] == "collocation":
+            motion: Motion = NodeMotion(_read_nodes(folder, robot.n))
+        else:
+            motion = _read_path_motion(folder, robot.n)
+    except ValueError as exc:  # scipy's splines: s or t not increasing, too few rows
+        raise InputError(
+            f"{folder}: its tables do not make a motion ({str(exc).rstrip('.')}); the result was "
+            "edited: plan the task again."
+        ) from None
     if not math.isclose(motion.duration, summary["duration_s"], rel_tol=1e-9):
         raise InputError(
             f"{folder}: the motion in its files takes {motion.duration:.9g} s but summary.json "
@@ -442,7 +460,21 @@ def _read_table(path: Path, columns: int, more: bool = False) -> tuple[list[str]
     if not path.is_file():
         raise InputError(f"{path}: missing; plan the task again to write it.")
     header = path.read_text().split("\n", 1)[0].split(",")
-    table = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    try:
+        table = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    except ValueError as exc:
+        raise InputError(
+            f"{path}: not a table of numbers ({str(exc).splitlines()[0]}); the result was cut off "
+            "or edited: plan the task again."
+        ) from None
+    bad = np.argwhere(~np.isfinite(table))
+    if len(bad):
+        row, column = bad[0]
+        name = header[column] if column < len(header) else column + 1
+        raise InputError(
+            f"{path}: row {row + 2}, column {name} is {table[row, column]}, not a finite number; "
+            "the result was edited: plan the task again."
+        )
     if table.shape[1] < columns or (table.shape[1] > columns and not more):
         raise InputError(
             f"{path}: {table.shape[1]} columns, expected {columns} for the robot file's "

@@ -25,29 +25,28 @@ from __future__ import annotations
 
 import ctypes
 import errno
-import json
 import os
 import re
-import secrets
 import shutil
 from collections.abc import Iterable, Iterator
-from contextlib import contextmanager, suppress
+from contextlib import contextmanager
 from pathlib import Path
 
-from redopt.errors import InputError
-
-#: The manifest of a result folder: the files redopt wrote in it.
-MANIFEST = ".redopt-result.json"
+from redopt.errors import OutputError
+from redopt.manifest import (
+    MANIFEST,
+    manifest_of,
+    read_manifest,
+    record_all,
+    staging_name,
+    write_manifest,
+)
 
 #: Names redopt 0.2 wrote, before manifests: a folder holding only these is its result.
 _LEGACY_NAMES = re.compile(
     r"^(summary\.json|compare\.(json|csv)|(joint_path|phase|trajectory|timeseries|points)\.csv"
     r"|task\.yaml|index\.html|[\w.-]+\.png)$"
 )
-
-
-class OutputError(InputError):
-    """The result folder asked for cannot be written (exit 2)."""
 
 
 def _leftover_pattern(name: str) -> re.Pattern:
@@ -107,11 +106,6 @@ def clean_leftovers(target: Path) -> None:
             entry.unlink(missing_ok=True)
 
 
-def staging_name(target: Path) -> Path:
-    """A hidden sibling of ``target`` that names this process, for staging."""
-    return target.with_name(f".{target.name}.redopt-{os.getpid()}-{secrets.token_hex(4)}")
-
-
 def _files_in(folder: Path) -> set[str]:
     """Every file under ``folder`` (symlinks too), relative, with ``/``."""
     found = set()
@@ -122,23 +116,6 @@ def _files_in(folder: Path) -> set[str]:
     return found
 
 
-def manifest_of(folder: Path) -> set[str] | None:
-    """The files redopt wrote in ``folder``, or None if it is not a redopt result folder."""
-    path = Path(folder) / MANIFEST
-    if not path.is_file():
-        return None
-    try:
-        listed = json.loads(path.read_text()).get("files", [])
-    except (OSError, ValueError, AttributeError):
-        return None
-    # A manifest never names anything outside its folder.
-    return {
-        name
-        for name in listed
-        if isinstance(name, str) and not name.startswith("/") and ".." not in Path(name).parts
-    }
-
-
 def _legacy_manifest(files: set[str]) -> set[str] | None:
     """``files`` if they are what redopt 0.2 wrote (a result without a manifest)."""
     if not any(Path(name).name in ("summary.json", "compare.json") for name in files):
@@ -146,38 +123,6 @@ def _legacy_manifest(files: set[str]) -> set[str] | None:
     if all(_LEGACY_NAMES.match(Path(name).name) for name in files):
         return files
     return None
-
-
-def _write_manifest(folder: Path, files: Iterable[str]) -> None:
-    from redopt import __version__
-
-    text = json.dumps({"redopt": __version__, "files": sorted(files)}, indent=1) + "\n"
-    staging = staging_name(folder / MANIFEST)
-    staging.write_text(text)
-    os.replace(staging, folder / MANIFEST)
-
-
-def write_manifest(folder: Path) -> None:
-    """List every file now in ``folder`` (and its subfolders) in its manifest."""
-    _write_manifest(Path(folder), _files_in(Path(folder)) - {MANIFEST})
-
-
-def own(files: Iterable[Path]) -> None:
-    """Add ``files``, written into result folders afterwards (figures), to their manifests.
-
-    Each file goes to the manifest of the nearest folder above it that has one.
-    """
-    by_folder: dict[Path, set[str]] = {}
-    for file in files:
-        file = Path(file).resolve()
-        for folder in list(file.parents)[:4]:
-            if (folder / MANIFEST).is_file():
-                by_folder.setdefault(folder, set()).add(file.relative_to(folder).as_posix())
-                break
-    for folder, added in by_folder.items():
-        listed = manifest_of(folder)
-        if listed is not None:
-            _write_manifest(folder, listed | added)
 
 
 def _inside(path: Path, folder: Path) -> bool:
@@ -194,6 +139,39 @@ def _preview(names: Iterable[str]) -> str:
     return shown + (f" and {len(names) - 5} more" if len(names) > 5 else "")
 
 
+#: Longest path and path component redopt writes [bytes]: the kernel's limits
+#: (4096, 255), less room for the staging name's suffix.
+MAX_PATH_BYTES, MAX_NAME_BYTES = 4000, 200
+
+
+def check_path_length(target: Path, option: str = "--out") -> None:
+    """An OutputError if ``target`` is longer than the system can name."""
+    encoded = os.fsencode(str(target))
+    longest = max((len(os.fsencode(part)) for part in Path(target).parts), default=0)
+    if len(encoded) > MAX_PATH_BYTES or longest > MAX_NAME_BYTES:
+        raise OutputError(
+            f"{option} {str(target)[:60]}...: the path is {len(encoded)} bytes long (a part of it "
+            f"{longest}); redopt writes paths up to {MAX_PATH_BYTES} bytes with parts up to "
+            f"{MAX_NAME_BYTES}. Choose a shorter path."
+        )
+
+
+def resolved_target(target: Path) -> Path:
+    """``target`` made absolute; a symbolic link to a folder is followed to that folder.
+
+    Raises:
+        OutputError: The path is longer than the system can name.
+    """
+    target = Path(os.path.abspath(target))
+    check_path_length(target)
+    try:
+        if target.is_symlink() and target.is_dir():
+            return Path(os.path.realpath(target))
+    except OSError as exc:
+        raise OutputError(f"--out {target}: cannot be read ({exc.strerror or exc}).") from None
+    return target
+
+
 def check_target(target: Path, force: bool = False, inputs: Iterable[Path] = ()) -> str:
     """How a result may be written at ``target``: ``'new'``, ``'replace'`` or ``'merge'``.
 
@@ -201,7 +179,7 @@ def check_target(target: Path, force: bool = False, inputs: Iterable[Path] = ())
         OutputError: ``target`` is a file, holds an input of the run, or holds
             files redopt did not write (without ``force``).
     """
-    target = Path(target)
+    target = resolved_target(target)
     given = [Path(p) for p in inputs if p is not None]
     held = [path for path in given if path.exists() and _inside(path, target)]
     if held and not force:
@@ -298,8 +276,9 @@ def _merge(staging: Path, target: Path, inputs: list[Path]) -> None:
         stale = target / name
         if stale.resolve() not in protected and (stale.is_file() or stale.is_symlink()):
             stale.unlink()
+    records = (read_manifest(staging) or (set(), {}))[1]
     shutil.rmtree(staging, ignore_errors=True)
-    _write_manifest(target, written)
+    write_manifest(target, {name: records.get(name, {}) for name in written})
 
 
 def _cannot_write(target: Path, exc: OSError) -> OutputError:
@@ -310,14 +289,19 @@ def _cannot_write(target: Path, exc: OSError) -> OutputError:
 
 
 @contextmanager
-def result_folder(target: Path, force: bool = False, inputs: Iterable[Path] = ()) -> Iterator[Path]:
+def result_folder(
+    target: Path, force: bool = False, inputs: Iterable[Path] = (), by: str = "plan"
+) -> Iterator[Path]:
     """A staging folder whose contents become the result folder ``target`` on success.
 
-    The rule is the module's: see :func:`check_target`. On any exception
+    The rule is the module's: see :func:`check_target`. The manifest records
+    every file as written by the command ``by``. A ``target`` that is a
+    symbolic link to a folder is followed: the result replaces the folder it
+    points to, and the link stays. On any exception
     (Ctrl-C and SIGTERM included) the staging folder is removed and the
     target is as it was.
     """
-    target = Path(os.path.abspath(target))
+    target = resolved_target(target)
     inputs = list(inputs)
     check_target(target, force, inputs)
     try:
@@ -329,7 +313,7 @@ def result_folder(target: Path, force: bool = False, inputs: Iterable[Path] = ()
         raise _cannot_write(target, exc) from None
     try:
         yield staging
-        write_manifest(staging)
+        write_manifest(staging, record_all(staging, _files_in(staging) - {MANIFEST}, by))
         mode = check_target(target, force, inputs)  # the target may have changed meanwhile
         if mode == "merge":
             _merge(staging, target, inputs)
@@ -350,48 +334,6 @@ def size_text(count: float) -> str:
             return f"{count:.0f} {unit}" if unit == "B" else f"{count:.1f} {unit}"
         count /= 1000
     return f"{count:.1f} MB"
-
-
-def written_by_redopt(file: Path) -> bool:
-    """Whether ``file`` is listed in the manifest of a result folder above it."""
-    file = Path(file).resolve()
-    for folder in list(file.parents)[:4]:
-        listed = manifest_of(folder)
-        if listed is not None:
-            return file.relative_to(folder).as_posix() in listed
-    return False
-
-
-def check_file_target(target: Path, force: bool = False) -> None:
-    """An OutputError if ``target`` is a folder or a file redopt did not write (and no force)."""
-    target = Path(target)
-    if target.is_dir():
-        raise OutputError(f"{target}: is a folder; expected a file to write.")
-    if target.exists() and not force and not written_by_redopt(target):
-        raise OutputError(
-            f"{target}: exists, and redopt did not write it (no result folder's manifest lists "
-            "it); choose another --out, or add --force to replace it."
-        )
-
-
-def write_file(target: Path, text: str) -> None:
-    """Write ``text`` to ``target`` through a temporary sibling and a rename."""
-    target = Path(target)
-    if target.is_dir():
-        raise OutputError(f"{target}: is a folder; expected a file to write.")
-    staging = staging_name(target)
-    try:
-        target.parent.mkdir(parents=True, exist_ok=True)
-        clean_leftovers(target)
-        with staging.open("w") as stream:
-            stream.write(text)
-        os.replace(staging, target)
-    except BaseException as exc:
-        with suppress(OSError):
-            staging.unlink(missing_ok=True)
-        if isinstance(exc, OSError):
-            raise OutputError(f"{target}: cannot be written ({exc.strerror or exc}).") from None
-        raise
 
 
 class FolderLock:

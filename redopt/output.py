@@ -21,13 +21,15 @@ from redopt.summaries import PlanSummary, SimSummary
 
 
 @contextmanager
-def _folder(target: Path, force: bool, inputs: Iterable[Path], nested: bool) -> Iterator[Path]:
+def _folder(
+    target: Path, force: bool, inputs: Iterable[Path], nested: bool, by: str
+) -> Iterator[Path]:
     """The top level of a result goes through :func:`result_folder`; a part of it is a mkdir."""
     if nested:
         target.mkdir(parents=True)
         yield target
         return
-    with result_folder(target, force, inputs) as staging:
+    with result_folder(target, force, inputs, by) as staging:
         yield staging
 
 
@@ -73,7 +75,7 @@ def write_plan(
     n = problem.robot.n
     joints = [*_joint_names("q", n), *_joint_names("dq", n), *_joint_names("ddq", n)]
     joints += _joint_names("tau", n)
-    with _folder(Path(folder), force, inputs, nested) as staging:
+    with _folder(Path(folder), force, inputs, nested, "plan") as staging:
         _write_json(staging / "summary.json", PlanSummary.of(problem, result, task_file).as_dict())
         if result.joint_path is not None:
             jp = result.joint_path
@@ -143,7 +145,7 @@ def write_comparison(
     derived task, complete, as it was planned).
     """
     rows = comparison.rows()
-    with result_folder(folder, force, inputs) as staging:
+    with result_folder(folder, force, inputs, "compare") as staging:
         _write_json(staging / "compare.json", rows)
         columns = ["method", "status", "duration_s", "above_optimum_percent"]
         lines = [",".join(columns)] + [",".join(str(row[c]) for c in columns) for row in rows]
@@ -189,7 +191,7 @@ def write_simulation(
     MBPD chose its window online.
     """
     n, m = problem.robot.n, problem.robot.m
-    with _folder(Path(folder), force, inputs, nested) as staging:
+    with _folder(Path(folder), force, inputs, nested, "simulate") as staging:
         _write_json(staging / "summary.json", SimSummary.of(problem, result, task_file).as_dict())
         header = [
             "t",
@@ -224,7 +226,7 @@ def write_simulation_comparison(
     rows = [
         {"method": method, "status": str(r.status), **r.indices()} for method, r in results.items()
     ]
-    with result_folder(folder, force, inputs) as staging:
+    with result_folder(folder, force, inputs, "compare") as staging:
         _write_json(staging / "compare.json", rows)
         columns = list(rows[0])
         lines = [",".join(columns)] + [",".join(str(row[c]) for c in columns) for row in rows]
@@ -242,7 +244,7 @@ def write_tracking(folder: Path, q_desired: np.ndarray, result, figures: dict[st
     """
     import io
 
-    from redopt.folders import own, write_file
+    from redopt.file_output import write_owned_file
 
     n = q_desired.shape[1]
     header = ["t", *_joint_names("q_d", n), *_joint_names("q", n), "joint_error", "cartesian_error"]
@@ -252,6 +254,6 @@ def write_tracking(folder: Path, q_desired: np.ndarray, result, figures: dict[st
     text = io.StringIO()
     np.savetxt(text, table, delimiter=",", header=",".join(header), comments="", fmt="%.12g")
     folder = Path(folder)
-    write_file(folder / "tracking.csv", text.getvalue())
-    write_file(folder / "tracking.json", json.dumps(figures, indent=2) + "\n")
-    own([folder / "tracking.csv", folder / "tracking.json"])
+    write_owned_file(folder / "tracking.csv", text.getvalue(), "track", home=folder)
+    write_owned_file(folder / "tracking.json", json.dumps(figures, indent=2) + "\n", "track",
+                     home=folder)  # fmt: skip

@@ -176,7 +176,11 @@ def test_a_killed_run_s_trials_are_settled_by_the_next(tmp_path):
         (["--sampler", "annealing", "--trials", "5"], "expected one of grid, tpe, random"),
         (["--sampler", "tpe", "--trials", "0"], "--trials 0: expected at least 1"),
         (["--sampler", "tpe", "--trials", "1"], "at least one per stage (2 stages)"),
-        (["--sampler", "tpe", "--trials", "4", "--storage", "nosuch://x"], "cannot open the study"),
+        (["--sampler", "tpe", "--trials", "4", "--storage", "nosuch://x"], "cannot open an Optuna"),
+        (
+            ["--sampler", "tpe", "--trials", "4", "--storage", "sqlite:////nonexist/a/s.db"],
+            "its folder",
+        ),
     ],
 )
 def test_bad_sampler_options_exit_2(tmp_path, args, message):
@@ -184,6 +188,7 @@ def test_bad_sampler_options_exit_2(tmp_path, args, message):
     assert result.exit_code == 2, result.output
     assert message in " ".join(result.output.split())
     assert "Traceback" not in result.output
+    assert not (tmp_path / "o").exists()  # a rejected input creates nothing, lock included
 
 
 @pytest.mark.slow

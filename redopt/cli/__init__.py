@@ -12,7 +12,10 @@ One module per command; :mod:`redopt.cli.common` holds what they share.
 
 from __future__ import annotations
 
+import json
+import os
 import sys
+import warnings
 from typing import Annotated
 
 import typer
@@ -114,11 +117,50 @@ def _main(
     context.obj = Settings(debug=debug)
 
 
+#: Click's base of usage errors (typer ships its own click: found through a public class).
+_CLICK_ERROR = next(c for c in typer.BadParameter.__mro__ if c.__name__ == "ClickException")
+
+
+def _run_for_json() -> None:
+    """Run the app; a usage error becomes a JSON error document on stdout (exit 2).
+
+    Click prints usage errors (a missing argument, an unknown option, a value
+    of the wrong type) itself and exits, before any command runs; under
+    ``--json`` a caller reads stdout, so the error goes there too.
+    """
+    try:
+        code = app(prog_name="redopt", standalone_mode=False)
+    except _CLICK_ERROR as exc:
+        exc.show()
+        message = exc.format_message()
+        context = getattr(exc, "ctx", None)
+        if context is not None:
+            message = f"{message} (usage: {context.get_usage().strip().removeprefix('Usage: ')})"
+        if type(exc).__name__ != "NoArgsIsHelpError":  # `redopt --json` alone: the help
+            sys.stdout.write(json.dumps({"error": message, "exit_code": exc.exit_code}, indent=2))
+            sys.stdout.write("\n")
+        code = exc.exit_code
+    except typer.Abort:
+        raise KeyboardInterrupt from None
+    sys.exit(code if isinstance(code, int) else 0)
+
+
 def main() -> None:
     """Console-script entry point."""
     enable_if_asked()
+    arguments = sys.argv[1:]
+    if "--debug" not in arguments:
+        # Library warnings (numpy's overflow, matplotlib's) are not the user's to read;
+        # redopt's errors say what went wrong. Worker processes inherit the setting.
+        warnings.simplefilter("ignore")
+        os.environ["PYTHONWARNINGS"] = "ignore"
     try:
-        app(prog_name="redopt")
+        if "--json" in arguments:
+            _run_for_json()
+        else:
+            app(prog_name="redopt")
+    except BrokenPipeError:
+        raise
     except Exception as exc:  # noqa: BLE001 - e.g. a broken install failing at import
         try:
             # Under --debug a command's error comes here to show its traceback.

@@ -43,11 +43,20 @@ class Output:
 #: The running command's output settings (set by :func:`reported`).
 OUTPUT = Output()
 
-console = Console()
+
+class _Console(Console):
+    """A Rich console whose closed pipe ends the run with redopt's code, not Rich's exit 1."""
+
+    def on_broken_pipe(self) -> None:
+        self.quiet = True
+        raise BrokenPipeError  # redopt.entry exits 141, quietly
+
+
+console = _Console()
 #: Notes, warnings and progress: silent under --quiet.
-error_console = Console(stderr=True)
+error_console = _Console(stderr=True)
 #: Errors: printed whatever the options.
-_errors = Console(stderr=True)
+_errors = _Console(stderr=True)
 #: Exit code of an unexpected error (sysexits' EX_SOFTWARE), apart from 1, a regression.
 INTERNAL_ERROR = 70
 
@@ -227,6 +236,8 @@ def reported(command: Callable) -> Callable:
         except KeyboardInterrupt as exc:
             # Outputs are written atomically: an interrupted run leaves the old result.
             interrupted(exc, "no new result was written.")
+        except BrokenPipeError:
+            raise  # stdout was closed (a pipe into head): redopt.entry ends quietly
         except Exception as exc:  # noqa: BLE001 - every error is reported, never a traceback
             fail(exc, isinstance(settings, Settings) and settings.debug)
 

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from redopt.cli.common import ForceOption, console, reported
+from redopt.cli.common import OUTPUT, ForceOption, JsonOption, console, emit, reported
 
 KIND_NAMES = ("task", "robot", "simulation")
 
@@ -29,17 +29,25 @@ def schema(
         typer.Option("--out", "-o", metavar="FILE", help="Write it there \\[default: stdout]."),
     ] = None,
     force: ForceOption = False,
+    json_out: JsonOption = False,
 ) -> None:
     """Print (or write) the JSON Schema of a kind of file, for editors and CI checks.
 
     The schemas ship in schemas/; a file's first line
     `# yaml-language-server: $schema=PATH` lets editors complete and check it.
+    With --json: {"kind", "schema"} on stdout, or {"kind", "file"} with --out.
     """
+    import json
+
     from redopt import api
 
     text = api.schema_text(kind)
     if out is None:
-        typer.echo(text, nl=False)
+        if OUTPUT.json:
+            emit({"kind": kind, "schema": json.loads(text)})
+        else:
+            typer.echo(text, nl=False)
         return
     api.write_text_file(out, text, force)
     console.print(f"{kind} schema written to {out}", highlight=False)
+    emit({"kind": kind, "file": str(out)})

@@ -12,9 +12,10 @@ from __future__ import annotations
 import ast
 import math
 import operator
+from pathlib import PurePosixPath, PureWindowsPath
 from typing import Annotated, Any
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field
 
 _CONSTANTS = {"pi": math.pi, "e": math.e}
 _FUNCTIONS = {"sqrt": math.sqrt, "sin": math.sin, "cos": math.cos, "tan": math.tan}
@@ -92,6 +93,27 @@ Number = Annotated[
 
 #: Physical quantities of robot files, bounded to what a manipulator can have:
 #: values far outside make the dynamics overflow or lose all precision.
+def _contained_folder(value: str) -> str:
+    parts = PurePosixPath(value).parts
+    if not value.strip() or value.startswith(("/", "~")) or PureWindowsPath(value).drive:
+        raise ValueError(
+            f"{value!r} is not a relative folder; a task file writes only below the folder redopt "
+            "runs in (give --out on the command line to write elsewhere)"
+        )
+    if ".." in parts:
+        raise ValueError(
+            f"{value!r} climbs out of the folder redopt runs in with '..'; a task file writes only "
+            "below it (give --out on the command line to write elsewhere)"
+        )
+    return value
+
+
+#: A task's ``output:``: a folder below the current one (no absolute path, no ``..``), so a
+#: task file from elsewhere cannot choose where on the machine redopt writes.
+OutputFolder = Annotated[
+    str, Field(min_length=1, max_length=1000), AfterValidator(_contained_folder)
+]
+
 Mass = Annotated[Number, Field(ge=1e-6, le=1e6)]  # [kg]
 Length = Annotated[Number, Field(gt=0, le=1e3)]  # [m]
 Distance = Annotated[Number, Field(ge=-1e3, le=1e3)]  # [m]

@@ -197,6 +197,10 @@ def build_path(spec, task_path: Path, origin: np.ndarray | None = None):
         raise InputError(f"{task_path}: field 'path': {exc}.") from None
 
 
+#: The largest coordinate of a spline's points [m] (as the YAML fields' Distance).
+MAX_COORDINATE_M = 1e3
+
+
 def _read_points_csv(path: Path, task_path: Path) -> np.ndarray:
     if not path.is_file():
         raise InputError(f"{task_path}: field 'path.csv': no such file {path}.")
@@ -206,12 +210,21 @@ def _read_points_csv(path: Path, task_path: Path) -> np.ndarray:
         if not row or row[0].lstrip().startswith("#"):
             continue
         try:
-            rows.append([float(cell) for cell in row])
+            values = [float(cell) for cell in row]
         except ValueError:
             if not first:  # only the first row may be a header
                 raise InputError(
                     f"{path}: line {number} is not a row of numbers (expected x, y[, z])."
                 ) from None
+        else:
+            for column, value in enumerate(values, start=1):
+                if not abs(value) <= MAX_COORDINATE_M:  # nan, inf, 1e308
+                    raise InputError(
+                        f"{path}: line {number}, column {column} is {row[column - 1].strip()!r}; "
+                        f"expected a finite coordinate [m] of at most {MAX_COORDINATE_M:g} in "
+                        "magnitude."
+                    )
+            rows.append(values)
         first = False
     if len(rows) < 2 or len({len(r) for r in rows}) != 1:
         raise InputError(f"{path}: expected at least two rows of equal length (x, y[, z]).")

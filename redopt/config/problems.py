@@ -249,6 +249,14 @@ def build_path_problem(source: TaskSource):
         orientation, end = build_orientation(task.path.orientation, source.path, robot, q_start)
         robot = robot.with_orientation(orientation)
         cartesian_path = OrientedPath(cartesian_path, orientation, end)
+    if robot.m > robot.n:
+        field = "path.orientation" if task.path.orientation is not None else "robot"
+        raise InputError(
+            f"{source.path}: field {field!r}: the task has m = {robot.m} coordinates but robot "
+            f"{robot.name!r} has {robot.n} active joints; step 1 needs at least as many joints "
+            "as task coordinates (n >= m). Drop orientation rows (m = 5 keeps only the tool "
+            "axis), or use a robot file with more active joints (fewer frozen)."
+        )
     if auto is not None:
         steps = auto.max_time / auto.dt
         within(source.path, "q0.auto.max_time / q0.auto.dt", steps, MAX_SIMULATION_STEPS, "steps")

@@ -30,7 +30,7 @@ from typing import Annotated, Any, Literal
 from pydantic import Discriminator, Field, PositiveInt, Tag, model_validator
 
 from redopt.catalog import CONTROLLERS
-from redopt.config.common import Number, StrictModel
+from redopt.config.common import Number, OutputFolder, StrictModel
 from redopt.config.task import LimitsSpec, PathSpec, TuneSpec, Vector
 
 Diagonal = Number | Vector
@@ -179,7 +179,7 @@ class SimulationTaskFile(StrictModel):
     limits: LimitsSpec = LimitsSpec()
     check: SimulationCheckSpec = SimulationCheckSpec()
     tune: TuneSpec | None = None
-    output: str | None = None
+    output: OutputFolder | None = None
 
     def output_folder(self) -> Path:
         """Folder for results: ``output``, or ``results/<name>``, relative to the CWD."""

@@ -47,7 +47,7 @@ from pydantic import (
 
 from redopt.catalog import PLANNERS, POINT_TO_POINT, SCHEMES, TRANSCRIPTIONS
 from redopt.config.budget import MAX_PATH_SAMPLES
-from redopt.config.common import Number, StrictModel
+from redopt.config.common import Number, OutputFolder, StrictModel
 from redopt.config.paths import PathSpec, SplineSpec, Vector  # noqa: F401 - re-exported
 
 DiagonalGain = NonNegativeFloat | list[NonNegativeFloat]
@@ -387,7 +387,7 @@ class TaskFile(StrictModel):
     limits: LimitsSpec = LimitsSpec()
     check: CheckSpec = CheckSpec()
     tune: TuneSpec | None = None
-    output: str | None = None
+    output: OutputFolder | None = None
 
     @model_validator(mode="after")
     def _path_or_goal(self) -> TaskFile:

@@ -6,7 +6,8 @@ import html
 import json
 from pathlib import Path
 
-from redopt.folders import size_text, write_file
+from redopt.file_output import write_file
+from redopt.folders import size_text
 
 _FIGURES_FIRST = ("phase_plane", "profiles", "stroboscopic", "norms", "joints", "error")
 

@@ -8,7 +8,8 @@ from pathlib import Path
 import matplotlib
 
 from redopt import catalog
-from redopt.folders import clean_leftovers, staging_name
+from redopt.folders import clean_leftovers
+from redopt.manifest import staging_name
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

@@ -14,6 +14,7 @@ import pinocchio as pin
 
 from redopt.model.dh import END_EFFECTOR_FRAME, DHRow, LinkInertia, build_dh_model
 from redopt.model.robot import JointLimits, Robot, frame_id
+from redopt.model.urdf_check import check_urdf
 
 
 @dataclass(frozen=True)
@@ -276,6 +277,7 @@ def build_robot(description: RobotDescription) -> Robot:
             description.name, list(description.dh), list(description.links), description.joint_names
         )
     elif description.urdf is not None:
+        facts = check_urdf(Path(description.urdf)) if Path(description.urdf).is_file() else None
         model, continuous = with_angles(_urdf_model(Path(description.urdf)))
         description = dataclasses.replace(description, continuous=tuple(continuous))
     else:
@@ -305,6 +307,22 @@ def build_robot(description: RobotDescription) -> Robot:
     if len(description.frozen) >= model.nq:
         raise ValueError("every joint is frozen; at least one must move")
     full_names = list(model.names)[1:]
+    for index, value in description.frozen.items():
+        low, high = limits.position_lower[index], limits.position_upper[index]
+        if not low - 1e-9 <= value <= high + 1e-9:
+            raise ValueError(
+                f"frozen joint {index + 1} ('{full_names[index]}') is held at {value:g}, outside "
+                f"its range [{low:g}, {high:g}]"
+            )
+    if description.urdf is not None and facts is not None:
+        held = set(description.frozen) | set(description.locked)
+        for index, name in enumerate(full_names):
+            if name in facts.mimic and index not in held:
+                raise ValueError(
+                    f"joint {index + 1} ('{name}') mimics joint '{facts.mimic[name]}': redopt "
+                    "does not model mimic joints (it would plan it as a free joint). Freeze it "
+                    f"(frozen: {{{index + 1}: VALUE}}) or remove its <mimic> tag"
+                )
     full_model = model
     if description.frozen:
         reference = pin.neutral(model)

@@ -15,7 +15,7 @@ from redopt.config import SimulationTaskFile, TaskFile
 from redopt.config.files import read_yaml
 from redopt.config.source import TaskSource
 from redopt.errors import InputError
-from redopt.folders import write_file
+from redopt.file_output import write_file
 from redopt.runs.evaluate import Outcome, evaluate
 from redopt.runs.executor import Backend, run_all
 

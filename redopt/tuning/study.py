@@ -29,8 +29,7 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import socket
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -42,12 +41,22 @@ from redopt.folders import FolderLock
 from redopt.runs.evaluate import Outcome, evaluate
 from redopt.runs.executor import Backend, run_all
 from redopt.tuning.store import GridStore
+from redopt.tuning.trials import (
+    DIGEST,
+    FULL,
+    OWNER,
+    best_of,
+    counted,
+    settle_stale,
+    taken_before,
+    tell_from_row,
+    this_owner,
+)
 
 #: Samplers ``redopt tune --sampler`` takes (``grid`` is :mod:`.tune`'s own).
 SAMPLERS = ("grid", "tpe", "random")
 
 #: The user attributes a trial carries.
-_OWNER, _STATUS, _DIGEST = "redopt_owner", "redopt_status", "redopt_task_hash"
 
 
 @dataclass(frozen=True)
@@ -155,32 +164,6 @@ class StudySettings:
     name: str | None = None
 
 
-def _owner() -> str:
-    return f"{socket.gethostname()}:{os.getpid()}"
-
-
-def _alive(owner: str) -> bool:
-    host, _, pid = owner.rpartition(":")
-    if host != socket.gethostname():
-        return True  # another machine's: not ours to settle
-    try:
-        os.kill(int(pid), 0)
-    except (ValueError, ProcessLookupError):
-        return False
-    except PermissionError:
-        return True
-    return True
-
-
-def _counted(trial) -> bool:
-    """A finished trial that counts toward the budget: evaluated, feasible or not."""
-    from optuna.trial import TrialState
-
-    return trial.state == TrialState.COMPLETE or (
-        trial.state == TrialState.FAIL and _STATUS in trial.user_attrs
-    )
-
-
 def stage_budgets(stages: list[list[tuple[str, list[Any]]]], trials: int) -> list[int]:
     """Trials per stage, in proportion to the stages' grid sizes (at least one each)."""
     sizes = [math.prod(len(values) for _, values in stage) for stage in stages]
@@ -218,11 +201,10 @@ def run_study(
     name = settings.name or f"{base.name}-{settings.sampler}"
     budgets = stage_budgets(stages, settings.trials)
     keys = [key for stage in stages for key, _ in stage]
+    # A storage given is opened before the folder is made: a bad one creates nothing.
+    storage_object = None if settings.storage is None else _open_storage(optuna, storage)
     with FolderLock(Path(folder), "tune"), backend.kept() as backend:
-        try:
-            storage_object = optuna.storages.RDBStorage(storage)
-        except Exception as exc:  # noqa: BLE001 - a bad URL, an unreachable database
-            raise InputError(f"--storage {storage!r}: cannot open the study ({exc}).") from None
+        storage_object = storage_object or _open_storage(optuna, storage)
         store = GridStore(folder, keys, objective)
         fixed: dict[str, Any] = {}
         names = []
@@ -250,6 +232,24 @@ def run_study(
             "sampler": settings.sampler,
             "trials_per_stage": budgets,
         }
+
+
+def _open_storage(optuna, url: str):
+    """Optuna's RDB storage at ``url``, or an InputError that says why it cannot be opened."""
+    for delay in (0.1, 0.3, 1.0, None):
+        try:
+            return optuna.storages.RDBStorage(url)
+        except Exception as exc:  # noqa: BLE001 - a bad URL, not a database, an unreachable server
+            reason = str(exc).splitlines()[0][:200]
+            # Two runs creating one new SQLite storage race on its schema: try again.
+            if delay is None or not any(w in reason for w in ("UNIQUE", "locked", "exists")):
+                break
+            time.sleep(delay)
+    raise InputError(
+        f"--storage {url!r}: cannot open an Optuna study storage there ({reason}). Give an "
+        "RDB URL such as sqlite:///path/to/study.db (its folder must exist and be writable) "
+        "or postgresql://user@host/db."
+    )
 
 
 def _open_study(optuna, name, storage, base, stage, objective, fixed):
@@ -300,11 +300,11 @@ class _StageRun:
         study, base = self.study, self.base
         distributions = {d.key: d.distribution() for d in space_of([self.stage])}
         known = {row["task_hash"]: row for row in store.rows}
-        _settle_stale(study, known, store)
-        finished = [t for t in study.get_trials(deepcopy=False) if _counted(t)]
+        settle_stale(study, known, store)
+        finished = [t for t in study.get_trials(deepcopy=False) if counted(t)]
         seed = None if settings.seed is None else settings.seed + len(finished)
         study.sampler = _sampler(settings.sampler, seed)
-        best = _best_of(study, self.fixed)
+        best = best_of(study, self.fixed)
         state = Progress(
             self.number, self.stages, len(finished), self.budget, best and best["value"]
         )
@@ -315,16 +315,21 @@ class _StageRun:
         def ask() -> tuple[str, tuple] | None:
             """A new trial to evaluate, or None (a repeat, told from grid.csv)."""
             trial = study.ask(distributions)
-            trial.set_user_attr(_OWNER, _owner())
+            if taken_before(study, trial.number) >= self.budget:
+                # Runs sharing the storage hold the whole budget already: this one
+                # is not evaluated (failed without a status: not counted).
+                study.tell(trial, state=TrialState.FAIL)
+                return FULL
+            trial.set_user_attr(OWNER, this_owner())
             point = base.with_overrides({**self.fixed, **trial.params})
             digest = point.digest()
-            trial.set_user_attr(_DIGEST, digest)
+            trial.set_user_attr(DIGEST, digest)
             if digest in known or digest in pending:  # drawn before: a repeat
                 row = known.get(digest)
                 if row is None:  # the same point is being evaluated: ask again
                     study.tell(trial, state=TrialState.FAIL)
                     return None
-                _tell_from_row(study, trial, store.parsed(row))
+                tell_from_row(study, trial, store.parsed(row))
                 result.skipped += 1
                 state.done += 1
                 return None
@@ -337,6 +342,8 @@ class _StageRun:
                 # A Ctrl-C waits until the trial is asked and listed in ``pending``.
                 with interrupts.deferred():
                     item = ask()
+                if item is FULL:
+                    return
                 if item is not None:
                     yield item
 
@@ -359,7 +366,7 @@ class _StageRun:
                 }
             )
             known[digest] = store.rows[-1]
-            _tell_from_row(study, trial, store.parsed(store.rows[-1]))
+            tell_from_row(study, trial, store.parsed(store.rows[-1]))
             result.evaluated += 1
             state.done += 1
             if outcome.status == "ok" and outcome.value is not None:
@@ -377,57 +384,7 @@ class _StageRun:
             with interrupts.deferred():
                 for trial in pending.values():
                     study.tell(trial, state=TrialState.FAIL)
-        best = _best_of(study, self.fixed)
+        best = best_of(study, self.fixed)
         if best is not None:
             best["stage"] = self.number
         return best
-
-
-def _tell_from_row(study, trial, row: dict[str, Any]) -> None:
-    """Tell a trial what its grid.csv row says: its objective, or failed (counted).
-
-    ``trial`` is a Trial of this run, or a stale trial's number: a stale one
-    carries no status attribute, so a failed one is not counted and is drawn again.
-    """
-    from optuna.trial import TrialState
-
-    if not isinstance(trial, int):
-        trial.set_user_attr(_STATUS, row["status"])
-    if row["status"] == "ok" and row["value"] is not None and math.isfinite(row["value"]):
-        study.tell(trial, row["value"])
-    else:
-        study.tell(trial, state=TrialState.FAIL)
-
-
-def _settle_stale(study, known: dict[str, dict[str, str]], store: GridStore) -> None:
-    """Finish the running trials of this host's dead runs (a kill): from grid.csv, or failed."""
-    from optuna.trial import TrialState
-
-    for trial in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
-        owner = trial.user_attrs.get(_OWNER)
-        if owner is None or _alive(owner):
-            continue
-        row = known.get(trial.user_attrs.get(_DIGEST, ""))
-        if row is not None and row["status"] == "ok":
-            _tell_from_row(study, trial.number, store.parsed(row))
-        else:
-            study.tell(trial.number, state=TrialState.FAIL)
-
-
-def _best_of(study, fixed: dict[str, Any]) -> dict[str, Any] | None:
-    """The study's best trial as a grid row (values, value, status, stage, task_hash)."""
-    from optuna.trial import TrialState
-
-    complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
-    if not complete:
-        return None
-    best = min(complete, key=lambda t: t.value)
-    digest = best.user_attrs.get(_DIGEST, "")
-    return {
-        "values": {**fixed, **best.params},
-        "value": best.value,
-        "status": "ok",
-        "stage": 1,
-        "task_hash": digest,
-        "trial": best.number,
-    }

@@ -21,7 +21,8 @@ from redopt.config.budget import MAX_GRID_POINTS
 from redopt.config.source import Overrides, TaskSource
 from redopt.config.task import TaskFile
 from redopt.errors import InputError
-from redopt.folders import FolderLock, write_file
+from redopt.file_output import write_file
+from redopt.folders import FolderLock
 from redopt.planner import plan
 from redopt.runs.evaluate import Outcome, evaluate
 from redopt.runs.executor import Backend, run_all

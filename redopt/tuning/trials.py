@@ -1,0 +1,120 @@
+"""Which trials of a study count toward its budget, and who holds the running ones.
+
+A trial records its owner (``host:pid``) and its task digest as user
+attributes, and, once evaluated, its status. Evaluated trials count, feasible
+or not; a trial interrupted fails without a status and does not. Runs that
+share a storage take their trials from one budget (:func:`taken_before`).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import socket
+from typing import Any
+
+from redopt.tuning.store import GridStore
+
+#: User attributes of a trial: who asked it, its evaluation's status, its task's digest.
+OWNER, STATUS, DIGEST = "redopt_owner", "redopt_status", "redopt_task_hash"
+
+
+def this_owner() -> str:
+    """This run's owner attribute: ``host:pid``."""
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def alive(owner: str) -> bool:
+    """Whether the run ``owner`` still runs (another host's is taken to)."""
+    host, _, pid = owner.rpartition(":")
+    if host != socket.gethostname():
+        return True  # another machine's: not ours to settle
+    try:
+        os.kill(int(pid), 0)
+    except (ValueError, ProcessLookupError):
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+#: What ``ask`` returns once the study's budget is taken (by this run or others).
+FULL = object()
+
+
+def taken_before(study, number: int) -> int:
+    """Trials of the study that hold a share of the budget before trial ``number``.
+
+    Counted (evaluated) trials, and the running trials asked before it by a
+    live run (this one or another sharing the storage). The earlier trial
+    wins a race, so runs sharing a storage together evaluate the budget.
+    """
+    from optuna.trial import TrialState
+
+    taken = 0
+    for trial in study.get_trials(deepcopy=False):
+        if counted(trial):
+            taken += 1
+        elif trial.state == TrialState.RUNNING and trial.number < number:
+            owner = trial.user_attrs.get(OWNER)
+            taken += owner is None or alive(owner)  # None: asked just now, owner not yet set
+    return taken
+
+
+def counted(trial) -> bool:
+    """A finished trial that counts toward the budget: evaluated, feasible or not."""
+    from optuna.trial import TrialState
+
+    return trial.state == TrialState.COMPLETE or (
+        trial.state == TrialState.FAIL and STATUS in trial.user_attrs
+    )
+
+
+def tell_from_row(study, trial, row: dict[str, Any]) -> None:
+    """Tell a trial what its grid.csv row says: its objective, or failed (counted).
+
+    ``trial`` is a Trial of this run, or a stale trial's number: a stale one
+    carries no status attribute, so a failed one is not counted and is drawn again.
+    """
+    from optuna.trial import TrialState
+
+    if not isinstance(trial, int):
+        trial.set_user_attr(STATUS, row["status"])
+    if row["status"] == "ok" and row["value"] is not None and math.isfinite(row["value"]):
+        study.tell(trial, row["value"])
+    else:
+        study.tell(trial, state=TrialState.FAIL)
+
+
+def settle_stale(study, known: dict[str, dict[str, str]], store: GridStore) -> None:
+    """Finish the running trials of this host's dead runs (a kill): from grid.csv, or failed."""
+    from optuna.trial import TrialState
+
+    for trial in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
+        owner = trial.user_attrs.get(OWNER)
+        if owner is None or alive(owner):
+            continue
+        row = known.get(trial.user_attrs.get(DIGEST, ""))
+        if row is not None and row["status"] == "ok":
+            tell_from_row(study, trial.number, store.parsed(row))
+        else:
+            study.tell(trial.number, state=TrialState.FAIL)
+
+
+def best_of(study, fixed: dict[str, Any]) -> dict[str, Any] | None:
+    """The study's best trial as a grid row (values, value, status, stage, task_hash)."""
+    from optuna.trial import TrialState
+
+    complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
+    if not complete:
+        return None
+    best = min(complete, key=lambda t: t.value)
+    digest = best.user_attrs.get(DIGEST, "")
+    return {
+        "values": {**fixed, **best.params},
+        "value": best.value,
+        "status": "ok",
+        "stage": 1,
+        "task_hash": digest,
+        "trial": best.number,
+    }
