@@ -20,8 +20,7 @@ from redopt.interrupts import Terminated
 
 #: Exit codes of a run ended by Ctrl-C (SIGINT) and by SIGTERM.
 INTERRUPTED, TERMINATED = 130, 143
-#: Exit code when stdout was closed under redopt (``redopt ... | head``): 128 + SIGPIPE,
-#: as a shell reports a program the pipe ended.
+#: Exit code when stdout was closed under redopt (``redopt ... | head``): 128 + SIGPIPE.
 CLOSED_PIPE = 141
 
 

@@ -38,6 +38,7 @@ from redopt.manifest import (
     manifest_of,
     read_manifest,
     record_all,
+    result_folder_of,
     staging_name,
     write_manifest,
 )
@@ -192,6 +193,13 @@ def check_target(target: Path, force: bool = False, inputs: Iterable[Path] = ())
         raise OutputError(f"--out {target}: a broken symbolic link; expected a folder.")
     if target.exists() and not target.is_dir():
         raise OutputError(f"--out {target}: is a file; expected a folder for the results.")
+    enclosing = result_folder_of(target)
+    if enclosing is not None:
+        raise OutputError(
+            f"--out {target}: is inside the result folder {enclosing}, which redopt wrote; a "
+            "result is never written into another one (--force does not change that). Choose "
+            "a folder outside it."
+        )
     if not target.exists():
         return "new"
     holds_cwd = _inside(Path.cwd(), target)

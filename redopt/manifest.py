@@ -148,13 +148,14 @@ def verify_files(
 
     Files without a record (results of redopt before 0.8, folders without a
     manifest) are not checked here; their readers still check their values.
+    ``rerun`` says how to make the file again (default: the command that wrote it).
     """
     folder = Path(folder)
     found = read_manifest(folder)
     if found is None:
         return
     records = found[1]
-    for name in names:
+    for name in dict.fromkeys(names):
         record = records.get(name)
         if not record or "sha256" not in record:
             continue
@@ -162,7 +163,7 @@ def verify_files(
         if not path.is_file():
             raise InputError(
                 f"{path}: missing, though the result's manifest lists it: the result was "
-                f"edited; run {rerun} again."
+                f"edited; run {rerun or 'the command that wrote it'} again."
             )
         now = fingerprint(path, "")
         if now["sha256"] == record["sha256"]:

@@ -14,6 +14,7 @@ from typing import Any, ClassVar
 
 from redopt import __version__
 from redopt.errors import InputError
+from redopt.manifest import verify_files
 
 
 def _numeric(value: Any) -> bool:
@@ -309,6 +310,7 @@ def optimum_of(folder: Path, name: str, task_file: Path) -> float:
         InputError: Not a plan folder, not a path optimum that passed, or of another task.
     """
     summary_file = Path(folder) / "summary.json"
+    verify_files(Path(folder), ["summary.json"], f"`redopt plan {task_file} -m collocation`")
     try:
         summary = json.loads(summary_file.read_text())
     except (OSError, ValueError) as exc:

@@ -46,12 +46,33 @@ def _content(spec, tmp) -> bytes:
         return _fill(spec, tmp).encode()
     if "hex" in spec:
         return bytes.fromhex(spec["hex"])
+    if "chain" in spec:
+        return _chain_urdf(**spec["chain"]).encode()
     changes = _fill(spec.get("set", {}), tmp)
     if "task" in spec:
         found = list((ROOT / "tasks").rglob(f"{spec['task']}.yaml"))
         return TaskSource.from_file(found[0]).with_overrides(changes).to_yaml().encode()
     data = yaml.safe_load((ROOT / "robots" / f"{spec['robot']}.yaml").read_text())
     return yaml.safe_dump(set_fields(data, changes), sort_keys=False).encode()
+
+
+def _chain_urdf(joints: int, mass: float = 1.0, ixy: float = 0.0, mimic: bool = False) -> str:
+    """A serial chain of revolute joints about z, each link a body of ``mass`` [kg]."""
+    parts = ['<robot name="chain">', '<link name="base"/>']
+    for i in range(joints):
+        parts.append(
+            f'<link name="l{i}"><inertial><mass value="{mass}"/><origin xyz="0.05 0 0"/>'
+            f'<inertia ixx="0.01" ixy="{ixy}" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>'
+            "</inertial></link>"
+        )
+        parent = "base" if i == 0 else f"l{i - 1}"
+        follows = f'<mimic joint="j{i - 1}"/>' if mimic and i == joints - 1 else ""
+        parts.append(
+            f'<joint name="j{i}" type="revolute"><parent link="{parent}"/><child link="l{i}"/>'
+            '<origin xyz="0.1 0 0"/><axis xyz="0 0 1"/>'
+            f'<limit lower="-3" upper="3" velocity="2" effort="50"/>{follows}</joint>'
+        )
+    return "\n".join([*parts, "</robot>"])
 
 
 def _limit_memory():
@@ -103,6 +124,11 @@ def _run_case(path, tmp):
     for step in case.get("before", []):
         if step[0] == "write":
             (tmp / step[1]).write_text(step[2])
+        elif step[0] == "symlink":
+            (tmp / step[1]).symlink_to(step[2])
+        elif step[0] == "edit":  # replace text in a file, keeping everything else
+            path = tmp / step[1]
+            path.write_text(path.read_text().replace(step[2], step[3], 1))
         elif step[0] == "truncate":
             with (tmp / step[1]).open("r+b") as handle:
                 handle.truncate(step[2])
@@ -140,6 +166,8 @@ def test_bad_input_is_a_clean_error(path, tmp_path):
     if code == 2:
         assert sorted(after) == sorted(before), "a rejected input created files"
     assert not [n for n in after if ".redopt-" in n and not n.endswith(".redopt-result.json")]
+    for link in case.get("links", []):
+        assert (tmp_path / name / link).is_symlink(), f"{link} is no longer a symbolic link"
     for pattern in case.get("absent", []):
         assert pattern not in after, f"{pattern} was written"
     for file, fields in case.get("summary", {}).items():

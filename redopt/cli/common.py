@@ -6,7 +6,9 @@ The command modules import no numerical code: they call :mod:`redopt.api`
 
 from __future__ import annotations
 
+import errno
 import functools
+import os
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -19,7 +21,7 @@ from rich.markup import escape
 from rich.progress import Progress
 from rich.table import Table
 
-from redopt.errors import RedoptError
+from redopt.errors import InputError, RedoptError
 
 
 @dataclass
@@ -57,6 +59,8 @@ console = _Console()
 error_console = _Console(stderr=True)
 #: Errors: printed whatever the options.
 _errors = _Console(stderr=True)
+#: OSErrors that only a user's path causes: too long, a loop of links.
+_PATH_ERRORS = (errno.ENAMETOOLONG, errno.ELOOP)
 #: Exit code of an unexpected error (sysexits' EX_SOFTWARE), apart from 1, a regression.
 INTERNAL_ERROR = 70
 
@@ -145,6 +149,11 @@ def fail(exc: BaseException, debug: bool = False) -> None:
     """Print an error as one paragraph and exit with its code (raise it under --debug)."""
     if debug:
         raise exc
+    if isinstance(exc, OSError) and exc.errno in _PATH_ERRORS:
+        # Only a path the user gave can be too long or loop: an input error, not a bug.
+        name = str(exc.filename or "")
+        shown = name if len(name) <= 80 else name[:60] + "..."
+        exc = InputError(f"{shown}: {exc.strerror}; give a shorter path (or one without a loop).")
     if isinstance(exc, RedoptError):
         message, code = str(exc), exc.exit_code
         _errors.print(f"[bold red]error:[/] {escape(message)}", highlight=False, soft_wrap=True)
@@ -214,6 +223,19 @@ def interrupted(exc: KeyboardInterrupt, outcome: str) -> None:
     raise typer.Exit(143 if terminated else 130) from None
 
 
+#: Exit code when stdout was closed under redopt (``redopt ... | head``): 128 + SIGPIPE,
+#: as a shell reports a program its pipe ended.
+CLOSED_PIPE = 141
+
+
+def closed_pipe() -> None:
+    """End quietly with :data:`CLOSED_PIPE`: stdout was closed, nothing more can be said there."""
+    # Point stdout at /dev/null, so that the interpreter's last flush does not fail again.
+    with open(os.devnull, "w") as sink:
+        os.dup2(sink.fileno(), sys.stdout.fileno())
+    raise typer.Exit(CLOSED_PIPE)
+
+
 def reported(command: Callable) -> Callable:
     """A command whose errors are reported by :func:`fail`: the one error handler.
 
@@ -237,7 +259,7 @@ def reported(command: Callable) -> Callable:
             # Outputs are written atomically: an interrupted run leaves the old result.
             interrupted(exc, "no new result was written.")
         except BrokenPipeError:
-            raise  # stdout was closed (a pipe into head): redopt.entry ends quietly
+            closed_pipe()
         except Exception as exc:  # noqa: BLE001 - every error is reported, never a traceback
             fail(exc, isinstance(settings, Settings) and settings.debug)
 

@@ -114,6 +114,21 @@ OutputFolder = Annotated[
     str, Field(min_length=1, max_length=1000), AfterValidator(_contained_folder)
 ]
 
+
+def _nameable(value: str) -> str:
+    longest = max((len(part.encode()) for part in PurePosixPath(value).parts), default=0)
+    if longest > 255:
+        raise ValueError(
+            f"a part of the path is {longest} bytes long; file systems name at most 255"
+        )
+    return value
+
+
+#: A file a file names (a robot, a URDF, a CSV path): short enough for any file system.
+FileReference = Annotated[str, Field(min_length=1, max_length=1000), AfterValidator(_nameable)]
+#: A task's or robot's name: it names folders (results/<name>), so it fits in one.
+Name = Annotated[str, Field(min_length=1, max_length=200)]
+
 Mass = Annotated[Number, Field(ge=1e-6, le=1e6)]  # [kg]
 Length = Annotated[Number, Field(gt=0, le=1e3)]  # [m]
 Distance = Annotated[Number, Field(ge=-1e3, le=1e3)]  # [m]

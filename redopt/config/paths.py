@@ -9,7 +9,7 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Field, PositiveFloat, model_validator
 
-from redopt.config.common import Number, StrictModel
+from redopt.config.common import FileReference, Number, StrictModel
 from redopt.config.files import read_text
 from redopt.errors import InputError
 
@@ -148,7 +148,7 @@ class SplineSpec(StrictModel):
 
     type: Literal["spline"]
     points: list[Vector] | None = Field(default=None, min_length=2)
-    csv: str | None = None
+    csv: FileReference | None = None
     orientation: OrientationSpec | None = None
 
     @model_validator(mode="after")

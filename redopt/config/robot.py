@@ -39,12 +39,14 @@ from pydantic import Discriminator, Field, Tag, model_validator
 
 from redopt.config.common import (
     Distance,
+    FileReference,
     Inertia,
     JointAcceleration,
     JointSpeed,
     JointTorque,
     Length,
     Mass,
+    Name,
     Number,
     StrictModel,
 )
@@ -68,8 +70,8 @@ class URDFSpec(StrictModel):
     (``pip install example-robot-data``), e.g. ``panda_description/urdf/panda.urdf``.
     """
 
-    file: str | None = None
-    example_robot_data: str | None = None
+    file: FileReference | None = None
+    example_robot_data: FileReference | None = None
     end_effector: str
     #: A frame of the URDF above which no joint moves (default: the root).
     base: str | None = None
@@ -202,7 +204,7 @@ Joints = Annotated[
 class RobotFile(StrictModel):
     """A robot file."""
 
-    name: str
+    name: Name
     description: str = ""
     kinematics: KinematicsSpec
     links: list[LinkSpec] | None = None

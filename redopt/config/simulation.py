@@ -30,7 +30,7 @@ from typing import Annotated, Any, Literal
 from pydantic import Discriminator, Field, PositiveInt, Tag, model_validator
 
 from redopt.catalog import CONTROLLERS
-from redopt.config.common import Number, OutputFolder, StrictModel
+from redopt.config.common import FileReference, Name, Number, OutputFolder, StrictModel
 from redopt.config.task import LimitsSpec, PathSpec, TuneSpec, Vector
 
 Diagonal = Number | Vector
@@ -44,9 +44,9 @@ class TimingSpec(StrictModel):
     Give two of v_max, a_max, t_f, or a_max alone (bang-bang, no cruise).
     """
 
-    v_max: Positive | None = None
-    a_max: Positive | None = None
-    t_f: Positive | None = None
+    v_max: Annotated[Positive, Field(le=1e3)] | None = None  # [m/s]
+    a_max: Annotated[Positive, Field(le=1e5)] | None = None  # [m/s^2]
+    t_f: Annotated[Positive, Field(le=1e5)] | None = None  # [s]
 
     @model_validator(mode="after")
     def _enough(self) -> TimingSpec:
@@ -168,9 +168,9 @@ class SimulationCheckSpec(StrictModel):
 class SimulationTaskFile(StrictModel):
     """A simulation task file (it has a ``simulation`` section)."""
 
-    name: str
+    name: Name
     description: str = ""
-    robot: str
+    robot: FileReference
     path: PathSpec
     q0: SimulationQ0
     start_tolerance_m: Positive = 1e-3

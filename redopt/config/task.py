@@ -47,7 +47,7 @@ from pydantic import (
 
 from redopt.catalog import PLANNERS, POINT_TO_POINT, SCHEMES, TRANSCRIPTIONS
 from redopt.config.budget import MAX_PATH_SAMPLES
-from redopt.config.common import Number, OutputFolder, StrictModel
+from redopt.config.common import FileReference, Name, Number, OutputFolder, StrictModel
 from redopt.config.paths import PathSpec, SplineSpec, Vector  # noqa: F401 - re-exported
 
 DiagonalGain = NonNegativeFloat | list[NonNegativeFloat]
@@ -374,9 +374,9 @@ POINT_TO_POINT_FIELDS = ("goal", "collocation")
 class TaskFile(StrictModel):
     """A planning task file."""
 
-    name: str
+    name: Name
     description: str = ""
-    robot: str
+    robot: FileReference
     path: PathSpec | None = None
     goal: GoalSpec | None = None
     collocation: CollocationSpec = CollocationSpec()

@@ -8,6 +8,7 @@ from redopt.errors import InputError
 from redopt.figures import plots
 from redopt.figures.data import read_csv, read_summary
 from redopt.figures.index import write_index
+from redopt.manifest import MANIFEST, verify_files
 
 #: The numeric tables of result folders (grid.csv and batch.csv hold text too).
 RESULT_TABLES = ("joint_path.csv", "phase.csv", "trajectory.csv", "timeseries.csv", "points.csv")
@@ -30,6 +31,8 @@ def plot_folder(folder: Path) -> list[Path]:
     if not folder.is_dir():
         raise InputError(f"{folder}: no such result folder.")
     # Every table is read before any figure is drawn: a damaged folder gets none.
+    for checked in [folder, *(p.parent for p in folder.glob(f"*/{MANIFEST}"))]:
+        verify_files(checked, [*RESULT_TABLES, "summary.json", "compare.json"])
     for table in folder.rglob("*.csv"):
         if table.name in RESULT_TABLES:
             read_csv(table)

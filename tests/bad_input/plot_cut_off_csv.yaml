@@ -4,4 +4,4 @@ files:
 before: [[plan, t.yaml, --out, r], [truncate, r/trajectory.csv, 20000]]
 args: [plot, r]
 exit: 2
-message: "trajectory.csv: not a complete CSV table"
+message: "trajectory.csv: has 97 lines (20000 bytes), the manifest says 1001"
