@@ -221,18 +221,31 @@ def read_expected(path: Path | str) -> dict[str, Any]:
     return read(Path(path))
 
 
-def write_batch(folder: Path | str, rows: list, expected_file: Path | str | None = None) -> None:
-    """batch.csv and batch.json, and (if given) the figures as an expectations file."""
+def write_batch(
+    folder: Path | str, rows: list, expected_file: Path | str | None = None, force: bool = False
+) -> None:
+    """batch.csv and batch.json, and (if given) the figures as an expectations file.
+
+    The expectations file follows :mod:`redopt.file_output`'s rule: an existing
+    file is replaced only with ``force``.
+    """
     import json
 
-    from redopt.file_output import write_file
+    from redopt.file_output import write_owned_file
     from redopt.runs.batch import expectations_from
     from redopt.runs.batch import write_batch as write_rows
 
     write_rows(Path(folder), rows)
     if expected_file is not None:
         text = json.dumps(expectations_from(rows), indent=2) + "\n"
-        write_file(Path(expected_file), text)
+        write_owned_file(Path(expected_file), text, "batch", force)
+
+
+def check_out_file(target: Path | str, command: str, force: bool = False) -> None:
+    """An OutputError now if ``command`` may not write the single file ``target`` (before a run)."""
+    from redopt.file_output import check_file_target
+
+    check_file_target(Path(target), command, force)
 
 
 def draw(folder: Path | str) -> int:
@@ -338,8 +351,9 @@ def export_plan(
     the manifest. A file redopt did not write is replaced only with
     ``force``. See :mod:`redopt.export`.
     """
-    from redopt.export import default_name, export_folder, render, result_inputs
+    from redopt.export import default_name, export_folder, render
     from redopt.file_output import check_file_target, write_owned_file
+    from redopt.plan_folder import result_inputs
 
     check_export(rate_hz, fmt)
     folder = Path(folder)
@@ -368,8 +382,9 @@ def track_plan(
     ``tracking.json`` into the folder (its manifest lists them); returns
     (TrackingResult, figures).
     """
-    from redopt.export import check_rate, controller_samples, load_result
+    from redopt.export import check_rate, controller_samples
     from redopt.output import write_tracking
+    from redopt.plan_folder import load_result
     from redopt.simulation.tracking import CONTROLLERS, track
 
     check_rate(rate_hz)

@@ -141,9 +141,7 @@ def writer_of(path: Path) -> str | None:
     return str(found[1].get(name, {}).get("by", ""))
 
 
-def verify_files(
-    folder: Path, names: Iterable[str], rerun: str = "the command that wrote it"
-) -> None:
+def verify_files(folder: Path, names: Iterable[str], rerun: str | None = None) -> None:
     """An InputError if a file of ``folder`` differs from its manifest's record.
 
     Files without a record (results of redopt before 0.8, folders without a
@@ -160,10 +158,11 @@ def verify_files(
         if not record or "sha256" not in record:
             continue
         path = folder / name
+        again = rerun or (f"`redopt {record['by']}`" if record.get("by") else "its command")
         if not path.is_file():
             raise InputError(
                 f"{path}: missing, though the result's manifest lists it: the result was "
-                f"edited; run {rerun or 'the command that wrote it'} again."
+                f"edited; run {again} again."
             )
         now = fingerprint(path, "")
         if now["sha256"] == record["sha256"]:
@@ -175,4 +174,4 @@ def verify_files(
             )
         else:
             what = "has the same size as when it was written but other contents"
-        raise InputError(f"{path}: {what}: the result was cut off or edited; run {rerun} again.")
+        raise InputError(f"{path}: {what}: the result was cut off or edited; run {again} again.")

@@ -94,3 +94,18 @@ def test_every_file_found_is_a_row_and_names_are_relative_paths(tmp_path):
     assert rows["a/latin1"]["status"] == "input_error"
     assert "not a UTF-8 text file" in rows["a/latin1"]["message"]
     assert rows["a/notes"]["status"] == "input_error"
+
+
+def test_write_expected_follows_the_single_file_rule(tmp_path):
+    task = portable_copy("ch2_3r_line", tmp_path)
+    target = tmp_path / "expected.json"
+    result, _ = run_batch(task, "--out", tmp_path / "out" / "batch", "--write-expected", target)
+    assert result.exit_code == 0, result.output
+    written = json.loads(target.read_text())
+    assert written["ch2_3r_line"]["duration_s"]["value"] > 0
+    target.write_text("{}\n")  # now a file redopt did not write: refused before the run
+    result, text = run_batch(task, "--out", tmp_path / "again", "--write-expected", target)
+    assert result.exit_code == 2 and "add --force" in text
+    assert target.read_text() == "{}\n" and not (tmp_path / "again").exists()
+    result, _ = run_batch(task, "--out", tmp_path / "again", "--write-expected", target, "--force")
+    assert result.exit_code == 0 and json.loads(target.read_text()) == written

@@ -202,26 +202,40 @@ def _unrecorded_copy(source: Path, target: Path) -> None:
     manifest.write_text(json.dumps({"files": listed}))
 
 
-def test_no_result_file_value_breaks_the_readers(tmp_path, plan_result):
-    summary = json.loads((plan_result / "summary.json").read_text())
+#: Result folders whose files are fuzzed: the run that makes one, its tables, its readers.
+#: (Drawing a simulation's figures takes 2 s: it gets fewer examples.)
+RESULTS = {
+    "plan": (["plan", TASK_3R_LINE, "-m", "pgv"], ["joint_path.csv", "phase.csv",
+             "trajectory.csv"], ["export", "track", "plot"], 60),
+    "collocation": (["plan", ROOT / "tasks" / "thesis" / "ch2_3r_ptp_task1.yaml"],
+                    ["nodes.csv", "trajectory.csv"], ["export", "plot"], 40),
+    "simulation": (["simulate", ROOT / "tasks" / "thesis" / "ch3_3r_short.yaml"],
+                   ["timeseries.csv"], ["plot"], 25),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("kind", sorted(RESULTS))
+def test_no_result_file_value_breaks_the_readers(tmp_path, kind):
+    make, table_names, commands, examples = RESULTS[kind]
+    made = tmp_path / "made"
+    result, _ = invoke(*make, "--out", made, "-q")
+    assert result.exit_code == 0, result.output
+    summary = json.loads((made / "summary.json").read_text())
     keys = sorted(summary)
-    tables = {
-        name: (plan_result / name).read_text().splitlines()
-        for name in ("joint_path.csv", "phase.csv", "trajectory.csv")
-    }
+    tables = {name: (made / name).read_text().splitlines() for name in table_names}
     copy_folder = tmp_path / "r"
 
-    @SETTINGS
+    @settings(SETTINGS, max_examples=examples)
     @given(
         where=st.one_of(
             st.tuples(st.just("summary.json"), st.sampled_from(keys)),
             st.tuples(st.sampled_from(sorted(tables)), st.integers(0, 40)),
         ),
         value=st.sampled_from(BAD_VALUES),
-        command=st.sampled_from(["export", "track", "plot"]),
+        command=st.sampled_from(commands),
     )
     def one(where, value, command):
-        _unrecorded_copy(plan_result, copy_folder)
+        _unrecorded_copy(made, copy_folder)
         name, key = where
         if name == "summary.json":
             data = {**summary, key: value}

@@ -7,7 +7,8 @@ import pytest
 
 from redopt.api import load_task
 from redopt.errors import InputError
-from redopt.export import PathMotion, controller_samples
+from redopt.export import controller_samples
+from redopt.plan_folder import PathMotion
 from redopt.planner import plan
 from redopt.results import CubicTimeParameterization
 from tests.conftest import ROOT, TASK_3R_LINE

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from redopt.api import load_task
-from redopt.export import PathMotion, controller_samples
+from redopt.export import controller_samples
+from redopt.plan_folder import PathMotion
 from redopt.planner import plan
 from redopt.simulation.tracking import track
 from tests.conftest import ROOT

@@ -56,6 +56,14 @@ def batch(
             help="Write the figures measured as an expectations file.",
         ),
     ] = None,
+    force: Annotated[
+        bool,
+        typer.Option(
+            "--force",
+            metavar="",
+            help="Replace an existing --write-expected file redopt did not write.",
+        ),
+    ] = False,
     quiet: QuietOption = False,
     verbose: VerboseOption = False,
     json_out: JsonOption = False,
@@ -63,6 +71,8 @@ def batch(
     """Run every task found (plan or simulate, by its kind) and check regressions."""
     from redopt import api
 
+    if write_expected is not None:
+        api.check_out_file(write_expected, "batch", force)
     expected = api.read_expected(expect) if expect is not None else None
     # Tasks are named by their path relative to the expectations file's folder.
     reference = expect if expect is not None else write_expected
@@ -82,7 +92,7 @@ def batch(
         rows = api.batch(
             paths, jobs, expected, show, lambda count: bar.update(job, total=count), root
         )
-    api.write_batch(out, rows, write_expected)
+    api.write_batch(out, rows, write_expected, force)
     console.print(_table(rows, expected))
     results_in(out)
     failed = []

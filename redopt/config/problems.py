@@ -8,12 +8,11 @@ code receives arrays of the right shape.
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 
 from redopt.catalog import SCHEMES
 from redopt.config.budget import MAX_CHECK_SAMPLES, MAX_SIMULATION_STEPS, within
+from redopt.config.gains import diagonal, scheme_params
 from redopt.config.path_optimum import path_collocation_settings, schemes_run
 from redopt.config.paths import build_orientation, build_path
 from redopt.config.robots import load_robot, resolve_robot_reference
@@ -21,20 +20,6 @@ from redopt.config.simulation import RestEquilibriumSpec, SimulationTaskFile
 from redopt.config.source import TaskSource
 from redopt.config.task import AutoQ0Spec, TaskFile
 from redopt.errors import InputError
-
-
-def diagonal(source: TaskSource, field: str, value: Any, size: int, minimum=None) -> np.ndarray:
-    """A diagonal gain: a number for all entries, or one value per entry."""
-    vector = np.full(size, float(value)) if np.isscalar(value) else np.array(value, float)
-    if vector.shape != (size,):
-        raise InputError(
-            f"{source.path}: field '{field}' = {value!r}: expected a number or {size} numbers."
-        )
-    if minimum is not None and np.any(vector < minimum):
-        raise InputError(
-            f"{source.path}: field '{field}' = {value!r}: expected values >= {minimum:g}."
-        )
-    return vector
 
 
 def _robot(source: TaskSource, reference: str):
@@ -181,44 +166,6 @@ def topp_settings(task: TaskFile):
         regrid=task.topp.regrid,
         duration=task.topp.duration,
     )
-
-
-def acc_step_defaults(values: dict, ds: float) -> dict:
-    """ACC's unset gains from the step ds [per unit s] (docs/files.md, "ACC's defaults").
-
-    Step 1 integrates q' explicitly, q'_k+1 = q'_k + ds q''_k, so the damping
-    alone scales the null-space speed by (1 - ds D) per sample: D = 1/ds
-    removes it in one sample (deadbeat; ds D > 2 is unstable), the strongest
-    damping the step allows and the one nearest the plain pseudoinverse. The
-    task error is damped critically at 0.5/ds: kp = (0.5/ds)^2, kd = 1/ds.
-    """
-    derived = {
-        "D": 1.0 / ds,
-        "kp": (0.5 / ds) ** 2,
-        "kd": 1.0 / ds,
-        "fallback_D": [1.0 / ds],
-    }
-    return {
-        name: derived[name] if values.get(name) is None and name in derived else value
-        for name, value in values.items()
-    }
-
-
-def scheme_params(source: TaskSource, task: TaskFile, n: int, m: int):
-    """The parameters of the planner's scheme, from its section, sized to the robot."""
-    method = task.planner.method
-    values = task.planner.scheme(method).model_dump()
-    if method == "acc":
-        values = acc_step_defaults(values, task.planner.ds)
-    sizes = {"D": n, "kp": m, "kd": m}
-    for name, size in sizes.items():
-        if name in values:
-            values[name] = diagonal(source, f"planner.{method}.{name}", values[name], size)
-    if "D" in values:
-        values["damping"] = values.pop("D")
-    if "fallback_D" in values:
-        values["fallback_damping"] = tuple(values.pop("fallback_D"))
-    return SCHEMES.entries[method].load_params()(**values)
 
 
 def build_path_problem(source: TaskSource):

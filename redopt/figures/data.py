@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 
 from redopt.errors import InputError
+from redopt.summaries import check_read_summary
 
 
 def _damaged(path: Path, why: str) -> InputError:
@@ -67,7 +68,7 @@ def read_summary(folder: Path) -> dict[str, Any]:
         raise InputError(f"{path}: cannot be read ({exc.strerror or exc}).") from None
     if not isinstance(data, dict):
         raise _damaged(path, "not a summary")
-    return data
+    return check_read_summary(data, path)
 
 
 def robot_of(summary: dict[str, Any]):

@@ -14,7 +14,7 @@ import pinocchio as pin
 
 from redopt.model.dh import END_EFFECTOR_FRAME, DHRow, LinkInertia, build_dh_model
 from redopt.model.robot import JointLimits, Robot, frame_id
-from redopt.model.urdf_check import check_urdf
+from redopt.model.urdf_check import check_joint_count, check_urdf
 
 
 @dataclass(frozen=True)
@@ -273,6 +273,7 @@ def build_robot(description: RobotDescription) -> Robot:
     given values, so the returned robot has only the active joints.
     """
     if description.dh is not None:
+        check_joint_count(len(description.dh), "the DH table")
         model = build_dh_model(
             description.name, list(description.dh), list(description.links), description.joint_names
         )

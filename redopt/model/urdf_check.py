@@ -30,6 +30,17 @@ def joint_budget() -> int:
     return int(text) if text.isdigit() and int(text) > 0 else MAX_JOINTS
 
 
+def check_joint_count(count: int, what: str) -> None:
+    """A ValueError if a model of ``count`` joints is over the budget (a DH table's rows)."""
+    budget = joint_budget()
+    if count > budget:
+        raise ValueError(
+            f"{what} has {count} joints; redopt builds models of up to {budget} joints (its "
+            "planners slow down with the joints' number cubed). If this is a real robot, set "
+            "REDOPT_MAX_JOINTS to a larger budget"
+        )
+
+
 @dataclass(frozen=True)
 class URDFFacts:
     """What the checks found that the model builder needs later."""

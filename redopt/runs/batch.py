@@ -14,7 +14,7 @@ from redopt.catalog import PROBLEM_KINDS
 from redopt.config import SimulationTaskFile, TaskFile
 from redopt.config.files import read_yaml
 from redopt.config.source import TaskSource
-from redopt.errors import InputError
+from redopt.errors import InputError, OutputError
 from redopt.file_output import write_file
 from redopt.runs.evaluate import Outcome, evaluate
 from redopt.runs.executor import Backend, run_all
@@ -227,8 +227,12 @@ def missing_expected(
 
 
 def write_batch(folder: Path, rows: list[BatchRow]) -> None:
-    """batch.json and batch.csv in ``folder`` (each written atomically)."""
+    """batch.json and batch.csv in ``folder`` (each written atomically; the folder is made)."""
     folder = Path(folder)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"--out {folder}: cannot be made ({exc.strerror or exc}).") from None
     write_file(folder / "batch.json", json.dumps([r.as_dict() for r in rows], indent=2) + "\n")
     names = sorted({name for row in rows for name in row.figures})
     lines = [",".join(["task", "name", "kind", "status", "wall_s", *names, "regressions"])]

@@ -1,0 +1,213 @@
+"""A plan's result folder read back: its robot, its motion and its summary, all checked.
+
+``export`` and ``track`` start here. The files are checked against the
+manifest's records first (:func:`redopt.manifest.verify_files`), the
+summary against the fields redopt writes (:func:`redopt.summaries.check_read_summary`),
+and each table's values (finite numbers, the robot's columns) as they are
+read, so an edited or cut-off result is an input error that names the file.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+
+from redopt.errors import InputError
+from redopt.manifest import verify_files
+from redopt.summaries import check_read_summary
+
+
+class Motion(Protocol):
+    """A planned motion in the planner's own time: duration, and q, qd, qdd at times."""
+
+    @property
+    def duration(self) -> float:
+        """Motion time t_f [s]."""
+
+    def sample(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Positions q [rad], qd [rad/s], qdd [rad/s^2] at ``times`` in [0, t_f], (T, n) each."""
+
+
+@dataclass
+class PathMotion:
+    """A two-step plan: step 2's s(t) on step 1's joint spline q(s) (eq. 2.2)."""
+
+    joint_path: Any  # redopt.results.JointPath
+    timing: Any  # redopt.results.TimeParameterization
+
+    @property
+    def duration(self) -> float:
+        return self.timing.duration
+
+    def sample(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        s, sd, sdd = self.timing.sample_in_time(times)
+        q, qp, qpp = self.joint_path(s), self.joint_path(s, 1), self.joint_path(s, 2)
+        return q, qp * sd[:, None], qp * sdd[:, None] + qpp * (sd**2)[:, None]
+
+
+@dataclass
+class NodeMotion:
+    """A collocation plan: its accelerations' polynomials integrated from the nodes."""
+
+    solution: Any  # redopt.collocation.solver.Solution
+
+    @property
+    def duration(self) -> float:
+        return float(self.solution.t[-1])
+
+    def sample(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        return self.solution.states(times)
+
+
+#: How a plan folder's files are made again.
+RERUN = "`redopt plan` on its task"
+
+
+def result_inputs(folder: Path) -> list[Path]:
+    """The files of a plan folder that export and track read (those present)."""
+    names = ("summary.json", "joint_path.csv", "phase.csv", "nodes.csv")
+    return [Path(folder) / name for name in names if (Path(folder) / name).exists()]
+
+
+def load_result(folder: Path) -> tuple[Any, Motion, dict[str, Any]]:
+    """The robot, the motion and the summary of a plan's result folder.
+
+    Raises:
+        InputError: Not a plan folder, a plan without a motion, a plan that is
+            not ok, or a robot file that no longer matches the plan.
+    """
+    folder = Path(folder)
+    summary_file = folder / "summary.json"
+    if not summary_file.is_file():
+        raise InputError(
+            f"{folder}: not a plan's result folder (no summary.json); give the folder "
+            "`redopt plan` wrote, e.g. results/ch2_3r_line/acc."
+        )
+    verify_files(folder, [path.name for path in result_inputs(folder)], RERUN)
+    try:
+        summary = check_read_summary(json.loads(summary_file.read_text()), summary_file)
+    except (OSError, ValueError) as exc:
+        raise InputError(f"{summary_file}: cannot be read as JSON ({exc}).") from None
+    if (folder / "timeseries.csv").is_file() or "robot_file" not in summary:
+        raise InputError(
+            f"{folder}: not a plan's result folder (a simulation's or a comparison's cannot be "
+            "exported; give one of a comparison's method folders)."
+        )
+    status = summary.get("status")
+    if status != "ok":
+        raise InputError(
+            f"{folder}: the plan's status is {status!r}, not 'ok' ({summary.get('message', '')}). "
+            "Only a plan that passed its check is exported."
+        )
+    duration = summary.get("duration_s")
+    if isinstance(duration, bool) or not isinstance(duration, int | float) or not duration > 0:
+        raise InputError(
+            f"{summary_file}: field 'duration_s' is {duration!r}, but an ok plan has a positive "
+            "motion time; the result was edited: plan it again."
+        )
+    robot_file = summary.get("robot_file")
+    if not robot_file or not Path(robot_file).is_file():
+        raise InputError(
+            f"{summary_file}: field 'robot_file': {robot_file!r} is not a file; the export needs "
+            "the plan's robot file."
+        )
+    from redopt.config.robots import load_robot
+
+    robot = load_robot(robot_file)
+    try:
+        if summary["method"] == "collocation":
+            motion: Motion = NodeMotion(_read_nodes(folder, robot.n))
+        else:
+            motion = _read_path_motion(folder, robot.n)
+    except ValueError as exc:  # scipy's splines: s or t not increasing, too few rows
+        raise InputError(
+            f"{folder}: its tables do not make a motion ({str(exc).rstrip('.')}); the result was "
+            "edited: plan the task again."
+        ) from None
+    if not math.isclose(motion.duration, summary["duration_s"], rel_tol=1e-9):
+        raise InputError(
+            f"{folder}: the motion in its files takes {motion.duration:.9g} s but summary.json "
+            f"says {summary['duration_s']:.9g} s; plan it again."
+        )
+    return robot, motion, summary
+
+
+def _read_table(path: Path, columns: int, more: bool = False) -> tuple[list[str], np.ndarray]:
+    """A result CSV of ``columns`` columns (at least that many with ``more``)."""
+    if not path.is_file():
+        raise InputError(f"{path}: missing; plan the task again to write it.")
+    header = path.read_text().split("\n", 1)[0].split(",")
+    try:
+        table = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    except ValueError as exc:
+        raise InputError(
+            f"{path}: not a table of numbers ({str(exc).splitlines()[0]}); the result was cut off "
+            "or edited: plan the task again."
+        ) from None
+    bad = np.argwhere(~np.isfinite(table))
+    if len(bad):
+        row, column = bad[0]
+        name = header[column] if column < len(header) else column + 1
+        raise InputError(
+            f"{path}: row {row + 2}, column {name} is {table[row, column]}, not a finite number; "
+            "the result was edited: plan the task again."
+        )
+    if table.shape[1] < columns or (table.shape[1] > columns and not more):
+        raise InputError(
+            f"{path}: {table.shape[1]} columns, expected {columns} for the robot file's "
+            "active joints; the robot file changed since the plan: plan it again."
+        )
+    return header, table
+
+
+def _read_path_motion(folder: Path, n: int) -> PathMotion:
+    from redopt.results import CubicTimeParameterization, JointPath, TimeParameterization
+
+    _, joints = _read_table(folder / "joint_path.csv", 1 + n)
+    header, phase = _read_table(folder / "phase.csv", 4, more=True)
+    if "t" in header and "sdd" in header:  # a third-order motion, by its knots
+        column = {name: phase[:, header.index(name)] for name in ("s", "sd", "t", "sdd")}
+        timing = CubicTimeParameterization.from_knots(
+            column["t"], column["s"], column["sd"], column["sdd"], phase[:, 2], phase[:, 3]
+        )
+    else:
+        timing = TimeParameterization.from_speeds(
+            phase[:, 0], phase[:, 1], phase[:, 2], phase[:, 3]
+        )
+    return PathMotion(JointPath(joints[:, 0], joints[:, 1:]), timing)
+
+
+def _read_nodes(folder: Path, n: int):
+    from redopt.collocation.solver import Solution
+
+    _, table = _read_table(folder / "nodes.csv", 2 + 4 * n)
+    is_middle = table[:, 1] > 0.5
+
+    def parts(rows: np.ndarray) -> tuple[np.ndarray, ...]:
+        return tuple(rows[:, 2 + i * n : 2 + (i + 1) * n] for i in range(4))
+
+    nodes = table[~is_middle]
+    q, qd, qdd, tau = parts(nodes)
+    middle = None
+    if is_middle.any():
+        mq, mqd, mqdd, mtau = parts(table[is_middle])
+        middle = (mq, mqd, mtau, mqdd)
+    return Solution(
+        t_f=float(nodes[-1, 0]),
+        t=nodes[:, 0],
+        q=q,
+        qd=qd,
+        tau=tau,
+        intervals=len(nodes) - 1,
+        status="exported",
+        success=True,
+        iterations=0,
+        wall_s=0.0,
+        qdd=qdd,
+        middle=middle,
+    )
