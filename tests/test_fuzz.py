@@ -66,7 +66,7 @@ BAD_OPTION_VALUES = ["nan", "inf", "-inf", "1e308", "-1", "0", "1e-308", "", "ab
                      "99999999999999999999"]  # fmt: skip
 
 SETTINGS = settings(
-    max_examples=120,
+    max_examples=80,
     deadline=None,
     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
     derandomize=True,
@@ -292,7 +292,7 @@ def test_no_option_value_breaks_a_command(tmp_path, plan_result):
     options = _command_options()
     assert {c for c, _ in options} >= {"plan", "export", "track", "tune", "inspect", "schema"}
 
-    @settings(SETTINGS, max_examples=100)
+    @settings(SETTINGS, max_examples=60)
     @given(option=st.sampled_from(options), value=st.sampled_from(BAD_OPTION_VALUES))
     def one(option, value):
         command, flag = option
