@@ -137,7 +137,7 @@ def test_bad_override_names_the_command_line(tmp_path):
         run("plan", TASK_3R_LINE, "--set", "planner.acc.gamma=-1"),
         2,
         "'planner.acc.gamma' = -1 (set on the command line)",
-        "greater than or equal to 0",
+        "expected at least 0",
     )
     expect_error(run("plan", TASK_3R_LINE, "--set", "planner.gamma"), 2, "expected KEY=VALUE")
     expect_error(run("plan", TASK_3R_LINE, "--method", "fast"), 2, "'planner.method' = 'fast'")
@@ -151,7 +151,7 @@ def test_negative_mass(tmp_path):
         2,
         "robot.yaml",
         "'links.1.rod.mass' = -1.0",
-        "greater than or equal to 0.000001",
+        "expected at least 1e-06",
     )
 
 

@@ -171,6 +171,48 @@ def _from_command_line(location: str, overridden: Iterable[str]) -> str:
     return ""
 
 
+#: pydantic's error types, said in redopt's words ("expected ..."); ctx fills the braces.
+_EXPECTED = {
+    "less_than_equal": "expected at most {le}",
+    "less_than": "expected less than {lt}",
+    "greater_than_equal": "expected at least {ge}",
+    "greater_than": "expected more than {gt}",
+    "string_too_long": "expected at most {max_length} characters",
+    "string_too_short": "expected at least {min_length} character",
+    "too_long": "expected at most {max_length} items",
+    "too_short": "expected at least {min_length} items",
+    "finite_number": "expected a finite number",
+    "float_parsing": "expected a number",
+    "float_type": "expected a number",
+    "int_parsing": "expected a whole number",
+    "int_type": "expected a whole number",
+    "int_from_float": "expected a whole number",
+    "bool_parsing": "expected true or false",
+    "bool_type": "expected true or false",
+    "string_type": "expected a text",
+    "list_type": "expected a list",
+    "dict_type": "expected a section of fields",
+    "model_type": "expected a section of fields",
+    "model_attributes_type": "expected a section of fields",
+    "literal_error": "expected {expected}",
+}
+
+
+def _expected(error: dict[str, Any]) -> str:
+    """What a field should be, in redopt's words (pydantic's message if the type is not known)."""
+    template = _EXPECTED.get(error["type"])
+    if template is None:
+        return error["msg"].removeprefix("Value error, ")
+    context = {
+        key: format(value, "g") if isinstance(value, float) else value
+        for key, value in (error.get("ctx") or {}).items()
+    }
+    try:
+        return template.format(**context)
+    except (KeyError, IndexError):
+        return error["msg"]
+
+
 def validation_message(path: Path, exc: ValidationError, overridden: Iterable[str] = ()) -> str:
     """One paragraph listing each invalid field of ``path`` with its value."""
     parts = []
@@ -178,7 +220,7 @@ def validation_message(path: Path, exc: ValidationError, overridden: Iterable[st
         # Tags of tagged unions (q0, the path type) are not fields.
         parts_of_loc = [str(item) for item in error["loc"] if item not in _UNION_TAGS]
         location = ".".join(parts_of_loc) or "(top level)"
-        message = error["msg"].removeprefix("Value error, ")
+        message = _expected(error)
         if error["type"] == "extra_forbidden":
             message = "unknown field (check its spelling and the schema in docs/)"
         if error["type"] == "union_tag_not_found":

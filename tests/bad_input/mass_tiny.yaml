@@ -4,4 +4,4 @@ files:
   t.yaml: {task: ch2_3r_line, set: {robot: "{tmp}/r.yaml"}}
 args: [plan, t.yaml, --out, o]
 exit: 2
-message: "greater than or equal to 0.000001"
+message: "field 'links.0.rod.mass' = 1e-308: expected at least 1e-06"

@@ -3,5 +3,5 @@ files:
   t.yaml: {task: ch3_3r_short, set: {timing: {a_max: 1, t_f: 9223372036854775808}}}
 args: [validate, t.yaml]
 exit: 2
-message: "field 'timing.t_f' = 9223372036854775808: Input should be less than or equal to 100000"
+message: "field 'timing.t_f' = 9223372036854775808: expected at most 100000"
 not_in_output: [Warning]
