@@ -106,9 +106,7 @@ def test_tune_grids_run_without_the_fallback(tmp_path):
     source = _without_fallback(TaskSource.from_file(XARM_CIRCLE).with_method("acc"))
     assert source.build().params.fallback_damping == ()
     task = tmp_path / "t.yaml"
-    text = XARM_CIRCLE.read_text().replace(
-        "\noutput:", "\nplanner: {acc: {fallback_D: [50]}}\noutput:"
-    )
+    text = XARM_CIRCLE.read_text() + "planner: {acc: {fallback_D: [50]}}\n"
     task.write_text(text.replace("robot: xarm7", f"robot: {ROOT / 'robots' / 'xarm7.yaml'}"))
     kept = _without_fallback(TaskSource.from_file(task).with_method("acc"))
     assert kept.build().params.fallback_damping == (50.0,)

@@ -12,11 +12,14 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
+import yaml
 from typer.testing import CliRunner
 
 from redopt.cli import app
+from redopt.config.source import TaskSource
 from redopt.errors import InputError
 from redopt.manifest import MANIFEST, fingerprint, own, read_manifest, verify_files
 from tests.conftest import TASK_3R_LINE
@@ -192,3 +195,39 @@ def test_two_tunes_sharing_a_storage_evaluate_the_budget_once(tmp_path):
     assert len(counted) == 8
     rows = sum(len((tmp_path / n / "grid.csv").read_text().splitlines()) - 1 for n in "ab")
     assert rows == 8
+
+
+def _task_in(folder, **fields):
+    folder.mkdir(parents=True, exist_ok=True)
+    data = yaml.safe_load(TASK_3R_LINE.read_text())
+    data["robot"] = str(TASK_3R_LINE.parents[2] / "robots" / "planar3r.yaml")
+    data.update(fields)
+    path = folder / "task.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def test_a_written_output_is_relative_to_the_task_file_the_default_to_the_cwd(
+    tmp_path, monkeypatch
+):
+    monkeypatch.chdir(tmp_path)
+    written = _task_in(tmp_path / "project" / "tasks", output="runs/line")
+    assert TaskSource.from_file(written).output_folder() == written.parent / "runs" / "line"
+    default = _task_in(tmp_path / "elsewhere")
+    assert TaskSource.from_file(default).output_folder() == Path("results") / "ch2_3r_line"
+    result = run("plan", written, "-m", "pgv", "-q")
+    assert result.exit_code == 0, result.output
+    assert (written.parent / "runs" / "line" / "pgv" / "summary.json").is_file()
+    assert not (tmp_path / "runs").exists()
+
+
+def test_an_output_through_a_link_out_of_the_task_folder_is_refused(tmp_path):
+    outside = tmp_path / "outside"
+    outside.mkdir()
+    task = _task_in(tmp_path / "tasks", output="escape/line")
+    (task.parent / "escape").symlink_to(outside)
+    with pytest.raises(InputError, match="leads out of the task file's folder"):
+        TaskSource.from_file(task).output_folder()
+    result = run("plan", task, "-m", "pgv", "-q")
+    assert result.exit_code == 2 and "field 'output'" in result.output
+    assert list(outside.iterdir()) == []

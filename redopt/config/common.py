@@ -97,19 +97,19 @@ def _contained_folder(value: str) -> str:
     parts = PurePosixPath(value).parts
     if not value.strip() or value.startswith(("/", "~")) or PureWindowsPath(value).drive:
         raise ValueError(
-            f"{value!r} is not a relative folder; a task file writes only below the folder redopt "
-            "runs in (give --out on the command line to write elsewhere)"
+            f"{value!r} is not a relative folder; a task file writes only inside its own folder "
+            "(give --out on the command line to write elsewhere)"
         )
     if ".." in parts:
         raise ValueError(
-            f"{value!r} climbs out of the folder redopt runs in with '..'; a task file writes only "
-            "below it (give --out on the command line to write elsewhere)"
+            f"{value!r} climbs out of the task file's folder with '..'; a task file writes only "
+            "inside its own folder (give --out on the command line to write elsewhere)"
         )
     return value
 
 
-#: A task's ``output:``: a folder below the current one (no absolute path, no ``..``), so a
-#: task file from elsewhere cannot choose where on the machine redopt writes.
+#: A task's ``output:``: a folder inside the task file's own (no absolute path, no ``..``), so
+#: a task file from elsewhere cannot choose where on the machine redopt writes.
 OutputFolder = Annotated[
     str, Field(min_length=1, max_length=1000), AfterValidator(_contained_folder)
 ]

@@ -24,7 +24,6 @@ coordinate (kp, kd) or per joint (D, D_next).
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Annotated, Any, Literal
 
 from pydantic import Discriminator, Field, PositiveInt, Tag, model_validator
@@ -180,7 +179,3 @@ class SimulationTaskFile(StrictModel):
     check: SimulationCheckSpec = SimulationCheckSpec()
     tune: TuneSpec | None = None
     output: OutputFolder | None = None
-
-    def output_folder(self) -> Path:
-        """Folder for results: ``output``, or ``results/<name>``, relative to the CWD."""
-        return Path(self.output) if self.output else Path("results") / self.name

@@ -154,6 +154,24 @@ class TaskSource:
         return files
 
     def output_folder(self) -> Path:
-        """Folder for results: ``output``, or ``results/<name>``, relative to the CWD."""
+        """Folder for results: ``output`` inside the task file's folder, else ``results/<name>``.
+
+        A written ``output:`` is a reference like ``robot:``, relative to the task file; the
+        default, which the file does not name, is in the current folder. A link on the way
+        that leads out of the task's folder is refused like a climbing ``..``.
+
+        Raises:
+            InputError: ``output`` resolves outside the task file's folder.
+        """
         output = self.data.get("output")
-        return Path(output) if isinstance(output, str) and output else Path("results") / self.name
+        if not (isinstance(output, str) and output):
+            return Path("results") / self.name
+        folder = self.path.parent / output
+        if not folder.resolve().is_relative_to(self.folder):
+            raise InputError(
+                f"{self.path}: field 'output' = {output!r} leads out of the task file's folder "
+                f"({self.folder}) through a symbolic link, to {folder.resolve()}; a task file "
+                "writes only inside its own folder (give --out on the command line to write "
+                "elsewhere)"
+            )
+        return folder

@@ -31,7 +31,6 @@ Parameter conventions (so the thesis's tables can be typed in as printed):
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Annotated, Any, Literal
 
 from pydantic import (
@@ -407,7 +406,3 @@ class TaskFile(StrictModel):
     def moved_fields(data: dict[str, Any]) -> dict[str, list[str]]:
         """Keys of ``data`` that have moved, and where to write them now."""
         return moved_planner_fields(data.get("planner"))
-
-    def output_folder(self) -> Path:
-        """Folder for results: ``output``, or ``results/<name>``, relative to the CWD."""
-        return Path(self.output) if self.output else Path("results") / self.name

@@ -12,4 +12,3 @@ simulation:
   # preview_steps: null drops the base file's fixed window.
   mbp: {window: predictive, preview_steps: null}
   mbpd: {window: predictive, preview_steps: null, D: 10, D_next: 10}
-output: results/beyond/ch3_3r_long_predictive

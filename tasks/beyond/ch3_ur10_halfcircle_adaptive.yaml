@@ -10,4 +10,3 @@ simulation:
   # preview_steps: null drops the base file's fixed window.
   mbp: {window: null_space, preview_steps: null}
   mbpd: {window: null_space, preview_steps: null, D: 1, D_next: 1}
-output: results/beyond/ch3_ur10_halfcircle_adaptive

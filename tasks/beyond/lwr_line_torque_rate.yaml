@@ -7,4 +7,3 @@ extends: ../thesis/ch2_lwr_torque_sweep/tau95.yaml
 name: lwr_line_torque_rate
 description: Table 2.8's LWR line (95 % limits) with |dtau/dt| <= 1000 Nm/s
 limits: {torque_scale: 0.95, velocity_scale: 0.95, torque_rate: 1000}
-output: results/beyond/lwr_line_torque_rate

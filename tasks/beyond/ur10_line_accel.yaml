@@ -5,4 +5,3 @@
 extends: ../thesis/ch2_ur10_line.yaml
 name: ur10_line_accel
 limits: {acceleration: true}
-output: results/beyond/ur10_line_accel

@@ -6,4 +6,3 @@
 extends: ../thesis/ch2_ur10_line.yaml
 name: ur10_line_duration
 topp: {duration: 0.6}
-output: results/beyond/ur10_line_duration

@@ -5,4 +5,3 @@
 extends: ../thesis/ch2_ur10_line.yaml
 name: ur10_line_path_accel
 limits: {path_acceleration: 10}
-output: results/beyond/ur10_line_path_accel

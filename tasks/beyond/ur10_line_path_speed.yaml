@@ -5,4 +5,3 @@
 extends: ../thesis/ch2_ur10_line.yaml
 name: ur10_line_path_speed
 limits: {path_speed: 1.5}
-output: results/beyond/ur10_line_path_speed

@@ -15,4 +15,3 @@ path:
   axes: [[-1, 0, 0], [0, 1, 0]]             # start at f(q0), counter-clockwise from above
   start_angle: 0
   sweep: pi
-output: results/jaco2_arc

@@ -18,4 +18,3 @@ path:
     task: axis                          # position and tool-axis direction: m = 5
     start: auto                         # the tool axis at q0
     end: {axis: [1, 0, 0], angle: 0.3}  # tilted 0.3 rad about world x
-output: results/jaco2_axis_line

@@ -10,4 +10,3 @@ robot: jaco2
 q0: [4.80, 2.92, 1.00, 4.19, 1.44]
 goal: {position: [0.281839, -0.138900, 0.493437]}   # f(q0) + 0.2 m along [1.0, 0.5, 0.2]
 planner: {method: collocation}
-output: results/jaco2_goal

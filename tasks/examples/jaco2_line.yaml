@@ -9,4 +9,3 @@ description: Jaco 2 end effector on a 0.2 m line from f(q0), defaults of every s
 robot: jaco2
 q0: [4.80, 2.92, 1.00, 4.19, 1.44]
 path: {type: line, start: auto, direction: [1, 0.5, 0.2], length: 0.2}
-output: results/jaco2_line

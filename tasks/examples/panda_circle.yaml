@@ -18,4 +18,3 @@ q0: [0.0, -0.4, 0.0, -2.2, 0.0, 1.9]
 planner:
   acc: {gamma: 0.5, delta2: 0.1, delta1_max: 100, D: 5}
 limits: {torque: true, velocity: true, position: true}
-output: results/panda_circle

@@ -14,4 +14,3 @@ path:
     start: auto              # the tool axis at q0
     end: same                # held along the whole path
     tool_axis: [0, 0, 1]     # the z axis of link_eef
-output: results/xarm7_axis_circle

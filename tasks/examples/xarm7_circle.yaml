@@ -18,4 +18,3 @@ path:
   axes: [[0, -1, 0], [0, 0, 1]]            # start at f(q0), in the y-z plane
   start_angle: 0
   sweep: "2*pi"
-output: results/xarm7_circle

@@ -10,4 +10,3 @@ robot: xarm7
 q0: [0, -0.3, 0, 0.6, 0, 0.9]
 goal: {position: [0.356032, 0.191569, 0.255765]}   # f(q0) + 0.2 m along (0, 1, -0.3)
 planner: {method: collocation}
-output: results/xarm7_goal

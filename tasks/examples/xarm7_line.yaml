@@ -8,4 +8,3 @@ description: xArm 7 TCP on a 0.2 m line from f(q0), defaults of every scheme
 robot: xarm7
 q0: [0, -0.3, 0, 0.6, 0, 0.9]
 path: {type: line, start: auto, direction: [0, 1, -0.3], length: 0.2}
-output: results/xarm7_line

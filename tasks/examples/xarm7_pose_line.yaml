@@ -18,4 +18,3 @@ path:
     task: pose                          # position and orientation: m = 6
     start: auto                         # the orientation at q0
     end: {axis: [0, 0, 1], angle: 0.5}  # the start, turned 0.5 rad about world z
-output: results/xarm7_pose_line

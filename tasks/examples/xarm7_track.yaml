@@ -22,4 +22,3 @@ simulation:
   integrator: semi_implicit
   mtnd: {D: 1000}
   mbpd: {D: 1000, D_next: 1000}
-output: results/xarm7_track

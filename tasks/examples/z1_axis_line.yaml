@@ -22,4 +22,3 @@ path:
     start: auto
     end: {axis: [1, 0, 0], angle: 0.4}
     tool_axis: [0, 0, 1]
-output: results/z1_axis_line

@@ -10,4 +10,3 @@ robot: z1
 q0: [0, 1.5, -1.0, -0.5, 0]
 goal: {position: [0.406414, 0.141108, 0.426353]}   # f(q0) + 0.15 m along [0.3, 1.0, 0.2]
 planner: {method: collocation}
-output: results/z1_goal

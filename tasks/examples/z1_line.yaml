@@ -8,4 +8,3 @@ description: Z1 gripper on a 0.15 m line from f(q0), defaults of every scheme
 robot: z1
 q0: [0, 1.5, -1.0, -0.5, 0]
 path: {type: line, start: auto, direction: [0.3, 1, 0.2], length: 0.15}
-output: results/z1_line

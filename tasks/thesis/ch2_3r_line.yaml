@@ -44,4 +44,3 @@ limits:
   position: false
   torque_scale: 1.0
   velocity_scale: 1.0
-output: results/ch2_3r_line

@@ -13,4 +13,3 @@ tune:
     - {planner.acc.delta2: "0.05:1:0.05", planner.acc.delta1_max: "log:10:100000:9"}
 # The grid is searched on the 1001 step-1 samples (fast); best.yaml keeps it.
 topp: {gridpoints: null}
-output: results/ch2_3r_line_tune_acc

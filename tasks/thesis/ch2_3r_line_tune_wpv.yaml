@@ -11,4 +11,3 @@ tune:
     - {planner.wpv.gamma: "0.05:2:0.05"}   # entrywise Q_gamma: gamma = 0 is singular
 # The grid is searched on the 1001 step-1 samples (fast); best.yaml keeps it.
 topp: {gridpoints: null}
-output: results/ch2_3r_line_tune_wpv

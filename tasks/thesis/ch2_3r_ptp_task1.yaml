@@ -26,4 +26,3 @@ collocation:
   starts: 3
 topp: {gridpoints: 4001}   # for the two-step plans of `redopt compare` on the traced path
 limits: {torque: true, velocity: true, position: false}
-output: results/ch2_3r_ptp_task1

@@ -35,4 +35,3 @@ planner:
   wpv: {gamma: 0.2}
   acc: {gamma: 0.2, delta2: 0.4, delta1_max: 10000, D: 50.0, fallback_D: []}
 limits: {torque: true, velocity: true, position: true}
-output: results/ch2_lwr_ellipse

@@ -34,4 +34,3 @@ planner:
   wpv: {gamma: 0.0}
   acc: {gamma: 0.0, delta2: 0.4, delta1_max: 10000, D: 0.0, fallback_D: []}
 limits: {torque: true, velocity: true, position: true}
-output: results/ch2_lwr_line

@@ -3,4 +3,3 @@
 extends: ch2_lwr_line.yaml
 name: ch2_lwr_line_q0b
 q0: [-0.34, 1.94, 0.16, 1.71, 1.20, -0.43]
-output: results/ch2_lwr_line_q0b

@@ -3,4 +3,3 @@
 extends: ch2_lwr_line.yaml
 name: ch2_lwr_line_q0c
 q0: [-0.72, 1.94, -0.08, 1.73, 1.60, 0.51]
-output: results/ch2_lwr_line_q0c

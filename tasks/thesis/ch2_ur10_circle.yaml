@@ -34,4 +34,3 @@ planner:
   wpv: {gamma: 0.2}
   acc: {gamma: 0.2, delta2: 0.2, delta1_max: 10000, D: 500, fallback_D: []}
 limits: {torque: true, velocity: true, position: true}
-output: results/ch2_ur10_circle

@@ -35,4 +35,3 @@ planner:
   wpv: {gamma: 0.2}
   acc: {gamma: 0.2, delta2: 1.0, delta1_max: 10000, D: 200, initial_delta: 1.0e-3, fallback_D: []}
 limits: {torque: true, velocity: true, position: true}
-output: results/ch2_ur10_line

@@ -4,4 +4,3 @@
 extends: ch2_ur10_line.yaml
 name: ch2_ur10_line_q0b
 q0: [0.67, -1.26, 0.41, -4.69, -5.18]
-output: results/ch2_ur10_line_q0b

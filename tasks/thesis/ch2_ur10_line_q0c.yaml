@@ -3,4 +3,3 @@
 extends: ch2_ur10_line.yaml
 name: ch2_ur10_line_q0c
 q0: [0.62, -0.28, -1.34, -2.17, -0.76]
-output: results/ch2_ur10_line_q0c

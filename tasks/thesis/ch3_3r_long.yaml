@@ -27,4 +27,3 @@ simulation:
   mtnd: {D: 10}
   mbp: {preview_steps: 100}
   mbpd: {preview_steps: 100, D: 10, D_next: 10}
-output: results/ch3_3r_long

@@ -32,4 +32,3 @@ simulation:
   mtnd: {D: 5}
   mbp: {preview_steps: 1}
   mbpd: {preview_steps: 1, D: 5, D_next: 1}
-output: results/ch3_lwr_line

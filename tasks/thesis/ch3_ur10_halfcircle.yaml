@@ -35,4 +35,3 @@ simulation:
   mtnd: {D: 10}
   mbp: {preview_steps: 50}
   mbpd: {preview_steps: 50, D: 1, D_next: 1}
-output: results/ch3_ur10_halfcircle

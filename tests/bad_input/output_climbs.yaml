@@ -3,4 +3,4 @@ files:
   t.yaml: {task: ch2_3r_line, set: {output: "results/../../elsewhere"}}
 args: [validate, t.yaml]
 exit: 2
-message: "climbs out of the folder redopt runs in"
+message: "climbs out of the task file's folder"

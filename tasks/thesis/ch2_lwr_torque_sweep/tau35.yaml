@@ -5,4 +5,3 @@ extends: ../ch2_lwr_line.yaml
 name: ch2_lwr_torque_sweep_tau35
 planner: {method: acc}
 limits: {torque_scale: 0.35, velocity_scale: 0.95}
-output: results/ch2_lwr_torque_sweep/tau35

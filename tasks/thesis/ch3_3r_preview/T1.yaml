@@ -7,4 +7,3 @@ description: Fig. 3.4, 3R long path, MBP with T = 1 Ts
 simulation:
   method: mbp
   mbp: {preview_steps: 1}
-output: results/ch3_3r_preview/T1

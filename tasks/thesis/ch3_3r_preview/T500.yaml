@@ -7,4 +7,3 @@ description: Fig. 3.4, 3R long path, MBP with T = 500 Ts
 simulation:
   method: mbp
   mbp: {preview_steps: 500}
-output: results/ch3_3r_preview/T500
