@@ -314,6 +314,8 @@ class _StageRun:
 
         def ask() -> tuple[str, tuple] | None:
             """A new trial to evaluate, or None (a repeat, told from grid.csv)."""
+            if taken_before(study, math.inf) >= self.budget:
+                return FULL  # held already: asking would leave a trial that is not evaluated
             trial = study.ask(distributions)
             if taken_before(study, trial.number) >= self.budget:
                 # Runs sharing the storage hold the whole budget already: this one
