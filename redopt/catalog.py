@@ -203,7 +203,7 @@ PROBLEM_KINDS = Registry(
     ),
     Kind(
         SIMULATION,
-        "redopt.config.problems:build_simulation_problem",
+        "redopt.config.simulation_problem:build_simulation_problem",
         "torque control along a timed path",
         section="simulation",
         command="simulate",

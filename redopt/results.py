@@ -510,11 +510,12 @@ class SimCheck:
             found.append(f"{self.worst_position} leaves its range by {excess:.4g} rad")
         if self.velocity_checked and self.max_velocity_ratio > 1.0 + self.tolerance:
             found.append(
-                f"{self.worst_velocity} reaches {self.max_velocity_ratio:.4g} of its velocity limit"
+                f"{self.worst_velocity} reaches {self.max_velocity_ratio:.4g} times its "
+                "velocity limit"
             )
         if self.torque_checked and self.max_torque_ratio > 1.0 + self.tolerance:
             found.append(
-                f"{self.worst_torque} reaches {self.max_torque_ratio:.4g} of its torque limit"
+                f"{self.worst_torque} reaches {self.max_torque_ratio:.4g} times its torque limit"
             )
         return found
 

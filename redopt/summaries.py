@@ -238,6 +238,7 @@ class SimSummary(Summary):
     check: dict[str, Any] | None = None
     q0: list[float] | None = None
     start: dict[str, Any] | None = None
+    notes: list[str] = field(default_factory=list)
     redopt_version: str = __version__
 
     optional_figures: ClassVar[tuple[str, ...]] = (
@@ -274,6 +275,7 @@ class SimSummary(Summary):
             **figures,
             q0=[float(v) for v in problem.q0],
             start=None if getattr(problem, "start", None) is None else problem.start.as_dict(),
+            notes=list(getattr(problem, "notes", ())),
             limits={
                 "position": None if applied is None else applied.position,
                 "velocity": None if applied is None else applied.velocity,

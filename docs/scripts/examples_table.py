@@ -1,8 +1,8 @@
 """The example arms of tasks/examples at their defaults: the table of docs/examples.md.
 
 Run: python docs/scripts/examples_table.py [--skip-goals]. Plans every path
-task with PGV, WPV and ACC, simulates every timed path with the four
-controllers, and plans every point-to-point goal by collocation; prints one
+task with PGV, WPV and ACC, and every point-to-point goal by collocation
+(the timed paths: docs/scripts/simulation_defaults.py); prints one
 markdown table per kind: arm | task | method | t_f | smallest joint-range
 margin | status, with the notes redopt printed (fallbacks, finer grids).
 The goals take a few minutes (the xArm's refinements on 200 intervals reach
@@ -15,7 +15,7 @@ import argparse
 import time
 from pathlib import Path
 
-from redopt.api import load_task, simulate_all
+from redopt.api import load_task
 from redopt.planner import plan
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "tasks" / "examples"
@@ -50,20 +50,6 @@ def paths() -> None:
             )
 
 
-def tracks() -> None:
-    print("| arm | task | controller | status | max qd ratio | max tau ratio | "
-          "out of range [rad] |")  # fmt: skip
-    print("|---|---|---|---|---|---|---|")
-    for task in sorted(EXAMPLES.glob("*_track.yaml")):
-        for method, result in simulate_all(load_task(task)).items():
-            check = result.check
-            print(
-                f"| {_arm(task.stem)} | {task.stem} | {method} | {result.status} | "
-                f"{check.max_velocity_ratio:.3f} | {check.max_torque_ratio:.3f} | "
-                f"{check.max_position_violation_rad:.3g} |"
-            )
-
-
 def goals() -> None:
     print("| arm | task | t_f [s] | status | intervals | starts [s] | wall [s] | verification |")
     print("|---|---|---|---|---|---|---|---|")
@@ -90,8 +76,6 @@ def main() -> None:
     parser.add_argument("--skip-goals", action="store_true", help="leave out the collocation goals")
     args = parser.parse_args()
     paths()
-    print()
-    tracks()
     if not args.skip_goals:
         print()
         goals()

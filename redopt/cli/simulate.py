@@ -21,6 +21,7 @@ from redopt.cli.common import (
     console,
     emit,
     method_option,
+    note,
     out_option,
     plot,
     progress_bars,
@@ -92,6 +93,8 @@ def simulate(
     title = f"{problem.name}: {problem.robot.name}, t_f = {problem.law.duration:.4f} s"
     summaries = {name: api.summarize(problem, result, task) for name, result in results.items()}
     console.print(_table(title, summaries))
+    for text in problem.notes:
+        note(text)
     results_in(folder)
     figures = {name: summary.as_dict() for name, summary in summaries.items()}
     emit({**(figures if compare_all else figures[problem.method]), "folder": str(folder)})

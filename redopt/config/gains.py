@@ -2,7 +2,8 @@
 
 A gain is a number (times the identity) or one value per entry; a scheme's
 parameters come from its own section (``planner.acc``), with ACC's unset
-gains derived from the step ds (docs/files.md, "ACC's defaults").
+gains derived from the step ds (docs/files.md, "ACC's defaults"), and a
+torque controller's from the control period Ts ("Simulation defaults").
 """
 
 from __future__ import annotations
@@ -50,6 +51,31 @@ def acc_step_defaults(values: dict, ds: float) -> dict:
         name: derived[name] if values.get(name) is None and name in derived else value
         for name, value in values.items()
     }
+
+
+#: The task error's closed-loop bandwidth times the control period, w Ts.
+BANDWIDTH_PER_STEP = 0.1
+
+
+def simulation_step_defaults(ts: float) -> dict[str, float]:
+    """Chapter 3's unset gains from the control period Ts [s] (docs/files.md).
+
+    The controllers invert their model, so the rates they impose do not
+    depend on the arm's inertia: the task error obeys e'' + K_d e' + K_p e =
+    0, eq. (3.12), and the target torque tau_D = -D M qd, eq. (3.23), damps
+    the joint velocity at the rate D, eq. (3.24), since D multiplies M. Only
+    the step bounds the rates. Under the semi-implicit update a velocity mode
+    damped at the rate D is scaled by (1 - D Ts) per period: D = 1/Ts removes
+    it in one period (deadbeat; D Ts > 2 is unstable), the strongest damping
+    the step allows. The task error is damped critically at w = 0.1/Ts, K_p =
+    w^2 [1/s^2], K_d = 2 w [1/s]: the discrete loop's poles are then real,
+    0.863 and 0.927 per period, next to the continuous exp(-w Ts) = 0.905.
+
+    Returns:
+        ``kp``, ``kd``, ``D`` and ``D_next`` (MBPD's D_k+1), as numbers.
+    """
+    bandwidth = BANDWIDTH_PER_STEP / ts
+    return {"kp": bandwidth**2, "kd": 2.0 * bandwidth, "D": 1.0 / ts, "D_next": 1.0 / ts}
 
 
 def scheme_params(source: TaskSource, task: TaskFile, n: int, m: int):

@@ -16,13 +16,13 @@ from redopt.config.gains import diagonal, scheme_params
 from redopt.config.path_optimum import path_collocation_settings, schemes_run
 from redopt.config.paths import build_orientation, build_path
 from redopt.config.robots import load_robot, resolve_robot_reference
-from redopt.config.simulation import RestEquilibriumSpec, SimulationTaskFile
 from redopt.config.source import TaskSource
 from redopt.config.task import AutoQ0Spec, TaskFile
 from redopt.errors import InputError
 
 
-def _robot(source: TaskSource, reference: str):
+def task_robot(source: TaskSource, reference: str):
+    """The robot a task names, loaded (a path relative to the task, or a shipped name)."""
     return load_robot(resolve_robot_reference(reference, source.path))
 
 
@@ -187,9 +187,9 @@ def build_path_problem(source: TaskSource):
         MAX_CHECK_SAMPLES,
         "check samples",
     )
-    robot = _robot(source, task.robot)
+    robot = task_robot(source, task.robot)
     auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
-    origin = None if auto else _origin(source, robot, task.q0)
+    origin = None if auto else path_origin(source, robot, task.q0)
     cartesian_path = build_path(task.path, source.path, origin)
     if task.path.orientation is not None:
         q_start = None if auto else np.asarray(task.q0, float)
@@ -261,7 +261,7 @@ def build_path_problem(source: TaskSource):
     )
 
 
-def _origin(source: TaskSource, robot, q0) -> np.ndarray | None:
+def path_origin(source: TaskSource, robot, q0) -> np.ndarray | None:
     """f(q0), where ``path.start: auto`` begins (None if q0 has the wrong size)."""
     q0 = np.asarray(q0, float)
     return robot.forward_kinematics(q0) if q0.shape == (robot.n,) else None
@@ -283,7 +283,7 @@ def build_point_to_point_problem(source: TaskSource):
             f"{source.path}: field '{beyond[0]}' applies to path tasks (step 2); the "
             "collocation of a goal task enforces torque and velocity limits only: remove it."
         )
-    robot = _robot(source, task.robot)
+    robot = task_robot(source, task.robot)
     q0 = _joint_vector(source, "q0", task.q0, robot)
     spec = task.goal
     if spec.position is not None and len(spec.position) != robot.m:
@@ -323,131 +323,5 @@ def build_point_to_point_problem(source: TaskSource):
         check_density=task.check.density,
         limit_tolerance=task.check.limit_tolerance,
         goal_tolerance=task.check.goal_tolerance,
-        source=source,
-    )
-
-
-def _rest_start(source: TaskSource, robot, x0: np.ndarray, seed: np.ndarray, params, sim):
-    """The rest-equilibrium start of ``q0: {auto: rest_equilibrium}``, or an InputError."""
-    from redopt.simulation.start import rest_equilibrium
-
-    if sim.integrator == "dynamic":
-        raise InputError(
-            f"{source.path}: field 'q0.auto' = 'rest_equilibrium' needs simulation.integrator "
-            "kinematic or semi_implicit (its stability is that of their step map)."
-        )
-    start = rest_equilibrium(robot, x0, seed, params["mtn"], sim.ts, sim.integrator)
-    if not start.converged:
-        raise InputError(f"{source.path}: field 'q0.auto' = 'rest_equilibrium': {start.message}.")
-    return start
-
-
-def build_simulation_problem(source: TaskSource):
-    """The :class:`~redopt.simulation.SimulationProblem` of a simulation task."""
-    from redopt.control import ControlParams, MBPParams, MTNDParams
-    from redopt.simulation import SimulationProblem, SimulationSettings
-    from redopt.simulation.check import SimulationLimits
-    from redopt.timing.law import ArcLengthPath, TimingLawError, TrapezoidalSpeed
-
-    task = source.validated(SimulationTaskFile)
-    robot = _robot(source, task.robot)
-    rest = task.q0 if isinstance(task.q0, RestEquilibriumSpec) else None
-    if task.path.orientation is not None:
-        raise InputError(
-            f"{source.path}: field 'path.orientation': the torque controllers of Chapter 3 "
-            "track positions only; orientation tasks are planned (redopt plan), not simulated."
-        )
-    origin = _origin(source, robot, rest.seed if rest else task.q0)
-    cartesian_path = build_path(task.path, source.path, origin)
-    q0 = np.array(rest.seed if rest else task.q0, float)
-    field = "q0.seed" if rest else "q0"
-    check_start(source, field, q0, robot, cartesian_path, task.start_tolerance_m, rest is None)
-    sim = task.simulation
-    try:
-        length = ArcLengthPath(cartesian_path).length
-        law = TrapezoidalSpeed.from_limits(
-            length, v_max=task.timing.v_max, a_max=task.timing.a_max, t_f=task.timing.t_f
-        )
-    except TimingLawError as exc:
-        raise InputError(f"{source.path}: field 'timing': {exc}.") from None
-    steps = law.duration / sim.ts
-    within(
-        source.path,
-        f"t_f = {law.duration:.4g} s (timing) / simulation.ts",
-        steps,
-        MAX_SIMULATION_STEPS,
-        "simulation steps",
-    )
-    n, m = robot.n, robot.m
-
-    def gain(field: str, value, size: int) -> np.ndarray:
-        return diagonal(source, f"simulation.{field}", value, size, minimum=0.0)
-
-    shared = {
-        "kp": gain("kp", sim.kp, m),
-        "kd": gain("kd", sim.kd, m),
-        "min_singular_value": sim.min_singular_value,
-    }
-
-    def window(section) -> float:
-        if section.T is not None:
-            return float(section.T)
-        return (section.preview_steps or 1) * sim.ts
-
-    params = {
-        "mtn": ControlParams(**shared),
-        "mtnd": MTNDParams(**shared, damping=gain("mtnd.D", sim.mtnd.D, n)),
-        "mbp": MBPParams(
-            **shared,
-            preview=window(sim.mbp),
-            omega_k=sim.mbp.omega_k,
-            omega_next=sim.mbp.omega_next,
-            window=sim.mbp.window,
-            window_steps=tuple(sim.mbp.window_steps),
-            window_every=sim.mbp.window_every,
-        ),
-        "mbpd": MBPParams(
-            **shared,
-            preview=window(sim.mbpd),
-            omega_k=sim.mbpd.omega_k,
-            omega_next=sim.mbpd.omega_next,
-            window=sim.mbpd.window,
-            window_steps=tuple(sim.mbpd.window_steps),
-            window_every=sim.mbpd.window_every,
-            damping=gain("mbpd.D", sim.mbpd.D, n),
-            damping_next=gain("mbpd.D_next", sim.mbpd.D_next, n),
-        ),
-    }
-    mismatch = (sim.model_mismatch.mass_scale, sim.model_mismatch.inertia_scale)
-    model = robot if mismatch == (1.0, 1.0) else robot.with_scaled_inertia(*mismatch)
-    start = None
-    if rest is not None:
-        start = _rest_start(source, robot, cartesian_path.position(0.0), q0, params, sim)
-        q0 = start.q0
-    return SimulationProblem(
-        name=task.name,
-        robot=robot,
-        model=model,
-        path=cartesian_path,
-        law=law,
-        q0=q0,
-        method=sim.method,
-        params=params,
-        settings=SimulationSettings(
-            ts=sim.ts,
-            integrator=sim.integrator,
-            substeps=sim.substeps,
-            max_velocity_norm=sim.max_velocity_norm,
-        ),
-        mismatch=mismatch,
-        start=start,
-        limits=SimulationLimits(
-            position=task.limits.position,
-            velocity=task.limits.velocity,
-            torque=task.limits.torque,
-            velocity_scale=task.limits.velocity_scale,
-            torque_scale=task.limits.torque_scale,
-            tolerance=task.check.limit_tolerance,
-        ),
         source=source,
     )

@@ -8,10 +8,12 @@ timing law along the path, and the controller with its parameters. Example
     robot: planar3r_heavy
     q0: ["-pi/4", "3*pi/4", "-3*pi/4"]
     path: {type: line, start: ["sqrt(2)", "1 - sqrt(2)"], direction: [1, 1], length: 1.1738}
+    start: q0                           # as written (default: the nearest rest equilibrium)
     timing: {a_max: "sqrt(2)"}          # bang-bang; or v_max + a_max, or t_f + one of them
     simulation:
-      method: mbp                       # mtn | mtnd | mbp | mbpd
+      method: mbp                       # mtn | mtnd | mbp | mbpd (default mbpd)
       ts: 0.001
+      integrator: kinematic             # default semi_implicit
       kp: 10
       kd: 1
       mtnd: {D: 10}
@@ -19,7 +21,8 @@ timing law along the path, and the controller with its parameters. Example
       mbpd: {preview_steps: 100, D: 10, D_next: 10}
 
 Gains and dampings are a number (times the identity) or one value per task
-coordinate (kp, kd) or per joint (D, D_next).
+coordinate (kp, kd) or per joint (D, D_next). Left out, they follow from the
+step Ts (:func:`redopt.config.gains.simulation_step_defaults`, docs/files.md).
 """
 
 from __future__ import annotations
@@ -57,10 +60,16 @@ class TimingSpec(StrictModel):
         return self
 
 
-class MTNDSection(StrictModel):
-    """MTND: the damping D_k of eq. (3.23) [1/s]."""
+#: What the target torque damps: ``momentum``, tau_D = -D M qd as eq. (3.23);
+#: ``null_space_momentum``, tau_D = -D M (I - J+ J) qd, the self-motion only.
+DampingTarget = Literal["momentum", "null_space_momentum"]
 
-    D: Diagonal = 10.0
+
+class MTNDSection(StrictModel):
+    """MTND: the damping D_k of eq. (3.23) [1/s] (default: from Ts) and what it damps."""
+
+    D: Diagonal | None = None
+    target: DampingTarget = "null_space_momentum"
 
 
 class _PreviewSection(StrictModel):
@@ -99,10 +108,11 @@ class MBPSection(_PreviewSection):
 
 
 class MBPDSection(_PreviewSection):
-    """MBPD: MBP's fields and the dampings D_k, D_k+1 of eq. (3.27) [1/s]."""
+    """MBPD: MBP's fields and the dampings D_k, D_k+1 of eq. (3.27) [1/s] (default: from Ts)."""
 
-    D: Diagonal = 1.0
-    D_next: Diagonal = 1.0
+    D: Diagonal | None = None
+    D_next: Diagonal | None = None
+    target: DampingTarget = "null_space_momentum"
 
 
 class MismatchSpec(StrictModel):
@@ -117,14 +127,17 @@ class MismatchSpec(StrictModel):
 
 
 class SimulationSpec(StrictModel):
-    """The controller and the simulation loop."""
+    """The controller and the simulation loop.
 
-    method: Literal[CONTROLLERS.names()] = "mtn"
-    ts: Annotated[Number, Field(gt=0, le=1.0)]
-    integrator: Literal["kinematic", "semi_implicit", "dynamic"] = "kinematic"
+    Unset gains and dampings follow from ``ts`` (docs/files.md, "Simulation defaults").
+    """
+
+    method: Literal[CONTROLLERS.names()] = "mbpd"
+    ts: Annotated[Number, Field(gt=0, le=1.0)] = 0.001
+    integrator: Literal["kinematic", "semi_implicit", "dynamic"] = "semi_implicit"
     substeps: PositiveInt = Field(default=10, le=1000)
-    kp: Diagonal = 10.0
-    kd: Diagonal = 1.0
+    kp: Diagonal | None = None
+    kd: Diagonal | None = None
     max_velocity_norm: Positive = 100.0
     min_singular_value: Positive = 1e-4
     model_mismatch: MismatchSpec = MismatchSpec()
@@ -172,6 +185,10 @@ class SimulationTaskFile(StrictModel):
     robot: FileReference
     path: PathSpec
     q0: SimulationQ0
+    #: With q0 as angles: ``nearest_rest`` starts at the rest equilibrium nearest
+    #: q0 when one lies within 0.5 rad of it on every joint (else at q0, with a
+    #: note); ``q0`` starts at q0 as written.
+    start: Literal["nearest_rest", "q0"] = "nearest_rest"
     start_tolerance_m: Positive = 1e-3
     timing: TimingSpec
     simulation: SimulationSpec

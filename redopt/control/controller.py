@@ -279,6 +279,24 @@ class TorqueController(ABC):
         return Command(output[:n], output[n : 2 * n], output[2 * n : 2 * n + m])
 
 
+def damping_matrix(damping: ca.SX, M: ca.SX, J: ca.SX, null_space: ca.SX) -> ca.SX:
+    """D M (I - beta J+ J): tau_D = -(this) qd, eq. (3.23) for beta = 0.
+
+    With beta = 1 the target torque damps the self-motion only, the null-space
+    part (I - J+ J) qd of the velocity: (3.23) damps the task velocity too,
+    which the task constraint then cancels by a null-space acceleration that
+    grows with D (the light joints of a URDF arm reach their velocity limits).
+
+    Args:
+        damping: Diagonal of D [1/s], shape (n,).
+        M: Inertia matrix [kg m^2].
+        J: Task Jacobian [m/rad] (of full row rank).
+        null_space: beta, 0 (momentum, eq. 3.23) or 1 (null-space momentum).
+    """
+    task_projector = J.T @ ca.solve(J @ J.T, J)
+    return ca.diag(damping) @ M @ (ca.SX.eye(M.shape[0]) - null_space * task_projector)
+
+
 def smallest_eigenvalue(gram: ca.SX) -> ca.SX:
     """Smallest eigenvalue of a symmetric 1x1, 2x2 or 3x3 matrix, in closed form.
 

@@ -7,7 +7,13 @@ from dataclasses import dataclass, replace
 import casadi as ca
 import numpy as np
 
-from redopt.control.controller import ControlParams, SymbolicTerms, Symbols, TorqueController
+from redopt.control.controller import (
+    ControlParams,
+    SymbolicTerms,
+    Symbols,
+    TorqueController,
+    damping_matrix,
+)
 from redopt.control.mtn import MTN
 from redopt.control.window import NullSpaceWindow, PredictiveWindow
 
@@ -22,6 +28,8 @@ class MBPParams(ControlParams):
         omega_next: Weight of ||tau_k+1||^2, > 0.
         damping: Diagonal of D_k of eq. (3.27) [1/s] (MBPD only).
         damping_next: Diagonal of D_k+1 of eq. (3.27) [1/s] (MBPD only).
+        damping_target: ``momentum`` (3.27) or ``null_space_momentum`` (MBPD only;
+            :class:`~redopt.control.mtnd.MTNDParams`).
         window: How T is chosen: ``fixed`` (``preview``); ``null_space``, at
             each step from the local null-space dynamics; or ``predictive``,
             by simulating the scheme's model ahead (:mod:`redopt.control.window`).
@@ -34,6 +42,7 @@ class MBPParams(ControlParams):
     omega_next: float = 1.0
     damping: np.ndarray | None = None
     damping_next: np.ndarray | None = None
+    damping_target: str = "momentum"
     window: str = "fixed"
     window_steps: tuple[int, ...] = (1, 10, 100, 500, 900, 1000)
     window_every: int = 100
@@ -89,10 +98,10 @@ class MBP(TorqueController):
         index = 2 * n + 4 * m + np.size(self.params.kp) + np.size(self.params.kd)
         self._input[index] = window
 
-    def dampings(self, s: Symbols) -> tuple[ca.SX, ca.SX]:
-        """D_k and D_k+1 (diagonals); zero for MBP."""
+    def dampings(self, s: Symbols) -> tuple[ca.SX, ca.SX, ca.SX]:
+        """D_k and D_k+1 (diagonals) and beta of :func:`damping_matrix`; zero for MBP."""
         n = s.q.shape[0]
-        return ca.SX.zeros(n), ca.SX.zeros(n)
+        return ca.SX.zeros(n), ca.SX.zeros(n), ca.SX.zeros(1)
 
     def rank_checked_jacobians(self, s: Symbols, terms: SymbolicTerms):
         T = s.extra[0]
@@ -102,17 +111,18 @@ class MBP(TorqueController):
         n = s.q.shape[0]
         T, omega_k, omega_next = s.extra[0], s.extra[1], s.extra[2]
         at_k, ahead = terms(s.q, s.qd), terms(s.q + s.qd * T, s.qd)
-        damping, damping_next = self.dampings(s)
+        damping, damping_next, null_space = self.dampings(s)
         # tau - tau_D written as G (qdd_k, qdd_k+1) + c; Q = G^T G and r = G^T c
         # are (3.19), and (3.27) once S_k and S_k+ carry their damping terms.
-        S_ahead = ahead.S + ca.diag(damping_next) @ ahead.M
+        S_ahead = ahead.S + damping_matrix(damping_next, ahead.M, ahead.J, null_space)
+        S_k = at_k.S + damping_matrix(damping, at_k.M, at_k.J, null_space)
         root_k, root_next = ca.sqrt(omega_k), ca.sqrt(omega_next)
         G = ca.vertcat(
             ca.horzcat(root_k * at_k.M, ca.SX(n, n)),
             ca.horzcat(root_next * T * S_ahead, root_next * ahead.M),
         )
         c = ca.vertcat(
-            root_k * ((at_k.S + ca.diag(damping) @ at_k.M) @ s.qd + at_k.g),
+            root_k * (S_k @ s.qd + at_k.g),
             root_next * (S_ahead @ s.qd + ahead.g),
         )
         jacobian_change = ahead.J - at_k.J

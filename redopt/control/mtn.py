@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import casadi as ca
 
-from redopt.control.controller import SymbolicTerms, Symbols, TorqueController
+from redopt.control.controller import SymbolicTerms, Symbols, TorqueController, damping_matrix
 
 
 class MTN(TorqueController):
@@ -12,13 +12,14 @@ class MTN(TorqueController):
 
     name = "mtn"
 
-    def damping(self, s: Symbols) -> ca.SX:
-        """D_k (diagonal); zero for MTN."""
-        return ca.SX.zeros(s.q.shape[0])
+    def damping(self, s: Symbols) -> tuple[ca.SX, ca.SX]:
+        """D_k (diagonal) and beta (1: damp the null-space velocity only); zero for MTN."""
+        return ca.SX.zeros(s.q.shape[0]), ca.SX.zeros(1)
 
     def problem(self, s: Symbols, terms: SymbolicTerms):
         at_k = terms(s.q, s.qd)
         # H3 = 1/2 ||M qdd + (S + D M) qd + g||^2, eq. (3.25); D = 0 gives (3.10).
         M = at_k.M
-        bias = (at_k.S + ca.diag(self.damping(s)) @ M) @ s.qd + at_k.g
+        damping, null_space = self.damping(s)
+        bias = (at_k.S + damping_matrix(damping, M, at_k.J, null_space)) @ s.qd + at_k.g
         return M @ M, M @ bias, at_k.J, self.task_acceleration(s, at_k) - at_k.h

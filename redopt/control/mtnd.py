@@ -17,20 +17,34 @@ class MTNDParams(ControlParams):
 
     Attributes:
         damping: Diagonal of D_k of eq. (3.23) [1/s], shape (n,).
+        damping_target: ``momentum``: tau_D = -D_k M_k qd_k, eq. (3.23);
+            ``null_space_momentum``: tau_D = -D_k M_k (I - J+ J) qd_k, the
+            momentum of the self-motion only (:func:`damping_matrix`).
     """
 
     damping: np.ndarray | None = None
+    damping_target: str = "momentum"
+
+
+#: The values of ``damping_target`` and the beta of :func:`damping_matrix` each gives.
+DAMPING_TARGETS = {"momentum": 0.0, "null_space_momentum": 1.0}
 
 
 class MTND(MTN):
-    """min ||tau_k - tau_D,k||^2, tau_D,k = -D_k M_k qd_k (3.23): r = M((S + D M) qd + g)."""
+    """min ||tau_k - tau_D,k||^2, tau_D,k = -D_k M_k qd_k (3.23): r = M((S + D M) qd + g).
+
+    With ``damping_target: null_space_momentum``, D M becomes D M (I - J+ J)
+    (:func:`~redopt.control.controller.damping_matrix`).
+    """
 
     name = "mtnd"
     Params = MTNDParams
-    extra_size = (1, 0)
+    extra_size = (1, 1)
 
-    def damping(self, s: Symbols) -> ca.SX:
-        return s.extra
+    def damping(self, s: Symbols) -> tuple[ca.SX, ca.SX]:
+        n = s.q.shape[0]
+        return s.extra[:n], s.extra[n]
 
     def extra_parameters(self) -> np.ndarray:
-        return np.asarray(self.params.damping, float)
+        beta = DAMPING_TARGETS[self.params.damping_target]
+        return np.append(np.asarray(self.params.damping, float), beta)

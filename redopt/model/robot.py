@@ -184,6 +184,10 @@ class Robot:
         """Dimension of the task."""
         return len(self.rows) + (0 if self.orientation is None else self.orientation.dim)
 
+    def joint_label(self, index: int) -> str:
+        """The active joint ``index`` (0-based) in words: its name and its number, 1-based."""
+        return f"joint {int(index) + 1} ({self.model.names[int(index) + 1]})"
+
     def forward_kinematics(self, q: np.ndarray) -> np.ndarray:
         """Task coordinates x = f(q), eq. (1.1): position [m], then orientation [rad]."""
         pin.framesForwardKinematics(self.model, self.data, q)

@@ -31,10 +31,16 @@ class SimulationLimits(AppliedLimits):
     tolerance: float = 0.01
 
 
-def _worst(values: np.ndarray, t: np.ndarray) -> tuple[float, str]:
+def _worst(robot: Robot, values: np.ndarray, t: np.ndarray, limits=None, unit=""):
+    """The largest value, and where: the joint by name, the time, and its limit."""
     sample, joint = np.unravel_index(int(np.argmax(values)), values.shape)
     worst = float(values[sample, joint])
-    return worst, f"joint {joint + 1} (at t = {t[sample]:.4f} s)" if worst > 0 else ""
+    if not worst > 0:
+        return worst, ""
+    where = f"{robot.joint_label(joint)} at t = {t[sample]:.4f} s"
+    if limits is not None:
+        where += f" (limit {limits[joint]:.4g} {unit})"
+    return worst, where
 
 
 def check_simulation(robot: Robot, result: SimResult, limits: SimulationLimits) -> SimCheck:
@@ -44,11 +50,12 @@ def check_simulation(robot: Robot, result: SimResult, limits: SimulationLimits) 
     joint_limits = robot.limits
     lower, upper = joint_limits.position_lower, joint_limits.position_upper
     outside = np.maximum(np.maximum(lower - result.q, result.q - upper), 0.0)
-    velocity = np.abs(result.qd) / limits.velocity_limits(robot)
-    torque = np.abs(result.tau) / limits.torque_limits(robot)
-    position_violation, worst_position = _worst(outside, result.t)
-    velocity_ratio, worst_velocity = _worst(velocity, result.t)
-    torque_ratio, worst_torque = _worst(torque, result.t)
+    velocity_limits, torque_limits = limits.velocity_limits(robot), limits.torque_limits(robot)
+    velocity = np.abs(result.qd) / velocity_limits
+    torque = np.abs(result.tau) / torque_limits
+    position_violation, worst_position = _worst(robot, outside, result.t)
+    velocity_ratio, worst_velocity = _worst(robot, velocity, result.t, velocity_limits, "rad/s")
+    torque_ratio, worst_torque = _worst(robot, torque, result.t, torque_limits, "Nm")
     return SimCheck(
         max_position_violation_rad=position_violation,
         max_velocity_ratio=velocity_ratio,

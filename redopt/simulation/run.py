@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -11,7 +12,8 @@ import numpy as np
 from redopt.control import CONTROLLERS, ControlParams
 from redopt.model import Robot
 from redopt.paths import CartesianPath
-from redopt.results import SimResult
+from redopt.results import SimResult, SimStatus
+from redopt.simulation.advice import divergence_detail, next_steps
 from redopt.simulation.check import SimulationLimits, checked
 from redopt.simulation.simulator import SimulationSettings, simulate
 from redopt.timing.law import ArcLengthPath, DesiredTrajectory, TrapezoidalSpeed
@@ -36,7 +38,9 @@ class SimulationProblem:
         settings: Loop settings.
         mismatch: (mass_scale, inertia_scale) of the controller's model.
         limits: The limits of the robot file the run is held to.
-        start: The rest-equilibrium search that found q0, if the task asked for one.
+        start: How q0 was chosen: the rest-equilibrium search of ``q0: {auto: ...}``, or
+            the default start's choice (:class:`~redopt.simulation.start.StartChoice`).
+        notes: What was chosen on the task's behalf (where the start moved), for the user.
         source: The task source it was built from (None if built by hand).
     """
 
@@ -52,6 +56,7 @@ class SimulationProblem:
     mismatch: tuple[float, float] = (1.0, 1.0)
     limits: SimulationLimits = SimulationLimits()
     start: Any = None
+    notes: tuple[str, ...] = ()
     source: Any = None
 
     def recorded_params(self, method: str) -> dict:
@@ -92,4 +97,9 @@ def run_simulation(
         problem.recorded_params(method),
         progress,
     )
-    return checked(problem.robot, result, problem.limits)
+    result = checked(problem.robot, result, problem.limits)
+    if result.status == SimStatus.OK:
+        return result
+    detail = divergence_detail(problem.robot, result, problem.limits.velocity_limits(problem.robot))
+    advice = next_steps(method, problem.params[method], problem.settings.ts, problem.law, result)
+    return dataclasses.replace(result, message=f"{result.message}{detail}; {advice}")

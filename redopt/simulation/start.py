@@ -72,9 +72,16 @@ def equilibrium_residual(robot: Robot, q: np.ndarray) -> np.ndarray:
     return projector @ robot.mass_matrix(q) @ robot.gravity_torque(q)
 
 
-def step_map(robot: Robot, params: ControlParams, x0: np.ndarray, ts: float, integrator: str):
-    """(q, qd) -> (q, qd) one control period later, MTN holding the task at x0."""
-    controller = CONTROLLERS["mtn"](robot, params)
+def step_map(
+    robot: Robot,
+    params: ControlParams,
+    x0: np.ndarray,
+    ts: float,
+    integrator: str,
+    method: str = "mtn",
+):
+    """(q, qd) -> (q, qd) one control period later, ``method`` holding the task at x0."""
+    controller = CONTROLLERS[method](robot, params)
     references = np.concatenate([x0, np.zeros(3 * robot.m)])
     n = robot.n
 
@@ -88,10 +95,15 @@ def step_map(robot: Robot, params: ControlParams, x0: np.ndarray, ts: float, int
 
 
 def spectral_radius(
-    robot: Robot, params: ControlParams, q0: np.ndarray, ts: float, integrator: str
+    robot: Robot,
+    params: ControlParams,
+    q0: np.ndarray,
+    ts: float,
+    integrator: str,
+    method: str = "mtn",
 ) -> float:
     """The spectral radius of the linearized step map at rest at q0 (central differences)."""
-    step = step_map(robot, params, robot.forward_kinematics(q0), ts, integrator)
+    step = step_map(robot, params, robot.forward_kinematics(q0), ts, integrator, method)
     state = np.concatenate([q0, np.zeros(robot.n)])
     size, h = state.size, 1e-6
     jacobian = np.empty((size, size))
@@ -110,13 +122,14 @@ def rest_equilibrium(
     ts: float,
     integrator: str,
     attempts: int = 20,
+    method: str = "mtn",
 ) -> RestEquilibrium:
     """The rest equilibrium on x0 nearest the seed whose step map is stable.
 
     A local least-squares search from the seed solves f(q) = x0 and
-    (I - J+ J) M g = 0; if the spectral radius there exceeds 1, the search
-    is repeated from seeds perturbed by 0.05 rad (deterministically), and
-    the stable equilibrium nearest the seed is kept.
+    (I - J+ J) M g = 0; if the spectral radius there (of ``method``'s step
+    map) exceeds 1, the search is repeated from seeds perturbed by 0.05 rad
+    (deterministically), and the stable equilibrium nearest the seed is kept.
     """
     seed = np.asarray(seed, float)
     x0 = np.asarray(x0, float)
@@ -138,7 +151,7 @@ def rest_equilibrium(
         error = float(np.linalg.norm(robot.forward_kinematics(q) - x0))
         if residual > RESIDUAL_TOLERANCE or error > RESIDUAL_TOLERANCE:
             continue
-        radius = spectral_radius(robot, params, q, ts, integrator)
+        radius = spectral_radius(robot, params, q, ts, integrator, method)
         candidate = RestEquilibrium(
             q, seed, residual, error, radius, float(np.linalg.norm(q - seed)), radius <= 1 + 1e-6
         )
@@ -168,3 +181,92 @@ def rest_equilibrium(
         f"no rest equilibrium on the path's start point found in {attempts} searches "
         "from the seed (residual above 1e-6)",
     )  # fmt: skip
+
+
+#: How far the default start may move from q0 on any joint to reach a rest equilibrium [rad].
+MAX_START_SHIFT_RAD = 0.5
+
+
+@dataclass(frozen=True)
+class StartChoice:
+    """Where a run with ``start: nearest_rest`` begins, and why.
+
+    Attributes:
+        q0: The start posture [rad].
+        moved: Whether it differs from the task's q0.
+        note: One sentence for the user.
+        equilibrium: The rest equilibrium found (also when it was not used).
+    """
+
+    q0: np.ndarray
+    moved: bool
+    note: str
+    equilibrium: RestEquilibrium | None = None
+
+    def as_dict(self) -> dict:
+        """JSON-ready values (those of the equilibrium, with ``moved`` and the note)."""
+        found = {} if self.equilibrium is None else self.equilibrium.as_dict()
+        return {**found, "moved": self.moved, "note": self.note}
+
+
+def _rest_acceleration(robot: Robot, params: ControlParams, q0: np.ndarray, method: str) -> float:
+    """||qdd|| the controller commands at rest at q0 holding f(q0) [rad/s^2]."""
+    controller = CONTROLLERS[method](robot, params)
+    references = np.concatenate([robot.forward_kinematics(q0), np.zeros(3 * robot.m)])
+    return float(np.linalg.norm(controller.command(q0, np.zeros(robot.n), references).qdd))
+
+
+def nearest_rest_start(
+    robot: Robot,
+    x0: np.ndarray,
+    q0: np.ndarray,
+    params: ControlParams,
+    method: str,
+    ts: float,
+    integrator: str,
+) -> StartChoice:
+    """The default start: the rest equilibrium nearest q0, if close enough.
+
+    At a rest equilibrium the controller holds the arm still before the
+    path begins; elsewhere it lets gravity accelerate the null space from
+    the first period. One search from q0 (:func:`rest_equilibrium`); the
+    equilibrium is used when no joint moves more than MAX_START_SHIFT_RAD
+    and every joint stays in its range. Its spectral radius is that of
+    ``method``'s step map (``dynamic`` is linearized as ``semi_implicit``).
+    """
+    q0 = np.asarray(q0, float)
+    linearized = "semi_implicit" if integrator == "dynamic" else integrator
+    found = rest_equilibrium(robot, x0, q0, params, ts, linearized, attempts=1, method=method)
+    pull = _rest_acceleration(robot, params, q0, method)
+    stay = (
+        f"starting at q0 as written, where {method} accelerates the joints at {pull:.3g} "
+        "rad/s^2 at rest (set start: q0 to keep q0 without this note)"
+    )
+    if not np.isfinite(found.residual) or found.residual > RESIDUAL_TOLERANCE:
+        return StartChoice(q0, False, f"no rest equilibrium found from q0: {stay}", found)
+    shift = np.abs(found.q0 - q0)
+    worst = int(np.argmax(shift))
+    limits = robot.limits
+    inside = np.all(found.q0 >= limits.position_lower) and np.all(found.q0 <= limits.position_upper)
+    if shift[worst] > MAX_START_SHIFT_RAD or not inside:
+        why = (
+            f"moves {robot.joint_label(worst)} by {shift[worst]:.3g} rad (more than "
+            f"{MAX_START_SHIFT_RAD:g})"
+            if inside
+            else "leaves a joint's range"
+        )
+        return StartChoice(q0, False, f"the nearest rest equilibrium {why}: {stay}", found)
+    radius = found.spectral_radius
+    if radius > 1.0 + 1e-9:
+        stability = (
+            f"spectral radius {radius:.6f} of {method}'s step map there: a slow drift that "
+            f"grows e-fold in {ts / np.log(radius):.3g} s"
+        )
+    else:
+        stability = f"spectral radius {radius:.6f} of {method}'s step map there: stable"
+    note = (
+        f"start moved to the rest equilibrium nearest q0, by {shift[worst]:.3g} rad at most "
+        f"({robot.joint_label(worst)}; ||q - q0|| = {found.distance_rad:.3g} rad); {stability}"
+        " (set start: q0 to start at q0 as written)"
+    )
+    return StartChoice(found.q0, True, note, found)

@@ -9,4 +9,4 @@ simulation:
   method: mbp
   # preview_steps: null drops the base file's fixed window.
   mbp: {window: null_space, preview_steps: null}
-  mbpd: {window: null_space, preview_steps: null, D: 10, D_next: 10}
+  mbpd: {window: null_space, preview_steps: null, D: 10, D_next: 10, target: momentum}

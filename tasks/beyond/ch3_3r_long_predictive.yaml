@@ -11,4 +11,4 @@ simulation:
   method: mbp
   # preview_steps: null drops the base file's fixed window.
   mbp: {window: predictive, preview_steps: null}
-  mbpd: {window: predictive, preview_steps: null, D: 10, D_next: 10}
+  mbpd: {window: predictive, preview_steps: null, D: 10, D_next: 10, target: momentum}

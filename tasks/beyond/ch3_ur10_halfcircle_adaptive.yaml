@@ -9,4 +9,4 @@ simulation:
   method: mbp
   # preview_steps: null drops the base file's fixed window.
   mbp: {window: null_space, preview_steps: null}
-  mbpd: {window: null_space, preview_steps: null, D: 1, D_next: 1}
+  mbpd: {window: null_space, preview_steps: null, D: 1, D_next: 1, target: momentum}

@@ -12,6 +12,7 @@ name: ch3_3r_short
 description: Chapter 3, 3R planar arm, short straight path (Fig. 3.2)
 robot: planar3r_heavy
 q0: ["-pi/4", "3*pi/4", "-3*pi/4"]     # f(q0) = (1.4142, -0.4142) m
+start: q0                              # as written (the thesis's start)
 path:
   type: line
   start: ["sqrt(2)", "1 - sqrt(2)"]
@@ -24,6 +25,6 @@ simulation:
   integrator: kinematic                # qdd_k constant over each step, eq. (3.13)
   kp: 10
   kd: 1
-  mtnd: {D: 10}
+  mtnd: {D: 10, target: momentum}
   mbp: {preview_steps: 100}
-  mbpd: {preview_steps: 100, D: 10, D_next: 10}
+  mbpd: {preview_steps: 100, D: 10, D_next: 10, target: momentum}

@@ -27,6 +27,6 @@ simulation:
   integrator: semi_implicit
   kp: 300
   kd: 50
-  mtnd: {D: 5}
+  mtnd: {D: 5, target: momentum}
   mbp: {preview_steps: 1}
-  mbpd: {preview_steps: 1, D: 5, D_next: 1}
+  mbpd: {preview_steps: 1, D: 5, D_next: 1, target: momentum}

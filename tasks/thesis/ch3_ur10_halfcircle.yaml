@@ -32,6 +32,6 @@ simulation:
   integrator: semi_implicit
   kp: 300
   kd: 50
-  mtnd: {D: 10}
+  mtnd: {D: 10, target: momentum}
   mbp: {preview_steps: 50}
-  mbpd: {preview_steps: 50, D: 1, D_next: 1}
+  mbpd: {preview_steps: 50, D: 1, D_next: 1, target: momentum}

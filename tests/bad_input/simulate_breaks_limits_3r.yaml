@@ -4,5 +4,5 @@ files:
   sim.yaml: {task: ch3_3r_short, set: {robot: "{tmp}/tight.yaml"}}
 args: [simulate, sim.yaml, --out, o]
 exit: 3
-message: "of its velocity limit"
+message: "times its velocity limit"
 summary: {o/summary.json: {status: limit_violation}}

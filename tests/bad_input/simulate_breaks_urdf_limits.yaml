@@ -1,4 +1,5 @@
-# A 7-joint URDF arm (example-robot-data, not shipped) driven past every limit by MTND.
+# A 7-joint URDF arm (example-robot-data, not shipped) driven past every limit by MTND
+# with the old defaults (update 3.13, D = 10 on the whole momentum).
 files:
   xarm7.yaml: |
     name: xarm7
@@ -14,7 +15,8 @@ files:
     q0: [0, -0.3, 0, 0.6, 0, 0.9]
     path: {type: line, start: [0.356032, 0.000004, 0.313235], end: [0.356032, 0.4, 0.25]}
     timing: {t_f: 1.0, a_max: 10}
-    simulation: {method: mtnd, ts: 0.001, kp: 400, kd: 40}
+    start: q0
+    simulation: {method: mtnd, ts: 0.001, kp: 400, kd: 40, integrator: kinematic, mtnd: {D: 10, target: momentum}}
 args: [simulate, sim.yaml, --out, o]
 exit: 3
 message: "limit_violation: the motion breaks the robot's limits"
