@@ -4,12 +4,13 @@ Run: python benchmarks/simulate.py [--repeat N]. For each shipped Chapter 3
 task and each method it prints the time to build the compiled command (once
 per robot model and method, per process), and the real-time factor
 (simulated seconds per wall second, the median over --repeat runs) with the
-kinematic and the dynamic integrator. Target: >= 20 on the 3R at Ts = 1 ms.
+task's integrator (held acceleration) and the dynamic one. Target: >= 20 on the 3R at Ts = 1 ms.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import statistics
 import time
 from pathlib import Path
@@ -33,7 +34,10 @@ def main() -> None:
     for task in TASKS:
         path = ROOT / "tasks" / "thesis" / f"{task}.yaml"
         _, problem = load_simulation(path)
-        _, dynamic = load_simulation(path, ["simulation.integrator=dynamic"])
+        # The same start (a rest-equilibrium search needs a held acceleration).
+        dynamic = dataclasses.replace(
+            problem, settings=dataclasses.replace(problem.settings, integrator="dynamic")
+        )
         for method in METHODS:
             start = time.perf_counter()
             CONTROLLERS[method](problem.model, problem.params[method])

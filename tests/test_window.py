@@ -98,13 +98,16 @@ def test_a_fixed_window_and_the_rule_are_exclusive(tmp_path):
 def test_on_the_ur10_half_circle_the_rule_picks_short_windows_and_completes():
     """Where long fixed windows diverge (500 Ts), the rule stays in the short regime."""
     _, problem = load_simulation(ROOT / "tasks" / "beyond" / "ch3_ur10_halfcircle_adaptive.yaml")
+    thesis = ROOT / "tasks" / "thesis" / "ch3_ur10_halfcircle.yaml"
+    mtn = run_simulation(problem, "mtn").indices()["max_velocity_norm"]
     for method in ("mbp", "mbpd"):
         run = run_simulation(problem, method)
         assert run.status == "ok", run.message
         assert np.max(run.preview_s) < 10 * problem.settings.ts
-        figures = run.indices()
-        # Below MTN's (0.52 rad/s) and 1 Ts's (0.45 rad/s), the sweep's shortest window.
-        assert figures["max_velocity_norm"] < 0.40
+        _, shortest = load_simulation(thesis, [f"simulation.{method}.preview_steps=1"])
+        one_step = run_simulation(shortest, method).indices()["max_velocity_norm"]
+        # Below MTN's and the sweep's shortest window's (1 Ts).
+        assert run.indices()["max_velocity_norm"] < min(mtn, one_step)
 
 
 @pytest.mark.parametrize(

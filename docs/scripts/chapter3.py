@@ -5,7 +5,8 @@ status, the indices of Tables 3.1-3.3 (mean and peak torque norm), the
 velocity figures, the Cartesian error, and an oscillation index of ||qd||:
 the share of its variance above 5 Hz (after removing a 1 s moving average),
 which is near 0 for smooth motions and grows with the high-frequency
-oscillations the thesis reports for MTN. Then the preview sweep of Fig. 3.4.
+oscillations the thesis reports for MTN, and the gravity torque norm along
+the last run of each task. Then the preview sweep of Fig. 3.4.
 """
 
 from __future__ import annotations
@@ -51,6 +52,12 @@ def main() -> None:
                 f"{f['max_cartesian_error_m']:>11.2e} "
                 f"{oscillation_index(run.t, run.velocity_norm):>8.3f}"
             )
+        # How much of the torque holds the arm up: ||g(q)|| along the last run.
+        gravity = [np.linalg.norm(problem.robot.gravity_torque(q)) for q in run.q]
+        print(
+            f"{task:<20} gravity torque norm along {method}: {np.mean(gravity):.2f} "
+            f"({np.min(gravity):.2f}-{np.max(gravity):.2f}) Nm"
+        )
     print("\nFig. 3.4: MBP on the 3R long path")
     print(f"{'T':>6} {'peak tau':>9} {'mean tau':>9} {'max qd':>8} {'final qd':>9}")
     for steps in (1, 10, 100, 500, 900, 1000):
