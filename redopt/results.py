@@ -538,6 +538,11 @@ class SimResult:
         wall_s: Wall time of the simulation loop [s].
         preview_s: The preview window T_k of each sample [s] when MBP or MBPD
             chose it online (``window: null_space``), else None.
+        position_rows: How many leading task coordinates are positions [m]
+            (the rest, orientation chart coordinates); None: all.
+        orientation_error_rad: The angle between the desired and the reached
+            orientation at each sample [rad], from the rotation matrices (an
+            orientation task only).
     """
 
     status: SimStatus
@@ -556,11 +561,14 @@ class SimResult:
     stopped_at_s: float | None = None
     check: SimCheck | None = None
     preview_s: np.ndarray | None = None
+    position_rows: int | None = None
+    orientation_error_rad: np.ndarray | None = None
 
     @property
     def error(self) -> np.ndarray:
-        """Cartesian error norm ||x_d - x|| [m] per sample."""
-        return np.linalg.norm(self.x_d - self.x, axis=1)
+        """Cartesian position error norm ||x_d - x|| [m] per sample (position rows)."""
+        rows = self.position_rows
+        return np.linalg.norm((self.x_d - self.x)[:, :rows], axis=1)
 
     @property
     def velocity_norm(self) -> np.ndarray:
@@ -609,4 +617,8 @@ class SimResult:
             "simulated_s": span,
             "wall_s": self.wall_s,
             "real_time_factor": span / self.wall_s if self.wall_s > 0 else float("inf"),
-        }
+        } | (
+            {}
+            if self.orientation_error_rad is None
+            else {"max_orientation_error_rad": float(np.max(self.orientation_error_rad))}
+        )

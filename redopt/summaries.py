@@ -227,6 +227,7 @@ class SimSummary(Summary):
     max_velocity_norm: float = float("nan")
     max_cartesian_error_m: float = float("nan")
     final_cartesian_error_m: float = float("nan")
+    max_orientation_error_rad: float | None = None
     simulated_s: float = float("nan")
     wall_s: float = 0.0
     real_time_factor: float = 0.0

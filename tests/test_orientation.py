@@ -172,10 +172,10 @@ def test_bad_orientations_are_input_errors(tmp_path, changes, message):
     ("thesis_task", "message"),
     [
         ("ch2_3r_line", "need a spatial position task"),  # a planar arm's plan
-        ("ch3_3r_short", "orientation tasks are planned"),  # a simulation
+        ("ch3_3r_short", "need a spatial position task"),  # a planar arm's simulation
     ],
 )
-def test_orientations_need_a_spatial_task_and_a_plan(tmp_path, thesis_task, message):
+def test_orientations_need_a_spatial_task(tmp_path, thesis_task, message):
     data = yaml.safe_load((ROOT / "tasks" / "thesis" / f"{thesis_task}.yaml").read_text())
     data["robot"] = "planar3r"
     data["path"]["orientation"] = {"task": "pose"}

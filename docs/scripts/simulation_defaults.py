@@ -6,7 +6,8 @@ timed paths of tasks/examples and the same 0.25 m line at 0.2 m/s (a_max
 0.5 m/s^2, panda_track's) on five more arms, two of them not shipped (a UR5
 and the left arm of the Talos humanoid's tree URDF, from example-robot-data),
 at Ts = 1 ms and 2 ms. Prints arm | task | controller | status | mean and peak ||tau|| | max
-qd ratio | max tau ratio | out of range. With --momentum, the damped
+qd ratio | max tau ratio | out of range | largest position and orientation
+errors. With --momentum, the damped
 schemes also run with ``target: momentum`` (eq. 3.23 as written).
 """
 
@@ -57,11 +58,14 @@ def _rows(task: Path, label: str, overrides: list[str], methods) -> None:
         result = simulate(problem, method)
         norms = np.linalg.norm(result.tau, axis=1)
         check = result.check
+        figures = result.indices()
+        orientation = figures.get("max_orientation_error_rad")
         print(
-            f"| {problem.robot.name} (n = {problem.robot.n}) | {label} | {method} | "
-            f"{result.status} | {norms.mean():.2f} / {norms.max():.2f} | "
+            f"| {problem.robot.name} (n = {problem.robot.n}, m = {problem.robot.m}) | {label} | "
+            f"{method} | {result.status} | {norms.mean():.2f} / {norms.max():.2f} | "
             f"{check.max_velocity_ratio:.3f} | {check.max_torque_ratio:.3f} | "
-            f"{check.max_position_violation_rad:.3g} |"
+            f"{check.max_position_violation_rad:.3g} | {figures['max_cartesian_error_m']:.1e} | "
+            f"{'-' if orientation is None else f'{orientation:.1e}'} |"
         )
 
 
@@ -70,8 +74,9 @@ def main() -> None:
     parser.add_argument("--momentum", action="store_true", help="also target: momentum")
     args = parser.parse_args()
     print("| arm | task | controller | status | mean / peak torque norm [Nm] | max qd ratio | "
-          "max tau ratio | out of range [rad] |")  # fmt: skip
-    print("|---|---|---|---|---|---|---|---|")
+          "max tau ratio | out of range [rad] | max position error [m] | "
+          "max orientation error [rad] |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|---|---|")
     every = ("mtn", "mtnd", "mbp", "mbpd")
     for task in sorted(EXAMPLES.glob("*_track.yaml")):
         _rows(task, task.stem, [], every)

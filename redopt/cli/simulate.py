@@ -43,6 +43,8 @@ COLUMNS = (
     ("out of joint range [rad]", "max_position_violation_rad", ".3g"),
     ("real-time factor", "real_time_factor", ".1f"),
 )
+#: The row an orientation task adds after the position error.
+ORIENTATION_COLUMN = ("max orientation error [rad]", "max_orientation_error_rad", ".2e")
 
 
 @reported
@@ -107,10 +109,14 @@ def _table(title: str, summaries: dict) -> Table:
     # One row per figure and one column per method: it fits 80 columns.
     table = new_table(title, [("figure", "left")] + [(m, "right") for m in summaries])
     table.caption = (
-        "max error: of the end effector, ||x_d - x||; real-time factor: simulated s per wall s"
+        "max error: of the end effector's position, ||x_d - x||; real-time factor: "
+        "simulated s per wall s"
     )
     table.add_row("status", *(s.status for s in summaries.values()))
-    for heading, field, spec in COLUMNS:
+    columns = COLUMNS
+    if any(s.max_orientation_error_rad is not None for s in summaries.values()):
+        columns = (*COLUMNS[:5], ORIENTATION_COLUMN, *COLUMNS[5:])
+    for heading, field, spec in columns:
         values = (getattr(summary, field) for summary in summaries.values())
         table.add_row(escape(heading), *("-" if v is None else format(v, spec) for v in values))
     return table

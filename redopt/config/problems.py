@@ -19,6 +19,7 @@ from redopt.config.robots import load_robot, resolve_robot_reference
 from redopt.config.source import TaskSource
 from redopt.config.task import AutoQ0Spec, TaskFile
 from redopt.errors import InputError
+from redopt.paths.oriented import OrientedPath
 
 
 def task_robot(source: TaskSource, reference: str):
@@ -170,7 +171,6 @@ def topp_settings(task: TaskFile):
 
 def build_path_problem(source: TaskSource):
     """The :class:`~redopt.planner.PlanningProblem` of a path task."""
-    from redopt.paths.oriented import OrientedPath
     from redopt.problem import PlanningProblem
     from redopt.redundancy.params import InitialSearchSettings, JointRanges
 
@@ -191,19 +191,8 @@ def build_path_problem(source: TaskSource):
     auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
     origin = None if auto else path_origin(source, robot, task.q0)
     cartesian_path = build_path(task.path, source.path, origin)
-    if task.path.orientation is not None:
-        q_start = None if auto else np.asarray(task.q0, float)
-        orientation, end = build_orientation(task.path.orientation, source.path, robot, q_start)
-        robot = robot.with_orientation(orientation)
-        cartesian_path = OrientedPath(cartesian_path, orientation, end)
-    if robot.m > robot.n:
-        field = "path.orientation" if task.path.orientation is not None else "robot"
-        raise InputError(
-            f"{source.path}: field {field!r}: the task has m = {robot.m} coordinates but robot "
-            f"{robot.name!r} has {robot.n} active joints; step 1 needs at least as many joints "
-            "as task coordinates (n >= m). Drop orientation rows (m = 5 keeps only the tool "
-            "axis), or use a robot file with more active joints (fewer frozen)."
-        )
+    q_start = None if auto else np.asarray(task.q0, float)
+    robot, cartesian_path = with_orientation(source, task, robot, cartesian_path, q_start)
     if auto is not None:
         steps = auto.max_time / auto.dt
         within(source.path, "q0.auto.max_time / q0.auto.dt", steps, MAX_SIMULATION_STEPS, "steps")
@@ -259,6 +248,27 @@ def build_path_problem(source: TaskSource):
         schemes=tuple(source.with_method(name).build() for name in schemes_run(task)),
         optimum_s=task.check.optimum_s,
     )
+
+
+def with_orientation(source: TaskSource, task, robot, cartesian_path, q_start):
+    """The robot and path with the task's ``path.orientation`` rows (m = 5 or 6), if any.
+
+    Raises:
+        InputError: The task has more coordinates than the robot has active joints.
+    """
+    if task.path.orientation is not None:
+        orientation, end = build_orientation(task.path.orientation, source.path, robot, q_start)
+        robot = robot.with_orientation(orientation)
+        cartesian_path = OrientedPath(cartesian_path, orientation, end)
+    if robot.m > robot.n:
+        field = "path.orientation" if task.path.orientation is not None else "robot"
+        raise InputError(
+            f"{source.path}: field {field!r}: the task has m = {robot.m} coordinates but robot "
+            f"{robot.name!r} has {robot.n} active joints; redundancy resolution needs at least "
+            "as many joints as task coordinates (n >= m). Drop orientation rows (m = 5 keeps "
+            "only the tool axis), or use a robot file with more active joints (fewer frozen)."
+        )
+    return robot, cartesian_path
 
 
 def path_origin(source: TaskSource, robot, q0) -> np.ndarray | None:

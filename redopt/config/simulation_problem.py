@@ -13,7 +13,7 @@ import numpy as np
 from redopt.config.budget import MAX_SIMULATION_STEPS, within
 from redopt.config.gains import diagonal, simulation_step_defaults
 from redopt.config.paths import build_path
-from redopt.config.problems import check_start, path_origin, task_robot
+from redopt.config.problems import check_start, path_origin, task_robot, with_orientation
 from redopt.config.simulation import RestEquilibriumSpec, SimulationSpec, SimulationTaskFile
 from redopt.config.source import TaskSource
 from redopt.control import ControlParams, MBPParams, MTNDParams
@@ -91,14 +91,10 @@ def build_simulation_problem(source: TaskSource) -> SimulationProblem:
     task = source.validated(SimulationTaskFile)
     robot = task_robot(source, task.robot)
     rest = task.q0 if isinstance(task.q0, RestEquilibriumSpec) else None
-    if task.path.orientation is not None:
-        raise InputError(
-            f"{source.path}: field 'path.orientation': the torque controllers of Chapter 3 "
-            "track positions only; orientation tasks are planned (redopt plan), not simulated."
-        )
     origin = path_origin(source, robot, rest.seed if rest else task.q0)
     cartesian_path = build_path(task.path, source.path, origin)
     q0 = np.array(rest.seed if rest else task.q0, float)
+    robot, cartesian_path = with_orientation(source, task, robot, cartesian_path, q0)
     field = "q0.seed" if rest else "q0"
     check_start(source, field, q0, robot, cartesian_path, task.start_tolerance_m, rest is None)
     sim = task.simulation

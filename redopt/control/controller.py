@@ -239,7 +239,12 @@ class TorqueController(ABC):
             qdd = solve_lq(Q, r, A, b)[:n]
             at_k = terms(s.q, s.qd)
             tau = at_k.M @ qdd + at_k.S @ s.qd + at_k.g
-            smallest = [smallest_eigenvalue(J @ J.T) for J in self.rank_checked_jacobians(s, terms)]
+            # m <= 3: the smallest eigenvalue of J J^T in closed form; above, the
+            # Gram matrices themselves, whose eigenvalues command() takes.
+            smallest = [
+                smallest_eigenvalue(J @ J.T) if J.shape[0] <= 3 else ca.vec(J @ J.T)
+                for J in self.rank_checked_jacobians(s, terms)
+            ]
             _COMPILED[key] = ca.Function(
                 f"command_{self.name}",
                 [packed],
@@ -270,7 +275,8 @@ class TorqueController(ABC):
         self._input[2 * n : 2 * n + 4 * m] = references
         self._evaluate()
         output = self._output.copy()
-        smallest = output[2 * n + m :].min()
+        rank = output[2 * n + m :]
+        smallest = rank.min() if m <= 3 else np.linalg.eigvalsh(rank.reshape(-1, m, m)).min()
         if not smallest >= self._threshold:
             raise TaskRankLoss(
                 "the task Jacobian lost rank (smallest singular value "
@@ -310,7 +316,7 @@ def smallest_eigenvalue(gram: ca.SX) -> ca.SX:
         a, b, d = gram[0, 0], gram[0, 1], gram[1, 1]
         return 0.5 * (a + d) - ca.sqrt(0.25 * (a - d) ** 2 + b**2)
     if size != 3:
-        raise ValueError("tasks of dimension 1 to 3 only")
+        raise ValueError("closed form for 1 to 3 task coordinates only")
     mean = ca.trace(gram) / 3.0
     off = gram[0, 1] ** 2 + gram[0, 2] ** 2 + gram[1, 2] ** 2
     spread = ca.sqrt(

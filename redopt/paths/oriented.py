@@ -44,6 +44,10 @@ class OrientedPath(CartesianPath):
     def dim(self) -> int:
         return 3 + self.task.dim
 
+    @property
+    def position_rows(self) -> int:
+        return 3
+
     def position(self, s: float | np.ndarray) -> np.ndarray:
         column, scalar = _as_column(s)
         p = np.atleast_2d(self.position_path.position(column[:, 0]))

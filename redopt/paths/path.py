@@ -33,6 +33,11 @@ class CartesianPath(ABC):
     def dim(self) -> int:
         """Dimension m of the task space."""
 
+    @property
+    def position_rows(self) -> int:
+        """How many leading coordinates are positions [m] (all but orientation rows)."""
+        return self.dim
+
     @abstractmethod
     def position(self, s: float | np.ndarray) -> np.ndarray:
         """x(s) [m]."""

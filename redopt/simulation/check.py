@@ -15,8 +15,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from redopt.model import Robot
+from redopt.model.orientation import orientation_error
 from redopt.model.robot import AppliedLimits
+from redopt.paths.oriented import OrientedPath
 from redopt.results import SimCheck, SimResult, SimStatus
+from redopt.timing.law import ArcLengthPath, TrapezoidalSpeed
 
 
 @dataclass(frozen=True)
@@ -80,3 +83,24 @@ def checked(robot: Robot, result: SimResult, limits: SimulationLimits) -> SimRes
         status = SimStatus.LIMIT_VIOLATION
         message = "the motion breaks the robot's limits: " + "; ".join(check.violations)
     return dataclasses.replace(result, check=check, status=status, message=message)
+
+
+def orientation_errors(
+    robot: Robot, path, law: TrapezoidalSpeed, result: SimResult
+) -> np.ndarray | None:
+    """The orientation error of every sample [rad] (None for a position task).
+
+    The angle between the desired orientation at the sample's arc length and
+    the end effector's, from the rotation matrices (or tool axes) of the
+    robot's forward kinematics, not from the controller's chart.
+    """
+    if not isinstance(path, OrientedPath):
+        return None
+    if len(result.t) == 0:
+        return np.zeros(0)
+    sigma = np.asarray(law.evaluate(result.t)[0], float)
+    wanted = path.orientation(ArcLengthPath(path).parameter(sigma))
+    _, rotations = robot.end_effector_poses(result.q)
+    kind = path.task.kind
+    reached = rotations if kind == "pose" else rotations @ path.task.tool_axis
+    return np.array([orientation_error(kind, w, r) for w, r in zip(wanted, reached, strict=True)])

@@ -14,7 +14,7 @@ from redopt.model import Robot
 from redopt.paths import CartesianPath
 from redopt.results import SimResult, SimStatus
 from redopt.simulation.advice import divergence_detail, next_steps
-from redopt.simulation.check import SimulationLimits, checked
+from redopt.simulation.check import SimulationLimits, checked, orientation_errors
 from redopt.simulation.simulator import SimulationSettings, simulate
 from redopt.timing.law import ArcLengthPath, DesiredTrajectory, TrapezoidalSpeed
 
@@ -97,7 +97,9 @@ def run_simulation(
         problem.recorded_params(method),
         progress,
     )
-    result = checked(problem.robot, result, problem.limits)
+    errors = orientation_errors(problem.robot, problem.path, problem.law, result)
+    result = checked(problem.robot, dataclasses.replace(result, orientation_error_rad=errors),
+                     problem.limits)  # fmt: skip
     if result.status == SimStatus.OK:
         return result
     detail = divergence_detail(problem.robot, result, problem.limits.velocity_limits(problem.robot))

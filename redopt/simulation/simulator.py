@@ -193,5 +193,6 @@ def simulate(
         wall_s=wall,
         message=message,
         stopped_at_s=stopped,
+        position_rows=len(plant.rows),
         **arrays,
     )

@@ -110,7 +110,9 @@ class ArcLengthPath:
     """A path re-parameterized by its arc length sigma in [0, l].
 
     Lines and circles are already proportional to arc length in s; other
-    paths (ellipses, splines) are inverted numerically on a fine table.
+    paths (ellipses, splines) are inverted numerically on a fine table. The
+    arc length is the position's (``path.position_rows``): orientation rows
+    follow the position, at the rate they change per metre.
 
     Args:
         path: The path x(s), s in [0, 1].
@@ -120,7 +122,8 @@ class ArcLengthPath:
     def __init__(self, path: CartesianPath, samples: int = 20001) -> None:
         self.path = path
         s = np.linspace(0.0, 1.0, samples)
-        speed = np.linalg.norm(path.velocity(s), axis=-1)
+        self._rows = path.position_rows
+        speed = np.linalg.norm(path.velocity(s)[:, : self._rows], axis=-1)
         if np.min(speed) <= 0:
             raise TimingLawError("the path has a point with x'(s) = 0: no arc length parameter")
         self._s = s
@@ -134,16 +137,18 @@ class ArcLengthPath:
         return np.interp(sigma, self._sigma, self._s)
 
     def derivatives(self, sigma: float | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """x, dx/dsigma (unit tangent) and d^2x/dsigma^2 [1/m] at arc lengths sigma.
+        """x, dx/dsigma and d^2x/dsigma^2 [1/m] at arc lengths sigma.
 
+        dx/dsigma = x' / |p'| and d^2x/dsigma^2 = (x'' - x' (p' . p'') / |p'|^2) / |p'|^2,
+        p the position rows (the unit tangent and the curvature for a position path).
         Shapes (m,) for a scalar sigma, (N, m) for an array.
         """
         s = self.parameter(sigma)
         x, d1, d2 = self.path.position(s), self.path.velocity(s), self.path.acceleration(s)
-        speed = np.linalg.norm(d1, axis=-1, keepdims=True)
-        tangent = d1 / speed
-        along = np.sum(d2 * tangent, axis=-1, keepdims=True)
-        return x, tangent, (d2 - along * tangent) / speed**2
+        p1, p2 = d1[..., : self._rows], d2[..., : self._rows]
+        speed_squared = np.sum(p1 * p1, axis=-1, keepdims=True)
+        along = np.sum(p1 * p2, axis=-1, keepdims=True) / speed_squared
+        return x, d1 / np.sqrt(speed_squared), (d2 - along * d1) / speed_squared
 
 
 @dataclass(frozen=True)
