@@ -187,8 +187,9 @@ def write_simulation(
     """summary.json and timeseries.csv of a simulation in ``folder`` (replaced atomically).
 
     timeseries.csv columns: t, q1..qn, dq1..dqn, ddq1..ddqn, tau1..taun,
-    x1..xm, x_d1..x_dm, error, dq_norm, tau_norm, and preview [s] when MBP or
-    MBPD chose its window online.
+    x1..xm, x_d1..x_dm, error (of the position [m]), dq_norm, tau_norm,
+    preview [s] when MBP or MBPD chose its window online, and
+    orientation_error [rad] for an orientation task.
     """
     n, m = problem.robot.n, problem.robot.m
     with _folder(Path(folder), force, inputs, nested, "simulate") as staging:
@@ -210,6 +211,9 @@ def write_simulation(
         if result.preview_s is not None:
             header.append("preview")
             columns.append(result.preview_s)
+        if result.orientation_error_rad is not None:
+            header.append("orientation_error")
+            columns.append(result.orientation_error_rad)
         _write_csv(staging / "timeseries.csv", header, columns)
     return folder
 

@@ -150,11 +150,17 @@ def simulation_norms(folder: Path, summary: dict) -> list[Path]:
     written.append(style.save(fig, folder / "joints.png"))
     if "velocity_rad_s" in limits:
         written.append(_simulation_limits(folder, summary, columns, limits))
-    fig, ax = style.new()
+    oriented = "orientation_error" in columns
+    fig, axes = style.new(2, 1, sharex=True) if oriented else style.new()
+    ax = axes[0] if oriented else axes
     ax.semilogy(t, np.maximum(columns["error"], 1e-12), color=color)
-    ax.set_xlabel("time t [s]")
-    ax.set_ylabel("Cartesian error ||x_d - x|| [m]")
+    ax.set_ylabel("position error ||x_d - x|| [m]")
     ax.set_title(_title(summary, "Cartesian error"))
+    if oriented:  # the angle between desired and reached orientation
+        axes[1].semilogy(t, np.maximum(columns["orientation_error"], 1e-12), color=color)
+        axes[1].set_ylabel("orientation error [rad]")
+        ax = axes[1]
+    ax.set_xlabel("time t [s]")
     written.append(style.save(fig, folder / "error.png"))
     if "preview" in columns:  # MBP or MBPD chose its window online
         fig, ax = style.new()
