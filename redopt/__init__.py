@@ -12,12 +12,7 @@ on first use so that ``import redopt`` stays fast::
     result = redopt.plan(redopt.load_task("tasks/thesis/ch2_3r_line.yaml"))
 """
 
-from importlib.metadata import PackageNotFoundError, version
-
-try:
-    __version__ = version("redopt")
-except PackageNotFoundError:  # running from a source tree that is not installed
-    __version__ = "0.0.0+unknown"
+from redopt.version import __version__
 
 #: The API's names, from :mod:`redopt.api` (TaskSource from :mod:`redopt.config.source`).
 API = (

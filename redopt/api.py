@@ -104,7 +104,7 @@ def tune(
     :func:`redopt.tuning.tune`.
     """
     from redopt.config.budget import MAX_GRID_POINTS
-    from redopt.runs.executor import Backend, default_jobs
+    from redopt.executor import Backend, default_jobs
     from redopt.tuning import tune as run_tune
     from redopt.tuning.study import SAMPLERS, StudySettings
 
@@ -154,8 +154,8 @@ def batch(
         root: Tasks are named by their path relative to this folder, without
             the suffix (default: the folder that holds them all).
     """
+    from redopt.executor import Backend, default_jobs
     from redopt.runs.batch import find_tasks, run_batch
-    from redopt.runs.executor import Backend, default_jobs
 
     paths = [Path(p) for p in paths]
     tasks = find_tasks(paths)
@@ -313,11 +313,9 @@ def describe_file(path: Path | str) -> str:
 
 def summarize(problem: Any, result: Any, task_file: Path | str | None = None):
     """The typed summary (summary.json) of a plan or a simulation."""
-    from redopt.results import SimResult
-    from redopt.summaries import PlanSummary, SimSummary
+    from redopt.summaries import summarize as summary_of
 
-    kind = SimSummary if isinstance(result, SimResult) else PlanSummary
-    return kind.of(problem, result, None if task_file is None else Path(task_file))
+    return summary_of(problem, result, task_file)
 
 
 def optimum_of(folder: Path | str, source: TaskSource) -> float:

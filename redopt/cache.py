@@ -28,7 +28,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from redopt import __version__
+from redopt.version import __version__
 
 _MEMORY: dict[str, ca.Function] = {}
 

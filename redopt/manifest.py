@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from redopt.errors import InputError
+from redopt.version import __version__
 
 #: The manifest of a result folder: the files redopt wrote in it.
 MANIFEST = ".redopt-result.json"
@@ -75,8 +76,6 @@ def manifest_of(folder: Path) -> set[str] | None:
 
 def write_manifest(folder: Path, records: dict[str, dict]) -> None:
     """Write ``folder``'s manifest atomically: these files, with these records."""
-    from redopt import __version__
-
     data = {
         "redopt": __version__,
         "files": sorted(records),

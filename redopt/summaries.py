@@ -14,9 +14,10 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, ClassVar
 
-from redopt import __version__
 from redopt.errors import InputError
 from redopt.manifest import verify_files
+from redopt.results import SimResult
+from redopt.version import __version__
 
 
 def _numeric(value: Any) -> bool:
@@ -390,3 +391,9 @@ def check_read_summary(data: Any, path: Path) -> dict[str, Any]:
                 "was edited: run the command that wrote it again."
             )
     return data
+
+
+def summarize(problem: Any, result: Any, task_file: Path | str | None = None) -> Summary:
+    """The typed summary (summary.json) of a plan or a simulation of ``problem``."""
+    kind = SimSummary if isinstance(result, SimResult) else PlanSummary
+    return kind.of(problem, result, None if task_file is None else Path(task_file))

@@ -142,7 +142,14 @@ def test_registries_name_their_classes():
 
 
 def test_cli_modules_import_no_numerical_code():
-    allowed = ("redopt.api", "redopt.catalog", "redopt.errors", "redopt.cli", "redopt")
+    allowed = (
+        "redopt.api",
+        "redopt.catalog",
+        "redopt.errors",
+        "redopt.cli",
+        "redopt.version",
+        "redopt",
+    )
     for path in (ROOT / "redopt" / "cli").glob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:

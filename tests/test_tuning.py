@@ -15,8 +15,8 @@ from typer.testing import CliRunner
 from redopt.cli import app
 from redopt.config import load_task
 from redopt.errors import InputError
+from redopt.executor import run_all
 from redopt.planner import plan
-from redopt.runs.executor import run_all
 from redopt.tuning import Backend, parse_grid_option, parse_values, tune
 from tests.conftest import TASK_3R_LINE, tune_in_background
 

@@ -21,7 +21,6 @@ from typing import Annotated
 import typer
 from typer.core import TyperCommand, TyperGroup
 
-from redopt import __version__
 from redopt.cli.batch import batch
 from redopt.cli.common import Settings, console, fail
 from redopt.cli.compare import compare
@@ -35,6 +34,7 @@ from redopt.cli.simulate import simulate
 from redopt.cli.track import track
 from redopt.cli.tune import tune
 from redopt.cli.validate import validate
+from redopt.version import __version__
 
 
 class _Command(TyperCommand):

@@ -27,9 +27,9 @@ from redopt.collocation.solver import (
     Solution,
     StartRecord,
 )
+from redopt.executor import WORKER_ENV, Backend, default_jobs, run_all
 from redopt.model import Robot
 from redopt.results import IPOPT_OUTCOMES, PlanCheck, PlanResult, PlanStatus
-from redopt.runs.executor import WORKER_ENV, Backend, default_jobs, run_all
 from redopt.timing import ToppSettings
 
 #: Spread of the random perturbations of q0 that seed the goal configurations [rad].

@@ -172,8 +172,11 @@ class TorqueController(ABC):
         """The scheme's own parameters as the vector its compiled command takes."""
         return np.zeros(0)
 
-    def window_rule(self, desired, settings):
-        """An online rule for the preview window, T = rule(t, q, qd, references); None here."""
+    def window_rule(self, desired, settings, rollout=None):
+        """An online rule for the preview window, T = rule(t, q, qd, references); None here.
+
+        ``rollout`` is the simulation loop, for rules that simulate ahead.
+        """
         return None
 
     def set_preview(self, window: float) -> None:

@@ -69,7 +69,9 @@ class MBP(TorqueController):
         p = self.params
         return np.array([p.preview, p.omega_k, p.omega_next], float)
 
-    def window_rule(self, desired, settings) -> NullSpaceWindow | PredictiveWindow | None:
+    def window_rule(
+        self, desired, settings, rollout=None
+    ) -> NullSpaceWindow | PredictiveWindow | None:
         """The online rule for T of ``params.window`` (None for a fixed window).
 
         ``null_space`` linearizes the scheme without its preview (MTN for MBP);
@@ -79,11 +81,13 @@ class MBP(TorqueController):
         if p.window == "null_space":
             return NullSpaceWindow(self.without_preview(), settings.ts, desired.duration)
         if p.window == "predictive":
+            if rollout is None:
+                raise ValueError("the predictive window simulates ahead: pass the loop (rollout)")
             candidates = [steps * settings.ts for steps in p.window_steps]
             candidates = [T for T in candidates if T <= desired.duration] or [settings.ts]
             schemes = {T: type(self)(self.model, replace(p, window="fixed", preview=T))
                        for T in candidates}  # fmt: skip
-            return PredictiveWindow(schemes, desired, settings, p.window_every)
+            return PredictiveWindow(schemes, desired, settings, p.window_every, rollout)
         return None
 
     def without_preview(self) -> TorqueController:

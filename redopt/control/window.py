@@ -30,6 +30,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from redopt.results import SimStatus
+
 #: Step of the finite differences along the null-space basis [rad, rad/s].
 STEP = 1e-6
 
@@ -80,7 +82,7 @@ class PredictiveWindow:
     Every ``every`` periods the rule runs, for each candidate window T, the
     scheme with the fixed window T on its model (not the plant) from the
     current state to t_f, in the loop itself
-    (:func:`redopt.simulation.simulator.simulate`), and predicts the motion's
+    (the ``rollout`` the simulator hands in), and predicts the motion's
     peak ||tau|| and max ||qd|| (with the part already run). The first choice
     is the candidate of the lowest predicted peak (then max ||qd||). Later it
     moves only to a candidate predicted no worse on both figures than keeping
@@ -94,9 +96,13 @@ class PredictiveWindow:
         desired: The desired task trajectory x_d(t).
         settings: The loop's settings (Ts, integrator, max ||qd||).
         every: Periods between choices.
+        rollout: The loop itself, ``rollout(plant, scheme, desired, q0, settings,
+            start_time=, qd0=)`` -> SimResult: the simulator hands it in, so the
+            controllers never import the simulator that runs them.
     """
 
-    def __init__(self, schemes: dict, desired, settings, every: int) -> None:
+    def __init__(self, schemes: dict, desired, settings, every: int, rollout) -> None:
+        self.rollout = rollout
         self.schemes, self.desired, self.settings = dict(sorted(schemes.items())), desired, settings
         self.every = max(1, int(every))
         self.steps = 0
@@ -109,12 +115,9 @@ class PredictiveWindow:
         Returns (peak, max speed, the same two over the next ``every``
         periods); inf where the run fails (a rank loss, a divergence).
         """
-        from redopt.results import SimStatus
-        from redopt.simulation.simulator import simulate
-
         scheme = self.schemes[window]
-        run = simulate(scheme.model, scheme, self.desired, q, self.settings,
-                       start_time=t0, qd0=qd)  # fmt: skip
+        run = self.rollout(scheme.model, scheme, self.desired, q, self.settings,
+                           start_time=t0, qd0=qd)  # fmt: skip
         if run.status != SimStatus.OK:
             return np.inf, np.inf, np.inf, np.inf
         torque, speed = run.torque_norm, run.velocity_norm

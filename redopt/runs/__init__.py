@@ -1,1 +1,1 @@
-"""Running many tasks: where evaluations run (executor), one evaluation, batch runs."""
+"""Running many tasks: one evaluation, batch runs (where they run: redopt.executor)."""

@@ -15,9 +15,9 @@ from redopt.config import SimulationTaskFile, TaskFile
 from redopt.config.files import read_yaml
 from redopt.config.source import TaskSource
 from redopt.errors import InputError, OutputError
+from redopt.executor import Backend, run_all
 from redopt.file_output import write_file
 from redopt.runs.evaluate import Outcome, evaluate
-from redopt.runs.executor import Backend, run_all
 
 #: Figures a batch reports (and --expect can check), per kind of task.
 FIGURES = {

@@ -13,7 +13,9 @@ from dataclasses import dataclass
 
 from redopt.config.source import TaskSource
 from redopt.errors import RedoptError
-from redopt.summaries import Summary
+from redopt.planner import plan
+from redopt.simulation import run_simulation
+from redopt.summaries import Summary, summarize
 
 
 @dataclass(frozen=True)
@@ -33,12 +35,10 @@ def run(source: TaskSource) -> Summary:
     Raises:
         InputError: The task is not acceptable.
     """
-    from redopt import api
-
     problem = source.build()
     if source.command == "simulate":
-        return api.summarize(problem, api.simulate(problem), source.path)
-    return api.summarize(problem, api.plan(problem), source.path)
+        return summarize(problem, run_simulation(problem), source.path)
+    return summarize(problem, plan(problem), source.path)
 
 
 def evaluate(source: TaskSource, objective: str) -> Outcome:

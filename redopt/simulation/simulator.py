@@ -118,7 +118,7 @@ def simulate(
         else reference.acceleration
     )
     references = controller.pack_references(reference, preview)
-    window = controller.window_rule(desired, settings)
+    window = controller.window_rule(desired, settings, simulate)
     windows: list[float] = []
     m = plant.m
     # Without model mismatch the commanded torque is the plant's own.

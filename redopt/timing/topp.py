@@ -16,6 +16,8 @@ import numpy as np
 from redopt.model import Robot
 from redopt.model.robot import AppliedLimits
 from redopt.results import JointPath, TimeParameterization
+from redopt.timing import torque_rate
+from redopt.timing.coefficients import dynamics_coefficients
 
 #: |a_i(s)| below this is a zero-inertia point of joint i (§2.2) [Nm per unit s-dd].
 ZERO_INERTIA = 1e-12
@@ -61,23 +63,6 @@ class ToppSettings(AppliedLimits):
     duration: float | None = None
     rate_intervals: int = 160
     rate_tightening: float = 1.0
-
-
-def dynamics_coefficients(
-    robot: Robot, joint_path: JointPath, grid: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Coefficients a(s), b(s), g(s) of eq. (2.4) at the grid points, each (K, n).
-
-    a = M q' and b = M q'' + c(q, q') come from RNEA without gravity, with
-    (velocity, acceleration) = (0, q') and (q', q''); g(s) = g(q(s)).
-    """
-    q, qp, qpp = joint_path(grid), joint_path(grid, 1), joint_path(grid, 2)
-    zero = np.zeros(robot.n)
-    inverse_dynamics = robot.inverse_dynamics_without_gravity
-    a = np.array([inverse_dynamics(qi, zero, d1) for qi, d1 in zip(q, qp, strict=True)])
-    b = np.array([inverse_dynamics(qi, d1, d2) for qi, d1, d2 in zip(q, qp, qpp, strict=True)])
-    g = np.array([robot.gravity_torque(qi) for qi in q])
-    return a, b, g
 
 
 def linear_mvc(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> np.ndarray:
@@ -308,8 +293,6 @@ def _rate_limited(
     robot: Robot, joint_path: JointPath, settings: ToppSettings, timing: TimeParameterization
 ) -> TimeParameterization:
     """The minimum time with the torque-rate bound too (:mod:`redopt.timing.torque_rate`)."""
-    from redopt.timing import torque_rate
-
     # The tables at step 1's samples, the knots of the joint path's spline:
     # between them q''' is constant, so the rates' model follows the motion's
     # own torques without the kinks a finer table would add.

@@ -48,6 +48,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from redopt.results import CubicTimeParameterization, JointPath, TimeParameterization
+from redopt.timing.coefficients import dynamics_coefficients
 
 #: Time intervals of the program when the task does not give ``topp.rate_intervals``.
 DEFAULT_INTERVALS = 160
@@ -92,8 +93,6 @@ class RateProblem:
 
 def rate_problem(robot, joint_path: JointPath, settings, grid: np.ndarray) -> RateProblem:
     """The program's tables on ``grid`` and the applied bounds of ``settings``."""
-    from redopt.timing.topp import dynamics_coefficients
-
     a, b, g = dynamics_coefficients(robot, joint_path, grid)
     n = robot.n
     return RateProblem(

@@ -37,9 +37,10 @@ from typing import Any
 
 from redopt import interrupts
 from redopt.errors import InputError
+from redopt.executor import Backend, run_all
 from redopt.folders import FolderLock
 from redopt.runs.evaluate import Outcome, evaluate
-from redopt.runs.executor import Backend, run_all
+from redopt.tuning.progress import Progress
 from redopt.tuning.store import GridStore
 from redopt.tuning.trials import (
     DIGEST,
@@ -294,8 +295,6 @@ class _StageRun:
     def run(self, store, backend, objective, settings, result, progress):
         """Evaluate until the study holds ``budget`` counted trials; the stage's best row."""
         from optuna.trial import TrialState
-
-        from redopt.tuning.tune import Progress
 
         study, base = self.study, self.base
         distributions = {d.key: d.distribution() for d in space_of([self.stage])}

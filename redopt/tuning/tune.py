@@ -21,27 +21,17 @@ from redopt.config.budget import MAX_GRID_POINTS
 from redopt.config.source import Overrides, TaskSource
 from redopt.config.task import TaskFile
 from redopt.errors import InputError
+from redopt.executor import Backend, run_all
 from redopt.file_output import write_file
 from redopt.folders import FolderLock
 from redopt.planner import plan
 from redopt.runs.evaluate import Outcome, evaluate
-from redopt.runs.executor import Backend, run_all
+from redopt.tuning.progress import Progress
 from redopt.tuning.spec import parse_values
 from redopt.tuning.store import GridStore, best_row
-from redopt.tuning.study import StudySettings
+from redopt.tuning.study import StudySettings, run_study
 
 Stage = list[tuple[str, list[Any]]]
-
-
-@dataclass
-class Progress:
-    """What a progress display shows: counts, the stage, the best so far."""
-
-    stage: int
-    stages: int
-    done: int
-    total: int
-    best: float | None
 
 
 @dataclass
@@ -227,8 +217,6 @@ def tune(
         # Fail on a bad key or value before starting any worker.
         base.with_overrides({key: values[0] for stage in stages for key, values in stage}).build()
         result = TuneResult(folder=Path(folder), objective=objective, best=None)
-        from redopt.tuning.study import run_study
-
         run_study(base, stages, Path(folder), backend, objective, study, result, progress)
         _write_best(base, objective, result, stages)
         return result
