@@ -183,7 +183,7 @@ def _read_path_motion(folder: Path, n: int) -> PathMotion:
 
 
 def _read_nodes(folder: Path, n: int):
-    from redopt.collocation.solver import Solution
+    from redopt.collocation.problem import Solution
 
     _, table = _read_table(folder / "nodes.csv", 2 + 4 * n)
     is_middle = table[:, 1] > 0.5

@@ -15,7 +15,7 @@ from redopt.timing import ToppSettings
 if TYPE_CHECKING:
     import numpy as np
 
-    from redopt.collocation.solver import CollocationSettings
+    from redopt.collocation.problem import CollocationSettings
     from redopt.model import Robot
     from redopt.paths import CartesianPath
     from redopt.redundancy.params import InitialSearchSettings, SchemeParams

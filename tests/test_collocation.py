@@ -187,7 +187,7 @@ def test_velocity_bezier_points_bound_the_interpolated_velocity(transcription, r
 def test_interpolation_matches_the_transcriptions_quadrature():
     """Trapezoid: qd(t_k+1) from the linear acceleration is qd_k+1; Hermite-Simpson:
     the quadratic control's mean over an interval is Simpson's (u_k + 4 u_m + u_k+1)/6."""
-    from redopt.collocation.solver import Solution
+    from redopt.collocation.problem import Solution
 
     rng = np.random.default_rng(3)
     t = np.array([0.0, 0.1, 0.2])

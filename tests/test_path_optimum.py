@@ -10,7 +10,7 @@ from scipy.integrate import solve_ivp
 from redopt.collocation.along_path import AlongPath
 from redopt.collocation.path_plan import WarmStart, check, plan_along_path
 from redopt.collocation.path_solution import PathSolution, guess_from_samples
-from redopt.collocation.solver import CollocationSettings
+from redopt.collocation.problem import CollocationSettings
 from redopt.config import load_robot_file
 from redopt.config.source import TaskSource
 from redopt.errors import InputError

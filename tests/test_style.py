@@ -42,3 +42,17 @@ def test_every_subpackage_is_installed():
         for path in (ROOT / "redopt").rglob("__init__.py")
     }
     assert found <= listed, sorted(found - listed)
+
+
+#: A module a reader can hold in their head (docs/architecture.md).
+MAX_MODULE_LINES = 400
+
+
+def test_no_module_is_over_400_lines():
+    sizes = {
+        path.relative_to(ROOT): len(path.read_text().splitlines())
+        for path in (ROOT / "redopt").rglob("*.py")
+    }
+    assert sizes, "no modules found"
+    too_long = {str(path): lines for path, lines in sizes.items() if lines > MAX_MODULE_LINES}
+    assert not too_long, f"split these by concept: {too_long}"

@@ -34,8 +34,8 @@ import numpy as np
 from redopt import interrupts
 from redopt.collocation.path_expression import path_expression
 from redopt.collocation.path_solution import PathSolution
+from redopt.collocation.problem import CollocationSettings
 from redopt.collocation.separable import Piece, constraint_jacobian, lagrangian_hessian
-from redopt.collocation.solver import CollocationSettings
 from redopt.collocation.transcription import integrate_acceleration, interval_coefficients
 from redopt.model import Robot
 from redopt.model.symbolic import symbolic_robot

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from redopt.collocation.solver import Goal, Solution
+from redopt.collocation.problem import Goal, Solution
 from redopt.model import Robot
 from redopt.results import JointPath, Trajectory
 from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize

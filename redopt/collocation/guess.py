@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from redopt.collocation.solver import Goal, Solution
+from redopt.collocation.problem import Goal, Solution
 from redopt.model import Robot
 from redopt.timing import ToppSettings
 

@@ -22,7 +22,7 @@ from redopt.collocation.along_path import AlongPath
 from redopt.collocation.check import joint_path_by_length
 from redopt.collocation.path_solution import PathSolution, guess_from_samples
 from redopt.collocation.plan import failure_status, start_jobs
-from redopt.collocation.solver import CollocationSettings
+from redopt.collocation.problem import CollocationSettings
 from redopt.executor import Backend, run_all
 from redopt.results import PlanCheck, PlanResult, PlanStatus, Trajectory
 from redopt.verify import check_motion, joint_states

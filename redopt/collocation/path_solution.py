@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from redopt.collocation.solver import Solution
+from redopt.collocation.problem import Solution
 from redopt.collocation.transcription import integrate_acceleration, interval_coefficients
 
 

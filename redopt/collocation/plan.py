@@ -20,13 +20,8 @@ from redopt.collocation.check import (  # noqa: F401 - verify is part of this mo
     verify,
 )
 from redopt.collocation.guess import goal_configuration, straight_guess, time_guess
-from redopt.collocation.solver import (
-    CollocationSettings,
-    Goal,
-    PointToPoint,
-    Solution,
-    StartRecord,
-)
+from redopt.collocation.problem import CollocationSettings, Goal, Solution, StartRecord
+from redopt.collocation.solver import PointToPoint
 from redopt.executor import WORKER_ENV, Backend, default_jobs, run_all
 from redopt.model import Robot
 from redopt.results import IPOPT_OUTCOMES, PlanCheck, PlanResult, PlanStatus

@@ -11,146 +11,22 @@ that passes an independent verification is kept.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
-from typing import Any
+from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
 
 from redopt import interrupts
+from redopt.collocation.problem import CollocationSettings, Goal, Solution
 from redopt.collocation.transcription import (
     TRANSCRIPTIONS,
     Transcription,
-    hermite_states,
     integrate_acceleration,
     interval_coefficients,
 )
 from redopt.model import Robot
 from redopt.model.symbolic import symbolic_robot
 from redopt.timing import ToppSettings
-
-
-@dataclass(frozen=True)
-class Goal:
-    """Terminal constraint: a task position x_f [m] or a configuration q_f [rad]."""
-
-    position: np.ndarray | None = None
-    q: np.ndarray | None = None
-
-
-@dataclass(frozen=True)
-class CollocationSettings:
-    """How the NLP is transcribed and solved.
-
-    Attributes:
-        transcription: A key of ``TRANSCRIPTIONS`` (trapezoid, hermite_simpson).
-        intervals: Number of intervals N of the first solve.
-        refine: Further N, each solve warm-started from the previous solution.
-        starts: Number of initial guesses.
-        seed: Seed of the random perturbations of the guesses.
-        max_wall_s: Wall-clock limit of one IPOPT solve [s].
-        ipopt: Options passed to IPOPT (e.g. {"tol": 1e-8}).
-        auto_refine: When no start passes its verification, how many times the
-            fastest is solved again on twice the intervals.
-        hessian: ``exact`` (IPOPT's Newton steps on the exact Hessian of the
-            Lagrangian), ``limited-memory`` (L-BFGS, 20 pairs), or ``auto``:
-            exact up to 4 joints, limited-memory from 5, where the exact
-            Hessian's graph grows past millions of instructions (xArm: 9.4
-            million, 15-19 s to build, against 5 s for the whole L-BFGS NLP).
-        jobs: Worker processes solving starts at once (None: one per core, at
-            most one per start).
-        interval_bounds: Also bound torque and velocity at each interval's
-            middle, along the transcription's own interpolation (trapezoid);
-            without it the motion between nodes can exceed the torque bounds
-            by several percent next to control switches.
-    """
-
-    transcription: str = "hermite_simpson"
-    intervals: int = 50
-    refine: tuple[int, ...] = ()
-    starts: int = 3
-    seed: int = 0
-    max_wall_s: float = 60.0
-    ipopt: dict[str, Any] = field(default_factory=dict)
-    interval_bounds: bool = True
-    auto_refine: int = 2
-    hessian: str = "auto"
-    jobs: int | None = None
-
-
-@dataclass
-class Solution:
-    """A collocation solution on its nodes (t, q, qd, tau), and how it was found.
-
-    ``qdd`` are the accelerations the dynamics give at the nodes; ``middle``
-    holds Hermite-Simpson's midpoint (q, qd, tau, qdd), or None.
-    """
-
-    t_f: float
-    t: np.ndarray
-    q: np.ndarray
-    qd: np.ndarray
-    tau: np.ndarray
-    intervals: int
-    status: str
-    success: bool
-    iterations: int
-    wall_s: float
-    qdd: np.ndarray | None = None
-    middle: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
-
-    def states(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """q, qd, qdd at ``times``, integrating the collocation's own acceleration.
-
-        The acceleration is linear on each interval (trapezoid) or quadratic
-        through the midpoint (Hermite-Simpson), as the transcription assumes,
-        and is integrated from the interval's first node; without node
-        accelerations (a guess), a cubic Hermite interpolation.
-        """
-        if self.qdd is None:
-            return hermite_states(times, self.t, self.q, self.qd)
-        k, h, sigma = self._locate(times)
-        middles = None if self.middle is None else self.middle[3][k]
-        coefficients = interval_coefficients(self.qdd[k], self.qdd[k + 1], middles)
-        return integrate_acceleration(self.q[k], self.qd[k], coefficients, h, sigma)
-
-    def torque(self, times: np.ndarray) -> np.ndarray:
-        """The control at ``times``.
-
-        Linear on each interval (trapezoid), or quadratic through the midpoint
-        (Hermite-Simpson): its mean over an interval is then the Simpson
-        quadrature the defects use.
-        """
-        k, _, sigma = self._locate(times)
-        middles = None if self.middle is None else self.middle[2][k]
-        c0, c1, c2 = interval_coefficients(self.tau[k], self.tau[k + 1], middles)
-        return c0 + c1 * sigma + c2 * sigma**2
-
-    def _locate(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Interval index, interval length and local phase sigma in [0, 1] of ``times``."""
-        times = np.asarray(times, float)
-        k = np.clip(np.searchsorted(self.t, times, side="right") - 1, 0, len(self.t) - 2)
-        h = (self.t[k + 1] - self.t[k])[:, None]
-        return k, h, (times - self.t[k])[:, None] / h
-
-
-@dataclass
-class StartRecord:
-    """One initial guess and what IPOPT made of it."""
-
-    index: int
-    guess: str
-    status: str
-    success: bool
-    t_f: float | None
-    iterations: int
-    wall_s: float
-    verified: bool = False
-    verification: dict[str, Any] | None = None
-
-    def as_dict(self) -> dict[str, Any]:
-        """JSON-ready record."""
-        return dict(self.__dict__)
 
 
 def _velocity_bezier_points(X, A, Am, h, n) -> list:

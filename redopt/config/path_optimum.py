@@ -18,7 +18,7 @@ def path_collocation_settings(source: TaskSource, task: TaskFile):
     The first mesh is ``collocation.intervals`` (50 unless given); without a
     ``refine`` list, the winner is refined once on twice the intervals.
     """
-    from redopt.collocation.solver import CollocationSettings
+    from redopt.collocation.problem import CollocationSettings
 
     c = task.collocation
     given = [name for name in POINT_TO_POINT_ONLY if name in c.model_fields_set]

@@ -48,73 +48,13 @@ from redopt.catalog import PLANNERS, POINT_TO_POINT, SCHEMES, TRANSCRIPTIONS
 from redopt.config.budget import MAX_PATH_SAMPLES
 from redopt.config.common import FileReference, Name, Number, OutputFolder, StrictModel
 from redopt.config.paths import PathSpec, SplineSpec, Vector  # noqa: F401 - re-exported
-
-DiagonalGain = NonNegativeFloat | list[NonNegativeFloat]
-
-
-class PGVSection(StrictModel):
-    """PGV, eq. (2.12): ``delta`` per path sample (each step moves -delta (I - J# J) grad k)."""
-
-    delta: NonNegativeFloat = 0.0
-
-
-QGammaReading = Literal["matrix", "entrywise"]
-
-
-class _WeightedSection(StrictModel):
-    """A scheme weighted by Q_gamma of eq. (2.17): ``gamma``, and how Q_gamma is computed.
-
-    ``q_gamma: matrix`` (default) is the matrix power exp(gamma logm Q) that the
-    text of (2.17) states; ``entrywise`` is sign(Q_ij) |Q_ij|^gamma, entry by
-    entry, an emulation of what the thesis's code apparently computed (it
-    reproduces Table 2.1). Entrywise, gamma = 0 gives the all-ones matrix
-    (singular), so it is refused.
-    """
-
-    gamma: NonNegativeFloat = 1.0
-    q_gamma: QGammaReading = "matrix"
-
-    @model_validator(mode="after")
-    def _invertible(self):
-        if self.q_gamma == "entrywise" and self.gamma == 0:
-            raise ValueError(
-                "gamma = 0 with q_gamma: entrywise gives the all-ones matrix, which is "
-                "singular; use q_gamma: matrix (gamma = 0 is then the plain pseudoinverse, "
-                "eq. 2.11) or a gamma > 0"
-            )
-        return self
-
-
-class WPVSection(_WeightedSection):
-    """WPV, eq. (2.15): ``gamma``, the exponent of Q_gamma (2.17), and ``q_gamma``."""
-
-
-class ACCSection(_WeightedSection):
-    """ACC, eqs. (2.24)-(2.28), (2.30): gains on derivatives with respect to s in [0, 1].
-
-    The defaults (gamma = 0; D, kp, kd and fallback_D from the step ds:
-    D = 1/ds, kp = (0.5/ds)^2, kd = 1/ds) are for arms the thesis did not tune:
-    docs/files.md, "ACC's defaults", says why. ``None`` means "from ds".
-    """
-
-    gamma: NonNegativeFloat = 0.0
-    delta2: float = Field(default=0.1, ge=0.0, le=1.0)
-    delta1_max: NonNegativeFloat = 100.0
-    D: DiagonalGain | None = None
-    kp: DiagonalGain | None = None
-    kd: DiagonalGain | None = None
-    initial_delta: NonNegativeFloat = 0.0
-    #: Stronger dampings D = d I tried in turn if step 1 loses the path with D
-    #: ([] for none; the thesis tasks and tune grids use none; None: [1/ds]).
-    fallback_D: list[PositiveFloat] | None = None  # noqa: N815 - the thesis writes D
-
-
-#: The section of each step-1 scheme: its parameters have this one home.
-SCHEME_SECTIONS: dict[str, type[StrictModel]] = {
-    "pgv": PGVSection,
-    "wpv": WPVSection,
-    "acc": ACCSection,
-}
+from redopt.config.schemes import (  # noqa: F401 - the sections are re-exported
+    SCHEME_SECTIONS,
+    ACCSection,
+    DiagonalGain,
+    PGVSection,
+    WPVSection,
+)
 
 
 class JointRangeSection(StrictModel):

@@ -1,0 +1,200 @@
+"""The API's result files: where they go, writing them, reading them back, exports."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from redopt.config.source import TaskSource
+from redopt.errors import InputError
+
+
+def check_out_file(target: Path | str, command: str, force: bool = False) -> None:
+    """An OutputError now if ``command`` may not write the single file ``target`` (before a run)."""
+    from redopt.file_output import check_file_target
+
+    check_file_target(Path(target), command, force)
+
+
+def draw(folder: Path | str) -> int:
+    """Draw a result folder's figures and index.html; the number of figures there."""
+    from redopt.figures import plot_folder
+    from redopt.manifest import own
+
+    own(plot_folder(Path(folder)), "plot")  # the figures belong to the result folder now
+    return len(list(Path(folder).rglob("*.png")))
+
+
+def summarize(problem: Any, result: Any, task_file: Path | str | None = None):
+    """The typed summary (summary.json) of a plan or a simulation."""
+    from redopt.summaries import summarize as summary_of
+
+    return summary_of(problem, result, task_file)
+
+
+def optimum_of(folder: Path | str, source: TaskSource) -> float:
+    """The path optimum's t_f [s] in result ``folder`` (:func:`redopt.summaries.optimum_of`)."""
+    from redopt.summaries import optimum_of as read_optimum
+
+    return read_optimum(Path(folder), source.name, source.path)
+
+
+def check_export(rate_hz: float, fmt: str) -> None:
+    """An InputError unless ``rate_hz`` is a controller rate and ``fmt`` an export format."""
+    from redopt.export import FORMATS, check_rate
+
+    check_rate(rate_hz)
+    if fmt not in FORMATS:
+        raise InputError(f"--format {fmt!r}: expected one of {', '.join(FORMATS)}.")
+
+
+def export_plan(
+    folder: Path | str,
+    rate_hz: float,
+    fmt: str = "csv",
+    out: Path | str | None = None,
+    force: bool = False,
+):
+    """Write a plan folder's motion at a controller's rate; returns (trajectory, file).
+
+    The file is ``folder/trajectory_<rate>hz.<format>`` unless ``out`` is
+    given, written atomically by the rule of :mod:`redopt.file_output`: never
+    over a result's own files or another result's; inside ``folder`` it joins
+    the manifest. A file redopt did not write is replaced only with
+    ``force``. See :mod:`redopt.export`.
+    """
+    from redopt.export import default_name, export_folder, render
+    from redopt.file_output import check_file_target, write_owned_file
+    from redopt.plan_folder import result_inputs
+
+    check_export(rate_hz, fmt)
+    folder = Path(folder)
+    target = Path(out) if out is not None else folder / default_name(rate_hz, fmt)
+    inputs = result_inputs(folder)
+    check_file_target(target, "export", force, inputs, home=folder)
+    trajectory = export_folder(folder, rate_hz)
+    target = write_owned_file(target, render(trajectory, fmt), "export", force, inputs, folder)
+    return trajectory, target
+
+
+def track_plan(
+    folder: Path | str,
+    rate_hz: float = 1000.0,
+    controller: str = "computed_torque",
+    mass_scale: float = 1.0,
+    inertia_scale: float = 1.0,
+    kp: float = 400.0,
+    kd: float = 40.0,
+):
+    """A plan folder's motion executed by a joint controller on the simulated robot.
+
+    The controller runs at ``rate_hz`` with the robot's model perturbed by
+    ``mass_scale`` and ``inertia_scale`` (1, 1: no mismatch); see
+    :mod:`redopt.simulation.tracking`. Writes ``tracking.csv`` and
+    ``tracking.json`` into the folder (its manifest lists them); returns
+    (TrackingResult, figures).
+    """
+    from redopt.export import check_rate, controller_samples
+    from redopt.output import write_tracking
+    from redopt.plan_folder import load_result
+    from redopt.simulation.tracking import CONTROLLERS, track
+
+    check_rate(rate_hz)
+    if controller not in CONTROLLERS:
+        raise InputError(f"--controller {controller!r}: expected one of {', '.join(CONTROLLERS)}.")
+    for name, value in (("--mass-scale", mass_scale), ("--inertia-scale", inertia_scale)):
+        if not 0.1 <= value <= 10.0:
+            raise InputError(f"{name} {value:g}: expected a factor between 0.1 and 10.")
+    for name, value in (("--kp", kp), ("--kd", kd)):
+        if not 0.0 <= value <= 1e6:
+            raise InputError(f"{name} {value:g}: expected a gain between 0 and 1e6.")
+    folder = Path(folder)
+    robot, motion, summary = load_result(folder)
+    t, q, qd, qdd, scale = controller_samples(motion, rate_hz)
+    model = robot.with_scaled_inertia(mass_scale, inertia_scale)
+    result = track(robot, model, t, q, qd, qdd, controller, kp, kd)
+    figures = {
+        "task": summary.get("task"),
+        "method": summary.get("method"),
+        "controller": controller,
+        "rate_hz": rate_hz,
+        "mass_scale": mass_scale,
+        "inertia_scale": inertia_scale,
+        "kp": kp,
+        "kd": kd,
+        "duration_s": float(t[-1]),
+        "plan_duration_s": motion.duration,
+        "max_cartesian_error_m": result.max_cartesian_error_m,
+        "mean_cartesian_error_m": result.mean_cartesian_error_m,
+        "max_joint_error_rad": result.max_joint_error_rad,
+        "saturated_share": result.saturated,
+    }
+    write_tracking(folder, q, result, figures)
+    return result, figures
+
+
+def files_in(folder: Path | str) -> list[tuple[Path, str]]:
+    """The files of a result folder (hidden ones aside), each with its size in words."""
+    from redopt.folders import size_text
+
+    files = sorted(p for p in Path(folder).rglob("*") if p.is_file() and not p.name.startswith("."))
+    return [(file, size_text(file.stat().st_size)) for file in files]
+
+
+def write_text_file(target: Path | str, text: str, force: bool = False) -> None:
+    """Write ``text`` to a file atomically (``schema --out``), by :mod:`redopt.file_output`'s rule.
+
+    A file redopt did not write is replaced only with ``force``; a result's
+    files never.
+    """
+    from redopt.file_output import write_owned_file
+
+    write_owned_file(Path(target), text, "schema", force)
+
+
+def check_out(folder: Path | str, source: TaskSource | None = None, force: bool = False) -> str:
+    """An OutputError now if a result could not be written at ``folder`` (before a long run).
+
+    The rule is :mod:`redopt.folders`'s: redopt replaces only result folders
+    it wrote, never over the task's own files, and with ``force`` writes into
+    any folder without deleting anything.
+    """
+    from redopt.folders import check_target
+
+    inputs = [] if source is None else source.input_files()
+    return check_target(Path(folder), force, inputs)
+
+
+def write(
+    folder: Path | str,
+    problem: Any,
+    result: Any,
+    task_file: Path | str | None = None,
+    force: bool = False,
+    source: TaskSource | None = None,
+):
+    """Write a result folder (atomically) and return it.
+
+    ``result`` is a PlanResult, a SimResult, a dict of SimResults by method
+    (``simulate --compare``) or a Comparison (``compare``). ``folder`` is
+    replaced only if redopt wrote it (:mod:`redopt.folders`); ``force``
+    writes into another folder without deleting anything there. The files of
+    ``source`` (the task, its robot) are never written over.
+    """
+    from redopt import output
+    from redopt.comparison import Comparison
+    from redopt.results import SimResult
+
+    folder, task_file = Path(folder), None if task_file is None else Path(task_file)
+    inputs = [] if source is None else source.input_files()
+    if task_file is not None:
+        inputs.append(task_file)
+    if isinstance(result, Comparison):
+        return output.write_comparison(folder, result, task_file, force, inputs)
+    if isinstance(result, dict):
+        writer = output.write_simulation_comparison
+    elif isinstance(result, SimResult):
+        writer = output.write_simulation
+    else:
+        writer = output.write_plan
+    return writer(folder, problem, result, task_file, force, inputs)
