@@ -1,0 +1,30 @@
+"""Typed results: joint paths and their timing, plans, simulation runs, their checks.
+
+One module per concept (``status``, ``motion``, ``plan``, ``simulation``);
+every name is also here, where the rest of redopt imports it from.
+"""
+
+from redopt.results.motion import (
+    CubicTimeParameterization,
+    JointPath,
+    TimeParameterization,
+    Trajectory,
+)
+from redopt.results.plan import PlanCheck, PlanResult
+from redopt.results.simulation import SimCheck, SimResult, SimStatus
+from redopt.results.status import IPOPT_OUTCOMES, PlanStatus, plain_fields
+
+__all__ = [
+    "IPOPT_OUTCOMES",
+    "CubicTimeParameterization",
+    "JointPath",
+    "PlanCheck",
+    "PlanResult",
+    "PlanStatus",
+    "SimCheck",
+    "SimResult",
+    "SimStatus",
+    "TimeParameterization",
+    "Trajectory",
+    "plain_fields",
+]
