@@ -2,7 +2,7 @@
 
 ``export`` and ``track`` start here. The files are checked against the
 manifest's records first (:func:`redopt.manifest.verify_files`), the
-summary against the fields redopt writes (:func:`redopt.summaries.check_read_summary`),
+summary against the fields redopt writes (:func:`redopt.summary_check.check_read_summary`),
 and each table's values (finite numbers, the robot's columns) as they are
 read, so an edited or cut-off result is an input error that names the file.
 """
@@ -19,7 +19,7 @@ import numpy as np
 
 from redopt.errors import InputError
 from redopt.manifest import verify_files
-from redopt.summaries import check_read_summary
+from redopt.summary_check import check_read_summary
 
 
 class Motion(Protocol):

@@ -6,21 +6,17 @@ are all read from these, so each figure is computed in one place.
 
 from __future__ import annotations
 
-import json
 import math
-import types
-import typing
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, ClassVar
 
-from redopt.errors import InputError
-from redopt.manifest import verify_files
 from redopt.results import SimResult
 from redopt.version import __version__
 
 
-def _numeric(value: Any) -> bool:
+def numeric(value: Any) -> bool:
+    """Whether a summary value is a number (not a bool)."""
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 
@@ -49,14 +45,14 @@ class Summary:
             KeyError: No such field.
         """
         value = self.as_dict()[name]
-        return float(value) if _numeric(value) else None
+        return float(value) if numeric(value) else None
 
     def numeric_fields(self) -> list[str]:
         """The names of the numeric fields, for messages."""
         return sorted(
             name
             for name, value in self.as_dict().items()
-            if _numeric(value) or name in self.optional_figures
+            if numeric(value) or name in self.optional_figures
         )
 
     @staticmethod
@@ -76,6 +72,11 @@ class Summary:
 
     #: Numeric fields that may be None (an objective may still name them).
     optional_figures: ClassVar[tuple[str, ...]] = ()
+
+
+def joint_labels(robot) -> list[str]:
+    """Every active joint's number (the robot file's) and URDF name."""
+    return [robot.joint_label(index) for index in range(robot.n)]
 
 
 def _beyond_limits(problem) -> dict[str, Any]:
@@ -127,6 +128,8 @@ class PlanSummary(Summary):
     topp_regrid: list[list[float]] | None = None
     joint_ranges: dict[str, float] | None = None
     notes: list[str] = field(default_factory=list)
+    #: The active joints in words, "joint N (URDF name)", in the order of every array.
+    joints: list[str] = field(default_factory=list)
     step1_info: dict[str, Any] = field(default_factory=dict)
     collocation: dict[str, Any] | None = None
     optimum_s: float | None = None
@@ -204,6 +207,7 @@ class PlanSummary(Summary):
                 else None
             ),
             notes=list(getattr(result, "notes", [])),
+            joints=joint_labels(problem.robot),
             step1_info={} if joint_path is None else joint_path.info,
             collocation=result.collocation,
             optimum_s=optimum,
@@ -241,6 +245,8 @@ class SimSummary(Summary):
     q0: list[float] | None = None
     start: dict[str, Any] | None = None
     notes: list[str] = field(default_factory=list)
+    #: The active joints in words, "joint N (URDF name)", in the order of every array.
+    joints: list[str] = field(default_factory=list)
     redopt_version: str = __version__
 
     optional_figures: ClassVar[tuple[str, ...]] = (
@@ -278,6 +284,7 @@ class SimSummary(Summary):
             q0=[float(v) for v in problem.q0],
             start=None if getattr(problem, "start", None) is None else problem.start.as_dict(),
             notes=list(getattr(problem, "notes", ())),
+            joints=joint_labels(problem.robot),
             limits={
                 "position": None if applied is None else applied.position,
                 "velocity": None if applied is None else applied.velocity,
@@ -307,90 +314,6 @@ class SimSummary(Summary):
 def finite_or_none(values) -> list[float | None]:
     """The values as a list, with None for infinite ones (JSON has no infinity)."""
     return [float(v) if math.isfinite(v) else None for v in values]
-
-
-def optimum_of(folder: Path, name: str, task_file: Path) -> float:
-    """The path optimum's t_f [s] in ``folder``, a ``method: collocation`` plan of task ``name``.
-
-    Raises:
-        InputError: Not a plan folder, not a path optimum that passed, or of another task.
-    """
-    summary_file = Path(folder) / "summary.json"
-    verify_files(Path(folder), ["summary.json"], f"`redopt plan {task_file} -m collocation`")
-    try:
-        summary = check_read_summary(json.loads(summary_file.read_text()), summary_file)
-    except (OSError, ValueError) as exc:
-        raise InputError(
-            f"{folder}: not a plan's result folder ({exc}); give the folder of "
-            f"`redopt plan {task_file} -m collocation`."
-        ) from None
-    method, status, task = summary.get("method"), summary.get("status"), summary.get("task")
-    if method != "collocation" or summary.get("max_path_error_m") is None or status != "ok":
-        raise InputError(
-            f"{summary_file}: a {method!r} plan with status {status!r}; --optimum takes a path "
-            f"optimum that passed its check (`redopt plan {task_file} -m collocation`)."
-        )
-    if task != name:
-        raise InputError(
-            f"{summary_file}: the path optimum of task {task!r}, not of {name!r}: a gap "
-            "is measured on the same task."
-        )
-    return float(summary["duration_s"])
-
-
-def _fits(value: Any, annotation: Any) -> bool:
-    """Whether a JSON value read back fits a summary field's annotation."""
-    origin, arguments = typing.get_origin(annotation), typing.get_args(annotation)
-    if annotation is Any:
-        return True
-    if annotation is type(None):
-        return value is None
-    if origin in (types.UnionType, typing.Union):
-        return any(_fits(value, argument) for argument in arguments)
-    if annotation is float:
-        return _numeric(value)
-    if annotation is int:
-        return isinstance(value, int) and not isinstance(value, bool)
-    if annotation in (str, bool):
-        return isinstance(value, annotation)
-    if origin is list or annotation is list:
-        return isinstance(value, list) and (
-            not arguments or all(_fits(item, arguments[0]) for item in value)
-        )
-    if origin is dict or annotation is dict:
-        return isinstance(value, dict) and (
-            not arguments or all(_fits(item, arguments[1]) for item in value.values())
-        )
-    return True
-
-
-def check_read_summary(data: Any, path: Path) -> dict[str, Any]:
-    """``data``, a summary.json read back, if each field has its type; else an InputError.
-
-    A result redopt wrote always passes (and its manifest's records say it is
-    unchanged); this stops a summary edited by hand, or one of a result
-    written before 0.8 without records, from reaching the readers' code.
-    """
-    if not isinstance(data, dict):
-        raise InputError(f"{path}: not a summary (a JSON object of fields); run its command again.")
-    for name in ("method", "status"):
-        if name not in data:
-            raise InputError(
-                f"{path}: has no field {name!r}; the result was edited: run its command again."
-            )
-    kind = (
-        SimSummary if data.get("kind") == "simulate" or "mean_torque_norm" in data else PlanSummary
-    )
-    hints = typing.get_type_hints(kind)
-    for name, annotation in hints.items():
-        if name in data and not _fits(data[name], annotation):
-            shown = repr(data[name])
-            shown = shown if len(shown) <= 60 else shown[:57] + "..."
-            raise InputError(
-                f"{path}: field {name!r} is {shown}, not what redopt writes there; the result "
-                "was edited: run the command that wrote it again."
-            )
-    return data
 
 
 def summarize(problem: Any, result: Any, task_file: Path | str | None = None) -> Summary:

@@ -114,7 +114,7 @@ def check_motion(
         path_tolerance_m=path_tolerance_m,
         max_position_excess_rad=float(max(excess[worst_sample, worst_joint], 0.0)),
         position_checked=settings.position,
-        worst_position=f"joint {worst_joint + 1} (at s = {s[worst_sample]:.3f})",
+        worst_position=f"{robot.joint_label(worst_joint)} (at s = {s[worst_sample]:.3f})",
         min_range_margin_rad=range_margin(robot, q),
         max_orientation_error_rad=orientation_error,
         orientation_tolerance_rad=orientation_tolerance_rad,

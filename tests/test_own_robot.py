@@ -108,7 +108,9 @@ def test_a_topp_failure_names_the_place_and_the_joints(tmp_path):
     result = redopt.plan(problem)
     assert result.status == "infeasible"
     assert "at s = 0.0000 (grid point 0 of 8001)" in result.message
-    assert "the torque limits of joints" in result.message and "even at rest" in result.message
+    assert "the torque limits of joint" in result.message and "even at rest" in result.message
+    # Each joint named by its number and URDF name.
+    assert "(joint2)" in result.message and "(joint3)" in result.message
 
 
 def test_a_urdf_robot_file_overrides_some_limits_and_frozen_joints_need_none(tmp_path):
@@ -243,10 +245,11 @@ def test_a_tree_urdf_moves_only_the_chain_to_the_end_effector(tmp_path):
     task_file = write(tmp_path, "task.yaml", task)
     result = redopt.plan(redopt.load_task(task_file, [], "wpv"))
     assert result.status == "ok", result.message
-    # PGV's path ends where gravity alone needs more than joint 2's torque limit.
+    # PGV's path ends where gravity alone needs more than left_s1's torque limit (the
+    # second active joint, the third of the robot file: a number and the URDF name).
     failed = redopt.plan(redopt.load_task(task_file, [], "pgv"))
     assert failed.status == "infeasible"
-    assert "end at rest at s = 1" in failed.message and "joint 2's gravity torque" in (
+    assert "end at rest at s = 1" in failed.message and "joint 3 (left_s1)'s gravity torque" in (
         failed.message
     )
 

@@ -33,8 +33,8 @@ def summarize(problem: Any, result: Any, task_file: Path | str | None = None):
 
 
 def optimum_of(folder: Path | str, source: TaskSource) -> float:
-    """The path optimum's t_f [s] in result ``folder`` (:func:`redopt.summaries.optimum_of`)."""
-    from redopt.summaries import optimum_of as read_optimum
+    """The path optimum's t_f [s] in result ``folder`` (:func:`redopt.summary_check.optimum_of`)."""
+    from redopt.summary_check import optimum_of as read_optimum
 
     return read_optimum(Path(folder), source.name, source.path)
 

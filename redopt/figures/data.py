@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from redopt.errors import InputError
-from redopt.summaries import check_read_summary
+from redopt.summary_check import check_read_summary
 
 
 def _damaged(path: Path, why: str) -> InputError:

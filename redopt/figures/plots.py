@@ -12,6 +12,12 @@ from redopt.figures.arm import draw
 from redopt.figures.data import read_csv, read_summary, robot_of, stacked
 
 
+def joint_name(summary: dict, index: int) -> str:
+    """Joint ``index`` (0-based) as summary.json names it, "joint N (URDF name)"."""
+    joints = summary.get("joints") or []
+    return joints[index] if index < len(joints) else f"joint {index + 1}"
+
+
 def _title(summary: dict, what: str) -> str:
     robot, method = summary.get("robot", "?"), summary.get("method", "?")
     return f"{summary.get('task', '?')}: {what} ({robot}, {method})"
@@ -85,7 +91,7 @@ def normalized_profiles(folder: Path, summary: dict, file: str = "trajectory.csv
         (bottom, torque, "tau_i / tau_i,max", limits.get("torque")),
     ):
         for i in range(values.shape[1]):
-            ax.plot(t, values[:, i], lw=1.4, label=f"joint {i + 1}")
+            ax.plot(t, values[:, i], lw=1.4, label=joint_name(summary, i))
         ax.axhline(1.0, color="black", ls="--", lw=1.0)
         ax.axhline(
             -1.0,
@@ -139,7 +145,7 @@ def simulation_norms(folder: Path, summary: dict) -> list[Path]:
     fig, ax = style.new()
     q = stacked(columns, "q")
     for i in range(q.shape[1]):
-        (line,) = ax.plot(t, q[:, i], label=f"q{i + 1}")
+        (line,) = ax.plot(t, q[:, i], label=joint_name(summary, i))
         for bound in ("position_lower_rad", "position_upper_rad"):
             if limits.get(bound) and limits[bound][i] is not None:  # the range, in its colour
                 ax.axhline(limits[bound][i], color=line.get_color(), linestyle=":", linewidth=0.8)
@@ -183,7 +189,7 @@ def _simulation_limits(folder: Path, summary: dict, columns: dict, limits: dict)
     ):
         values = np.abs(stacked(columns, name)) / np.asarray(limits[key], float)
         for i in range(values.shape[1]):
-            axis.plot(t, values[:, i], label=f"joint {i + 1}")
+            axis.plot(t, values[:, i], label=joint_name(summary, i))
         axis.axhline(1.0, color="black", linestyle="--", linewidth=1.0, label="limit")
         axis.set_ylabel(label)
     top.legend(ncol=4, fontsize=8)

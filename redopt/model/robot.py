@@ -9,12 +9,11 @@ takes and returns plain numpy arrays in SI units.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 import pinocchio as pin
 
 from redopt.model.chain import ChainKinematics
+from redopt.model.limits import AppliedLimits, JointLimits  # noqa: F401 - re-exported
 from redopt.model.orientation import OrientationTask
 
 #: Rows of the frame's linear velocity that make up each kind of task.
@@ -24,85 +23,6 @@ TASK_ROWS: dict[str, tuple[int, ...]] = {
 }
 
 _WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-
-
-@dataclass(frozen=True)
-class JointLimits:
-    """Symmetric limits of the active joints.
-
-    Attributes:
-        position_lower: Lower joint positions [rad], shape (n,).
-        position_upper: Upper joint positions [rad], shape (n,).
-        velocity: Velocity bounds qd_max [rad/s], shape (n,).
-        torque: Torque bounds tau_max [Nm], shape (n,).
-        acceleration: Acceleration bounds qdd_max [rad/s^2], shape (n,); inf where
-            the robot file gives none.
-    """
-
-    position_lower: np.ndarray
-    position_upper: np.ndarray
-    velocity: np.ndarray
-    torque: np.ndarray
-    acceleration: np.ndarray | None = None
-
-    def __post_init__(self) -> None:
-        if self.acceleration is None:
-            object.__setattr__(self, "acceleration", np.full(len(self.torque), np.inf))
-
-
-@dataclass(frozen=True)
-class AppliedLimits:
-    """Which joint limits apply to a motion, and what share of the nominal ones.
-
-    Attributes:
-        torque: Torque limits apply.
-        velocity: Joint velocity limits apply.
-        position: Joint position ranges apply.
-        torque_scale: Fraction of the nominal torque limits applied.
-        velocity_scale: Fraction of the nominal velocity limits applied.
-        acceleration: Joint acceleration limits apply (the robot file's
-            ``joints[].acceleration``).
-        acceleration_scale: Fraction of the nominal acceleration limits applied.
-        path_speed: Bound on the speed of the path point ||x-dot|| [m/s], or None.
-        path_acceleration: Bound on the acceleration of the path point ||x-ddot||
-            [m/s^2], or None.
-        torque_rate: Bounds on |dtau_i/dt| [Nm/s], one for all joints or one per
-            joint, or None (:mod:`redopt.timing.torque_rate`).
-    """
-
-    torque: bool = True
-    velocity: bool = True
-    position: bool = True
-    torque_scale: float = 1.0
-    velocity_scale: float = 1.0
-    acceleration: bool = False
-    acceleration_scale: float = 1.0
-    path_speed: float | None = None
-    path_acceleration: float | None = None
-    torque_rate: tuple[float, ...] | None = None
-
-    def torque_limits(self, robot: Robot) -> np.ndarray:
-        """Applied torque bounds [Nm]."""
-        return self.torque_scale * robot.limits.torque
-
-    def velocity_limits(self, robot: Robot) -> np.ndarray:
-        """Applied velocity bounds [rad/s]."""
-        return self.velocity_scale * robot.limits.velocity
-
-    def acceleration_limits(self, robot: Robot) -> np.ndarray:
-        """Applied acceleration bounds [rad/s^2] (inf where the robot file gives none)."""
-        return self.acceleration_scale * robot.limits.acceleration
-
-    def torque_rate_limits(self, robot: Robot) -> np.ndarray | None:
-        """Applied torque-rate bounds [Nm/s], one per active joint (None if none)."""
-        if self.torque_rate is None:
-            return None
-        return np.broadcast_to(np.asarray(self.torque_rate, float), (robot.n,)).copy()
-
-    @property
-    def path_limited(self) -> bool:
-        """Whether the path point's speed or acceleration is bounded."""
-        return self.path_speed is not None or self.path_acceleration is not None
 
 
 def frame_id(model: pin.Model, name: str) -> int:
@@ -185,8 +105,16 @@ class Robot:
         return len(self.rows) + (0 if self.orientation is None else self.orientation.dim)
 
     def joint_label(self, index: int) -> str:
-        """The active joint ``index`` (0-based) in words: its name and its number, 1-based."""
-        return f"joint {int(index) + 1} ({self.model.names[int(index) + 1]})"
+        """The active joint ``index`` (0-based) in words: its number and its name.
+
+        The number is the robot file's (the joint's place among the URDF's or
+        the DH table's joints, frozen ones counted), as in ``frozen:`` and
+        ``redopt inspect``; the name is the URDF's (``joint1``.. for a DH table).
+        """
+        index = int(index)
+        numbers = getattr(self, "joint_numbers", None)
+        number = numbers[index] if numbers else index + 1
+        return f"joint {number} ({self.model.names[index + 1]})"
 
     def forward_kinematics(self, q: np.ndarray) -> np.ndarray:
         """Task coordinates x = f(q), eq. (1.1): position [m], then orientation [rad]."""

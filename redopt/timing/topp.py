@@ -176,14 +176,14 @@ def time_grid(joint_path: JointPath, settings: ToppSettings) -> np.ndarray:
     return np.linspace(joint_path.s[0], joint_path.s[-1], settings.gridpoints)
 
 
-def _static_conflict(a_k, g_k, tau) -> str:
+def _static_conflict(a_k, g_k, tau, label) -> str:
     """Why no path acceleration holds at rest at one grid point ("" if one does)."""
     static = np.abs(a_k) < ZERO_INERTIA
     over = static & (np.abs(g_k) > tau)
     if over.any():
         j = int(np.flatnonzero(over)[0])
         return (
-            f"joint {j + 1}'s gravity torque {g_k[j]:.4g} Nm exceeds its torque limit "
+            f"{label(j)}'s gravity torque {g_k[j]:.4g} Nm exceeds its torque limit "
             f"{tau[j]:.4g} Nm, and moving along the path does not move that joint"
         )
     moving = ~static
@@ -195,8 +195,8 @@ def _static_conflict(a_k, g_k, tau) -> str:
     if low[i] <= high[j]:
         return ""
     return (
-        f"the torque limits of joints {i + 1} and {j + 1} leave no path acceleration even "
-        f"at rest (joint {i + 1} needs s-dd >= {low[i]:.4g}, joint {j + 1} allows at most "
+        f"the torque limits of {label(i)} and {label(j)} leave no path acceleration even "
+        f"at rest ({label(i)} needs s-dd >= {low[i]:.4g}, {label(j)} allows at most "
         f"{high[j]:.4g} [1/s^2]): gravity is too strong for these limits there"
     )
 
@@ -208,6 +208,7 @@ def infeasibility_reason(
     g: np.ndarray,
     torque_limits: np.ndarray,
     settings: ToppSettings,
+    label=lambda j: f"joint {j + 1}",
 ) -> str:
     """Where and why step 2 failed: the first infeasible s, and the joints that bind there.
 
@@ -217,27 +218,27 @@ def infeasibility_reason(
     meet, cannot be passed at any speed. Otherwise the path is feasible at
     rest everywhere but not controllable between its boundary speeds: TOPP-RA
     computes the controllable sets backward from s = 1, and the point where
-    they become empty is named.
+    they become empty is named. ``label(j)`` names joint j (its number and name).
     """
     if settings.torque:
         for index in range(len(grid)):
-            conflict = _static_conflict(a[index], g[index], torque_limits)
+            conflict = _static_conflict(a[index], g[index], torque_limits, label)
             if conflict:
                 return (
                     f"TOPP-RA found no parameterization: at s = {grid[index]:.4f} (grid point "
                     f"{index} of {len(grid)}) {conflict}"
                 )
     if settings.torque:
-        ends = [(index, label, speed) for index, label, speed in (
+        ends = [(index, end, speed) for index, end, speed in (
             (0, "start", settings.sd_start), (len(grid) - 1, "end", settings.sd_end)
         ) if speed == 0.0]  # fmt: skip
-        for index, label, _ in ends:
+        for index, end, _ in ends:
             ratio = np.abs(g[index]) / torque_limits
             if ratio.max() > 1.0:
                 j = int(np.argmax(ratio))
                 return (
-                    f"TOPP-RA found no parameterization: the path must {label} at rest at "
-                    f"s = {grid[index]:g}, but holding the arm still there takes joint {j + 1}'s "
+                    f"TOPP-RA found no parameterization: the path must {end} at rest at "
+                    f"s = {grid[index]:g}, but holding the arm still there takes {label(j)}'s "
                     f"gravity torque {g[index][j]:.4g} Nm, {ratio[j]:.4g} of its limit "
                     f"{torque_limits[j]:.4g} Nm: move the path or q0 so that the arm can rest "
                     "there"
@@ -346,7 +347,9 @@ def _parameterize_on(
     )
     if sd is None or not np.all(np.isfinite(sd)):
         raise InfeasibleParameterization(
-            infeasibility_reason(grid, controllable, a, g, torque_limits, settings)
+            infeasibility_reason(
+                grid, controllable, a, g, torque_limits, settings, robot.joint_label
+            )
         )
     # Path accelerations consistent with the returned velocities (toppra trims
     # each x_i+1 slightly below the greedy value, so its own u_i differ a bit).
