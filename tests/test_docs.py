@@ -1,10 +1,24 @@
-"""The Python example of docs/api.md runs as printed."""
+"""The docs print what the code gives: their examples run, their numbers are rerun.
 
+Marked command outputs (``<!-- output of: ... -->``) and the values a code
+example's comments say it prints (``# ok 0.4352...``) are rerun and
+compared (tests/doc_blocks.py); the comparison itself is tested to fail on
+a changed number.
+"""
+
+import contextlib
+import io
 import re
+import shlex
+import subprocess
+import sys
 
 import pytest
 
 from tests.conftest import ROOT
+from tests.doc_blocks import blocks, differences, expected_prints, unmatched
+
+DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 
 
 @pytest.mark.slow
@@ -17,7 +31,59 @@ def test_the_api_example_runs(tmp_path, monkeypatch):
     import redopt.export  # noqa: F401 - as another test would: the module must not shadow the API
 
     scope: dict = {}
-    exec(compile(code, "docs/api.md", "exec"), scope)  # noqa: S102 - our own docs
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        exec(compile(code, "docs/api.md", "exec"), scope)  # noqa: S102 - our own docs
+    assert expected_prints(code), "the example says what it prints"
+    assert not unmatched(expected_prints(code), printed.getvalue()), printed.getvalue()
     assert scope["result"].status == "ok" and scope["tuned"].best is not None
     assert scope["tpe"].best["value"] <= 0.6 and scope["file"].name == "trajectory_1000hz_ros.yaml"
     assert (tmp_path / "results" / "wpv" / "trajectory_1000hz_ros.yaml").is_file()
+
+
+@pytest.mark.slow
+def test_the_readme_api_snippet_prints_what_it_says(tmp_path, monkeypatch):
+    text = (ROOT / "README.md").read_text()
+    code = re.search(r"```python\n(.*?)```", text, re.S).group(1)
+    (tmp_path / "tasks").symlink_to(ROOT / "tasks")
+    monkeypatch.chdir(tmp_path)
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        exec(compile(code, "README.md", "exec"), {})  # noqa: S102 - our own docs
+    assert expected_prints(code)
+    assert not unmatched(expected_prints(code), printed.getvalue()), printed.getvalue()
+
+
+MARKED = [block for doc in DOCS for block in blocks(doc)]
+
+
+def test_the_docs_mark_the_outputs_they_print():
+    assert MARKED, "no <!-- output of: ... --> block in the docs"
+    for block in MARKED:
+        assert block.command.startswith("python docs/scripts/"), block.command
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("block", MARKED, ids=lambda b: f"{b.doc.name}:{b.command}")
+def test_every_marked_output_is_what_its_command_prints_today(block):
+    words = shlex.split(block.command)
+    assert words[0] == "python"
+    produced = subprocess.run(
+        [sys.executable, *words[1:]], cwd=ROOT, capture_output=True, text=True, timeout=1200
+    )
+    assert produced.returncode == 0, produced.stderr
+    assert not differences(block.text, produced.stdout, block.rel), differences(
+        block.text, produced.stdout, block.rel
+    )
+
+
+def test_the_comparison_fails_on_a_changed_number_and_passes_on_the_same_text():
+    block = MARKED[0]
+    assert differences(block.text, block.text, block.rel) == []
+    first = re.search(r"\d+\.\d+", block.text)
+    changed = block.text[: first.start()] + str(float(first.group()) * 1.01 + 0.01)
+    changed += block.text[first.end() :]
+    assert differences(block.text, changed, block.rel)
+    # A comment's value against what a print shows.
+    assert unmatched(["ok 0.4352"], "ok 0.43516983036967644\n") == []
+    assert unmatched(["ok 0.5957"], "ok 0.5944042874069831\n") == ["ok 0.5957"]
