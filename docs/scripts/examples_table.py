@@ -30,6 +30,18 @@ def _number(value, digits: int = 4) -> str:
     return "-" if value is None else f"{value:.{digits}f}"
 
 
+def _tiny(value) -> str:
+    """An orientation error, with round-off (below 1e-10 rad) shown as such."""
+    if value is None:
+        return "-"
+    return "< 1e-10" if value < 1e-10 else f"{value:.1e}"
+
+
+def _notes(notes: list[str]) -> list[str]:
+    """The planner's notes, without those on the compile cache (they depend on the machine)."""
+    return [note.split(" (")[0] for note in notes if "compiled to C" not in note]
+
+
 def paths() -> None:
     print("| arm | task | n, m | method | t_f [s] | smallest joint-range margin [rad] | "
           "max orientation error [rad] | status | notes |")  # fmt: skip
@@ -45,8 +57,8 @@ def paths() -> None:
                 f"| {_arm(task.stem)} | {task.stem} | {problem.robot.n}, {problem.robot.m} | "
                 f"{method} | {_number(result.duration_s)} | "
                 f"{_number(None if check is None else check.min_range_margin_rad, 3)} | "
-                f"{'-' if orientation is None else f'{orientation:.1e}'} | {result.status} | "
-                f"{'; '.join(n.split(' (')[0] for n in result.notes) or '-'} |"
+                f"{_tiny(orientation)} | {result.status} | "
+                f"{'; '.join(_notes(result.notes)) or '-'} |"
             )
 
 
