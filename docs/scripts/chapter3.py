@@ -94,14 +94,19 @@ def _limits_table() -> None:
             )
 
 
+def _sweep():
+    """(T in periods, MBP's indices) of Fig. 3.4's preview sweep on the 3R long path."""
+    for steps in (1, 10, 100, 500, 900, 1000):
+        path = ROOT / "tasks" / "thesis" / "ch3_3r_preview" / f"T{steps}.yaml"
+        _, problem = load_simulation(path)
+        yield steps, run_simulation(problem).indices()
+
+
 def _sweep_table() -> None:
     print("| T | peak torque norm [Nm] | mean torque norm [Nm] | max qd norm [rad/s] | "
           "final qd norm [rad/s] |")  # fmt: skip
     print("|---|---|---|---|---|")
-    for steps in (1, 10, 100, 500, 900, 1000):
-        path = ROOT / "tasks" / "thesis" / "ch3_3r_preview" / f"T{steps}.yaml"
-        _, problem = load_simulation(path)
-        f = run_simulation(problem).indices()
+    for steps, f in _sweep():
         print(
             f"| {steps} Ts | {f['peak_torque_norm']:.3f} | {f['mean_torque_norm']:.3f} | "
             f"{f['max_velocity_norm']:.3f} | {f['final_velocity_norm']:.3f} |"
@@ -137,10 +142,7 @@ def main() -> None:
         )
     print("\nFig. 3.4: MBP on the 3R long path")
     print(f"{'T':>6} {'peak tau':>9} {'mean tau':>9} {'max qd':>8} {'final qd':>9}")
-    for steps in (1, 10, 100, 500, 900, 1000):
-        path = ROOT / "tasks" / "thesis" / "ch3_3r_preview" / f"T{steps}.yaml"
-        _, problem = load_simulation(path)
-        f = run_simulation(problem).indices()
+    for steps, f in _sweep():
         print(
             f"{steps:>4}Ts {f['peak_torque_norm']:>9.3f} {f['mean_torque_norm']:>9.3f} "
             f"{f['max_velocity_norm']:>8.3f} {f['final_velocity_norm']:>9.4f}"
