@@ -25,6 +25,8 @@ BLOCK = re.compile(
 )
 NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
 EXPECTED_PRINT = re.compile(r"^\s*print\(.*\)\s*#\s*(?P<expected>.+?)\.\.\.\s*$", re.M)
+#: ``redopt plan ...  # ... 0.5535 s ...`` in a bash block: the plan's t_f, as printed.
+PLAN_LINE = re.compile(r"^(?P<command>redopt plan [^#\n]+?)\s+#[^\n]*?(?P<t_f>\d+\.\d+) s\b", re.M)
 
 
 @dataclass(frozen=True)
@@ -60,6 +62,14 @@ def differences(printed: str, produced: str, rel: float = 1e-3) -> list[str]:
             x, y = float(a), float(b)
             if abs(x - y) > rel * max(abs(x), abs(y)) and a != b:
                 found.append(f"line {number}: {a} is now {b} (rel {rel:g}): {new!r}")
+    return found
+
+
+def commented_plans(text: str) -> list[tuple[str, float]]:
+    """The ``redopt plan`` lines of a doc's bash blocks and the t_f [s] their comments print."""
+    found = []
+    for block in re.findall(r"```bash\n(.*?)```", text, re.S):
+        found += [(m["command"].strip(), float(m["t_f"])) for m in PLAN_LINE.finditer(block)]
     return found
 
 

@@ -8,6 +8,7 @@ a changed number.
 
 import contextlib
 import io
+import json
 import re
 import shlex
 import subprocess
@@ -16,7 +17,7 @@ import sys
 import pytest
 
 from tests.conftest import ROOT
-from tests.doc_blocks import blocks, differences, expected_prints, unmatched
+from tests.doc_blocks import blocks, commented_plans, differences, expected_prints, unmatched
 
 DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 
@@ -87,3 +88,26 @@ def test_the_comparison_fails_on_a_changed_number_and_passes_on_the_same_text():
     # A comment's value against what a print shows.
     assert unmatched(["ok 0.4352"], "ok 0.43516983036967644\n") == []
     assert unmatched(["ok 0.5957"], "ok 0.5944042874069831\n") == ["ok 0.5957"]
+
+
+PLANS = commented_plans((ROOT / "README.md").read_text())
+
+
+def test_the_readme_says_what_its_plan_commands_give():
+    assert len(PLANS) >= 8, PLANS
+    assert ("redopt plan tasks/thesis/ch2_3r_line.yaml -m acc", 0.3846) in PLANS
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("command", "t_f"), PLANS, ids=[c for c, _ in PLANS])
+def test_every_readme_plan_line_gives_the_minimum_time_its_comment_prints(tmp_path, command, t_f):
+    words = shlex.split(command)[1:]  # the arguments of redopt
+    arguments = [*words, "--json", "-q", "--out", str(tmp_path / "out")]
+    produced = subprocess.run(
+        [sys.executable, "-m", "redopt", *arguments], cwd=ROOT, capture_output=True, text=True
+    )
+    assert produced.returncode == 0, produced.stdout + produced.stderr
+    duration = json.loads(produced.stdout)["duration_s"]
+    # The comment rounds to its digits: within half a unit of the last one printed.
+    digits = len(str(t_f).split(".")[1])
+    assert abs(duration - t_f) <= 0.5 * 10**-digits + 1e-12, (command, duration, t_f)
