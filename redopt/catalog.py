@@ -9,9 +9,11 @@ scheme, a controller or a transcription is one file and one line below.
 
 from __future__ import annotations
 
+import ast
 import importlib
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 
@@ -27,6 +29,8 @@ class Entry:
         color: The method's colour in every figure.
         params: ``"module:attribute"`` of its parameter class, for the names
             whose parameters load without their implementation (step-1 schemes).
+        section: ``"module:attribute"`` of the pydantic model of its task-file
+            section (step-1 schemes; "" derives one from ``params``).
     """
 
     name: str
@@ -35,6 +39,7 @@ class Entry:
     kind: str = ""
     color: str = "tab:gray"
     params: str = ""
+    section: str = ""
 
     def load(self) -> Any:
         """The implementation (imports its module)."""
@@ -43,6 +48,10 @@ class Entry:
     def load_params(self) -> Any:
         """The parameter class (``params``), or the implementation's ``Params``."""
         return _load(self.params) if self.params else self.load().Params
+
+    def load_section(self) -> Any:
+        """The pydantic model of its task-file section (``section``), or None to derive one."""
+        return _load(self.section) if self.section else None
 
 
 def _load(target: str) -> Any:
@@ -91,33 +100,44 @@ class Registry(Mapping[str, Any]):
 #: Problem kinds: what a task file describes, and how it is built and run.
 PATH_TASK, POINT_TO_POINT, SIMULATION = "path", "point_to_point", "simulation"
 
+
+def scheme_entries(folder: Path = Path(__file__).parent / "redundancy") -> list[Entry]:
+    """The step-1 schemes: every module of ``folder`` with a ``CATALOG`` line, in its order.
+
+    A scheme is one file: its module declares ``CATALOG = {"class": ..., "help":
+    ..., ...}`` (a literal, read here with :mod:`ast`, so that listing the
+    schemes imports none of them); removing the file removes the scheme
+    everywhere: ``--method``, the task schema's ``planner.<name>``, tune
+    grids and the docs table (docs/architecture.md, "Where to add things").
+    """
+    found = []
+    for path in sorted(folder.glob("*.py")):
+        for node in ast.parse(path.read_text()).body:
+            if (
+                isinstance(node, ast.Assign)
+                and len(node.targets) == 1
+                and getattr(node.targets[0], "id", None) == "CATALOG"
+            ):
+                line = ast.literal_eval(node.value)
+                module = f"redopt.redundancy.{path.stem}"
+                params = line.get("params", "Params")
+                entry = Entry(
+                    path.stem,
+                    f"{module}:{line['class']}",
+                    line["help"],
+                    PATH_TASK,
+                    line.get("color", "tab:gray"),
+                    params=params if ":" in params else f"{module}:{params}",
+                    section=line.get("section", ""),
+                )
+                found.append((line.get("order", 100), path.stem, entry))
+    return [entry for _, _, entry in sorted(found)]
+
+
 #: ``planner.method``: step-1 schemes (path tasks) and the point-to-point solver.
 PLANNERS = Registry(
     "planner method",
-    Entry(
-        "pgv",
-        "redopt.redundancy.pgv:PGV",
-        "projected gradient of velocities, eq. (2.12)",
-        PATH_TASK,
-        "tab:orange",
-        params="redopt.redundancy.params:PGVParams",
-    ),
-    Entry(
-        "wpv",
-        "redopt.redundancy.wpv:WPV",
-        "weighted pseudoinverse of velocities, eq. (2.15)",
-        PATH_TASK,
-        "tab:green",
-        params="redopt.redundancy.params:WPVParams",
-    ),
-    Entry(
-        "acc",
-        "redopt.redundancy.acc:ACC",
-        "second-order scheme on accelerations, eq. (2.28)",
-        PATH_TASK,
-        "tab:blue",
-        params="redopt.redundancy.params:ACCParams",
-    ),
+    *scheme_entries(),
     Entry(
         "auto",
         "redopt.planner:best_of_schemes",

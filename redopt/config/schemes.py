@@ -6,11 +6,13 @@ Each section validates one scheme's parameters as a task file gives them;
 
 from __future__ import annotations
 
-from typing import Literal
+import dataclasses
+from typing import Any, Literal
 
-from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
+from pydantic import Field, NonNegativeFloat, PositiveFloat, create_model, model_validator
 
-from redopt.config.common import StrictModel
+from redopt.catalog import SCHEMES
+from redopt.config.common import Number, StrictModel
 
 DiagonalGain = NonNegativeFloat | list[NonNegativeFloat]
 
@@ -72,9 +74,38 @@ class ACCSection(_WeightedSection):
     fallback_D: list[PositiveFloat] | None = None  # noqa: N815 - the thesis writes D
 
 
-#: The section of each step-1 scheme: its parameters have this one home.
-SCHEME_SECTIONS: dict[str, type[StrictModel]] = {
-    "pgv": PGVSection,
-    "wpv": WPVSection,
-    "acc": ACCSection,
-}
+def section_from_params(name: str, params: type) -> type[StrictModel]:
+    """A task-file section derived from a scheme's parameter dataclass.
+
+    One field per dataclass field, of its default's type (a number for a
+    float default, a number or a list of numbers for a list), with its default:
+    enough for a scheme whose parameters are plain numbers and strings.
+    """
+    fields: dict[str, Any] = {}
+    for item in dataclasses.fields(params):
+        if item.default is not dataclasses.MISSING:
+            default = item.default
+        elif item.default_factory is not dataclasses.MISSING:
+            default = item.default_factory()
+        else:
+            raise TypeError(f"{params.__name__}.{item.name} needs a default to be a task field")
+        kind = {bool: bool, int: Number, float: Number, str: str}.get(type(default), Any)
+        if isinstance(default, list | tuple):
+            kind = list[Number]
+        if default is None:
+            kind = Number | list[Number] | None
+        fields[item.name] = (kind, default)
+    return create_model(f"{name.upper()}Section", __base__=StrictModel, **fields)
+
+
+def scheme_sections() -> dict[str, type[StrictModel]]:
+    """The section of each registered step-1 scheme: its parameters have this one home."""
+    sections = {}
+    for name, entry in SCHEMES.entries.items():
+        section = entry.load_section()
+        sections[name] = section or section_from_params(name, entry.load_params())
+    return sections
+
+
+#: The section of each step-1 scheme, by name (from the catalog).
+SCHEME_SECTIONS: dict[str, type[StrictModel]] = scheme_sections()

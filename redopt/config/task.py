@@ -40,6 +40,7 @@ from pydantic import (
     PositiveFloat,
     PositiveInt,
     Tag,
+    create_model,
     field_validator,
     model_validator,
 )
@@ -69,7 +70,7 @@ class JointRangeSection(StrictModel):
     buffer: float = Field(default=0.1, gt=0.0, lt=0.5)
 
 
-class PlannerSpec(StrictModel):
+class _PlannerSettings(StrictModel):
     """Step 1: the method, the shared sampling settings, and one section per scheme.
 
     A scheme's parameters live in its own section only (``planner.acc.gamma``),
@@ -80,9 +81,6 @@ class PlannerSpec(StrictModel):
     ds: PositiveFloat = Field(default=0.001, le=0.5)
     min_singular_value: PositiveFloat = 1e-4
     joint_ranges: JointRangeSection = JointRangeSection()
-    pgv: PGVSection = PGVSection()
-    wpv: WPVSection = WPVSection()
-    acc: ACCSection = ACCSection()
 
     def scheme(self, method: str | None = None) -> StrictModel:
         """The parameter section of ``method`` (default: the planner's method)."""
@@ -102,7 +100,7 @@ class PlannerSpec(StrictModel):
         return ds
 
     @model_validator(mode="after")
-    def _stable_range_term(self) -> PlannerSpec:
+    def _stable_range_term(self) -> _PlannerSettings:
         # The term moves a joint by gain * ds * e per sample: beyond 1 it overshoots.
         if self.joint_ranges.gain * self.ds > 1.0:
             raise ValueError(
@@ -111,6 +109,16 @@ class PlannerSpec(StrictModel):
                 "would push a joint past the middle of its buffer; lower the gain or ds"
             )
         return self
+
+
+#: ``planner``: the shared settings and one section per registered scheme (the
+#: catalog's, :data:`redopt.config.schemes.SCHEME_SECTIONS`).
+PlannerSpec = create_model(
+    "PlannerSpec",
+    __base__=_PlannerSettings,
+    __doc__=_PlannerSettings.__doc__,
+    **{name: (section, section()) for name, section in SCHEME_SECTIONS.items()},
+)
 
 
 def moved_planner_fields(planner: Any) -> dict[str, list[str]]:

@@ -27,6 +27,19 @@ from redopt.redundancy.symbolic import (
 )
 from redopt.results import JointPath
 
+#: This scheme's line in the catalog (redopt.catalog reads it without importing
+#: the module): its class, one line of help, its colour, its parameter class and
+#: the section that validates ``planner.acc`` (derived from the parameter
+#: class when left out), and its place in tables.
+CATALOG = {
+    "class": "ACC",
+    "help": "second-order scheme on accelerations, eq. (2.28)",
+    "color": "tab:blue",
+    "params": "redopt.redundancy.params:ACCParams",
+    "section": "redopt.config.schemes:ACCSection",
+    "order": 3,
+}
+
 
 class ACC(RedundancyScheme):
     """q'' = J#(x'' - J'q' + Kd e' + Kp e) + (I - J# J) q0'', eq. (2.28).

@@ -20,6 +20,19 @@ from redopt.redundancy.symbolic import (
     weighted_pseudoinverse,
 )
 
+#: This scheme's line in the catalog (redopt.catalog reads it without importing
+#: the module): its class, one line of help, its colour, its parameter class and
+#: the section that validates ``planner.pgv`` (derived from the parameter
+#: class when left out), and its place in tables.
+CATALOG = {
+    "class": "PGV",
+    "help": "projected gradient of velocities, eq. (2.12)",
+    "color": "tab:orange",
+    "params": "redopt.redundancy.params:PGVParams",
+    "section": "redopt.config.schemes:PGVSection",
+    "order": 1,
+}
+
 
 class PGV(RedundancyScheme):
     """q' = J# x' - delta (I - J# J) grad k, eq. (2.12), k from eq. (2.14).

@@ -21,6 +21,19 @@ from redopt.redundancy.symbolic import (
     weighted_pseudoinverse,
 )
 
+#: This scheme's line in the catalog (redopt.catalog reads it without importing
+#: the module): its class, one line of help, its colour, its parameter class and
+#: the section that validates ``planner.wpv`` (derived from the parameter
+#: class when left out), and its place in tables.
+CATALOG = {
+    "class": "WPV",
+    "help": "weighted pseudoinverse of velocities, eq. (2.15)",
+    "color": "tab:green",
+    "params": "redopt.redundancy.params:WPVParams",
+    "section": "redopt.config.schemes:WPVSection",
+    "order": 2,
+}
+
 
 class WPV(RedundancyScheme):
     """q' = J#_Qgamma x', eq. (2.15), with Q of eq. (2.16) raised to gamma.
