@@ -111,3 +111,12 @@ def test_every_readme_plan_line_gives_the_minimum_time_its_comment_prints(tmp_pa
     # The comment rounds to its digits: within half a unit of the last one printed.
     digits = len(str(t_f).split(".")[1])
     assert abs(duration - t_f) <= 0.5 * 10**-digits + 1e-12, (command, duration, t_f)
+
+
+def test_the_readme_lists_every_shipped_robot():
+    text = " ".join((ROOT / "README.md").read_text().split())
+    listed = text[text.index("Shipped robots (`robots/`") : text.index("Shipped tasks (")]
+    shipped = sorted(path.stem for path in (ROOT / "robots").glob("*.yaml"))
+    assert len(shipped) >= 11
+    missing = [name for name in shipped if f"`{name}`" not in listed]
+    assert not missing, missing
