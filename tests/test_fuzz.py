@@ -307,6 +307,7 @@ def test_no_option_value_breaks_a_command(tmp_path, plan_result):
                 capture_output=True,
                 text=True,
                 timeout=120,
+                cwd=out,  # a fuzzed --out value is a relative path: it lands here
             )
         except subprocess.TimeoutExpired:
             pytest.fail(f"{command} {flag} {value[:60]!r}: still running after 120 s")
