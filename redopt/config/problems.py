@@ -138,6 +138,17 @@ def check_torque_rate(source: TaskSource, task: TaskFile, robot) -> None:
         )
 
 
+def applied_limits(limits) -> dict:
+    """The fields of :class:`~redopt.model.limits.AppliedLimits` a task's ``limits:`` sets."""
+    return {
+        "torque": limits.torque,
+        "velocity": limits.velocity,
+        "position": limits.position,
+        "torque_scale": limits.torque_scale,
+        "velocity_scale": limits.velocity_scale,
+    }
+
+
 def topp_settings(task: TaskFile):
     """What step 2 enforces, from ``topp`` and ``limits``."""
     from redopt.timing import ToppSettings
@@ -145,11 +156,7 @@ def topp_settings(task: TaskFile):
     limits = task.limits
     return ToppSettings(
         gridpoints=task.topp.gridpoints,
-        torque=limits.torque,
-        velocity=limits.velocity,
-        position=limits.position,
-        torque_scale=limits.torque_scale,
-        velocity_scale=limits.velocity_scale,
+        **applied_limits(limits),
         acceleration=limits.acceleration,
         acceleration_scale=limits.acceleration_scale,
         path_speed=limits.path_speed,

@@ -13,7 +13,13 @@ import numpy as np
 from redopt.config.budget import MAX_SIMULATION_STEPS, within
 from redopt.config.gains import diagonal, simulation_step_defaults
 from redopt.config.paths import build_path
-from redopt.config.problems import check_start, path_origin, task_robot, with_orientation
+from redopt.config.problems import (
+    applied_limits,
+    check_start,
+    path_origin,
+    task_robot,
+    with_orientation,
+)
 from redopt.config.simulation import RestEquilibriumSpec, SimulationSpec, SimulationTaskFile
 from redopt.config.source import TaskSource
 from redopt.control import ControlParams, MBPParams, MTNDParams
@@ -145,12 +151,7 @@ def build_simulation_problem(source: TaskSource) -> SimulationProblem:
         start=start,
         notes=tuple(notes),
         limits=SimulationLimits(
-            position=task.limits.position,
-            velocity=task.limits.velocity,
-            torque=task.limits.torque,
-            velocity_scale=task.limits.velocity_scale,
-            torque_scale=task.limits.torque_scale,
-            tolerance=task.check.limit_tolerance,
+            **applied_limits(task.limits), tolerance=task.check.limit_tolerance
         ),
         source=source,
     )

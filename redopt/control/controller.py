@@ -164,6 +164,11 @@ class TorqueController(ABC):
         self._threshold = params.min_singular_value**2
 
     @property
+    def variant(self) -> str:
+        """What else than the model and the name the compiled command depends on ("" here)."""
+        return ""
+
+    @property
     def preview(self) -> float:
         """Preview window T [s]; 0 for schemes without preview."""
         return 0.0
@@ -217,7 +222,7 @@ class TorqueController(ABC):
             qd: Joint velocities [rad/s].
             references: One row of :meth:`pack_references`.
         """
-        key = (model_fingerprint(self.model), self.name, "problem")
+        key = (model_fingerprint(self.model), self.name, self.variant, "problem")
         if key not in _COMPILED:
             packed, s, terms = self._symbols()
             _COMPILED[key] = ca.Function("lq_problem", [packed], list(self.problem(s, terms)))
@@ -233,7 +238,7 @@ class TorqueController(ABC):
         vectors, and common-subexpression elimination, cut a call to a few
         tens of microseconds: most of a call's cost is argument conversion.
         """
-        key = (model_fingerprint(self.model), self.name, "command")
+        key = (model_fingerprint(self.model), self.name, self.variant, "command")
         if key not in _COMPILED:
             sym = symbolic_robot(self.model)
             n = sym.n
@@ -288,22 +293,26 @@ class TorqueController(ABC):
         return Command(output[:n], output[n : 2 * n], output[2 * n : 2 * n + m])
 
 
-def damping_matrix(damping: ca.SX, M: ca.SX, J: ca.SX, null_space: ca.SX) -> ca.SX:
-    """D M (I - beta J+ J): tau_D = -(this) qd, eq. (3.23) for beta = 0.
+def damping_matrix(damping: ca.SX, M: ca.SX, J: ca.SX, null_space: bool) -> ca.SX:
+    """D M, eq. (3.23), or D M (I - J+ J): tau_D = -(this) qd.
 
-    With beta = 1 the target torque damps the self-motion only, the null-space
-    part (I - J+ J) qd of the velocity: (3.23) damps the task velocity too,
-    which the task constraint then cancels by a null-space acceleration that
-    grows with D (the light joints of a URDF arm reach their velocity limits).
+    With ``null_space`` the target torque damps the self-motion only, the
+    null-space part (I - J+ J) qd of the velocity: (3.23) damps the task
+    velocity too, which the task constraint then cancels by a null-space
+    acceleration that grows with D (the light joints of a URDF arm reach
+    their velocity limits). The choice is made when the command is compiled,
+    so the plain (3.23) pays nothing for the projector.
 
     Args:
         damping: Diagonal of D [1/s], shape (n,).
         M: Inertia matrix [kg m^2].
         J: Task Jacobian [m/rad] (of full row rank).
-        null_space: beta, 0 (momentum, eq. 3.23) or 1 (null-space momentum).
+        null_space: Damp the null-space momentum only.
     """
+    if not null_space:
+        return ca.diag(damping) @ M
     task_projector = J.T @ ca.solve(J @ J.T, J)
-    return ca.diag(damping) @ M @ (ca.SX.eye(M.shape[0]) - null_space * task_projector)
+    return ca.diag(damping) @ M @ (ca.SX.eye(M.shape[0]) - task_projector)
 
 
 def smallest_eigenvalue(gram: ca.SX) -> ca.SX:

@@ -102,10 +102,10 @@ class MBP(TorqueController):
         index = 2 * n + 4 * m + np.size(self.params.kp) + np.size(self.params.kd)
         self._input[index] = window
 
-    def dampings(self, s: Symbols) -> tuple[ca.SX, ca.SX, ca.SX]:
-        """D_k and D_k+1 (diagonals) and beta of :func:`damping_matrix`; zero for MBP."""
+    def dampings(self, s: Symbols) -> tuple[ca.SX, ca.SX, bool]:
+        """D_k and D_k+1 (diagonals), and whether they damp the null space only; none for MBP."""
         n = s.q.shape[0]
-        return ca.SX.zeros(n), ca.SX.zeros(n), ca.SX.zeros(1)
+        return ca.SX.zeros(n), ca.SX.zeros(n), False
 
     def rank_checked_jacobians(self, s: Symbols, terms: SymbolicTerms):
         T = s.extra[0]

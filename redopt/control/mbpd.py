@@ -19,12 +19,15 @@ class MBPD(MBP):
     """
 
     name = "mbpd"
-    extra_size = (2, 4)
+    extra_size = (2, 3)
+
+    @property
+    def variant(self) -> str:
+        return self.params.damping_target
 
     def extra_parameters(self) -> np.ndarray:
         p = self.params
-        beta = DAMPING_TARGETS[p.damping_target]
-        return np.concatenate([super().extra_parameters(), p.damping, p.damping_next, [beta]])
+        return np.concatenate([super().extra_parameters(), p.damping, p.damping_next])
 
     def without_preview(self) -> MTND:
         """MTND with the damping D_k: the null-space dynamics the window rule linearizes."""
@@ -33,6 +36,7 @@ class MBPD(MBP):
                                            damping_target=p.damping_target,
                                            min_singular_value=p.min_singular_value))  # fmt: skip
 
-    def dampings(self, s: Symbols) -> tuple[ca.SX, ca.SX, ca.SX]:
+    def dampings(self, s: Symbols) -> tuple[ca.SX, ca.SX, bool]:
         n = s.q.shape[0]
-        return s.extra[3 : 3 + n], s.extra[3 + n : 3 + 2 * n], s.extra[3 + 2 * n]
+        return (s.extra[3 : 3 + n], s.extra[3 + n : 3 + 2 * n],
+                DAMPING_TARGETS[self.params.damping_target])  # fmt: skip

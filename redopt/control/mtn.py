@@ -12,9 +12,9 @@ class MTN(TorqueController):
 
     name = "mtn"
 
-    def damping(self, s: Symbols) -> tuple[ca.SX, ca.SX]:
-        """D_k (diagonal) and beta (1: damp the null-space velocity only); zero for MTN."""
-        return ca.SX.zeros(s.q.shape[0]), ca.SX.zeros(1)
+    def damping(self, s: Symbols) -> tuple[ca.SX, bool]:
+        """D_k (diagonal) and whether it damps the null-space velocity only; none for MTN."""
+        return ca.SX.zeros(s.q.shape[0]), False
 
     def problem(self, s: Symbols, terms: SymbolicTerms):
         at_k = terms(s.q, s.qd)

@@ -26,8 +26,8 @@ class MTNDParams(ControlParams):
     damping_target: str = "momentum"
 
 
-#: The values of ``damping_target`` and the beta of :func:`damping_matrix` each gives.
-DAMPING_TARGETS = {"momentum": 0.0, "null_space_momentum": 1.0}
+#: The values of ``damping_target``: whether each damps the null-space momentum only.
+DAMPING_TARGETS = {"momentum": False, "null_space_momentum": True}
 
 
 class MTND(MTN):
@@ -39,12 +39,14 @@ class MTND(MTN):
 
     name = "mtnd"
     Params = MTNDParams
-    extra_size = (1, 1)
+    extra_size = (1, 0)
 
-    def damping(self, s: Symbols) -> tuple[ca.SX, ca.SX]:
-        n = s.q.shape[0]
-        return s.extra[:n], s.extra[n]
+    @property
+    def variant(self) -> str:
+        return self.params.damping_target
+
+    def damping(self, s: Symbols) -> tuple[ca.SX, bool]:
+        return s.extra, DAMPING_TARGETS[self.params.damping_target]
 
     def extra_parameters(self) -> np.ndarray:
-        beta = DAMPING_TARGETS[self.params.damping_target]
-        return np.append(np.asarray(self.params.damping, float), beta)
+        return np.asarray(self.params.damping, float)

@@ -19,7 +19,7 @@ from redopt.model.orientation import orientation_error
 from redopt.model.robot import AppliedLimits
 from redopt.paths.oriented import OrientedPath
 from redopt.results import SimCheck, SimResult, SimStatus
-from redopt.timing.law import ArcLengthPath, TrapezoidalSpeed
+from redopt.timing.law import DesiredTrajectory
 
 
 @dataclass(frozen=True)
@@ -85,21 +85,20 @@ def checked(robot: Robot, result: SimResult, limits: SimulationLimits) -> SimRes
     return dataclasses.replace(result, check=check, status=status, message=message)
 
 
-def orientation_errors(
-    robot: Robot, path, law: TrapezoidalSpeed, result: SimResult
-) -> np.ndarray | None:
+def orientation_errors(robot: Robot, desired: DesiredTrajectory, result: SimResult):
     """The orientation error of every sample [rad] (None for a position task).
 
     The angle between the desired orientation at the sample's arc length and
     the end effector's, from the rotation matrices (or tool axes) of the
     robot's forward kinematics, not from the controller's chart.
     """
+    path = desired.path.path
     if not isinstance(path, OrientedPath):
         return None
     if len(result.t) == 0:
         return np.zeros(0)
-    sigma = np.asarray(law.evaluate(result.t)[0], float)
-    wanted = path.orientation(ArcLengthPath(path).parameter(sigma))
+    sigma = np.asarray(desired.law.evaluate(result.t)[0], float)
+    wanted = path.orientation(desired.path.parameter(sigma))
     _, rotations = robot.end_effector_poses(result.q)
     kind = path.task.kind
     reached = rotations if kind == "pose" else rotations @ path.task.tool_axis

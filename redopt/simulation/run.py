@@ -97,7 +97,7 @@ def run_simulation(
         problem.recorded_params(method),
         progress,
     )
-    errors = orientation_errors(problem.robot, problem.path, problem.law, result)
+    errors = orientation_errors(problem.robot, desired, result)
     result = checked(problem.robot, dataclasses.replace(result, orientation_error_rad=errors),
                      problem.limits)  # fmt: skip
     if result.status == SimStatus.OK:

@@ -237,13 +237,17 @@ def nearest_rest_start(
     q0 = np.asarray(q0, float)
     linearized = "semi_implicit" if integrator == "dynamic" else integrator
     found = rest_equilibrium(robot, x0, q0, params, ts, linearized, attempts=1, method=method)
-    pull = _rest_acceleration(robot, params, q0, method)
-    stay = (
-        f"starting at q0 as written, where {method} accelerates the joints at {pull:.3g} "
-        "rad/s^2 at rest (set start: q0 to keep q0 without this note)"
-    )
+
+    def stay(why: str) -> StartChoice:
+        pull = _rest_acceleration(robot, params, q0, method)
+        note = (
+            f"{why}: starting at q0 as written, where {method} accelerates the joints at "
+            f"{pull:.3g} rad/s^2 at rest (set start: q0 to keep q0 without this note)"
+        )
+        return StartChoice(q0, False, note, found)
+
     if not np.isfinite(found.residual) or found.residual > RESIDUAL_TOLERANCE:
-        return StartChoice(q0, False, f"no rest equilibrium found from q0: {stay}", found)
+        return stay("no rest equilibrium found from q0")
     shift = np.abs(found.q0 - q0)
     worst = int(np.argmax(shift))
     limits = robot.limits
@@ -255,7 +259,7 @@ def nearest_rest_start(
             if inside
             else "leaves a joint's range"
         )
-        return StartChoice(q0, False, f"the nearest rest equilibrium {why}: {stay}", found)
+        return stay(f"the nearest rest equilibrium {why}")
     radius = found.spectral_radius
     if radius > 1.0 + 1e-9:
         stability = (
