@@ -23,6 +23,9 @@ from redopt.errors import InputError
 #: How often the parent wakes while it waits for results [s].
 WAKE_S = 0.2
 
+#: How long stopping the workers waits for each before it kills it [s].
+STOP_WAIT_S = 5.0
+
 #: Backends by the name --backend takes.
 BACKENDS = ("local", "dask")
 
@@ -103,9 +106,21 @@ def _local_pool(jobs: int) -> ProcessPoolExecutor:
 
 def _stop(pool: ProcessPoolExecutor) -> None:
     """Stop the workers now (Ctrl-C or an error in the parent): nobody records their work."""
-    for process in list((getattr(pool, "_processes", None) or {}).values()):
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    # Python 3.11's exit hook writes to the pool's wake-up pipe while the pool's
+    # manager thread may be closing it (EBADF, printed at exit; fixed in 3.12 by
+    # gh-125451): the thread, which ends fast once the workers are dead, ends here.
+    # (shutdown forgets the thread: it is taken first.)
+    manager = getattr(pool, "_executor_manager_thread", None)
+    for process in processes:
         process.terminate()
     pool.shutdown(wait=False, cancel_futures=True)
+    if manager is not None:
+        manager.join(timeout=STOP_WAIT_S)
+    for process in processes:
+        process.join(timeout=STOP_WAIT_S)
+        if process.is_alive():
+            process.kill()
 
 
 class _KeptPool:

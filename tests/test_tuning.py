@@ -1,11 +1,13 @@
 """Parameter grids and batch runs: SPECs, resume, kills, best.yaml, Dask, regressions."""
 
+import concurrent.futures.process
 import csv
 import json
 import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import numpy as np
@@ -193,6 +195,23 @@ def test_a_crashing_evaluation_is_recorded_and_the_others_go_on():
     )
     assert set(crashes) == {3}
     assert results == {k: 10 * k for k in range(6) if k != 3}
+
+
+def _refuse(key, result):
+    raise InputError(f"result {key} refused")
+
+
+def test_an_error_in_the_parent_stops_the_pool_and_its_manager_thread():
+    # Left running, the pool's manager thread can close its wake-up pipe while
+    # Python 3.11's exit hook writes to it: a traceback printed after a clean exit 2.
+    with pytest.raises(InputError, match="refused"):
+        run_all(Backend("local", 2), _crash_on_three, [(k, (k,)) for k in range(2)], _refuse, None)
+    managers = [
+        thread
+        for thread in threading.enumerate()
+        if isinstance(thread, concurrent.futures.process._ExecutorManagerThread)
+    ]
+    assert not any(thread.is_alive() for thread in managers)
 
 
 @pytest.mark.slow
