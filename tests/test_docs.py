@@ -16,8 +16,16 @@ import sys
 
 import pytest
 
+import redopt
 from tests.conftest import ROOT
-from tests.doc_blocks import blocks, commented_plans, differences, expected_prints, unmatched
+from tests.doc_blocks import (
+    blocks,
+    commented_plans,
+    differences,
+    expected_prints,
+    parts,
+    unmatched,
+)
 
 DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 
@@ -64,22 +72,28 @@ def test_the_docs_mark_the_outputs_they_print():
         assert block.command.startswith("python docs/scripts/"), block.command
 
 
+COMMANDS = sorted({block.command for block in MARKED})
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("block", MARKED, ids=lambda b: f"{b.doc.name}:{b.command}")
-def test_every_marked_output_is_what_its_command_prints_today(block):
-    words = shlex.split(block.command)
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_marked_output_is_what_its_command_prints_today(command):
+    words = shlex.split(command)
     assert words[0] == "python"
     produced = subprocess.run(
         [sys.executable, *words[1:]], cwd=ROOT, capture_output=True, text=True, timeout=1200
     )
     assert produced.returncode == 0, produced.stderr
-    assert not differences(block.text, produced.stdout, block.rel), differences(
-        block.text, produced.stdout, block.rel
-    )
+    found = parts(produced.stdout)
+    for block in (b for b in MARKED if b.command == command):
+        where = f"{block.doc.name}, part {block.part}"
+        assert block.part in found, f"{where}: the command printed no such part"
+        changed = differences(block.text, found[block.part], block.rel)
+        assert not changed, (where, changed)
 
 
 def test_the_comparison_fails_on_a_changed_number_and_passes_on_the_same_text():
-    block = MARKED[0]
+    block = next(b for b in MARKED if re.search(r"\d+\.\d+", b.text) and b.rel < 0.01)
     assert differences(block.text, block.text, block.rel) == []
     first = re.search(r"\d+\.\d+", block.text)
     changed = block.text[: first.start()] + str(float(first.group()) * 1.01 + 0.01)
@@ -88,6 +102,14 @@ def test_the_comparison_fails_on_a_changed_number_and_passes_on_the_same_text():
     # A comment's value against what a print shows.
     assert unmatched(["ok 0.4352"], "ok 0.43516983036967644\n") == []
     assert unmatched(["ok 0.5957"], "ok 0.5944042874069831\n") == ["ok 0.5957"]
+    # A part of an output: the lines after its mark, up to the next.
+    output = "head\n<!-- part: a -->\n| 1 |\n<!-- part: b -->\n| 2 |\n"
+    assert parts(output)["a"].split() == ["|", "1", "|"] and parts(output)["b"].split() == [
+        "|",
+        "2",
+        "|",
+    ]
+    assert parts(output)[None] == output
 
 
 PLANS = commented_plans((ROOT / "README.md").read_text())
@@ -120,3 +142,20 @@ def test_the_readme_lists_every_shipped_robot():
     assert len(shipped) >= 11
     missing = [name for name in shipped if f"`{name}`" not in listed]
     assert not missing, missing
+
+
+CHECKED_DOCS = [
+    ROOT / "README.md",
+    *(ROOT / "docs" / n for n in ("api.md", "examples.md", "reproduction.md")),
+]
+
+
+def test_a_version_the_docs_name_is_the_packages():
+    # "redopt X.Y.Z" is a claim about the code the docs were measured with;
+    # the older versions the docs name as history are written X.Y ("before 0.8").
+    for doc in CHECKED_DOCS:
+        named = set(re.findall(r"redopt (\d+\.\d+\.\d+)", doc.read_text()))
+        assert named <= {redopt.__version__}, (doc.name, named)
+    versions = [b for b in MARKED if b.command == "python docs/scripts/versions.py"]
+    assert {b.doc.name for b in versions} >= {"examples.md", "reproduction.md"}
+    assert all(b.text.split()[1] == redopt.__version__ for b in versions)

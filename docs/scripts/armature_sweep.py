@@ -23,9 +23,24 @@ CASES = (("lwr4", ("ch3_lwr_line", "ch3_lwr_circle")), ("ur10", ("ch3_ur10_halfc
 ARMATURES = (0.1, 0.3, 1.0, 3.0)
 
 
+LABELS = {"ch3_lwr_line": "LWR line", "ch3_lwr_circle": "LWR circle",
+          "ch3_ur10_halfcircle": "UR10 half circle"}  # fmt: skip
+BROKEN = (("q", "range"), ("qd", "velocity"), ("tau", "torque"))
+
+
+def cell(run) -> str:
+    """'ok, max ||qd||', or which limits the run broke ('limits (q)'), or where it stopped."""
+    status = str(run.status)
+    if run.stopped_at_s is not None:
+        status += f" at {run.stopped_at_s:.2f} s"
+    if run.status == "limit_violation":
+        kinds = [kind for kind, word in BROKEN if any(word in v for v in run.check.violations)]
+        status = f"limits ({','.join(kinds)})"
+    return f"{status}, {run.indices()['max_velocity_norm']:.2f}"
+
+
 def main() -> None:
-    print(f"{'task':<20} {'a [kg m^2]':>10} {'method':<5} {'status':<22} {'mean tau':>9} "
-          f"{'max qd':>8} {'final qd':>9} {'qd/qd_max':>9}")  # fmt: skip
+    rows, means = {}, {}
     with tempfile.TemporaryDirectory() as folder:
         for robot, tasks in CASES:
             for armature in ARMATURES:
@@ -39,33 +54,19 @@ def main() -> None:
                     task_file = Path(folder) / f"{task}_{armature}.yaml"
                     task_file.write_text(yaml.safe_dump(text))
                     _, problem = load_simulation(task_file)
-                    for method in METHODS:
-                        run = run_simulation(problem, method)
-                        f = run.indices()
-                        status = str(run.status)
-                        if run.stopped_at_s is not None:
-                            status += f" at {run.stopped_at_s:.2f} s"
-                        if run.status == "limit_violation":  # which limits: range, qd, tau
-                            broken = run.check.violations
-                            status += (
-                                " ("
-                                + ",".join(
-                                    kind
-                                    for kind, word in (
-                                        ("q", "range"),
-                                        ("qd", "velocity"),
-                                        ("tau", "torque"),
-                                    )
-                                    if any(word in text for text in broken)
-                                )
-                                + ")"
-                            )
-                        print(
-                            f"{task:<20} {armature:>10g} {method:<5} {status:<22} "
-                            f"{f['mean_torque_norm']:>9.1f} {f['max_velocity_norm']:>8.2f} "
-                            f"{f['final_velocity_norm']:>9.3f} "
-                            f"{run.check.max_velocity_ratio:>9.2f}"
-                        )
+                    runs = [run_simulation(problem, method) for method in METHODS]
+                    rows[(task, armature)] = [cell(run) for run in runs]
+                    means.setdefault(task, []).extend(
+                        run.indices()["mean_torque_norm"] for run in runs
+                    )
+    print("| task | a [kg m^2] | " + " | ".join(m.upper() for m in METHODS) + " |")
+    print("|---" * (len(METHODS) + 2) + "|")
+    for (task, armature), cells in sorted(rows.items(), key=lambda r: list(LABELS).index(r[0][0])):
+        label = LABELS[task] if armature == ARMATURES[0] else ""
+        print(f"| {label} | {armature:g} | {' | '.join(cells)} |")
+    print()
+    ranges = [f"{LABELS[task]} {min(v):.1f}-{max(v):.1f} Nm" for task, v in means.items()]
+    print("Mean torque norms: " + "; ".join(ranges) + ".")
 
 
 if __name__ == "__main__":

@@ -1,19 +1,18 @@
-"""The example arms of tasks/examples at their defaults: the table of docs/examples.md.
+"""The example arms of tasks/examples at their defaults: the tables of docs/examples.md.
 
-Run: python docs/scripts/examples_table.py [--skip-goals]. Plans every path
-task with PGV, WPV and ACC, and every point-to-point goal by collocation
-(the timed paths: docs/scripts/simulation_defaults.py); prints one
-markdown table per kind: arm | task | method | t_f | smallest joint-range
-margin | status, with the notes redopt printed (fallbacks, finer grids).
-The goals take a few minutes (the xArm's refinements on 200 intervals reach
-the wall-time limit).
+Run: python docs/scripts/examples_table.py [--part paths|goals ...]. Plans
+every path task with PGV, WPV and ACC (part ``paths``: arm | task | method
+| t_f | smallest joint-range margin | status, with the notes redopt
+printed: fallbacks, finer grids), and every point-to-point goal by
+collocation (part ``goals``, with the verification's figures). The timed
+paths are docs/scripts/simulation_defaults.py's.
 """
 
 from __future__ import annotations
 
-import argparse
-import time
 from pathlib import Path
+
+from parts import print_parts
 
 from redopt.api import load_task
 from redopt.planner import plan
@@ -63,35 +62,23 @@ def paths() -> None:
 
 
 def goals() -> None:
-    print("| arm | task | t_f [s] | status | intervals | starts [s] | wall [s] | verification |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| arm | task | t_f [s] | status | intervals | verification |")
+    print("|---|---|---|---|---|---|")
     for task in sorted(EXAMPLES.glob("*_goal.yaml")):
-        start = time.perf_counter()
         result = plan(load_task(task))
-        wall = time.perf_counter() - start
         colloc = result.collocation or {}
         figures = colloc.get("verification", {})
         summary = (
             f"simulated qd {figures.get('max_velocity_ratio', float('nan')):.4f}, "
             f"interpolated qd {figures.get('interpolation_velocity_ratio', float('nan')):.4f}"
         )
-        starts = ", ".join(f"{s['wall_s']:.1f}" for s in colloc.get("starts", []))
         print(
             f"| {_arm(task.stem)} | {task.stem} | {_number(result.duration_s)} | "
-            f"{result.status} | {colloc.get('intervals', '-')} | {starts} | {wall:.1f} | "
-            f"{summary} |"
+            f"{result.status} | {colloc.get('intervals', '-')} | {summary} |"
         )
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--skip-goals", action="store_true", help="leave out the collocation goals")
-    args = parser.parse_args()
-    paths()
-    if not args.skip_goals:
-        print()
-        goals()
-
+PARTS = {"paths": paths, "goals": goals}
 
 if __name__ == "__main__":
-    main()
+    print_parts(PARTS, __doc__.splitlines()[0])

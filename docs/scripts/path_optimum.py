@@ -1,12 +1,14 @@
-"""The path optimum beside every two-step row of Tables 2.1 and 2.4-2.8.
+"""The path optimum beside the two-step rows of Tables 2.1 and 2.4-2.8: docs/reproduction.md.
 
-Run: python docs/scripts/path_optimum.py [TASK ...] (default: every task
-below, about 6 minutes on 2 cores). For each shipped thesis path task:
-t_f of PGV, WPV and ACC with the task file's parameters, t_f of the path
-optimum (``method: collocation``, the joint path free), each scheme's gap to
-it, and which limits are active: the share of the motion's time during
-which some joint is within 2 % of its velocity limit (v) or of its torque
-limit (tau), at the optimum and in the best two-step plan.
+Run: python docs/scripts/path_optimum.py [--all] [--part NAME ...]. For
+each thesis path task below (with --all, every shipped one: about 6
+minutes on 2 cores): t_f of PGV, WPV and ACC with the task file's
+parameters, t_f of the path optimum (``method: collocation``, the joint
+path free), each scheme's gap to it, and which limits are active: the share
+of the motion's time during which some joint is within 2 % of its velocity
+limit (v) or of its torque limit (tau), at the optimum and in the best
+two-step plan. Parts: ``table`` (markdown), ``findings`` (the ranges the
+doc's text quotes, computed from the same plans).
 """
 
 from __future__ import annotations
@@ -15,47 +17,58 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from parts import print_parts
 
 import redopt
 
 THESIS = Path(__file__).resolve().parents[2] / "tasks" / "thesis"
-TASKS = [
-    "ch2_3r_line",
-    "ch2_ur10_line",
-    "ch2_ur10_line_q0b",
-    "ch2_ur10_line_q0c",
-    "ch2_ur10_line_auto",
-    "ch2_ur10_circle",
-    "ch2_lwr_line",
-    "ch2_lwr_line_q0b",
-    "ch2_lwr_line_q0c",
-    "ch2_lwr_ellipse",
-    *(f"ch2_lwr_torque_sweep/tau{share}" for share in range(35, 100, 10)),
-]
+LABELS = {
+    "ch2_3r_line": "Table 2.1, 3R line",
+    "ch2_ur10_line": "UR10 line, q0(a)",
+    "ch2_ur10_line_q0b": "UR10 line, q0(b)",
+    "ch2_ur10_line_q0c": "UR10 line, q0(c)",
+    "ch2_ur10_line_auto": "UR10 line, searched q0",
+    "ch2_ur10_circle": "UR10 circle",
+    "ch2_lwr_line": "LWR line, q0(a)",
+    "ch2_lwr_line_q0b": "LWR line, q0(b)",
+    "ch2_lwr_line_q0c": "LWR line, q0(c)",
+    "ch2_lwr_ellipse": "LWR ellipse",
+    **{f"ch2_lwr_torque_sweep/tau{s}": f"Table 2.8, torque {s} %" for s in range(35, 100, 10)},
+}
+#: The rows the doc shows (and the docs test reruns): one per robot and path, and the
+#: ends of Table 2.8's sweep.
+SHOWN = ["ch2_3r_line", "ch2_ur10_line", "ch2_ur10_circle", "ch2_lwr_line",
+         "ch2_lwr_torque_sweep/tau35", "ch2_lwr_torque_sweep/tau95"]  # fmt: skip
 #: A limit counts as active within this share of it.
 ACTIVE = 0.98
 
 
-def active_shares(problem, result) -> str:
-    """'v NN% tau NN%': the share of time some joint is at its velocity or torque limit."""
+def shares(problem, result) -> dict[str, float]:
+    """The share [%] of time some joint is at its velocity (v) or torque (tau) limit."""
     trajectory, topp, robot = result.trajectory, problem.topp, problem.robot
-    velocity = np.max(np.abs(trajectory.qd) / topp.velocity_limits(robot), axis=1)
-    torque = np.max(np.abs(trajectory.tau) / topp.torque_limits(robot), axis=1)
-    shares = []
+    found = {}
     if topp.velocity:
-        shares.append(f"v {100 * np.mean(velocity >= ACTIVE):3.0f}%")
+        ratio = np.max(np.abs(trajectory.qd) / topp.velocity_limits(robot), axis=1)
+        found["v"] = 100 * np.mean(ratio >= ACTIVE)
     if topp.torque:
-        shares.append(f"tau {100 * np.mean(torque >= ACTIVE):3.0f}%")
-    return " ".join(shares)
+        ratio = np.max(np.abs(trajectory.tau) / topp.torque_limits(robot), axis=1)
+        found["tau"] = 100 * np.mean(ratio >= ACTIVE)
+    return found
 
 
-def main() -> None:
-    tasks = sys.argv[1:] or TASKS
-    print(
-        f"{'task':<30} {'PGV':>7} {'WPV':>7} {'ACC':>7} {'optimum':>8} {'PGV gap':>8} "
-        f"{'WPV gap':>8} {'ACC gap':>8}  best two-step active | optimum active | seed"
-    )
-    for task in tasks:
+def shown(found: dict[str, float]) -> str:
+    return ", ".join(f"{name} {share:.0f} %" for name, share in found.items())
+
+
+_ROWS: list[dict] = []
+ALL = False
+
+
+def rows() -> list[dict]:
+    """Each task's plans and optimum (computed once for both parts)."""
+    if _ROWS:
+        return _ROWS
+    for task in LABELS if ALL else SHOWN:
         path = THESIS / f"{task}.yaml"
         plans = {}
         for method in ("pgv", "wpv", "acc"):
@@ -63,25 +76,62 @@ def main() -> None:
             plans[method] = (problem, redopt.plan(problem))
         problem = redopt.load_task(path, method="collocation")
         optimum = redopt.plan(problem)
-        best = optimum.duration_s if optimum.status == "ok" else None
-        cells, gaps = [], []
-        for _, result in plans.values():
-            ok = result.status == "ok"
-            cells.append(f"{result.duration_s:7.4f}" if ok else f"{str(result.status)[:7]:>7}")
-            gap = 100 * (result.duration_s / best - 1) if ok and best else None
-            gaps.append(f"{gap:+7.1f}%" if gap is not None else f"{'-':>8}")
-        passed = [m for m, (_, r) in plans.items() if r.status == "ok"]
-        fastest = min(passed, key=lambda m: plans[m][1].duration_s) if passed else None
-        two_step = f"{fastest}: {active_shares(*plans[fastest])}" if fastest else "-"
-        shown = f"{best:8.4f}" if best else f"{str(optimum.status)[:8]:>8}"
-        at_optimum = active_shares(problem, optimum) if best else "-"
-        seed = (optimum.collocation or {}).get("winner", "-")
-        print(
-            f"{task:<30} {' '.join(cells)} {shown} {' '.join(gaps)}  {two_step} | "
-            f"{at_optimum} | {seed}",
-            flush=True,
-        )
+        if optimum.status != "ok":
+            raise SystemExit(f"{task}: the path optimum is {optimum.status}")
+        ok = {m: r.duration_s for m, (_, r) in plans.items() if r.status == "ok"}
+        fastest = min(ok, key=ok.get)
+        _ROWS.append(dict(task=task, plans=plans, optimum=optimum.duration_s, ok=ok,
+                          fastest=fastest, best_active=shares(*plans[fastest]),
+                          optimum_active=shares(problem, optimum)))  # fmt: skip
+    return _ROWS
 
+
+def gap(row: dict, method: str) -> float | None:
+    duration = row["ok"].get(method)
+    return None if duration is None else 100 * (duration / row["optimum"] - 1)
+
+
+def table_part() -> None:
+    print("| task | PGV [s] | WPV [s] | ACC [s] | path optimum [s] | PGV / WPV / ACC above it "
+          "| best two-step: active | optimum: active |")  # fmt: skip
+    print("|---|---|---|---|---|---|---|---|")
+    for row in rows():
+        cells = [
+            f"{r.duration_s:.4f}" if r.status == "ok" else str(r.status)
+            for _, r in row["plans"].values()
+        ]
+        gaps = " / ".join(
+            "-" if gap(row, m) is None else f"{gap(row, m):+.1f}" for m in ("pgv", "wpv", "acc")
+        )
+        print(f"| {LABELS[row['task']]} | {' | '.join(cells)} | **{row['optimum']:.4f}** | "
+              f"{gaps} % | {row['fastest'].upper()}: {shown(row['best_active'])} | "
+              f"{shown(row['optimum_active'])} |")  # fmt: skip
+
+
+def span(values) -> str:
+    values = [v for v in values if v is not None]
+    return f"{min(values):.1f} to {max(values):.1f}"
+
+
+def findings_part() -> None:
+    spatial = [row for row in rows() if row["task"] != "ch2_3r_line"]
+    planar = rows()[0]
+    print(f"- 3R line: torque limits active {planar['optimum_active']['tau']:.0f} % of the "
+          f"optimum's time; the schemes {span(gap(planar, m) for m in ('pgv', 'wpv', 'acc'))} "
+          "% above it;")  # fmt: skip
+    velocity = span(r["optimum_active"]["v"] for r in spatial)
+    torque = span(r["optimum_active"]["tau"] for r in spatial)
+    print(f"- spatial rows: velocity limits active {velocity} % of the optimum's time, "
+          f"torque limits {torque} %;")  # fmt: skip
+    print(f"- the best scheme of each spatial row is {span(gap(r, r['fastest']) for r in spatial)} "
+          f"% above the optimum; WPV {span(gap(r, 'wpv') for r in spatial)} %;")  # fmt: skip
+    spread = [100 * abs(r["ok"]["wpv"] / r["ok"]["acc"] - 1) for r in spatial]
+    print(f"- WPV and ACC differ by {span(spread)} % on the spatial rows.")
+
+
+PARTS = {"table": table_part, "findings": findings_part}
 
 if __name__ == "__main__":
-    main()
+    ALL = "--all" in sys.argv
+    sys.argv.remove("--all") if ALL else None
+    print_parts(PARTS, __doc__.splitlines()[0])

@@ -27,7 +27,8 @@ from pathlib import Path
 import numpy as np
 
 from redopt.api import load_task
-from redopt.export import PathMotion, controller_samples
+from redopt.export import controller_samples
+from redopt.plan_folder import PathMotion
 from redopt.planner import plan
 from redopt.simulation.tracking import track
 
