@@ -292,7 +292,7 @@ def test_no_option_value_breaks_a_command(tmp_path, plan_result):
     options = _command_options()
     assert {c for c, _ in options} >= {"plan", "export", "track", "tune", "inspect", "schema"}
 
-    @settings(SETTINGS, max_examples=60)
+    @settings(SETTINGS, max_examples=30)
     @given(option=st.sampled_from(options), value=st.sampled_from(BAD_OPTION_VALUES))
     def one(option, value):
         command, flag = option

@@ -2,7 +2,7 @@
 
 Run: python docs/scripts/armature_sweep.py. The shipped robot files have no
 rotor inertias (none are public). This script writes variants with the same
-armature on every joint, a in {0.1, 0.3, 1, 3} kg m^2, into a temporary
+armature on every joint, a in {0.3, 3} kg m^2, into a temporary
 folder, runs the shipped Chapter 3 UR10 and LWR tasks on them with the four
 schemes, and prints status, mean torque norm and joint velocity figures.
 It is a sensitivity study, not a model: the values are assumed.
@@ -20,7 +20,7 @@ from redopt.simulation import METHODS, run_simulation
 
 ROOT = Path(__file__).resolve().parents[2]
 CASES = (("lwr4", ("ch3_lwr_line", "ch3_lwr_circle")), ("ur10", ("ch3_ur10_halfcircle",)))
-ARMATURES = (0.1, 0.3, 1.0, 3.0)
+ARMATURES = (0.3, 3.0)
 
 
 LABELS = {"ch3_lwr_line": "LWR line", "ch3_lwr_circle": "LWR circle",

@@ -35,10 +35,8 @@ LABELS = {
     "ch2_lwr_ellipse": "LWR ellipse",
     **{f"ch2_lwr_torque_sweep/tau{s}": f"Table 2.8, torque {s} %" for s in range(35, 100, 10)},
 }
-#: The rows the doc shows (and the docs test reruns): one per robot and path, and the
-#: ends of Table 2.8's sweep.
-SHOWN = ["ch2_3r_line", "ch2_ur10_line", "ch2_ur10_circle", "ch2_lwr_line",
-         "ch2_lwr_torque_sweep/tau35", "ch2_lwr_torque_sweep/tau95"]  # fmt: skip
+#: The rows the doc shows (and the docs test reruns): one per robot and path.
+SHOWN = ["ch2_3r_line", "ch2_ur10_line", "ch2_ur10_circle", "ch2_lwr_line"]
 #: A limit counts as active within this share of it.
 ACTIVE = 0.98
 

@@ -6,8 +6,9 @@ markdown, each part that docs/reproduction.md shows (all by default):
 - ``main``: redopt's durations next to the thesis's, for each reading of
   Q_gamma (2.17) -- ``matrix``, the text's exp(gamma logm Q), and
   ``entrywise``, the emulation of the thesis's code -- on the task's 8001
-  TOPP points and converged (the grid doubled until t_f changes by less than
-  1e-4), with each grid's t_f and the independent check's extremes;
+  TOPP points, and converged under the entrywise reading (the grid doubled
+  until t_f changes by less than 1e-4), with each grid's t_f and the
+  independent check's extremes;
 - ``wpv``: t_f and joint-path length against WPV's gamma;
 - ``acc-entrywise``, ``acc-matrix``: t_f against ACC's D and gamma;
 - ``ds``: the matrix reading's t_f against the step-1 step ds;
@@ -39,7 +40,7 @@ SAMPLES = ["topp.gridpoints=null"]
 WPV_GAMMAS = (0, 0.25, 0.5, 0.65, 0.7, 0.75, 0.8, 1.0, 1.2, 1.3, 1.4, 1.5, 2.0)
 ACC_GAMMAS = (0.6, 0.7, 0.8, 0.9, 1.0)
 ACC_DAMPINGS = (0, 0.5, 2, 5, 20, 100, 1000)
-STEPS = (0.002, 0.001, 0.0005, 0.00025)
+STEPS = (0.002, 0.001, 0.0005)
 
 
 def run(method: str, overrides: list[str], reading: str | None = None):
@@ -59,30 +60,32 @@ def percent(result, thesis: float) -> str:
 
 def main_part() -> None:
     print("| method (parameters) | thesis t_f [s] | entrywise, 8001 points | entrywise, converged "
-          "| matrix, 8001 points | matrix, converged | command |")  # fmt: skip
-    print("|---|---|---|---|---|---|---|")
+          "| matrix, 8001 points | command |")  # fmt: skip
+    print("|---|---|---|---|---|---|")
     refined, checked, statuses = {}, [], set()
     for label, method, overrides, thesis in TABLE:
         cells = []
         for reading in READINGS:
             plain = run(method, overrides, reading)
-            converged = run(method, overrides + CONVERGE, reading)
-            grid = converged.timing.refinement[-1][0] if converged.timing.refinement else "-"
-            cells += [percent(plain, thesis), f"{duration(converged)} ({grid})"]
-            refined[(label, reading)] = converged.timing.refinement
-            checked += [plain.check, converged.check]
-            statuses |= {plain.status, converged.status}
+            cells.append(percent(plain, thesis))
+            checked.append(plain.check)
+            statuses.add(plain.status)
+            if reading == "entrywise":  # the reading that reproduces the thesis, converged
+                converged = run(method, overrides + CONVERGE, reading)
+                grid = converged.timing.refinement[-1][0]
+                cells.append(f"{duration(converged)} ({grid})")
+                refined[label] = converged.timing.refinement
+                checked.append(converged.check)
+                statuses.add(converged.status)
         if method == "pgv":
-            cells[2:] = ["same", "same"]
+            cells[2:] = ["same"]
         command = " ".join([COMMAND, "-m", method, *(f"--set {o}" for o in overrides)])
         print(f"| {label} | {thesis:.4f} | {' | '.join(cells)} | `{command}` |")
     print()
-    for (label, reading), steps in refined.items():
-        if label.startswith("PGV") and reading == "matrix":
-            continue
+    for label, steps in refined.items():
         sequence = ", ".join(f"{t_f:.5f}" for _, t_f in steps)
         name = label if label.startswith("PGV") else label.split(" (")[0]
-        print(f"- {name}, {reading}: {sequence} s for {steps[0][0]} to "
+        print(f"- {name}, entrywise: {sequence} s for {steps[0][0]} to "
               f"{steps[-1][0]} points;")  # fmt: skip
     torques = [check.max_torque_ratio for check in checked]
     errors = [check.max_path_error_m for check in checked]
@@ -126,7 +129,7 @@ def ds_part() -> None:
 def grid_part() -> None:
     wpv = {g: run("wpv", [f"planner.wpv.gamma={g}", *SAMPLES], "matrix") for g in WPV_GAMMAS}
     gammas = [round(0.1 * i, 1) for i in range(17)]
-    dampings = (0, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000)
+    dampings = (0, 0.5, 2, 5, 20, 100, 500)
     acc = {
         (g, d): run("acc", [f"planner.acc.gamma={g}", f"planner.acc.D={d}", *SAMPLES], "matrix")
         for g in gammas
