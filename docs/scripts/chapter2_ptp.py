@@ -23,7 +23,6 @@ from redopt.errors import InputError
 THESIS = Path(__file__).resolve().parents[2] / "tasks" / "thesis"
 TASKS = ("ch2_3r_ptp_task1", "ch2_3r_ptp_task2", "ch2_3r_ptp_task3")
 METHODS = ("acc", "wpv", "pgv")
-ENTRYWISE = ["planner.wpv.q_gamma=entrywise", "planner.acc.q_gamma=entrywise"]
 #: Table 2.3's parameters of each scheme, as its header names them.
 PARAMETERS = {"acc": ("gamma", "delta2", "delta1_max", "D"), "wpv": ("gamma",), "pgv": ("delta",)}
 
@@ -40,7 +39,7 @@ def table_2_2_part() -> None:
           "| re-simulation deviation [rad] | TOPP-RA on the optimal path [s] |")  # fmt: skip
     print("|---|---|---|---|---|---|---|---|")
     for number, task in enumerate(TASKS, 1):
-        result = redopt.plan(redopt.load_task(THESIS / f"{task}.yaml"))
+        result = comparison(task).collocation  # the plan of `redopt plan TASK`
         check = winner(result)
         topp = check["topp_duration_s"]
         print(f"| {number} | [withheld] | {duration(result)} | {check['max_torque_ratio']:.4f} / "
@@ -59,11 +58,23 @@ def parameters(task: str, method: str) -> str:
     return "{" + ", ".join(values) + "}"
 
 
-def comparison(task: str, overrides: list[str]):
+_COMPARED: dict = {}
+
+
+def comparison(task: str):
+    """``redopt compare`` on ``task`` (computed once for every part)."""
+    if task not in _COMPARED:
+        _COMPARED[task] = redopt.compare(redopt.read_task(THESIS / f"{task}.yaml"))
+    return _COMPARED[task]
+
+
+def on_derived_path(task: str, method: str, overrides: dict):
+    """A two-step plan on the path ``task``'s optimum traced (None: an input error)."""
+    source = comparison(task).derived.with_method(method).with_overrides(overrides)
     try:
-        return redopt.compare(redopt.read_task(THESIS / f"{task}.yaml", overrides))
-    except InputError as exc:
-        return str(exc)
+        return redopt.plan(source.build())
+    except InputError:
+        return None
 
 
 def above(result, best: float) -> str:
@@ -77,7 +88,7 @@ def table_2_3_part() -> None:
           "| PGV {delta} |")  # fmt: skip
     print("|---|---|---|---|---|")
     for number, task in enumerate(TASKS, 1):
-        compared = comparison(task, [])
+        compared = comparison(task)
         best = compared.collocation.duration_s
         cells = [f"{above(compared.two_step[m], best)} {parameters(task, m)}" for m in METHODS]
         print(f"| {number} | {best:.4f} | {' | '.join(cells)} |")
@@ -87,27 +98,16 @@ def entrywise_part() -> None:
     print("| task | ACC | WPV |")
     print("|---|---|---|")
     for number, task in enumerate(TASKS, 1):
-        compared = comparison(task, ENTRYWISE)
-        if isinstance(compared, str):
-            print(f"| {number} | input_error | input_error |")
-            continue
-        best = compared.collocation.duration_s
-        print(f"| {number} | {above(compared.two_step['acc'], best)} | "
-              f"{above(compared.two_step['wpv'], best)} |")  # fmt: skip
-
-
-_JOINT_GOAL: list = []
-
-
-def joint_goal():
-    """The comparison on the joint-goal example (computed once)."""
-    if not _JOINT_GOAL:
-        _JOINT_GOAL.append(comparison("ch2_3r_ptp_joint_goal", []))
-    return _JOINT_GOAL[0]
+        best = comparison(task).collocation.duration_s
+        cells = []
+        for method in ("acc", "wpv"):
+            result = on_derived_path(task, method, {f"planner.{method}.q_gamma": "entrywise"})
+            cells.append("input_error" if result is None else above(result, best))
+        print(f"| {number} | {' | '.join(cells)} |")
 
 
 def joint_goal_part() -> None:
-    compared = joint_goal()
+    compared = comparison("ch2_3r_ptp_joint_goal")
     best = compared.collocation.duration_s
     cells = ", ".join(f"{m.upper()} {above(compared.two_step[m], best)}" for m in METHODS)
     print(f"Joint goal: collocation {best:.4f} s; {cells}.")
@@ -119,8 +119,8 @@ SWEEPS = {"pgv": ("delta", [0, 1e-5, 1e-4, 1e-3, 0.01, 0.03, 0.1, 0.32]),
 
 
 def fig_2_11_part() -> None:
-    derived = joint_goal().derived
-    best = joint_goal().collocation.duration_s
+    derived = comparison("ch2_3r_ptp_joint_goal").derived
+    best = comparison("ch2_3r_ptp_joint_goal").collocation.duration_s
     print("| method | parameter | t_f [s] over the sweep | best |")
     print("|---|---|---|---|")
     for method, (name, grid) in SWEEPS.items():
