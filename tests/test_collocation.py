@@ -14,7 +14,7 @@ from redopt.collocation import (
     time_guess,
 )
 from redopt.collocation.plan import plan_point_to_point, verify
-from redopt.config import load_robot_file
+from redopt.config import load_robot_file, load_task
 from redopt.model import build_robot
 from redopt.timing import ToppSettings
 from tests.conftest import ROOT
@@ -351,3 +351,14 @@ def replace_limits(robot, limits):
     other = copy.copy(robot)
     other.limits = limits
     return other
+
+
+def test_solver_limits_are_cpu_time_unless_a_wall_limit_is_asked_for():
+    # A busy machine slows a start down; only a limit the task sets on the wall
+    # clock can make it fail for that.
+    task = ROOT / "tasks" / "thesis" / "ch2_3r_ptp_task2.yaml"
+    default = load_task(task)[1].collocation
+    assert default.time_limits() == {"max_cpu_time": 60.0}
+    both = load_task(task, ["collocation.max_cpu_s=30", "collocation.max_wall_s=90"])[1].collocation
+    assert both.time_limits() == {"max_cpu_time": 30.0, "max_wall_time": 90.0}
+    assert "max_wall_s = 90 s" in both.time_limit_text()

@@ -240,7 +240,7 @@ class AlongPath:
         options = {
             "print_level": 0,
             "sb": "yes",
-            "max_wall_time": float(self.settings.max_wall_s),
+            **self.settings.time_limits(),
             "max_iter": 3000,
             **(WARM_START if warm else {} if barrier is None else {"mu_init": barrier}),
             **self.settings.ipopt,

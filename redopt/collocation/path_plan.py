@@ -212,7 +212,7 @@ def plan_along_path(
             " IPOPT found the constraints infeasible: along this path the arm may not hold "
             "itself within its limits in any posture (step 2 of a scheme names where)."
             if result.status == PlanStatus.INFEASIBLE
-            else " Try more collocation.intervals, or a larger collocation.max_wall_s."
+            else " Try more collocation.intervals, or a larger collocation.max_cpu_s."
         )
         result.message = (
             "Collocation along the path found no solution from any warm start: "

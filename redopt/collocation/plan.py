@@ -284,8 +284,8 @@ def plan_point_to_point(
         )
         if result.status == PlanStatus.TIME_LIMIT:
             result.message += (
-                f" A start reached the wall-time limit (collocation.max_wall_s = "
-                f"{settings.max_wall_s:g} s): give it more time, or fewer intervals."
+                f" A start reached its time limit ({settings.time_limit_text()}): give it "
+                "more time, or fewer intervals."
             )
         return result
     solution, verification, motion = best or unverified

@@ -35,7 +35,9 @@ class CollocationSettings:
         refine: Further N, each solve warm-started from the previous solution.
         starts: Number of initial guesses.
         seed: Seed of the random perturbations of the guesses.
-        max_wall_s: Wall-clock limit of one IPOPT solve [s].
+        max_cpu_s: CPU-time limit of one IPOPT solve [s]: a busy machine slows a
+            start down but does not make it fail.
+        max_wall_s: Wall-clock limit of one IPOPT solve [s] (None: none).
         ipopt: Options passed to IPOPT (e.g. {"tol": 1e-8}).
         auto_refine: When no start passes its verification, how many times the
             fastest is solved again on twice the intervals.
@@ -57,12 +59,27 @@ class CollocationSettings:
     refine: tuple[int, ...] = ()
     starts: int = 3
     seed: int = 0
-    max_wall_s: float = 60.0
+    max_cpu_s: float = 60.0
+    max_wall_s: float | None = None
     ipopt: dict[str, Any] = field(default_factory=dict)
     interval_bounds: bool = True
     auto_refine: int = 2
     hessian: str = "auto"
     jobs: int | None = None
+
+    def time_limits(self) -> dict[str, float]:
+        """IPOPT's time limits of one solve: CPU time, and wall time if one is set."""
+        limits = {"max_cpu_time": float(self.max_cpu_s)}
+        if self.max_wall_s is not None:
+            limits["max_wall_time"] = float(self.max_wall_s)
+        return limits
+
+    def time_limit_text(self) -> str:
+        """The limits in words, with the fields that set them."""
+        text = f"collocation.max_cpu_s = {self.max_cpu_s:g} s of CPU time"
+        if self.max_wall_s is not None:
+            text += f", collocation.max_wall_s = {self.max_wall_s:g} s"
+        return text
 
 
 @dataclass

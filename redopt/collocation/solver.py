@@ -250,7 +250,7 @@ class PointToPoint:
         options = {
             "print_level": 0,
             "sb": "yes",
-            "max_wall_time": float(self.settings.max_wall_s),
+            **self.settings.time_limits(),
             "max_iter": 3000,
             **self.settings.ipopt,
         }

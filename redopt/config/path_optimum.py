@@ -56,6 +56,7 @@ def path_collocation_settings(source: TaskSource, task: TaskFile):
     return CollocationSettings(
         intervals=c.intervals,
         refine=refine,
+        max_cpu_s=c.max_cpu_s,
         max_wall_s=c.max_wall_s,
         ipopt=dict(c.ipopt),
         hessian="exact" if c.hessian == "auto" else c.hessian,

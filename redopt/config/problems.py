@@ -322,6 +322,7 @@ def build_point_to_point_problem(source: TaskSource):
         refine=tuple(c.refine),
         starts=c.starts,
         seed=c.seed,
+        max_cpu_s=c.max_cpu_s,
         max_wall_s=c.max_wall_s,
         ipopt=dict(c.ipopt),
         interval_bounds=c.interval_bounds,

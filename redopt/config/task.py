@@ -283,7 +283,10 @@ class CollocationSpec(StrictModel):
     refine: list[Annotated[int, Field(ge=2, le=2000)]] = Field(default_factory=list)
     starts: int = Field(default=3, ge=1, le=100)
     seed: int = 0
-    max_wall_s: PositiveFloat = 60.0
+    max_cpu_s: PositiveFloat = 60.0
+    """CPU-time limit of one IPOPT solve [s]: a busy machine slows a start, it does not fail it."""
+    max_wall_s: PositiveFloat | None = None
+    """Wall-clock limit of one IPOPT solve [s], if one is wanted as well."""
     ipopt: dict[str, float | int | str] = Field(default_factory=dict)
     interval_bounds: bool = True
     """Bound torque and velocity also at interval middles (trapezoid's interpolation)."""

@@ -27,7 +27,7 @@ class PlanStatus(StrEnum):
     START_NOT_FOUND = "start_not_found"  # the initial-configuration search failed
     INFEASIBLE = "infeasible"  # no parameterization meets the limits (step 2)
     LIMIT_VIOLATION = "limit_violation"  # the plan fails its independent check
-    TIME_LIMIT = "time_limit"  # a solver reached its wall-time limit (collocation)
+    TIME_LIMIT = "time_limit"  # a solver reached its CPU- or wall-time limit (collocation)
     ITERATION_LIMIT = "iteration_limit"  # a solver reached its iteration limit (collocation)
     SOLVER_FAILED = "solver_failed"  # the solver stopped on a numerical error (collocation)
 

@@ -129,7 +129,8 @@ def rate_limited(
             ``minimum_duration`` (the minimum time without the rate bound).
         intervals: Number N of equal time intervals of the result.
         max_iterations: IPOPT's iteration limit, per mesh.
-        time_limit_s: IPOPT's wall-time limit [s], per mesh.
+        time_limit_s: IPOPT's CPU-time limit [s], per mesh (CPU time: a busy
+            machine slows the solve but does not fail it).
 
     Raises:
         TorqueRateFailure: IPOPT did not converge on a mesh.
@@ -234,7 +235,7 @@ def _solve(
     nlp = {"x": variables, "f": T / t_guess, "g": ca.vertcat(*constraints)}
     options = {
         "print_time": False,
-        "ipopt": {"print_level": 0, "max_iter": max_iterations, "max_wall_time": time_limit_s,
+        "ipopt": {"print_level": 0, "max_iter": max_iterations, "max_cpu_time": time_limit_s,
                   "tol": 1e-9,
                   "acceptable_tol": 1e-6, "sb": "yes"},
     }  # fmt: skip
