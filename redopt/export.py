@@ -19,8 +19,9 @@ motion's end:
   file's whole model at each exported sample, so they are the torques that
   realise exactly the exported positions, velocities and accelerations.
 
-Formats: ``csv`` (one row per sample), ``json`` (arrays and metadata) and
-``ros``, a trajectory_msgs/msg/JointTrajectory (ROS 2) as YAML.
+Formats: ``csv`` (one row per sample), ``json`` (arrays and metadata),
+``ros``, a trajectory_msgs/msg/JointTrajectory (ROS 2) as YAML, and
+``rosbag2``, a bag folder in MCAP storage (:mod:`redopt.rosbag`).
 """
 
 from __future__ import annotations
@@ -36,8 +37,10 @@ import numpy as np
 from redopt.errors import InputError
 from redopt.plan_folder import Motion, load_result
 
-#: Export formats and the file suffix each writes.
-FORMATS = {"csv": ".csv", "json": ".json", "ros": "_ros.yaml"}
+#: Export formats and the suffix of the file (or folder) each writes.
+FORMATS = {"csv": ".csv", "json": ".json", "ros": "_ros.yaml", "rosbag2": "_rosbag2"}
+#: The formats written as a folder (a rosbag2 bag), not as one text file.
+FOLDER_FORMATS = ("rosbag2",)
 
 #: The highest rate accepted [Hz], and the most samples one export may hold.
 MAX_RATE_HZ = 100_000.0
@@ -263,6 +266,8 @@ def render(trajectory: ExportedTrajectory, fmt: str) -> str:
         return _json(trajectory)
     if fmt == "ros":
         return _ros(trajectory)
+    if fmt in FOLDER_FORMATS:
+        raise InputError(f"--format {fmt}: writes a folder, not a text (redopt.rosbag).")
     raise InputError(f"--format {fmt!r}: expected one of {', '.join(FORMATS)}.")
 
 

@@ -21,7 +21,8 @@ file to its result folder's manifest.
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable
+import shutil
+from collections.abc import Callable, Iterable
 from contextlib import suppress
 from pathlib import Path
 
@@ -150,3 +151,62 @@ def write_owned_file(
     write_file(target, text)
     own([target], command)
     return target
+
+
+def write_owned_folder(
+    target: Path | str,
+    fill: Callable[[Path], None],
+    command: str,
+    inputs: Iterable[Path] = (),
+    home: Path | None = None,
+) -> list[Path]:
+    """A folder output (a rosbag2 bag): built in a staging sibling, then renamed into place.
+
+    The rule of :func:`check_file_target`, for a folder: an existing ``target``
+    is replaced only when it lies in ``home`` and every file in it is one that
+    ``command`` wrote there (its manifest says so); any other existing path is
+    refused, ``--force`` or not, since redopt never deletes what it cannot show
+    it wrote. ``fill(folder)`` writes the contents. Returns the files written,
+    which join their result folder's manifest.
+    """
+    target = Path(os.path.abspath(target))
+    check_path_length(target)
+    if target.is_symlink() or (target.exists() and not target.is_dir()):
+        raise OutputError(f"{target}: exists and is not a folder; choose another name.")
+    for given in inputs:
+        if given is not None and _same(target, Path(given)):
+            raise OutputError(f"{target}: is an input of this `redopt {command}`.")
+    folder = result_folder_of(target)
+    if folder is not None and not (home is not None and _same(folder, Path(home))):
+        raise OutputError(
+            f"{target}: is inside the result folder {folder}; a `redopt {command}` output may "
+            "not go into another result. Write it outside result folders."
+        )
+    old = sorted(p for p in target.rglob("*") if p.is_file()) if target.exists() else []
+    if target.exists() and (folder is None or any(writer_of(p) != command for p in old)):
+        raise OutputError(
+            f"{target}: exists, and redopt cannot show it wrote everything in it; choose a new "
+            "folder name (redopt never deletes a folder it did not write)."
+        )
+    if not target.parent.is_dir():
+        raise OutputError(f"{target}: its folder {target.parent} does not exist.")
+    # Built under its own name inside a hidden staging folder: a bag's files are
+    # named after its folder, and must not carry the staging name.
+    staging = staging_name(target)
+    built, retired = staging / target.name, staging / f"{target.name}.replaced"
+    try:
+        clean_leftovers(target)
+        staging.mkdir()
+        fill(built)
+        if target.exists():
+            os.replace(target, retired)
+        os.replace(built, target)
+    except BaseException as exc:
+        shutil.rmtree(staging, ignore_errors=True)
+        if isinstance(exc, OSError):
+            raise OutputError(f"{target}: cannot be written ({exc.strerror or exc}).") from None
+        raise
+    shutil.rmtree(staging, ignore_errors=True)
+    written = sorted(p for p in target.rglob("*") if p.is_file())
+    own(written, command)
+    return written

@@ -14,6 +14,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 import yaml
+from rosbags.rosbag2 import Reader
+from rosbags.typesys import Stores, get_typestore
 from typer.testing import CliRunner
 
 from redopt import api
@@ -154,6 +156,44 @@ def test_ros_yaml_of_the_table_2_1_plan(plans):
     # The file joins the result folder's manifest: redopt replaces it on the next export.
     assert file.name in json.loads((plans["line"] / MANIFEST).read_text())["files"]
     assert run("export", plans["line"], "-r", 500, "-f", "ros").exit_code == 0
+
+
+def test_a_rosbag2_export_reads_back_with_rosbags_as_the_csv(plans, tmp_path):
+    assert run("export", plans["ur10"], "-r", 500, "-f", "csv").exit_code == 0
+    result = run("export", plans["ur10"], "-r", 500, "-f", "rosbag2")
+    assert result.exit_code == 0, result.output
+    bag = plans["ur10"] / "trajectory_500hz_rosbag2"
+    header, table = read_csv(plans["ur10"] / "trajectory_500hz.csv")
+    names = [column.split(".", 1)[1] for column in header if column.startswith("position.")]
+    n = len(names)
+    store = get_typestore(Stores.ROS2_JAZZY)  # written with Humble's definitions: the same types
+    messages: dict[str, list] = {}
+    assert sorted(p.suffix for p in bag.iterdir()) == [".mcap", ".yaml"]
+    with Reader(bag) as reader:
+        for connection, stamp, raw in reader.messages():
+            message = store.deserialize_cdr(raw, connection.msgtype)
+            messages.setdefault(connection.topic, []).append((stamp, message))
+    [(stamp, trajectory)] = messages["/joint_trajectory"]
+    assert stamp == 0 and list(trajectory.joint_names) == names
+    times = [p.time_from_start.sec + 1e-9 * p.time_from_start.nanosec for p in trajectory.points]
+    np.testing.assert_allclose(times, table[:, 0], atol=1e-12)
+    positions = np.array([p.positions for p in trajectory.points])
+    # Equal to the CSV's 15 significant digits.
+    np.testing.assert_allclose(positions, table[:, 1 : 1 + n], rtol=1e-14, atol=1e-14)
+    efforts = np.array([p.effort for p in trajectory.points])
+    np.testing.assert_allclose(efforts, table[:, 1 + 3 * n :], rtol=1e-14, atol=1e-12)
+    states = messages["/joint_states"]
+    assert [s for s, _ in states] == [round(t * 1e9) for t in table[:, 0]]
+    np.testing.assert_array_equal(np.array([m.position for _, m in states]), positions)
+    # The bag joins the manifest and the next export replaces it; a user's folder is kept.
+    files = json.loads((plans["ur10"] / MANIFEST).read_text())["files"]
+    assert "trajectory_500hz_rosbag2/metadata.yaml" in files
+    assert run("export", plans["ur10"], "-r", 500, "-f", "rosbag2").exit_code == 0
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "notes.txt").write_text("keep")
+    refused = run("export", plans["ur10"], "-r", 500, "-f", "rosbag2", "--out", mine)
+    assert refused.exit_code == 2 and (mine / "notes.txt").read_text() == "keep"
 
 
 def test_json_export_matches_the_csv(plans):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Any
 
@@ -57,20 +58,27 @@ def export_plan(
 ):
     """Write a plan folder's motion at a controller's rate; returns (trajectory, file).
 
-    The file is ``folder/trajectory_<rate>hz.<format>`` unless ``out`` is
+    ``rosbag2`` writes a bag folder (MCAP storage, :mod:`redopt.rosbag`),
+    ``folder/trajectory_<rate>hz_rosbag2``, which replaces only a bag this
+    command wrote there. The file is ``folder/trajectory_<rate>hz.<format>`` unless ``out`` is
     given, written atomically by the rule of :mod:`redopt.file_output`: never
     over a result's own files or another result's; inside ``folder`` it joins
     the manifest. A file redopt did not write is replaced only with
     ``force``. See :mod:`redopt.export`.
     """
-    from redopt.export import default_name, export_folder, render
-    from redopt.file_output import check_file_target, write_owned_file
+    from redopt.export import FOLDER_FORMATS, default_name, export_folder, render
+    from redopt.file_output import check_file_target, write_owned_file, write_owned_folder
     from redopt.plan_folder import result_inputs
+    from redopt.rosbag import write_bag
 
     check_export(rate_hz, fmt)
     folder = Path(folder)
     target = Path(out) if out is not None else folder / default_name(rate_hz, fmt)
     inputs = result_inputs(folder)
+    if fmt in FOLDER_FORMATS:
+        trajectory = export_folder(folder, rate_hz)
+        write_owned_folder(target, lambda bag: write_bag(trajectory, bag), "export", inputs, folder)
+        return trajectory, Path(os.path.abspath(target))
     check_file_target(target, "export", force, inputs, home=folder)
     trajectory = export_folder(folder, rate_hz)
     target = write_owned_file(target, render(trajectory, fmt), "export", force, inputs, folder)

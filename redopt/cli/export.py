@@ -20,7 +20,7 @@ from redopt.cli.common import (
     table,
 )
 
-FORMAT_NAMES = ("csv", "json", "ros")
+FORMAT_NAMES = ("csv", "json", "ros", "rosbag2")
 
 RateOption = Annotated[
     float,
@@ -37,8 +37,10 @@ FormatOption = Annotated[
         "--format",
         "-f",
         metavar="|".join(FORMAT_NAMES),
-        help="csv (a row per sample), json (arrays and figures), or ros (a "
-        "trajectory_msgs/JointTrajectory as YAML, ROS 2 field names).",
+        help="csv (a row per sample), json (arrays and figures), ros (a "
+        "trajectory_msgs/JointTrajectory as YAML, ROS 2 field names), or rosbag2 (a bag "
+        "folder, MCAP storage: /joint_trajectory and /joint_states; pip install "
+        "'redopt[ros]').",
         autocompletion=lambda: list(FORMAT_NAMES),
     ),
 ]
