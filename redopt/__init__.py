@@ -28,6 +28,7 @@ API = (
     "summarize",
     "write",
     "export_plan",  # not "export": that name is the module redopt.export
+    "export_text",
     "schema_text",
     "TaskSource",
 )

@@ -8,6 +8,8 @@ against the limits read from the robot file.
 
 import json
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -194,6 +196,24 @@ def test_a_rosbag2_export_reads_back_with_rosbags_as_the_csv(plans, tmp_path):
     (mine / "notes.txt").write_text("keep")
     refused = run("export", plans["ur10"], "-r", 500, "-f", "rosbag2", "--out", mine)
     assert refused.exit_code == 2 and (mine / "notes.txt").read_text() == "keep"
+
+
+def test_out_dash_streams_a_text_format_to_stdout_and_writes_no_file(plans, tmp_path):
+    before = sorted(p.name for p in plans["line"].iterdir())
+    done = subprocess.run(
+        [sys.executable, "-m", "redopt", "export", str(plans["line"]), "-r", "250", "--out", "-"],
+        capture_output=True, text=True, cwd=tmp_path,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert run("export", plans["line"], "-r", 250, "--out", tmp_path / "file.csv").exit_code == 0
+    assert done.stdout == (tmp_path / "file.csv").read_text()  # the same text, byte for byte
+    assert "export" in done.stderr  # the table goes to stderr
+    assert sorted(p.name for p in plans["line"].iterdir()) == before and not list(
+        tmp_path.glob("-")
+    )
+    for extra, message in ((["-f", "rosbag2"], "writes a folder"), (["--json"], "stdout")):
+        refused = run("export", plans["line"], "-r", 250, "--out", "-", *extra)
+        assert refused.exit_code == 2 and message in refused.output, refused.output
 
 
 def test_json_export_matches_the_csv(plans):

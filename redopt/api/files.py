@@ -49,6 +49,21 @@ def check_export(rate_hz: float, fmt: str) -> None:
         raise InputError(f"--format {fmt!r}: expected one of {', '.join(FORMATS)}.")
 
 
+def export_text(folder: Path | str, rate_hz: float, fmt: str = "csv"):
+    """A plan folder's motion at a controller's rate as text, written nowhere.
+
+    Returns (trajectory, text) for a text format (``csv``, ``json``, ``ros``):
+    what ``redopt export RESULT --out -`` streams to stdout.
+    """
+    from redopt.export import FOLDER_FORMATS, export_folder, render
+
+    check_export(rate_hz, fmt)
+    if fmt in FOLDER_FORMATS:
+        raise InputError(f"--format {fmt} writes a folder: give --out FOLDER, not '-'.")
+    trajectory = export_folder(Path(folder), rate_hz)
+    return trajectory, render(trajectory, fmt)
+
+
 def export_plan(
     folder: Path | str,
     rate_hz: float,

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 from typing import Annotated
 
@@ -10,15 +11,18 @@ from rich.markup import escape
 from rich.table import Table
 
 from redopt.cli.common import (
+    OUTPUT,
     ForceOption,
     JsonOption,
     QuietOption,
     VerboseOption,
     console,
     emit,
+    error_console,
     reported,
     table,
 )
+from redopt.errors import InputError
 
 FORMAT_NAMES = ("csv", "json", "ros", "rosbag2")
 
@@ -60,7 +64,8 @@ def export(
             "--out",
             "-o",
             metavar="FILE",
-            help="File to write \\[default: RESULT/trajectory_<rate>hz.<format>].",
+            help="File to write, or - for stdout (a text format; the table then goes to "
+            "stderr) \\[default: RESULT/trajectory_<rate>hz.<format>].",
         ),
     ] = None,
     force: ForceOption = False,
@@ -77,6 +82,15 @@ def export(
     """
     from redopt import api
 
+    if out is not None and str(out) == "-":
+        if OUTPUT.json:  # the decorator took --json into OUTPUT
+            raise InputError("--out - writes the export to stdout, where --json also writes.")
+        trajectory, text = api.export_text(result, rate, fmt)
+        sys.stdout.write(text)
+        sys.stdout.flush()
+        if not OUTPUT.quiet:
+            error_console.print(export_table(trajectory, Path("-")))
+        return
     trajectory, file = api.export_plan(result, rate, fmt, out, force)
     console.print(export_table(trajectory, file))
     emit({**trajectory.summary(), "file": str(file)})
