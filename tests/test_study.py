@@ -105,6 +105,11 @@ def test_tpe_writes_the_grid_files_and_resumes_with_more_trials(tmp_path):
     stage1 = trials_of(folder, "ch2_3r_line-tpe-stage1")
     assert len(stage1) == 7 and all(t.state.name in ("COMPLETE", "FAIL") for t in stage1)
     assert len(read_rows(folder)) == 10
+    # The study names its objective (optuna-dashboard's axis, not "Objective 0").
+    storage = f"sqlite:///{folder / 'study.db'}"
+    assert optuna.load_study(study_name="ch2_3r_line-tpe-stage1", storage=storage).metric_names == [
+        "duration_s"
+    ]
 
 
 @pytest.mark.slow

@@ -30,6 +30,7 @@ from __future__ import annotations
 import json
 import math
 import time
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -272,6 +273,11 @@ def _open_study(optuna, name, storage, base, stage, objective, fixed):
     if recorded is None:
         study.set_user_attr("redopt_space", record)
         study.set_user_attr("redopt_fixed", json.dumps(fixed))
+        # The objective's name, which optuna-dashboard shows instead of "Objective 0"
+        # (an experimental Optuna API: its warning is not the user's concern).
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+            study.set_metric_names([objective])
     elif recorded != record:
         raise InputError(
             f"study {name!r} in {storage.url} was made for another task, space or objective; "
