@@ -81,7 +81,7 @@ def test_plot_rejects_a_folder_that_is_no_result(tmp_path):
     assert "not a redopt result folder" in result.output
 
 
-def test_index_links_every_data_file_describes_every_figure_and_cuts_no_number(tmp_path):
+def test_index_links_every_data_file_describes_every_figure_at_four_digits(tmp_path):
     from redopt.figures.index import write_index
 
     folder = tmp_path / "r"
@@ -100,4 +100,6 @@ def test_index_links_every_data_file_describes_every_figure_and_cuts_no_number(t
     alts = dict(re.findall(r"<img src='([^']+)' alt='([^']+)'>", index))
     assert alts["profiles.png"].startswith("Joint velocities and torques over time")
     assert alts["heatmap_stage2.png"].endswith("(a heat map), stage 2")
-    assert "0.89912345678" in index and "0.123456789012" in index and "11.0]" in index
+    # Four significant digits (summary.json, linked, has every digit); no list is cut.
+    assert "<td>0.8991</td>" in index and "[0.1235, 2.5, 3, " in index and ", 11]" in index
+    assert "0.89912345678" not in index

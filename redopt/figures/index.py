@@ -44,11 +44,20 @@ def _table(rows: list[dict]) -> str:
     return f"<table><tr>{head}</tr>{body}</table>"
 
 
+#: Significant digits of the numbers a page shows (summary.json, linked, has them all).
+DIGITS = 4
+
+
 def _cell(value) -> str:
-    # Whole: repr gives a float's shortest exact digits, and lists are not cut.
-    if isinstance(value, (list, dict)):
+    if isinstance(value, bool) or value is None:
+        return "" if value is None else str(value)
+    if isinstance(value, float):
+        return f"{value:.{DIGITS}g}"
+    if isinstance(value, list):
+        return "[" + ", ".join(_cell(item) for item in value) + "]"
+    if isinstance(value, dict):
         return json.dumps(value)
-    return "" if value is None else str(value)
+    return str(value)
 
 
 def _alt_text(stem: str, title: str) -> str:
@@ -100,13 +109,16 @@ def write_index(folder: Path, title: str) -> Path:
         parts.append(f"<h2>Results</h2><ul>{links}</ul>")
     data = sorted(
         p for p in folder.iterdir()
-        if p.is_file() and p.suffix in (".csv", ".json") and not p.name.startswith(".")
+        if p.is_file() and p.suffix in (".csv", ".json", ".yaml") and not p.name.startswith(".")
     )  # fmt: skip
-    if data:
+    # A rosbag2 export is a folder: linked by its metadata.yaml.
+    bags = sorted(p / "metadata.yaml" for p in folder.iterdir() if (p / "metadata.yaml").is_file())
+    if data or bags:
         links = "".join(
-            f"<li><a href='{html.escape(p.name)}'>{html.escape(p.name)}</a> "
+            f"<li><a href='{html.escape(p.relative_to(folder).as_posix())}'>"
+            f"{html.escape(p.relative_to(folder).as_posix())}</a> "
             f"({size_text(p.stat().st_size)})</li>"
-            for p in data
+            for p in [*data, *bags]
         )
         parts.append(f"<h2>Files</h2><ul>{links}</ul>")
     for png in pngs:
