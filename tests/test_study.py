@@ -6,6 +6,8 @@ import os
 import signal
 import sys
 
+import matplotlib.image
+import numpy as np
 import optuna
 import pytest
 import yaml
@@ -105,6 +107,11 @@ def test_tpe_writes_the_grid_files_and_resumes_with_more_trials(tmp_path):
     stage1 = trials_of(folder, "ch2_3r_line-tpe-stage1")
     assert len(stage1) == 7 and all(t.state.name in ("COMPLETE", "FAIL") for t in stage1)
     assert len(read_rows(folder)) == 10
+    # Its figure: each trial's objective and the best so far; the page names the sampler.
+    image = matplotlib.image.imread(folder / "trials.png")
+    assert float(np.var(image[..., :3])) > 1e-3
+    assert runner.invoke(app, ["plot", str(folder)]).exit_code == 0
+    assert "<title>tpe: tpe search</title>" in (folder / "index.html").read_text()
     # The study names its objective (optuna-dashboard's axis, not "Objective 0").
     storage = f"sqlite:///{folder / 'study.db'}"
     assert optuna.load_study(study_name="ch2_3r_line-tpe-stage1", storage=storage).metric_names == [

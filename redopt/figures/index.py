@@ -29,6 +29,7 @@ _ALT_TEXTS = {
     "speed_compare": "Joint velocity norm over time: the global optimum and the two-step methods",
     "heatmap_stage": "Objective over a stage's two tuned parameters (a heat map)",
     "line_stage": "Objective against a stage's tuned parameter",
+    "trials": "Each trial's objective and the best so far (a sampled search)",
 }
 
 

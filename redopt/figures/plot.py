@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 from redopt.errors import InputError
@@ -58,8 +59,10 @@ def plot_folder(folder: Path) -> list[Path]:
         written.append(plots.normalized_profiles(folder, summary))
         written.append(plots.stroboscopic(folder, summary, "trajectory.csv"))
         title = f"{summary.get('task')}: {summary.get('method')} plan"
-    elif (folder / "grid.csv").is_file() or (folder / "batch.json").is_file():
-        title = f"{folder.name}: {'grid' if (folder / 'grid.csv').is_file() else 'batch'}"
+    elif (folder / "grid.csv").is_file():
+        title = f"{folder.name}: {_sampler(folder)} search"
+    elif (folder / "batch.json").is_file():
+        title = f"{folder.name}: batch"
     else:
         raise InputError(
             f"{folder}: not a redopt result folder (no summary.json, compare.json, grid.csv "
@@ -68,3 +71,12 @@ def plot_folder(folder: Path) -> list[Path]:
     written = [path for path in written if path is not None]
     written.append(write_index(folder, title))
     return written
+
+
+def _sampler(folder: Path) -> str:
+    """The sampler a tune folder's best.json names (grid if none can be read)."""
+    try:
+        recorded = json.loads((folder / "best.json").read_text()).get("sampler")
+    except (OSError, ValueError, AttributeError):
+        recorded = None
+    return recorded if isinstance(recorded, str) else "grid"

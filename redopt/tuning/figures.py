@@ -1,4 +1,8 @@
-"""Figures of a grid: a heat map per two-axis stage, a line per one-axis stage."""
+"""Figures of a search: stage figures of a grid, and the trials of a sampled search.
+
+A grid draws a heat map per two-axis stage and a line per one-axis stage; a
+sampled search draws each trial's objective and the best so far.
+"""
 
 from __future__ import annotations
 
@@ -135,3 +139,40 @@ def _fixed(fixed: list[dict[str, Any]] | None, number: int) -> str:
     if not values:
         return ""
     return " (" + ", ".join(f"{k} = {_label(v)}" for k, v in values.items()) + " fixed)"
+
+
+def trials_figure(folder: Path, rows: list[dict[str, Any]], objective: str, name: str = "",
+                  sampler: str = "") -> Path | None:  # fmt: skip
+    """trials.png of a sampled search: each trial's objective, and the best so far.
+
+    Args:
+        folder: The tuning folder.
+        rows: grid.csv's rows as :meth:`GridStore.all_parsed` reads them, in trial order.
+        objective: The minimized field.
+        name: The task's name, for the title.
+        sampler: The sampler's name, for the title.
+    """
+    from redopt.figures import style
+
+    if not rows:
+        return None
+    values = np.array([np.nan if r["value"] is None else r["value"] for r in rows], float)
+    trial = np.arange(1, len(rows) + 1)
+    fig, ax = style.new()
+    for stage in sorted({r["stage"] for r in rows}):
+        mine = np.array([r["stage"] == stage for r in rows])
+        ax.plot(trial[mine], values[mine], "o", label=f"stage {stage}")
+    running = np.fmin.accumulate(np.where(np.isnan(values), np.inf, values))
+    shown = np.isfinite(running)
+    if shown.any():
+        ax.step(trial[shown], running[shown], where="post", color="black", label="best so far")
+    failed = np.isnan(values)
+    if failed.any() and np.isfinite(values).any():
+        ax.plot(trial[failed], np.full(failed.sum(), np.nanmin(values)), "x", color="tab:red",
+                label="infeasible or failed")  # fmt: skip
+    ax.set_xlabel("trial")
+    ax.set_ylabel(objective)
+    ax.set_title(f"{name}: {objective} by trial ({sampler} search)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    return style.save(fig, Path(folder) / "trials.png")

@@ -26,6 +26,7 @@ from redopt.file_output import write_file
 from redopt.folders import FolderLock
 from redopt.planner import plan
 from redopt.runs.evaluate import Outcome, evaluate
+from redopt.tuning.figures import stage_figures, trials_figure
 from redopt.tuning.progress import Progress
 from redopt.tuning.spec import parse_values
 from redopt.tuning.store import GridStore, best_row
@@ -219,6 +220,13 @@ def tune(
         result = TuneResult(folder=Path(folder), objective=objective, best=None)
         run_study(base, stages, Path(folder), backend, objective, study, result, progress)
         _write_best(base, objective, result, stages)
+        store = GridStore(folder, keys, objective)
+        try:
+            rows = store.all_parsed()
+        finally:
+            store.close()
+        figure = trials_figure(folder, rows, objective, base.name, study.sampler)
+        result.figures = [figure] if figure is not None else []
         return result
     if sum(sizes) > max_points:
         shapes = "; ".join(
@@ -252,8 +260,6 @@ def tune(
         result.statuses = store.failure_summary()
         result.warnings = edge_warnings(stages, result.stage_best)
         _write_best(base, objective, result, stages)
-        from redopt.tuning.figures import stage_figures
-
         result.figures = stage_figures(folder, store, stages, objective, base.name, fixed_per_stage)
     return result
 
