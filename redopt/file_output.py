@@ -153,25 +153,25 @@ def write_owned_file(
     return target
 
 
-def write_owned_folder(
-    target: Path | str,
-    fill: Callable[[Path], None],
-    command: str,
-    inputs: Iterable[Path] = (),
-    home: Path | None = None,
-) -> list[Path]:
-    """A folder output (a rosbag2 bag): built in a staging sibling, then renamed into place.
+def check_folder_target(
+    target: Path | str, command: str, inputs: Iterable[Path] = (), home: Path | None = None
+) -> Path:
+    """The absolute folder path ``command`` may write (a rosbag2 bag), or an OutputError.
 
     The rule of :func:`check_file_target`, for a folder: an existing ``target``
     is replaced only when it lies in ``home`` and every file in it is one that
     ``command`` wrote there (its manifest says so); any other existing path is
     refused, ``--force`` or not, since redopt never deletes what it cannot show
-    it wrote. ``fill(folder)`` writes the contents. Returns the files written,
-    which join their result folder's manifest.
+    it wrote.
     """
     target = Path(os.path.abspath(target))
     check_path_length(target)
-    if target.is_symlink() or (target.exists() and not target.is_dir()):
+    if target.is_symlink():
+        raise OutputError(
+            f"{target}: is a symbolic link; redopt writes folders, not through links. "
+            "Give the path of the folder itself."
+        )
+    if target.exists() and not target.is_dir():
         raise OutputError(f"{target}: exists and is not a folder; choose another name.")
     for given in inputs:
         if given is not None and _same(target, Path(given)):
@@ -188,13 +188,36 @@ def write_owned_folder(
             f"{target}: exists, and redopt cannot show it wrote everything in it; choose a new "
             "folder name (redopt never deletes a folder it did not write)."
         )
-    if not target.parent.is_dir():
-        raise OutputError(f"{target}: its folder {target.parent} does not exist.")
+    parent = target.parent
+    if not parent.exists() and not parent.parent.is_dir():
+        raise OutputError(
+            f"{target}: its folder {parent} does not exist, nor does {parent.parent}; redopt "
+            "creates at most one missing folder. Check the path, or create the folders first."
+        )
+    if parent.exists() and not parent.is_dir():
+        raise OutputError(f"{target}: {parent} is a file, not a folder.")
+    return target
+
+
+def write_owned_folder(
+    target: Path | str,
+    fill: Callable[[Path], None],
+    command: str,
+    inputs: Iterable[Path] = (),
+    home: Path | None = None,
+) -> list[Path]:
+    """A folder output, checked by :func:`check_folder_target`, built in a staging sibling.
+
+    ``fill(folder)`` writes the contents; the folder is then renamed into
+    place. Returns the files written, which join their result folder's manifest.
+    """
+    target = check_folder_target(target, command, inputs, home)
     # Built under its own name inside a hidden staging folder: a bag's files are
     # named after its folder, and must not carry the staging name.
     staging = staging_name(target)
     built, retired = staging / target.name, staging / f"{target.name}.replaced"
     try:
+        target.parent.mkdir(exist_ok=True)
         clean_leftovers(target)
         staging.mkdir()
         fill(built)

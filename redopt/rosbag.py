@@ -47,9 +47,9 @@ def write_bag(trajectory: ExportedTrajectory, folder: Path) -> None:
     State = types["sensor_msgs/msg/JointState"]
     names = list(trajectory.joint_names)
     nanoseconds = [round(k * 1e9 / trajectory.rate_hz) for k in range(len(trajectory.t))]
+    stamps = [divmod(stamp, 1_000_000_000) for stamp in nanoseconds]  # (sec, nanosec)
     points = []
-    for k, stamp in enumerate(nanoseconds):
-        seconds, rest = divmod(stamp, 1_000_000_000)
+    for k, (seconds, rest) in enumerate(stamps):
         points.append(
             Point(
                 positions=np.asarray(trajectory.positions[k], float),
@@ -65,8 +65,7 @@ def write_bag(trajectory: ExportedTrajectory, folder: Path) -> None:
         states = bag.add_connection(STATES_TOPIC, State.__msgtype__, typestore=store)
         message = Trajectory(header=origin, joint_names=names, points=points)
         bag.write(motion, 0, store.serialize_cdr(message, Trajectory.__msgtype__))
-        for k, stamp in enumerate(nanoseconds):
-            seconds, rest = divmod(stamp, 1_000_000_000)
+        for k, (stamp, (seconds, rest)) in enumerate(zip(nanoseconds, stamps, strict=True)):
             state = State(
                 header=Header(stamp=Time(sec=seconds, nanosec=rest), frame_id=""),
                 name=names,

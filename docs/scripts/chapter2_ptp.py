@@ -13,6 +13,7 @@ docs/reproduction.md shows them (all by default):
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 from parts import duration, print_parts
@@ -58,14 +59,10 @@ def parameters(task: str, method: str) -> str:
     return "{" + ", ".join(values) + "}"
 
 
-_COMPARED: dict = {}
-
-
+@functools.cache
 def comparison(task: str):
     """``redopt compare`` on ``task`` (computed once for every part)."""
-    if task not in _COMPARED:
-        _COMPARED[task] = redopt.compare(redopt.read_task(THESIS / f"{task}.yaml"))
-    return _COMPARED[task]
+    return redopt.compare(redopt.read_task(THESIS / f"{task}.yaml"))
 
 
 def on_derived_path(task: str, method: str, overrides: dict):

@@ -15,6 +15,7 @@ parameters) and prints, as markdown, the parts docs/reproduction.md shows
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 from parts import duration, print_parts, small
@@ -40,19 +41,16 @@ SHARES = (35, 45, 55, 65, 75, 85, 95)
 METHODS = ("pgv", "wpv", "acc")
 #: The task files' parameters of each scheme, as the table names them.
 PARAMETERS = {"pgv": ("delta",), "wpv": ("gamma",), "acc": ("gamma", "D", "delta2", "delta1_max")}
-_PLANS: dict[tuple[str, str, str], object] = {}
 
 
+@functools.cache
 def planned(task: str, method: str, reading: str = "matrix"):
     """The plan of ``task`` by ``method`` (None: an input error), computed once."""
-    key = (task, method, reading)
-    if key not in _PLANS:
-        extra = [f"planner.{method}.q_gamma={reading}"] if method != "pgv" else []
-        try:
-            _PLANS[key] = plan(load_task(THESIS / f"{task}.yaml", extra, method)[1])
-        except InputError:  # gamma = 0 is not defined entrywise
-            _PLANS[key] = None
-    return _PLANS[key]
+    extra = [f"planner.{method}.q_gamma={reading}"] if method != "pgv" else []
+    try:
+        return plan(load_task(THESIS / f"{task}.yaml", extra, method)[1])
+    except InputError:  # gamma = 0 is not defined entrywise
+        return None
 
 
 def parameters(task: str, method: str) -> str:

@@ -13,6 +13,7 @@ docs/reproduction.md shows them (all by default):
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import numpy as np
@@ -31,20 +32,17 @@ TABLE_3_1 = (63.5, 63.0, 63.2, 63.1)
 OFF_AXIS = ["path.centre=[0, 0.4, 0.4]",
             "q0.seed=[0.313039, 0.672674, -2.062125, -1.50582, -1.218095]"]  # fmt: skip
 KINEMATIC = ["simulation.integrator=kinematic"]
-_RUNS: dict = {}
 
 
 def problem(task: str, overrides: tuple[str, ...] = ()):
     return load_simulation(THESIS / f"{task}.yaml", list(overrides))[1]
 
 
+@functools.cache
 def runs(task: str, overrides: tuple[str, ...] = ()) -> dict:
     """The four schemes' runs of ``task`` (computed once)."""
-    key = (task, overrides)
-    if key not in _RUNS:
-        simulated = problem(task, overrides)
-        _RUNS[key] = {method: run_simulation(simulated, method) for method in METHODS}
-    return _RUNS[key]
+    simulated = problem(task, overrides)
+    return {method: run_simulation(simulated, method) for method in METHODS}
 
 
 def mean_norms(task: str, overrides: tuple[str, ...] = ()) -> list[float]:

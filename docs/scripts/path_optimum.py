@@ -13,6 +13,7 @@ doc's text quotes, computed from the same plans).
 
 from __future__ import annotations
 
+import functools
 import sys
 from pathlib import Path
 
@@ -58,14 +59,13 @@ def shown(found: dict[str, float]) -> str:
     return ", ".join(f"{name} {share:.0f} %" for name, share in found.items())
 
 
-_ROWS: list[dict] = []
 ALL = False
 
 
+@functools.cache
 def rows() -> list[dict]:
     """Each task's plans and optimum (computed once for both parts)."""
-    if _ROWS:
-        return _ROWS
+    found = []
     for task in LABELS if ALL else SHOWN:
         path = THESIS / f"{task}.yaml"
         plans = {}
@@ -78,10 +78,10 @@ def rows() -> list[dict]:
             raise SystemExit(f"{task}: the path optimum is {optimum.status}")
         ok = {m: r.duration_s for m, (_, r) in plans.items() if r.status == "ok"}
         fastest = min(ok, key=ok.get)
-        _ROWS.append(dict(task=task, plans=plans, optimum=optimum.duration_s, ok=ok,
+        found.append(dict(task=task, plans=plans, optimum=optimum.duration_s, ok=ok,
                           fastest=fastest, best_active=shares(*plans[fastest]),
                           optimum_active=shares(problem, optimum)))  # fmt: skip
-    return _ROWS
+    return found
 
 
 def gap(row: dict, method: str) -> float | None:
@@ -131,5 +131,6 @@ PARTS = {"table": table_part, "findings": findings_part}
 
 if __name__ == "__main__":
     ALL = "--all" in sys.argv
-    sys.argv.remove("--all") if ALL else None
+    if ALL:
+        sys.argv.remove("--all")
     print_parts(PARTS, __doc__.splitlines()[0])

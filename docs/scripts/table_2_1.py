@@ -23,6 +23,7 @@ from pathlib import Path
 from parts import duration, print_parts, small
 
 from redopt.config import load_task
+from redopt.errors import InputError
 from redopt.planner import plan
 
 TASK = Path(__file__).resolve().parents[2] / "tasks" / "thesis" / "ch2_3r_line.yaml"
@@ -48,9 +49,7 @@ def run(method: str, overrides: list[str], reading: str | None = None):
         overrides = [*overrides, f"planner.{method}.q_gamma={reading}"]
     try:
         return plan(load_task(TASK, overrides, method)[1])
-    except Exception as exc:  # noqa: BLE001 - gamma = 0 is not defined entrywise (exit 2)
-        if "entrywise" not in str(exc):
-            raise
+    except InputError:  # gamma = 0 is not defined entrywise (exit 2)
         return None
 
 

@@ -12,6 +12,7 @@ default):
 
 from __future__ import annotations
 
+import functools
 import tempfile
 from pathlib import Path
 
@@ -22,18 +23,16 @@ from redopt.tuning import stages_from_task
 
 THESIS = Path(__file__).resolve().parents[2] / "tasks" / "thesis"
 READINGS = ("entrywise", "matrix")
-_RESULTS: dict = {}
 
 
+@functools.cache
 def tuned(name: str, reading: str):
-    """The tune result of ``name``'s block under ``reading`` (computed once)."""
-    if (name, reading) not in _RESULTS:
-        path = THESIS / f"{name}.yaml"
-        stages, method, objective = stages_from_task(path)
-        source = redopt.read_task(path, [f"planner.{method}.q_gamma={reading}"])
-        with tempfile.TemporaryDirectory() as folder:
-            _RESULTS[(name, reading)] = (stages, redopt.tune(source, stages, Path(folder) / "t"))
-    return _RESULTS[(name, reading)]
+    """The stages and tune result of ``name``'s block under ``reading`` (computed once)."""
+    path = THESIS / f"{name}.yaml"
+    stages, method, _ = stages_from_task(path)
+    source = redopt.read_task(path, [f"planner.{method}.q_gamma={reading}"])
+    with tempfile.TemporaryDirectory() as folder:
+        return stages, redopt.tune(source, stages, Path(folder) / "t")
 
 
 def values(row: dict) -> str:

@@ -14,6 +14,7 @@ by default):
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import numpy as np
@@ -30,21 +31,23 @@ FIXED = {
     ("ch3_ur10_halfcircle", "mbp"): (1, 10, 20, 50, 100, 500, 900),
     ("ch3_ur10_halfcircle", "mbpd"): (1, 10, 20, 50, 100, 500),
 }
-_RUNS: dict = {}
+
+
+@functools.cache
+def problem_and_run(task: str, method: str, window):
+    """The problem and run of ``task`` by ``method`` with a fixed window [Ts] or a rule."""
+    if isinstance(window, int):
+        path = ROOT / "tasks" / "thesis" / f"{task}.yaml"
+        problem = load_task(path, [f"simulation.{method}.preview_steps={window}"])
+    else:
+        kind = "adaptive" if window == "null_space" else "predictive"
+        problem = load_task(ROOT / "tasks" / "beyond" / f"{task}_{kind}.yaml")
+    return problem, simulate(problem, method)
 
 
 def run(task: str, method: str, window):
     """The run of ``task`` by ``method`` with a fixed window [Ts] or a rule (computed once)."""
-    key = (task, method, window)
-    if key not in _RUNS:
-        if isinstance(window, int):
-            path = ROOT / "tasks" / "thesis" / f"{task}.yaml"
-            problem = load_task(path, [f"simulation.{method}.preview_steps={window}"])
-        else:
-            kind = "adaptive" if window == "null_space" else "predictive"
-            problem = load_task(ROOT / "tasks" / "beyond" / f"{task}_{kind}.yaml")
-        _RUNS[key] = (problem, simulate(problem, method))
-    return _RUNS[key][1]
+    return problem_and_run(task, method, window)[1]
 
 
 def figures(result) -> str:
@@ -82,8 +85,7 @@ def fixed_part() -> None:
 
 def picked_part() -> None:
     for task, method in FIXED:
-        run(task, method, "null_space")
-        problem, result = _RUNS[(task, method, "null_space")]
+        problem, result = problem_and_run(task, method, "null_space")
         windows = result.preview_s
         print(f"- {TASKS[task]}, {method.upper()}: {windows.min():.3g}-{windows.max():.3g} s, "
               f"median {np.median(windows):.3g} s "

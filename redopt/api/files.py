@@ -82,7 +82,12 @@ def export_plan(
     ``force``. See :mod:`redopt.export`.
     """
     from redopt.export import FOLDER_FORMATS, default_name, export_folder, render
-    from redopt.file_output import check_file_target, write_owned_file, write_owned_folder
+    from redopt.file_output import (
+        check_file_target,
+        check_folder_target,
+        write_owned_file,
+        write_owned_folder,
+    )
     from redopt.plan_folder import result_inputs
     from redopt.rosbag import write_bag
 
@@ -91,6 +96,7 @@ def export_plan(
     target = Path(out) if out is not None else folder / default_name(rate_hz, fmt)
     inputs = result_inputs(folder)
     if fmt in FOLDER_FORMATS:
+        check_folder_target(target, "export", inputs, home=folder)  # before the work
         trajectory = export_folder(folder, rate_hz)
         write_owned_folder(target, lambda bag: write_bag(trajectory, bag), "export", inputs, folder)
         return trajectory, Path(os.path.abspath(target))
