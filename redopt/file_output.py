@@ -79,17 +79,22 @@ def check_file_target(
                 f"{target}: exists, and redopt did not write it (no result folder's manifest lists "
                 "it); choose another file, or add --force to replace it."
             )
-        parent = target.parent
-        if not parent.exists() and not parent.parent.is_dir():
-            raise OutputError(
-                f"{target}: its folder {parent} does not exist, nor does {parent.parent}; redopt "
-                "creates at most one missing folder. Check the path, or create the folders first."
-            )
-        if parent.exists() and not parent.is_dir():
-            raise OutputError(f"{target}: {parent} is a file, not a folder.")
+        _check_parent(target)
     except OSError as exc:
         raise OutputError(f"{target}: cannot be written ({exc.strerror or exc}).") from None
     return target
+
+
+def _check_parent(target: Path) -> None:
+    """An OutputError unless ``target``'s folder exists or is the one missing level."""
+    parent = target.parent
+    if not parent.exists() and not parent.parent.is_dir():
+        raise OutputError(
+            f"{target}: its folder {parent} does not exist, nor does {parent.parent}; redopt "
+            "creates at most one missing folder. Check the path, or create the folders first."
+        )
+    if parent.exists() and not parent.is_dir():
+        raise OutputError(f"{target}: {parent} is a file, not a folder.")
 
 
 def _check_in_result(
@@ -188,14 +193,7 @@ def check_folder_target(
             f"{target}: exists, and redopt cannot show it wrote everything in it; choose a new "
             "folder name (redopt never deletes a folder it did not write)."
         )
-    parent = target.parent
-    if not parent.exists() and not parent.parent.is_dir():
-        raise OutputError(
-            f"{target}: its folder {parent} does not exist, nor does {parent.parent}; redopt "
-            "creates at most one missing folder. Check the path, or create the folders first."
-        )
-    if parent.exists() and not parent.is_dir():
-        raise OutputError(f"{target}: {parent} is a file, not a folder.")
+    _check_parent(target)
     return target
 
 
