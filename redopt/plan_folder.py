@@ -137,8 +137,14 @@ def load_result(folder: Path) -> tuple[Any, Motion, dict[str, Any]]:
     return robot, motion, summary
 
 
-def _read_table(path: Path, columns: int, more: bool = False) -> tuple[list[str], np.ndarray]:
-    """A result CSV of ``columns`` columns (at least that many with ``more``)."""
+def _read_table(
+    path: Path, columns: int, more: bool = False, increasing: bool = False
+) -> tuple[list[str], np.ndarray]:
+    """A result CSV of ``columns`` columns (at least that many with ``more``).
+
+    With ``increasing``, its first column (s) must rise strictly from row to
+    row, as the splines built on it need.
+    """
     if not path.is_file():
         raise InputError(f"{path}: missing; plan the task again to write it.")
     header = path.read_text().split("\n", 1)[0].split(",")
@@ -162,14 +168,23 @@ def _read_table(path: Path, columns: int, more: bool = False) -> tuple[list[str]
             f"{path}: {table.shape[1]} columns, expected {columns} for the robot file's "
             "active joints; the robot file changed since the plan: plan it again."
         )
+    if increasing and len(table) > 1:
+        falls = np.flatnonzero(np.diff(table[:, 0]) <= 0.0)
+        if len(falls):
+            row = falls[0] + 1
+            raise InputError(
+                f"{path}: column {header[0]} falls from {table[row - 1, 0]:.9g} (row {row + 1}) "
+                f"to {table[row, 0]:.9g} (row {row + 2}), where it must rise from row to row; "
+                "the result was edited: plan the task again."
+            )
     return header, table
 
 
 def _read_path_motion(folder: Path, n: int) -> PathMotion:
     from redopt.results import CubicTimeParameterization, JointPath, TimeParameterization
 
-    _, joints = _read_table(folder / "joint_path.csv", 1 + n)
-    header, phase = _read_table(folder / "phase.csv", 4, more=True)
+    _, joints = _read_table(folder / "joint_path.csv", 1 + n, increasing=True)
+    header, phase = _read_table(folder / "phase.csv", 4, more=True, increasing=True)
     if "t" in header and "sdd" in header:  # a third-order motion, by its knots
         column = {name: phase[:, header.index(name)] for name in ("s", "sd", "t", "sdd")}
         timing = CubicTimeParameterization.from_knots(

@@ -7,5 +7,5 @@ before:
   - [edit, r/joint_path.csv, "\n0.001,", "\n1e308,"]
 args: [export, r, --rate, "100"]
 exit: 2
-message: "its tables do not make a motion"
+message: "column s falls from 1e+308 (row 3) to 0.002 (row 4)"
 not_in_output: [Warning, warning]
