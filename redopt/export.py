@@ -35,7 +35,8 @@ from typing import Any
 import numpy as np
 
 from redopt.errors import InputError
-from redopt.plan_folder import Motion, load_result
+from redopt.plan_folder import load_result
+from redopt.results.planned import PlannedMotion
 
 #: Export formats and the suffix of the file (or folder) each writes.
 FORMATS = {"csv": ".csv", "json": ".json", "ros": "_ros.yaml", "rosbag2": "_rosbag2"}
@@ -151,7 +152,7 @@ def sample_times(duration: float, rate_hz: float) -> tuple[np.ndarray, np.ndarra
     return t, plan_t
 
 
-def controller_samples(motion: Motion, rate_hz: float):
+def controller_samples(motion: PlannedMotion, rate_hz: float):
     """The motion at exactly ``rate_hz``, slowed to whole periods: (t, q, qd, qdd, c).
 
     q, qd, qdd are the active joints' [rad, rad/s, rad/s^2]; c >= 1 is the
@@ -159,7 +160,7 @@ def controller_samples(motion: Motion, rate_hz: float):
     """
     t, plan_t = sample_times(motion.duration, rate_hz)
     scale = (len(t) - 1) / (rate_hz * motion.duration)
-    q, qd, qdd = motion.sample(plan_t)
+    q, qd, qdd = motion.states(plan_t)
     return t, q, qd / scale, qdd / scale**2, scale
 
 
@@ -174,7 +175,7 @@ def check_rate(rate_hz: float) -> None:
 
 def export_motion(
     robot: Any,
-    motion: Motion,
+    motion: PlannedMotion,
     rate_hz: float,
     torque_limits: np.ndarray,
     velocity_limits: np.ndarray,
@@ -187,7 +188,7 @@ def export_motion(
     Args:
         robot: The plan's robot (:class:`redopt.model.Robot`); its ``full_model``,
             ``full_joint_names`` and ``frozen_positions`` place the frozen joints.
-        motion: The plan's motion (:class:`PathMotion` or :class:`NodeMotion`).
+        motion: The plan's motion (:class:`~redopt.results.planned.PlannedMotion`).
         rate_hz: Controller rate [Hz].
         torque_limits: The plan's applied torque limits, active joints [Nm].
         velocity_limits: The plan's applied velocity limits, active joints [rad/s].

@@ -11,58 +11,15 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 
 from redopt.errors import InputError
 from redopt.manifest import verify_files
+from redopt.results.planned import NodeMotion, PathMotion, PlannedMotion
 from redopt.summary_check import check_read_summary
-
-
-class Motion(Protocol):
-    """A planned motion in the planner's own time: duration, and q, qd, qdd at times."""
-
-    @property
-    def duration(self) -> float:
-        """Motion time t_f [s]."""
-
-    def sample(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Positions q [rad], qd [rad/s], qdd [rad/s^2] at ``times`` in [0, t_f], (T, n) each."""
-
-
-@dataclass
-class PathMotion:
-    """A two-step plan: step 2's s(t) on step 1's joint spline q(s) (eq. 2.2)."""
-
-    joint_path: Any  # redopt.results.JointPath
-    timing: Any  # redopt.results.TimeParameterization
-
-    @property
-    def duration(self) -> float:
-        return self.timing.duration
-
-    def sample(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        s, sd, sdd = self.timing.sample_in_time(times)
-        q, qp, qpp = self.joint_path(s), self.joint_path(s, 1), self.joint_path(s, 2)
-        return q, qp * sd[:, None], qp * sdd[:, None] + qpp * (sd**2)[:, None]
-
-
-@dataclass
-class NodeMotion:
-    """A collocation plan: its accelerations' polynomials integrated from the nodes."""
-
-    solution: Any  # redopt.collocation.solver.Solution
-
-    @property
-    def duration(self) -> float:
-        return float(self.solution.t[-1])
-
-    def sample(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        return self.solution.states(times)
-
 
 #: How a plan folder's files are made again.
 RERUN = "`redopt plan` on its task"
@@ -74,7 +31,7 @@ def result_inputs(folder: Path) -> list[Path]:
     return [Path(folder) / name for name in names if (Path(folder) / name).exists()]
 
 
-def load_result(folder: Path) -> tuple[Any, Motion, dict[str, Any]]:
+def load_result(folder: Path) -> tuple[Any, PlannedMotion, dict[str, Any]]:
     """The robot, the motion and the summary of a plan's result folder.
 
     Raises:
@@ -121,9 +78,9 @@ def load_result(folder: Path) -> tuple[Any, Motion, dict[str, Any]]:
     robot = load_robot(robot_file)
     try:
         if summary["method"] == "collocation":
-            motion: Motion = NodeMotion(_read_nodes(folder, robot.n))
+            motion: PlannedMotion = NodeMotion(_read_nodes(folder, robot.n), robot)
         else:
-            motion = _read_path_motion(folder, robot.n)
+            motion = _read_path_motion(folder, robot)
     except ValueError as exc:  # scipy's splines: s or t not increasing, too few rows
         raise InputError(
             f"{folder}: its tables do not make a motion ({str(exc).rstrip('.')}); the result was "
@@ -180,10 +137,10 @@ def _read_table(
     return header, table
 
 
-def _read_path_motion(folder: Path, n: int) -> PathMotion:
+def _read_path_motion(folder: Path, robot: Any) -> PathMotion:
     from redopt.results import CubicTimeParameterization, JointPath, TimeParameterization
 
-    _, joints = _read_table(folder / "joint_path.csv", 1 + n, increasing=True)
+    _, joints = _read_table(folder / "joint_path.csv", 1 + robot.n, increasing=True)
     header, phase = _read_table(folder / "phase.csv", 4, more=True, increasing=True)
     if "t" in header and "sdd" in header:  # a third-order motion, by its knots
         column = {name: phase[:, header.index(name)] for name in ("s", "sd", "t", "sdd")}
@@ -194,7 +151,7 @@ def _read_path_motion(folder: Path, n: int) -> PathMotion:
         timing = TimeParameterization.from_speeds(
             phase[:, 0], phase[:, 1], phase[:, 2], phase[:, 3]
         )
-    return PathMotion(JointPath(joints[:, 0], joints[:, 1:]), timing)
+    return PathMotion(JointPath(joints[:, 0], joints[:, 1:]), timing, robot)
 
 
 def _read_nodes(folder: Path, n: int):

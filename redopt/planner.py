@@ -23,7 +23,7 @@ from redopt.redundancy import (
     SingularJacobianError,
 )
 from redopt.redundancy.initial import find_initial_configuration
-from redopt.results import IPOPT_OUTCOMES, PlanResult, PlanStatus
+from redopt.results import IPOPT_OUTCOMES, PathMotion, PlanResult, PlanStatus
 from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize
 from redopt.timing.torque_rate import TorqueRateFailure
 from redopt.verify import check_plan, sample_trajectory
@@ -174,6 +174,7 @@ def plan(
         result.notes.append(f"{note} (worst {last[2]:.4f}; topp.regrid, summary.json topp_regrid)")
     start = time.perf_counter()
     rows = max(MIN_TRAJECTORY_ROWS, int(np.ceil(result.timing.duration * TRAJECTORY_RATE_HZ)) + 1)
+    result.motion = PathMotion(result.joint_path, result.timing, problem.robot)
     result.trajectory = sample_trajectory(problem.robot, result.joint_path, result.timing, rows)
     result.check_wall_s += time.perf_counter() - start
     if not result.check.passed:

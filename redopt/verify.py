@@ -13,24 +13,8 @@ from redopt.model import Robot
 from redopt.model.orientation import orientation_error as orientation_angle
 from redopt.paths import CartesianPath
 from redopt.paths.oriented import OrientedPath
-from redopt.results import JointPath, PlanCheck, TimeParameterization, Trajectory
+from redopt.results import JointPath, PathMotion, PlanCheck, TimeParameterization, Trajectory
 from redopt.timing import ToppSettings
-
-
-def joint_motion(
-    robot: Robot, joint_path: JointPath, s: np.ndarray, sd: np.ndarray, sdd: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """q, qd, qdd of :func:`joint_states`, and tau from RNEA."""
-    q, qd, qdd = joint_states(joint_path, s, sd, sdd)
-    return q, qd, qdd, robot.inverse_dynamics_along(q, qd, qdd)
-
-
-def joint_states(
-    joint_path: JointPath, s: np.ndarray, sd: np.ndarray, sdd: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """q, qd = q' sd, qdd = q' sdd + q'' sd^2 (eq. 2.2)."""
-    q, qp, qpp = joint_path(s), joint_path(s, 1), joint_path(s, 2)
-    return q, qp * sd[:, None], qp * sdd[:, None] + qpp * (sd**2)[:, None]
 
 
 def check_plan(
@@ -51,7 +35,7 @@ def check_plan(
     matrices: not from the coordinates step 1 integrated.
     """
     s, sd, sdd = timing.dense_samples(density)
-    q, qd, qdd = joint_states(joint_path, s, sd, sdd)
+    q, qd, qdd = PathMotion(joint_path, timing, robot).states_along(s, sd, sdd)
     rates = None
     if settings.torque_rate is not None:
         rates = torque_rates(robot, joint_path, timing, density)
@@ -132,8 +116,7 @@ def torque_rates(
     program's own rate expressions.
     """
     t = timing.uniform_times(density)
-    s, sd, sdd = timing.sample_in_time(t)
-    tau = joint_motion(robot, joint_path, s, sd, sdd)[3]
+    tau = PathMotion(joint_path, timing, robot).torque(t)
     return np.abs(np.diff(tau, axis=0)) / np.diff(t)[:, None]
 
 
@@ -179,5 +162,6 @@ def sample_trajectory(
     """The planned motion at ``rows`` instants uniform in time over [0, t_f]."""
     t = np.linspace(0.0, timing.duration, rows)
     s, sd, sdd = timing.sample_in_time(t)
-    q, qd, qdd, tau = joint_motion(robot, joint_path, s, sd, sdd)
+    q, qd, qdd = PathMotion(joint_path, timing, robot).states_along(s, sd, sdd)
+    tau = robot.inverse_dynamics_along(q, qd, qdd)
     return Trajectory(t=t, s=s, sd=sd, sdd=sdd, q=q, qd=qd, qdd=qdd, tau=tau)

@@ -8,9 +8,8 @@ import pytest
 from redopt.api import load_task
 from redopt.errors import InputError
 from redopt.export import controller_samples
-from redopt.plan_folder import PathMotion
 from redopt.planner import plan
-from redopt.results import CubicTimeParameterization
+from redopt.results import CubicTimeParameterization, PathMotion
 from tests.conftest import ROOT, TASK_3R_LINE
 
 #: The 3R line on a coarser TOPP grid and mesh than the task's: quick, same shape.

@@ -5,8 +5,8 @@ import pytest
 
 from redopt.api import load_task
 from redopt.export import controller_samples
-from redopt.plan_folder import PathMotion
 from redopt.planner import plan
+from redopt.results import PathMotion
 from redopt.simulation.tracking import track
 from tests.conftest import ROOT
 

@@ -28,8 +28,8 @@ import numpy as np
 
 from redopt.api import load_task
 from redopt.export import controller_samples
-from redopt.plan_folder import PathMotion
 from redopt.planner import plan
+from redopt.results import PathMotion
 from redopt.simulation.tracking import track
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -123,25 +123,6 @@ def simulate(robot: Robot, solution: Solution, substeps: int = 20) -> Trajectory
     )
 
 
-def resample(trajectory: Trajectory, rows: int) -> Trajectory:
-    """A trajectory at ``rows`` instants uniform in time (linear interpolation)."""
-    t = np.linspace(trajectory.t[0], trajectory.t[-1], rows)
-
-    def columns(values):
-        return np.array([np.interp(t, trajectory.t, column) for column in values.T]).T
-
-    return Trajectory(
-        t=t,
-        s=np.interp(t, trajectory.t, trajectory.s),
-        sd=np.interp(t, trajectory.t, trajectory.sd),
-        sdd=np.interp(t, trajectory.t, trajectory.sdd),
-        q=columns(trajectory.q),
-        qd=columns(trajectory.qd),
-        qdd=columns(trajectory.qdd),
-        tau=columns(trajectory.tau),
-    )
-
-
 def joint_path_by_length(q: np.ndarray) -> JointPath:
     """The joint path through the nodes, parameterized by normalized joint-space length.
 

@@ -24,8 +24,8 @@ from redopt.collocation.path_solution import PathSolution, guess_from_samples
 from redopt.collocation.plan import failure_status, start_jobs
 from redopt.collocation.problem import CollocationSettings
 from redopt.executor import Backend, run_all
-from redopt.results import PlanCheck, PlanResult, PlanStatus, Trajectory
-from redopt.verify import check_motion, joint_states
+from redopt.results import NodeMotion, PlanCheck, PlanResult, PlanStatus, Trajectory, joint_states
+from redopt.verify import check_motion
 
 #: Rows of the time-uniform trajectory: 1 kHz, and at least this many.
 MIN_ROWS = 1000
@@ -305,6 +305,7 @@ def _finish(problem: Any, result: PlanResult, solution: PathSolution, verified: 
     tau = problem.robot.inverse_dynamics_along(q, qd, qdd)
     solution.tau = problem.robot.inverse_dynamics_along(solution.q, solution.qd, solution.qdd)
     result.solution = solution
+    result.motion = NodeMotion(solution, problem.robot)
     result.trajectory = Trajectory(t=t, s=s, sd=sd, sdd=sdd, q=q, qd=qd, qdd=qdd, tau=tau)
     # q(s) is no function where the arm moves in its null space at s = 0: the
     # joint path is written by its own length (as for a point-to-point plan).

@@ -16,7 +16,6 @@ from redopt.collocation.check import (  # noqa: F401 - verify is part of this mo
     DEFAULT_TOLERANCES,
     Tolerances,
     joint_path_by_length,
-    resample,
     verify,
 )
 from redopt.collocation.guess import goal_configuration, straight_guess, time_guess
@@ -24,7 +23,7 @@ from redopt.collocation.problem import CollocationSettings, Goal, Solution, Star
 from redopt.collocation.solver import PointToPoint
 from redopt.executor import WORKER_ENV, Backend, default_jobs, run_all
 from redopt.model import Robot
-from redopt.results import IPOPT_OUTCOMES, PlanCheck, PlanResult, PlanStatus
+from redopt.results import IPOPT_OUTCOMES, NodeMotion, PlanCheck, PlanResult, PlanStatus, Trajectory
 from redopt.timing import ToppSettings
 
 #: Spread of the random perturbations of q0 that seed the goal configurations [rad].
@@ -235,10 +234,10 @@ def plan_point_to_point(
         )
         records.append(record)
         if checked is not None:
-            verification, motion = checked
+            verification, simulated = checked
             record.verified = verification.passed
             record.verification = verification.as_dict()
-            candidate = (solution, verification, motion)
+            candidate = (solution, verification, simulated)
             if verification.passed and (best is None or solution.t_f < best[0].t_f):
                 best = candidate
             if not verification.passed and (unverified is None or solution.t_f < unverified[0].t_f):
@@ -259,12 +258,12 @@ def plan_point_to_point(
             )
         if not solution.success:
             break
-        verification, motion = verify(robot, solution, goal, limits, tolerances)
+        verification, simulated = verify(robot, solution, goal, limits, tolerances)
         step.update(t_f=solution.t_f, verified=verification.passed)
         if verification.passed:
-            best = (solution, verification, motion)
+            best = (solution, verification, simulated)
         else:
-            unverified = (solution, verification, motion)
+            unverified = (solution, verification, simulated)
     if refinements:
         passed = best is not None
         result.notes.append(
@@ -288,7 +287,7 @@ def plan_point_to_point(
                 "more time, or fewer intervals."
             )
         return result
-    solution, verification, motion = best or unverified
+    solution, verification, simulated = best or unverified
     result.status = PlanStatus.OK
     if best is None:
         # The fastest solution that failed its verification is still written.
@@ -306,13 +305,21 @@ def plan_point_to_point(
         )
     rows = max(1000, int(np.ceil(solution.t_f * 1000.0)) + 1)
     result.solution = solution
-    result.trajectory = resample(motion, rows)
-    result.joint_path = joint_path_by_length(motion.q)
+    # trajectory.csv is the motion export and track sample: the solution's own
+    # polynomials (the open-loop simulation above only checks them).
+    result.motion = NodeMotion(solution, problem.robot)
+    t = np.linspace(0.0, solution.t_f, rows)
+    q, qd, qdd = result.motion.states(t)
+    result.trajectory = Trajectory(
+        t=t, s=t / solution.t_f, sd=np.full(rows, 1.0 / solution.t_f), sdd=np.zeros(rows),
+        q=q, qd=qd, qdd=qdd, tau=problem.robot.inverse_dynamics_along(q, qd, qdd),
+    )  # fmt: skip
+    result.joint_path = joint_path_by_length(q)
     result.collocation.update(
         verification=verification.as_dict(), t_f=solution.t_f, intervals=solution.intervals
     )
     result.check = PlanCheck(
-        samples=len(motion.t),
+        samples=len(simulated.t),
         max_torque_ratio=verification.max_torque_ratio,
         max_velocity_ratio=verification.max_velocity_ratio,
         max_path_error_m=None,

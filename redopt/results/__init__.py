@@ -1,6 +1,6 @@
 """Typed results: joint paths and their timing, plans, simulation runs, their checks.
 
-One module per concept (``status``, ``motion``, ``plan``, ``simulation``);
+One module per concept (``status``, ``motion``, ``planned``, ``plan``, ``simulation``);
 every name is also here, where the rest of redopt imports it from.
 """
 
@@ -11,6 +11,7 @@ from redopt.results.motion import (
     Trajectory,
 )
 from redopt.results.plan import PlanCheck, PlanResult
+from redopt.results.planned import NodeMotion, PathMotion, PlannedMotion, joint_states
 from redopt.results.simulation import SimCheck, SimResult, SimStatus
 from redopt.results.status import IPOPT_OUTCOMES, PlanStatus, plain_fields
 
@@ -18,13 +19,17 @@ __all__ = [
     "IPOPT_OUTCOMES",
     "CubicTimeParameterization",
     "JointPath",
+    "NodeMotion",
+    "PathMotion",
     "PlanCheck",
     "PlanResult",
     "PlanStatus",
+    "PlannedMotion",
     "SimCheck",
     "SimResult",
     "SimStatus",
     "TimeParameterization",
     "Trajectory",
+    "joint_states",
     "plain_fields",
 ]

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from redopt.results.motion import JointPath, TimeParameterization, Trajectory
+from redopt.results.planned import PlannedMotion
 from redopt.results.status import PlanStatus
 
 
@@ -105,6 +106,9 @@ class PlanResult:
         notes: What the planner chose on its own (a fallback damping, a finer grid).
         solution: The collocation solution on its nodes (a collocation plan), which
             `redopt export` samples.
+        motion: The motion as a function of time (:class:`~redopt.results.PlannedMotion`):
+            ``motion(t)``, ``.velocity(t)``, ``.acceleration(t)``, ``.torque(t)``;
+            None if no motion was found.
         optimum_s: The path optimum's t_f on the same task [s], when known
             (``check.optimum_s``, ``redopt compare``): the summary gives the gap.
     """
@@ -124,6 +128,7 @@ class PlanResult:
     initial_search: Any = None
     collocation: dict[str, Any] | None = None
     solution: Any = None
+    motion: PlannedMotion | None = None
     regrid: tuple[tuple[int, float, float], ...] = ()
     notes: list[str] = field(default_factory=list)
     optimum_s: float | None = None
