@@ -20,7 +20,6 @@ import hashlib
 import importlib.util
 import os
 import shutil
-import subprocess
 import tempfile
 import time
 from collections.abc import Callable
@@ -70,89 +69,6 @@ def source_digest(*modules: str) -> str:
         if spec is not None and spec.origin:
             digest.update(Path(spec.origin).read_bytes())
     return digest.hexdigest()
-
-
-#: Compile functions to C (``REDOPT_COMPILE``: ``auto``, the default, or ``off``).
-COMPILE_SETTING = "REDOPT_COMPILE"
-#: Flags of the C compiler: -O1 runs within a few percent of -O2, and compiles faster.
-COMPILE_FLAGS = ("-O1", "-shared", "-fPIC")
-
-
-def compiler() -> str | None:
-    """The C compiler used for compiled functions, or None (off, or none found)."""
-    if os.environ.get(COMPILE_SETTING, "auto").strip().lower() in ("off", "0", "no", "false"):
-        return None
-    return shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
-
-
-#: (key, seconds) of every function this process compiled, for notes.
-COMPILED: list[tuple[tuple, float]] = []
-
-
-def compiled_function(key: tuple, build: Callable[[], ca.Function]) -> ca.Function | None:
-    """The function for ``key`` compiled to a shared library, or None if it cannot be.
-
-    The C code comes from CasADi's code generator, the library from the
-    system C compiler; it is loaded with ``casadi.external``, and evaluates
-    the same expression (to the last bit, on the schemes' steps) about ten
-    times faster than CasADi's virtual machine. Libraries are kept in the
-    cache folder (a temporary folder when the disk cache is off) under the
-    same cap. None when ``REDOPT_COMPILE=off``, when no compiler is found,
-    or when compiling fails: callers then use the function itself. ``build``
-    must give a plain SX function (a map or loop would be unrolled): fold it
-    afterwards, e.g. with ``mapaccum``.
-    """
-    digest = "lib" + hashlib.sha1(repr(("compiled", key)).encode()).hexdigest()
-    if digest in _MEMORY:
-        return _MEMORY[digest]
-    cc = compiler()
-    if cc is None:
-        return None
-    folder = cache_folder() or _session_folder()
-    library = folder / f"{digest}.so"
-    try:
-        if not library.is_file():
-            start = time.perf_counter()
-            function = build()
-            if not function.is_a("SXFunction"):
-                # A map or a loop would be unrolled into one huge C function.
-                return None
-            _compile(function, library, cc)
-            COMPILED.append((key, time.perf_counter() - start))
-        function = ca.external(digest, str(library))
-        os.utime(library)
-    except (OSError, RuntimeError, subprocess.SubprocessError):
-        return None
-    _MEMORY[digest] = function
-    return function
-
-
-def _compile(function: ca.Function, library: Path, cc: str) -> None:
-    """Generate C for ``function`` (named as the library's stem) and compile it."""
-    library.parent.mkdir(parents=True, exist_ok=True)
-    inputs = function.sx_in()
-    # The library's symbol is the function's name: the library's stem, unique per key.
-    named = ca.Function(library.stem, inputs, function.call(inputs))
-    with tempfile.TemporaryDirectory(dir=library.parent) as work:
-        generator = ca.CodeGenerator(f"{library.stem}.c", {"with_header": False})
-        generator.add(named)
-        generator.generate(work + os.sep)
-        source = Path(work) / f"{library.stem}.c"
-        target = Path(work) / library.name
-        subprocess.run(
-            [cc, *COMPILE_FLAGS, "-o", str(target), str(source), "-lm"],
-            check=True,
-            capture_output=True,
-            timeout=600,
-        )
-        os.replace(target, library)
-    prune(library.parent.parent, keep=library)
-
-
-@functools.cache
-def _session_folder() -> Path:
-    """Where compiled libraries go when the disk cache is off: a folder of this process."""
-    return Path(tempfile.mkdtemp(prefix="redopt-compiled-")) / "casadi-session-redopt-session"
 
 
 def cached_function(key: tuple, build: Callable[[], ca.Function]) -> ca.Function:

@@ -111,6 +111,12 @@ def plan(
             f"step 1 of {problem.method} for {problem.robot.name} was compiled to C in "
             f"{compile_s:.1f} s, once: later runs load it (REDOPT_COMPILE=off skips it)"
         )
+    if result.joint_path.info.get("compiling_in_background"):
+        result.notes.append(
+            f"step 1 of {problem.method} for {problem.robot.name} ran in CasADi's virtual "
+            "machine while a C compiler builds it in the background, at low priority; later "
+            "runs load the library (REDOPT_COMPILE=wait compiles first, =off never)"
+        )
     fallback = result.joint_path.info.get("damping_fallback")
     if fallback is not None:
         result.notes.append(

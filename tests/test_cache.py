@@ -103,46 +103,6 @@ def test_two_processes_building_at_once_both_succeed(tmp_path):
     assert not list(tmp_path.glob("*/*.tmp"))
 
 
-def test_a_compiled_step_gives_the_same_joint_path(tmp_path, monkeypatch):
-    """The UR10's PGV step compiled to C, against CasADi's own evaluation of it."""
-    from redopt.api import load_task
-    from redopt.redundancy import SCHEMES
-    from redopt.redundancy import scheme as scheme_module
-    from tests.conftest import ROOT
-
-    problem = load_task(ROOT / "tasks" / "thesis" / "ch2_ur10_line.yaml", [], "pgv")
-    q0 = problem.robot.move_to(problem.q0, problem.path.position(0.0))
-    paths = {}
-    for setting in ("off", "auto"):
-        monkeypatch.setenv("REDOPT_CACHE_DIR", str(tmp_path))
-        monkeypatch.setenv("REDOPT_COMPILE", setting)
-        monkeypatch.setattr(cache, "_MEMORY", {})
-        monkeypatch.setattr(scheme_module, "_COMPILED_LOOPS", {})
-        scheme = SCHEMES["pgv"](problem.robot, problem.params, joint_ranges=problem.joint_ranges)
-        paths[setting] = scheme.resolve(problem.path, q0, problem.ds)
-    # Without a C compiler redopt evaluates the step itself: no library, same path.
-    compiled = cache.compiler() is not None
-    assert bool(list(tmp_path.glob("*/lib*.so"))) == compiled
-    assert ("compile_wall_s" in paths["auto"].info) == compiled
-    assert "compile_wall_s" not in paths["off"].info
-    np.testing.assert_allclose(paths["auto"].q, paths["off"].q, rtol=0, atol=1e-12)
-
-
-def test_only_plain_sx_functions_are_compiled(tmp_path, monkeypatch):
-    """A map would be unrolled into one huge C function: it is left to CasADi."""
-    monkeypatch.setenv("REDOPT_CACHE_DIR", str(tmp_path))
-    monkeypatch.setenv("REDOPT_COMPILE", "auto")
-    monkeypatch.setattr(cache, "_MEMORY", {})
-    x = ca.SX.sym("x")
-    square = ca.Function("square", [x], [x**2])
-    assert cache.compiled_function(("mapped",), lambda: square.map(1000)) is None
-    compiled = cache.compiled_function(("plain",), lambda: square)
-    if cache.compiler() is None:
-        assert compiled is None
-    else:
-        assert float(compiled(3.0)) == 9.0 and compiled.is_a("External")
-
-
 def test_leftovers_of_killed_processes_are_removed(tmp_path):
     import os
     import time

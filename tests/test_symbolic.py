@@ -104,10 +104,3 @@ def test_q_gamma_derivative_against_finite_differences(rng):
     np.testing.assert_allclose(
         np.asarray(derivative).reshape(3, 3, order="F"), numeric, rtol=1e-6, atol=1e-9
     )
-
-
-def test_smallest_singular_value(rng):
-    for m, n in [(2, 3), (3, 6)]:
-        J = rng.normal(size=(m, n))
-        (value,) = evaluate(symbolic.smallest_singular_value, J)
-        assert value.item() == pytest.approx(np.linalg.svd(J, compute_uv=False)[-1], rel=1e-10)

@@ -8,7 +8,8 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from redopt.cache import cached_function, source_digest
+from redopt.cache import source_digest
+from redopt.compiled import compiled_or_cached
 from redopt.model.symbolic import SymbolicRobot, model_fingerprint, symbolic_robot
 from redopt.paths import CartesianPath
 from redopt.redundancy.params import ACCParams
@@ -70,7 +71,12 @@ class ACC(RedundancyScheme):
         ranges = range_symbols(sym)
 
         terms = WeightedTerms(
-            sym, tangent, gamma, ca.reshape(previous_basis, n, n), self.params.q_gamma
+            sym,
+            tangent,
+            gamma,
+            ca.reshape(previous_basis, n, n),
+            self.params.q_gamma,
+            plain=self._plain(),
         )
         J = sym.jacobian
         task_acceleration = terms.J_pinv @ (xpp - sym.drift(q, qp))
@@ -177,7 +183,9 @@ class ACC(RedundancyScheme):
         def build() -> ca.Function:
             sym = symbolic_robot(self.robot)
             tangent_sym, gamma = ca.SX.sym("t", sym.m), ca.SX.sym("gamma")
-            terms = WeightedTerms(sym, tangent_sym, gamma, reading=self.params.q_gamma)
+            terms = WeightedTerms(
+                sym, tangent_sym, gamma, reading=self.params.q_gamma, plain=self._plain()
+            )
             return ca.Function(
                 "acc_terms",
                 [sym.q, tangent_sym, gamma],
@@ -186,12 +194,16 @@ class ACC(RedundancyScheme):
 
         code = source_digest(__name__, "redopt.redundancy.symbolic", "redopt.model.symbolic")
         key = ("acc_terms", model_fingerprint(self.robot), code, self.structure())
-        function = cached_function(key, build)
+        function = compiled_or_cached(key, build, self.robot.n >= self.COMPILE_FROM_JOINTS)
         J_pinv, k1, gradient = function(q, tangent, self.params.gamma)
         return np.asarray(J_pinv), float(k1), np.asarray(gradient).ravel()
 
     def structure(self) -> tuple:
-        return (self.params.q_gamma,)
+        return (self.params.q_gamma, self._plain())
+
+    def _plain(self) -> bool:
+        """Gamma = 0 (the default): the plain pseudoinverse, built without Q_gamma."""
+        return float(self.params.gamma) == 0.0
 
     def initial_state(self, path: CartesianPath, q0: np.ndarray, ds: float) -> np.ndarray:
         """q0 and q'(0) of eq. (2.30): J#(q0) x'(0) - delta (I - J# J) grad k1(q0)."""

@@ -3,8 +3,10 @@
 A scheme writes one integration step as a CasADi expression: from the state
 at sample s_k (q, and q' for second-order schemes) and the path data there,
 the state at s_k+1. The base class folds that step over all samples with
-``Function.mapaccum``, so the whole path is integrated in one compiled call;
-the functions are built once per robot and path length and cached.
+``Function.mapaccum``, so the whole path is integrated in one call; the
+functions are built once per robot and path length and cached. On arms of
+five joints or more the step is also compiled to C (:mod:`redopt.compiled`),
+in the background the first time, and later runs use the library.
 """
 
 from __future__ import annotations
@@ -17,15 +19,15 @@ from typing import Any, ClassVar
 import casadi as ca
 import numpy as np
 
-from redopt.cache import COMPILED, cached_function, compiled_function, source_digest
+from redopt.cache import cached_function, source_digest
 from redopt.catalog import SCHEMES  # noqa: F401 - re-exported registry
+from redopt.compiled import COMPILED, STARTED, compiled_library
 from redopt.model import Robot
 from redopt.model.symbolic import SymbolicRobot, model_fingerprint, symbolic_robot
 from redopt.paths import CartesianPath
 from redopt.redundancy.params import JointRanges, SchemeParams  # noqa: F401 - re-exported
 from redopt.redundancy.symbolic import (
     joint_range_excess,
-    smallest_singular_value,
     weighted_pseudoinverse,
 )
 from redopt.results import JointPath
@@ -33,8 +35,8 @@ from redopt.results import JointPath
 #: Task error at a sample beyond which the arm has lost the path [m].
 LOST_PATH_ERROR = 1e-3
 
-#: Compiled steps folded over a number of samples, by (step key, samples).
-_COMPILED_LOOPS: dict[tuple, ca.Function] = {}
+#: Samples per call of a compiled step's loop (:class:`CompiledIntegration`).
+CHUNK = 100
 
 #: Modules whose code goes into every compiled step (their source keys the cache).
 _SYMBOLIC_MODULES = (
@@ -184,7 +186,7 @@ class RedundancyScheme(ABC):
         """Add scheme-specific figures to ``joint_path.info``; nothing by default."""
 
     #: Robots with at least this many joints get their step compiled to C
-    #: (:func:`redopt.cache.compiled_function`): a step of ACC on six joints is
+    #: (:func:`redopt.compiled.compiled_library`): a step of ACC on six joints is
     #: some 20 000 instructions, ten times faster compiled; smaller ones are
     #: not worth the compiler's seconds.
     COMPILE_FROM_JOINTS: ClassVar[int] = 5
@@ -204,30 +206,33 @@ class RedundancyScheme(ABC):
         def build_diagnostics() -> ca.Function:
             sym = symbolic_robot(self.robot)
             target = ca.SX.sym("target", sym.m)
-            errors = ca.vertcat(
-                smallest_singular_value(sym.jacobian), ca.norm_2(target - sym.position)
-            )
-            return ca.Function("diagnostics", [sym.q, target], [errors]).map(steps + 1)
+            # J itself, not its smallest singular value: numpy's batched SVD
+            # takes milliseconds, the symbolic eigenvalues most of a second to build.
+            errors = ca.vertcat(ca.norm_2(target - sym.position), ca.vec(sym.jacobian))
+            return ca.Function("diagnostics", [sym.q, target], [errors])
 
         code = source_digest(type(self).__module__, *_SYMBOLIC_MODULES)
         step_key = (self.name, fingerprint, code, self.structure())
-        step = None
+        diagnostics_key = ("diagnostics", fingerprint, code)
+        step_library = diagnostics_library = None
         if self.robot.n >= self.COMPILE_FROM_JOINTS:
-            step = compiled_function(step_key, build_step)
-        if step is not None:
-            # Folding an external function costs tens of ms: once per process.
-            loop_key = (step_key, steps)
-            if loop_key not in _COMPILED_LOOPS:
-                _COMPILED_LOOPS[loop_key] = step.mapaccum(steps)
-            integrate = _COMPILED_LOOPS[loop_key]
+            step_library = compiled_library(step_key, lambda: _looped(build_step(), True))
+            diagnostics_library = compiled_library(
+                diagnostics_key, lambda: _looped(build_diagnostics(), False)
+            )
+        if step_library is not None:
+            integrate = CompiledLoop(step_library, accumulate=True)
         else:
             integrate = cached_function(
                 (*step_key[:2], steps, *step_key[2:]), lambda: build_step().mapaccum(steps)
             )
-        return (
-            integrate,
-            cached_function(("diagnostics", fingerprint, steps, code), build_diagnostics),
-        )
+        if diagnostics_library is not None:
+            diagnose = CompiledLoop(diagnostics_library, accumulate=False)
+        else:
+            diagnose = cached_function(
+                (*diagnostics_key[:2], steps, code), lambda: build_diagnostics().map(steps + 1)
+            )
+        return integrate, diagnose
 
     def resolve(self, path: CartesianPath, q0: np.ndarray, ds: float) -> JointPath:
         """Joint path through the samples s_k = k ds, starting at q0.
@@ -237,7 +242,7 @@ class RedundancyScheme(ABC):
         """
         s = path_grid(ds)
         start = time.perf_counter()
-        compiled_before = len(COMPILED)
+        compiled_before, started_before = len(COMPILED), len(STARTED)
         integrate, diagnose = self._functions(len(s) - 1)
         build_s = time.perf_counter() - start
         compile_s = sum(seconds for _, seconds in COMPILED[compiled_before:])
@@ -247,14 +252,22 @@ class RedundancyScheme(ABC):
         n = self.robot.n
         q = np.vstack([np.asarray(q0, float)[None, :], np.asarray(states)[:n].T])
         diagnostics = np.asarray(diagnose(q.T, path.position(s).T))
-        self._check(s, diagnostics[0], diagnostics[1])
+        error = diagnostics[0]
+        jacobians = diagnostics[1:].T.reshape(len(s), n, self.robot.m).transpose(0, 2, 1)
+        with np.errstate(invalid="ignore"):
+            finite = np.isfinite(jacobians).all(axis=(1, 2))
+            sigma_min = np.full(len(s), np.nan)
+            sigma_min[finite] = np.linalg.svd(jacobians[finite], compute_uv=False).min(axis=1)
+        self._check(s, sigma_min, error)
         info: dict[str, Any] = {
-            "min_singular_value": float(np.min(diagnostics[0])),
-            "max_sample_error_m": float(np.max(diagnostics[1])),
+            "min_singular_value": float(np.min(sigma_min)),
+            "max_sample_error_m": float(np.max(error)),
             "build_wall_s": build_s,
         }
         if compile_s:
             info["compile_wall_s"] = compile_s
+        if len(STARTED) > started_before:
+            info["compiling_in_background"] = True
         extras = np.asarray(extras)
         for row, name in enumerate(self.extra_names):
             info[f"{name}_mean"] = float(np.mean(extras[row]))
@@ -281,6 +294,54 @@ class RedundancyScheme(ABC):
                 s[k], f"the joint path stops being finite at s = {s[k]:.4f} (the scheme diverged)"
             )
         raise PathLostError(s[k], float(error[k]))
+
+
+def _looped(function: ca.Function, accumulate: bool) -> dict[str, ca.Function]:
+    """A compiled library: ``function``, and ``function`` over CHUNK samples.
+
+    Over CHUNK samples: folded (``mapaccum``, a step) or mapped (``map``, a
+    per-sample check). The code generator keeps the loop's call, so the
+    library holds one copy of the function; and a process that loads it has
+    no ``mapaccum`` to build, which costs tens of milliseconds, as long as a
+    whole TOPP-RA run.
+    """
+    return {
+        "one": function,
+        "chunk": function.mapaccum(CHUNK) if accumulate else function.map(CHUNK),
+    }
+
+
+class CompiledLoop:
+    """A compiled function over all samples: CHUNK at a time, then one by one.
+
+    Called like the folded step, ``(state0, samples, params) -> (states, extras)``
+    (``accumulate``: each call starts from the last state), or like the mapped
+    check, ``(q, target) -> errors``, with one column per sample.
+    """
+
+    def __init__(self, library: dict[str, ca.Function], accumulate: bool) -> None:
+        self.one, self.chunk, self.accumulate = library["one"], library["chunk"], accumulate
+
+    def __call__(self, *inputs: np.ndarray):
+        inputs = [np.asarray(value, float) for value in inputs]
+        samples = inputs[1] if self.accumulate else inputs[0]
+        state = inputs[0].ravel() if self.accumulate else None
+        blocks: list[list[np.ndarray]] = []
+        done, total = 0, samples.shape[1]
+        while done < total:
+            width = CHUNK if total - done >= CHUNK else 1
+            function = self.chunk if width == CHUNK else self.one
+            if self.accumulate:
+                result = function(state, inputs[1][:, done : done + width], inputs[2])
+            else:
+                result = function(*(value[:, done : done + width] for value in inputs))
+            outputs = [np.asarray(v) for v in (result if isinstance(result, tuple) else (result,))]
+            blocks.append(outputs)
+            if self.accumulate:
+                state = outputs[0][:, -1]
+            done += width
+        stacked = [np.hstack(parts) for parts in zip(*blocks, strict=True)]
+        return tuple(stacked) if len(stacked) > 1 else stacked[0]
 
 
 def inertia_eigenvectors(robot: Robot, q: np.ndarray) -> np.ndarray:

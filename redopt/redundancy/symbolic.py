@@ -180,15 +180,6 @@ def joint_range_excess(q: ca.SX, inner_lower: ca.SX, inner_upper: ca.SX) -> ca.S
     return ca.fmax(q - inner_upper, 0.0) - ca.fmax(inner_lower - q, 0.0)
 
 
-def smallest_singular_value(J: ca.SX) -> ca.SX:
-    """Smallest singular value of J (its rank margin) [m/rad]."""
-    eigenvalues, _ = symmetric_eigen(J @ J.T)
-    smallest = eigenvalues[0]
-    for i in range(1, eigenvalues.shape[0]):
-        smallest = ca.fmin(smallest, eigenvalues[i])
-    return ca.sqrt(ca.fmax(smallest, 0.0))
-
-
 class WeightedTerms:
     """The Q_gamma-weighted quantities of eqs. (2.19)-(2.25) at q = ``sym.q``.
 
@@ -200,7 +191,11 @@ class WeightedTerms:
         k1: The criterion of eq. (2.23) along ``tangent``.
         projected_gradient: (I - J# J) grad k1, the only part of the gradient
             that eqs. (2.28) and (2.29) use.
-        eigenvectors: Eigenvectors of Q, to warm-start the next sample.
+        eigenvectors: Eigenvectors of Q, to warm-start the next sample (``start``
+            unchanged when ``plain``).
+
+    With ``plain`` (gamma = 0 known when the expression is built), Q_gamma =
+    I and ``gamma`` is not used.
     """
 
     def __init__(
@@ -210,11 +205,18 @@ class WeightedTerms:
         gamma: ca.SX,
         start: ca.SX | None = None,
         reading: str = "matrix",
+        plain: bool = False,
     ) -> None:
         J = sym.jacobian
-        _, Q_gamma_inv, self.eigenvectors = inertia_weights_and_basis(
-            sym.mass_matrix, sym.torque_limits, gamma, start, reading
-        )
+        if plain:
+            # gamma = 0: Q_0 = I, the plain pseudoinverse; no eigendecomposition
+            # to build or evaluate (it is most of the step on six or seven joints).
+            Q_gamma_inv = None
+            self.eigenvectors = ca.SX.eye(J.shape[1]) if start is None else start
+        else:
+            _, Q_gamma_inv, self.eigenvectors = inertia_weights_and_basis(
+                sym.mass_matrix, sym.torque_limits, gamma, start, reading
+            )
         self.J_pinv = weighted_pseudoinverse(J, Q_gamma_inv)
         self.projector = null_space_projector(J, self.J_pinv)
         self.k1 = normalized_criterion(sym.mass_matrix, J, tangent, sym.torque_limits, self.J_pinv)
