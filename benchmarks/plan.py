@@ -17,7 +17,7 @@ import statistics
 import tempfile
 from pathlib import Path
 
-from redopt import cache
+from redopt import cache, compiled
 from redopt.config import load_task
 from redopt.planner import plan
 
@@ -38,10 +38,14 @@ CASES = [
 def first_plan(problem, cache_dir: str):
     os.environ["REDOPT_CACHE_DIR"] = cache_dir
     cache._MEMORY.clear()
+    compiled._LOADED.clear()
     return plan(problem)
 
 
 def main() -> None:
+    # The compiled speed from the first plan on: the build waits for the compiler
+    # (benchmarks/first_plan.py measures the default, which does not).
+    os.environ.setdefault("REDOPT_COMPILE", "wait")
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
