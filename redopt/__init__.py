@@ -18,6 +18,8 @@ from redopt.version import __version__
 API = (
     "read_task",
     "load_task",
+    "load_robot",
+    "robot_from_urdf",
     "plan",
     "simulate",
     "simulate_all",
@@ -44,3 +46,7 @@ def __getattr__(name: str):
 
 
 __all__ = ["__version__", *API]
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *API})

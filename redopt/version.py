@@ -1,8 +1,7 @@
-"""The installed package's version (a module of its own, so that anything may import it)."""
+"""The package's version: the one place it is written (pyproject.toml reads it from here).
 
-from importlib.metadata import PackageNotFoundError, version
+A plain string rather than ``importlib.metadata``, whose import costs start-up
+time (about 0.08 s) on every command.
+"""
 
-try:
-    __version__ = version("redopt")
-except PackageNotFoundError:  # running from a source tree that is not installed
-    __version__ = "0.0.0+unknown"
+__version__ = "0.8.0"

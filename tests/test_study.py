@@ -17,7 +17,8 @@ from redopt import api
 from redopt.cli import app
 from redopt.errors import InputError
 from redopt.tuning import parse_values
-from redopt.tuning.study import space_of, stage_budgets
+from redopt.tuning.space import space_of
+from redopt.tuning.study import stage_budgets
 from tests.conftest import TASK_3R_LINE, tune_in_background
 
 runner = CliRunner()
@@ -143,23 +144,41 @@ def _interrupted(folder, trials):
     )  # fmt: skip
 
 
+def evaluated_rows(folder):
+    return [row for row in read_rows(folder) if row["status"] != "interrupted"]
+
+
 @pytest.mark.slow
-def test_ctrl_c_then_the_same_command_resumes_from_the_storage(tmp_path):
+@pytest.mark.parametrize(
+    "stop,code,how",
+    [(signal.SIGINT, 130, "interrupted"), (signal.SIGTERM, 143, "terminated (SIGTERM)")],
+)
+def test_a_stopped_run_settles_its_trials_and_the_same_command_resumes(tmp_path, stop, code, how):
     folder = tmp_path / "tpe"
     process = _interrupted(folder, 16)
-    os.killpg(process.pid, signal.SIGINT)
+    os.killpg(process.pid, stop)
     _, err = process.communicate(timeout=60)
-    assert process.returncode == 130, err
+    assert process.returncode == code, err
     assert "the study's storage; run the same command again to resume" in " ".join(err.split())
     assert "Traceback" not in err
-    before = len(read_rows(folder))
+    before = len(evaluated_rows(folder))
     assert 3 <= before < 16
-    # Nothing is left running in the storage; the interrupted trials are failed.
+    # Nothing is left running in the storage. The trials under way are failed
+    # without a status (not counted), say what stopped them, and have a row.
     stage1 = trials_of(folder, "ch2_3r_line-tpe-stage1")
     assert all(t.state.name != "RUNNING" for t in stage1)
+    stopped = [t for t in stage1 if "redopt_interrupted_by" in t.user_attrs]
+    assert stopped and all(t.state.name == "FAIL" for t in stopped)
+    assert all(t.user_attrs["redopt_interrupted_by"] == how for t in stopped)
+    assert all("redopt_status" not in t.user_attrs for t in stopped)
+    marked = [row for row in read_rows(folder) if row["status"] == "interrupted"]
+    assert {row["task_hash"] for row in marked} == {
+        t.user_attrs["redopt_task_hash"] for t in stopped
+    }
+    assert all(f"the run was {how} during this trial" in row["message"] for row in marked)
     result = tune(folder, "--sampler", "tpe", "--trials", "16", "--seed", "1")
     assert result.exit_code == 0, result.output
-    rows = read_rows(folder)
+    rows = evaluated_rows(folder)
     assert len(rows) == 16 and f"{16 - before} evaluated" in result.output
     assert len({row["task_hash"] for row in rows}) == 16
 
@@ -170,7 +189,7 @@ def test_a_killed_run_s_trials_are_settled_by_the_next(tmp_path):
     process = _interrupted(folder, 16)
     os.killpg(process.pid, signal.SIGKILL)
     process.communicate(timeout=60)
-    before = len(read_rows(folder))
+    before = len(evaluated_rows(folder))
     result = tune(folder, "--sampler", "tpe", "--trials", "16", "--seed", "1")
     assert result.exit_code == 0, result.output
     for stage in (1, 2):

@@ -4,27 +4,46 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from redopt.catalog import CONTROLLERS
 from redopt.config.source import TaskSource
 from redopt.errors import InputError
 
+if TYPE_CHECKING:
+    from redopt.results import PlanResult, SimResult
 
-def plan(problem: Any, progress: Callable[[str], None] | None = None):
-    """The minimum-time plan of a path or point-to-point problem (a PlanResult)."""
+
+def problem_of(task: Any) -> Any:
+    """``task`` as a plain problem: built if it is a task (a file, data or a TaskSource)."""
+    from redopt.api.tasks import load_task
+
+    if isinstance(task, str | Path | Mapping | TaskSource):
+        return load_task(task)
+    return task
+
+
+def plan(task: Any, progress: Callable[[str], None] | None = None) -> PlanResult:
+    """The minimum-time plan of a path or point-to-point task (a PlanResult).
+
+    ``task`` is a problem (:func:`redopt.api.load_task`'s), or what
+    :func:`~redopt.api.read_task` takes: a task file, its fields as data, or a source.
+    """
     from redopt.planner import plan as make_plan
 
-    return make_plan(problem, progress)
+    return make_plan(problem_of(task), progress)
 
 
 def simulate(
-    problem: Any, method: str | None = None, progress: Callable[[float], None] | None = None
-):
-    """A torque-control simulation (a SimResult) with the problem's controller or ``method``."""
+    task: Any, method: str | None = None, progress: Callable[[float], None] | None = None
+) -> SimResult:
+    """A torque-control simulation (a SimResult) with the task's controller or ``method``.
+
+    ``task`` is a simulation problem, or a task file, its fields as data, or a source.
+    """
     from redopt.simulation import run_simulation
 
-    return run_simulation(problem, method, progress)
+    return run_simulation(problem_of(task), method, progress)
 
 
 def simulate_all(
@@ -34,6 +53,7 @@ def simulate_all(
 ) -> dict[str, Any]:
     """Simulations of ``problem`` with several controllers (default: every registered one)."""
     results = {}
+    problem = problem_of(problem)
     for name in methods or CONTROLLERS.names():
         report = None if progress is None else (lambda done, name=name: progress(name, done))
         results[name] = simulate(problem, name, report)

@@ -2,35 +2,129 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+import re
+from collections.abc import Iterable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from redopt.catalog import CONTROLLERS, PLANNERS
 from redopt.config.source import Overrides, TaskSource
 from redopt.errors import InputError
 
+if TYPE_CHECKING:
+    from redopt.model import Robot
+
+
+#: What a task may be given as: a task file, its fields as data, or a source.
+TaskLike = Path | str | Mapping[str, Any] | TaskSource
+
 
 def read_task(
-    path: Path | str, overrides: Overrides = None, method: str | None = None
+    task: TaskLike,
+    overrides: Overrides = None,
+    method: str | None = None,
+    folder: Path | str | None = None,
 ) -> TaskSource:
-    """A task file as a source: its data, ``extends`` resolved, ``overrides`` applied.
+    """A task as a source: its data, ``extends`` resolved, ``overrides`` applied.
 
     Args:
-        path: Task file (YAML).
+        task: A task file (YAML); or its fields as data (a dict, as the file
+            would load; arrays may be numpy arrays, ``robot`` a robot of
+            :func:`load_robot`); or a TaskSource.
         overrides: ``{"planner.acc.gamma": 0.8}`` or ``["planner.acc.gamma=0.8"]``.
         method: The scheme (``planner.method`` or ``simulation.method``).
+        folder: For a task given as data: what its relative references are
+            relative to (default: the current folder).
     """
-    return TaskSource.from_file(path, overrides).with_method(method)
+    if isinstance(task, TaskSource):
+        return task.with_overrides(overrides).with_method(method)
+    if isinstance(task, Mapping):
+        return TaskSource.from_data(task, folder, overrides).with_method(method)
+    return TaskSource.from_file(task, overrides).with_method(method)
 
 
-def load_task(path: Path | str, overrides: Overrides = None, method: str | None = None) -> Any:
-    """The plain problem of a task file: a path, point-to-point or simulation problem.
+def load_task(
+    task: TaskLike,
+    overrides: Overrides = None,
+    method: str | None = None,
+    folder: Path | str | None = None,
+) -> Any:
+    """The plain problem of a task: a path, point-to-point or simulation problem.
+
+    ``task`` is what :func:`read_task` takes: a file, its fields as data, or a source.
 
     Raises:
         InputError: Anything in the task, its robot or the overrides is not acceptable.
     """
-    return read_task(path, overrides, method).build()
+    return read_task(task, overrides, method, folder).build()
+
+
+def load_robot(robot: Path | str | Mapping[str, Any]) -> Robot:
+    """A robot model (:class:`redopt.model.Robot`) from a robot file, a shipped name or data.
+
+    Data is a mapping of a robot file's fields (docs/files.md, robot files);
+    it is kept as a file of the robot store (:func:`redopt.config.robots.robot_store`),
+    which results name as their robot file.
+    """
+    from redopt.config.robots import load_robot as load
+    from redopt.config.robots import resolve_robot_reference, store_robot_data
+    from redopt.config.source import plain_values
+
+    if isinstance(robot, Mapping):
+        stored = store_robot_data(plain_values(robot))
+        try:
+            return load(stored)
+        except InputError as exc:  # name what the user gave, not the store's file
+            raise InputError(str(exc).replace(str(stored), "robot (data)")) from None
+    return load(resolve_robot_reference(str(robot), Path.cwd() / "robot"))
+
+
+def robot_from_urdf(
+    urdf: Path | str,
+    end_effector: str,
+    *,
+    name: str | None = None,
+    task: str = "position",
+    frozen: Mapping[int | str, float] | None = None,
+    gravity: Iterable[float] = (0.0, 0.0, -9.81),
+    **fields: Any,
+) -> Robot:
+    """A robot from a URDF file or a URDF's text, as a robot file of these fields would give.
+
+    Args:
+        urdf: A URDF file, or the text of one (anything that contains ``<robot``).
+        end_effector: The task frame (a link or frame of the URDF).
+        name: The robot's name (default: the URDF's).
+        task: ``position``, ``position_xy``, ``axis`` or ``pose``, ...
+        frozen: Joints held still, by number or URDF name, and where [rad].
+        gravity: Gravity in the base frame [m/s^2].
+        **fields: Any other robot-file field (``joints``, ``base`` of the URDF, ...).
+    """
+    from redopt.config.robots import stored_file
+
+    text = str(urdf)
+    if "<robot" in text:
+        path = stored_file(text, ".urdf")
+    else:
+        path = Path(text).resolve()
+        if not path.is_file():
+            raise InputError(f"urdf: {text!r} is neither a URDF file nor a URDF's text.")
+    if name is None:
+        found = re.search(r"<robot[^>]*\bname\s*=\s*[\"']([^\"']+)", path.read_text())
+        name = found.group(1) if found else path.stem
+    kinematics = {"file": str(path), "end_effector": end_effector}
+    if "base" in fields:
+        kinematics["base"] = fields.pop("base")
+    data: dict[str, Any] = {
+        "name": name,
+        "kinematics": {"urdf": kinematics},
+        "gravity": list(gravity),
+        "task": task,
+        **fields,
+    }
+    if frozen:
+        data["frozen"] = dict(frozen)
+    return load_robot(data)
 
 
 def expect(source: TaskSource, command: str) -> TaskSource:

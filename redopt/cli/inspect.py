@@ -81,10 +81,13 @@ def inspect(
     sv = ", ".join(f"{v:.4g}" for v in report.singular_values)
     console.print(f"Jacobian: rank {report.rank} of {report.m}; singular values {sv}")
     if report.idle_joints:
-        idle = ", ".join(map(str, report.idle_joints))
+        names = {joint.index: joint.name for joint in report.joints}
+        idle = ", ".join(f"{number} ({names.get(number, '?')})" for number in report.idle_joints)
         line = ", ".join(f"{number}: {value:.6g}" for number, value in report.idle_joints.items())
+        several = len(report.idle_joints) > 1
         console.print(
-            f"joints {idle} do not move the task point at q: if that holds everywhere, add "
-            f"frozen: {{{line}}} to the robot file"
+            f"joint{'s' if several else ''} {escape(idle)} do{'' if several else 'es'} not move "
+            f"the task point at q: if that holds everywhere, add frozen: {{{line}}} to the "
+            "robot file"
         )
     emit(dataclasses.asdict(report))

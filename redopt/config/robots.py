@@ -2,9 +2,16 @@
 
 from __future__ import annotations
 
-import importlib.metadata
+import hashlib
+import os
+import tempfile
+from collections.abc import Mapping
+from functools import cache
 from importlib import resources
 from pathlib import Path
+from typing import Any
+
+import yaml
 
 from redopt.config.files import read_yaml, validate
 from redopt.config.robot import RobotFile
@@ -47,6 +54,8 @@ def load_robot_file(path: Path | str) -> RobotFile:
 
 def example_robot_data_folder() -> Path | None:
     """The robots folder of the example-robot-data package, if it is installed."""
+    import importlib.metadata  # a tenth of a second: only for URDF robots of that package
+
     try:
         files = importlib.metadata.files("example-robot-data") or []
     except importlib.metadata.PackageNotFoundError:
@@ -101,3 +110,41 @@ def load_robot(path: Path | str):
         raise InputError(f"{path}: the model cannot be built: {exc}.") from None
     robot.source = str(path.resolve())
     return robot
+
+
+def robot_store() -> Path:
+    """Where robots given as data are kept as files: ``REDOPT_CACHE_DIR/robots``.
+
+    A robot given as data (a mapping of a robot file's fields, or a URDF's
+    text) is written here under the hash of its content, so that a plan's
+    result can name its robot file as every other result does. The folder is
+    not pruned with the cache's functions; with the cache off it is a
+    temporary folder of the process.
+    """
+    from redopt.cache import cache_root  # on use: the module loads CasADi, validation needs none
+
+    root = cache_root()
+    return _session_store() if root is None else root / "robots"
+
+
+@cache
+def _session_store() -> Path:
+    return Path(tempfile.mkdtemp(prefix="redopt-robots-"))
+
+
+def stored_file(text: str, suffix: str) -> Path:
+    """``text`` in the robot store, named by its SHA-256 (written once, atomically)."""
+    folder = robot_store()
+    path = folder / f"{hashlib.sha256(text.encode()).hexdigest()[:20]}{suffix}"
+    if not path.is_file():
+        folder.mkdir(parents=True, exist_ok=True)
+        handle, temporary = tempfile.mkstemp(dir=folder, suffix=".tmp")
+        with os.fdopen(handle, "w") as file:
+            file.write(text)
+        os.replace(temporary, path)
+    return path
+
+
+def store_robot_data(data: Mapping[str, Any]) -> Path:
+    """A robot file's fields given as data, as a file of the robot store (its path)."""
+    return stored_file(yaml.safe_dump(dict(data), sort_keys=False), ".yaml")

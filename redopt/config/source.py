@@ -29,9 +29,21 @@ from redopt.config.files import (
     set_fields,
     validate,
 )
+from redopt.config.robots import store_robot_data
 from redopt.errors import InputError
 
 Overrides = Mapping[str, Any] | Iterable[str] | None
+
+
+def plain_values(value: Any) -> Any:
+    """``value`` as YAML loads it: numpy arrays and tuples as lists, numpy numbers as floats."""
+    if isinstance(value, Mapping):
+        return {plain_values(key): plain_values(item) for key, item in value.items()}
+    if hasattr(value, "tolist") and callable(value.tolist):  # numpy arrays and scalars
+        return plain_values(value.tolist())
+    if isinstance(value, list | tuple):
+        return [plain_values(item) for item in value]
+    return value
 
 
 @dataclass(frozen=True)
@@ -53,6 +65,36 @@ class TaskSource:
         """The source of a task file, with ``overrides`` (``KEY=VALUE`` texts or a mapping)."""
         path = Path(path)
         return cls(path, read_task_data(path)).with_overrides(overrides)
+
+    @classmethod
+    def from_data(
+        cls,
+        data: Mapping[str, Any],
+        folder: Path | str | None = None,
+        overrides: Overrides = None,
+    ) -> TaskSource:
+        """A task given as data: the fields a task file holds, as Python values.
+
+        Relative file references (a robot file, a CSV path) are relative to
+        ``folder`` (default: the current folder), as a file's are to its own
+        folder. Arrays may be numpy arrays. ``robot`` may also be a robot
+        (:func:`redopt.api.load_robot`'s, or a mapping of a robot file's
+        fields): it is named by its file. Error messages name the task as
+        ``<folder>/<name> (task data)``.
+        """
+        plain = plain_values(data)
+        if not isinstance(plain, dict):
+            raise InputError(
+                f"a task given as data must be a mapping of task fields, not {type(data).__name__}."
+            )
+        robot = data.get("robot")
+        if isinstance(robot, Mapping):
+            plain["robot"] = str(store_robot_data(plain_values(robot)))
+        elif getattr(robot, "source", None):
+            plain["robot"] = str(robot.source)
+        name = str(plain.get("name") or "task")
+        path = Path(folder if folder is not None else Path.cwd()).resolve() / f"{name} (task data)"
+        return cls(path, plain).with_overrides(overrides)
 
     @property
     def folder(self) -> Path:

@@ -14,6 +14,9 @@ from redopt.errors import InputError
 
 #: Columns after the parameter columns.
 TAIL = ("status", "wall_s", "task_hash", "message")
+#: The status of a row whose evaluation was stopped by Ctrl-C or SIGTERM: a
+#: record of what was under way, not a result (a later run evaluates it again).
+INTERRUPTED = "interrupted"
 
 
 class GridStore:
@@ -70,16 +73,17 @@ class GridStore:
         self.rows = [
             dict(zip(self.header, line, strict=True))
             for line in lines[1:]
-            if len(line) == len(self.header)
+            if len(line) == len(self.header) and line[self.header.index("status")] != INTERRUPTED
         ]
 
     def append(self, row: dict[str, Any]) -> None:
-        """Write one row now (flushed and synced)."""
+        """Write one row now (flushed and synced); an interrupted one is not among ``rows``."""
         text_row = {key: _text(row.get(key)) for key in self.header}
         self._writer.writerow([text_row[key] for key in self.header])
         self._handle.flush()
         os.fsync(self._handle.fileno())
-        self.rows.append(text_row)
+        if text_row["status"] != INTERRUPTED:
+            self.rows.append(text_row)
 
     def close(self) -> None:
         """Close the file."""

@@ -17,8 +17,10 @@ the same fields, all stages at once:
 * A trial whose plan is not ok (infeasible, a limit violation, an error) is
   recorded in grid.csv with its status and told to Optuna as failed: TPE
   then models the feasible trials only. It counts toward ``trials``.
-* A trial interrupted (Ctrl-C, SIGTERM) is told as failed without a status,
-  and does not count; one of a killed run (still "running" in the storage,
+* A trial interrupted (Ctrl-C, SIGTERM) is told as failed without a status
+  (its ``redopt_interrupted_by`` attribute says by what) and gets a grid.csv
+  row of status ``interrupted``; it does not count, and a resumed run draws
+  again. One of a killed run (still "running" in the storage,
   its process gone) is settled by the next run on the same host: completed
   from grid.csv if its evaluation was recorded there, else failed.
 
@@ -42,6 +44,7 @@ from redopt.executor import Backend, run_all
 from redopt.folders import FolderLock
 from redopt.runs.evaluate import Outcome, evaluate
 from redopt.tuning.progress import Progress
+from redopt.tuning.space import space_of
 from redopt.tuning.store import GridStore
 from redopt.tuning.trials import (
     DIGEST,
@@ -49,6 +52,7 @@ from redopt.tuning.trials import (
     OWNER,
     best_of,
     counted,
+    settle_interrupted,
     settle_stale,
     taken_before,
     tell_from_row,
@@ -57,72 +61,6 @@ from redopt.tuning.trials import (
 
 #: Samplers ``redopt tune --sampler`` takes (``grid`` is :mod:`.tune`'s own).
 SAMPLERS = ("grid", "tpe", "random")
-
-#: The user attributes a trial carries.
-
-
-@dataclass(frozen=True)
-class Dimension:
-    """One field of the search space.
-
-    Attributes:
-        key: The dotted task field.
-        form: ``float``, ``int``, ``log`` or ``categorical``.
-        low, high: The interval (numeric forms).
-        step: The integer step (``int``).
-        choices: The values (``categorical``).
-    """
-
-    key: str
-    form: str
-    low: float | None = None
-    high: float | None = None
-    step: int | None = None
-    choices: tuple[Any, ...] = ()
-
-    def distribution(self):
-        """The Optuna distribution of this field."""
-        from optuna.distributions import (
-            CategoricalDistribution,
-            FloatDistribution,
-            IntDistribution,
-        )
-
-        if self.form == "categorical":
-            return CategoricalDistribution(list(self.choices))
-        if self.form == "int":
-            return IntDistribution(int(self.low), int(self.high), step=self.step or 1)
-        return FloatDistribution(self.low, self.high, log=self.form == "log")
-
-    def as_dict(self) -> dict[str, Any]:
-        """JSON-ready, for the study's record of its space."""
-        return {
-            "key": self.key,
-            "form": self.form,
-            "low": self.low,
-            "high": self.high,
-            "step": self.step,
-            "choices": list(self.choices),
-        }
-
-
-def space_of(stages: list[list[tuple[str, list[Any]]]]) -> list[Dimension]:
-    """The search space of every stage's fields (module notes)."""
-    space = []
-    for stage in stages:
-        for key, values in stage:
-            form = getattr(values, "form", "list")
-            if form == "list" or len(values) < 2:
-                choices = tuple(dict.fromkeys(values))  # in order, once each
-                space.append(Dimension(key, "categorical", choices=choices))
-                continue
-            low, high = min(values), max(values)
-            step = abs(values.step) if form == "linear" else None
-            if form == "linear" and float(low).is_integer() and float(step).is_integer():
-                space.append(Dimension(key, "int", int(low), int(high), step=int(step)))
-            else:
-                space.append(Dimension(key, "log" if form == "log" else "float", low, high))
-    return space
 
 
 def _sampler(name: str, seed: int | None):
@@ -386,6 +324,12 @@ class _StageRun:
 
         try:
             run_all(backend, evaluate, trials(), record, crashed)
+        except KeyboardInterrupt as stop:
+            with interrupts.deferred():
+                settle_interrupted(
+                    study, store, pending, {"stage": self.number, **self.fixed}, stop
+                )
+            raise
         finally:
             # Trials asked but not evaluated (an interrupt): failed, not counted.
             with interrupts.deferred():

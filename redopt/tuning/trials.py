@@ -13,10 +13,13 @@ import os
 import socket
 from typing import Any
 
-from redopt.tuning.store import GridStore
+from redopt import interrupts
+from redopt.tuning.store import INTERRUPTED, GridStore
 
 #: User attributes of a trial: who asked it, its evaluation's status, its task's digest.
 OWNER, STATUS, DIGEST = "redopt_owner", "redopt_status", "redopt_task_hash"
+#: User attribute of a trial stopped by Ctrl-C or SIGTERM: by what (it has no STATUS).
+INTERRUPTED_BY = "redopt_interrupted_by"
 
 
 def this_owner() -> str:
@@ -84,6 +87,34 @@ def tell_from_row(study, trial, row: dict[str, Any]) -> None:
         study.tell(trial, row["value"])
     else:
         study.tell(trial, state=TrialState.FAIL)
+
+
+def settle_interrupted(
+    study, store: GridStore, pending: dict[str, Any], row: dict[str, Any], stop: BaseException
+) -> None:
+    """The trials under way when a run is stopped: failed, marked by what, and in grid.csv.
+
+    Told as failed without a status, they do not count toward the budget, and
+    a later run draws again; their grid.csv rows (status ``interrupted``, the
+    stage's ``row`` fields and the trial's parameters) are a record only.
+    """
+    from optuna.trial import TrialState
+
+    how = "terminated (SIGTERM)" if isinstance(stop, interrupts.Terminated) else "interrupted"
+    for digest, trial in pending.items():
+        trial.set_user_attr(INTERRUPTED_BY, how)
+        store.append(
+            {
+                **row,
+                **trial.params,
+                "status": INTERRUPTED,
+                "task_hash": digest,
+                "message": f"the run was {how} during this trial; it does not count toward "
+                "--trials, and a later run draws again",
+            }
+        )
+        study.tell(trial, state=TrialState.FAIL)
+    pending.clear()
 
 
 def settle_stale(study, known: dict[str, dict[str, str]], store: GridStore) -> None:
