@@ -4,10 +4,15 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from redopt.config.source import TaskSource
 from redopt.errors import InputError
+
+if TYPE_CHECKING:
+    from redopt.export import ExportedTrajectory
+    from redopt.simulation.tracking import TrackingResult
+    from redopt.summaries import PlanSummary, SimSummary
 
 
 def check_out_file(target: Path | str, command: str, force: bool = False) -> None:
@@ -26,7 +31,9 @@ def draw(folder: Path | str) -> int:
     return len(list(Path(folder).rglob("*.png")))
 
 
-def summarize(problem: Any, result: Any, task_file: Path | str | None = None):
+def summarize(
+    problem: Any, result: Any, task_file: Path | str | None = None
+) -> PlanSummary | SimSummary:
     """The typed summary (summary.json) of a plan or a simulation."""
     from redopt.summaries import summarize as summary_of
 
@@ -49,7 +56,9 @@ def check_export(rate_hz: float, fmt: str) -> None:
         raise InputError(f"--format {fmt!r}: expected one of {', '.join(FORMATS)}.")
 
 
-def export_text(folder: Path | str, rate_hz: float, fmt: str = "csv"):
+def export_text(
+    folder: Path | str, rate_hz: float, fmt: str = "csv"
+) -> tuple[ExportedTrajectory, str]:
     """A plan folder's motion at a controller's rate as text, written nowhere.
 
     Returns (trajectory, text) for a text format (``csv``, ``json``, ``ros``):
@@ -70,7 +79,7 @@ def export_plan(
     fmt: str = "csv",
     out: Path | str | None = None,
     force: bool = False,
-):
+) -> tuple[ExportedTrajectory, Path]:
     """Write a plan folder's motion at a controller's rate; returns (trajectory, file).
 
     ``rosbag2`` writes a bag folder (MCAP storage, :mod:`redopt.rosbag`),
@@ -114,7 +123,7 @@ def track_plan(
     inertia_scale: float = 1.0,
     kp: float = 400.0,
     kd: float = 40.0,
-):
+) -> tuple[TrackingResult, dict[str, Any]]:
     """A plan folder's motion executed by a joint controller on the simulated robot.
 
     The controller runs at ``rate_hz`` with the robot's model perturbed by
@@ -201,7 +210,7 @@ def write(
     task_file: Path | str | None = None,
     force: bool = False,
     source: TaskSource | None = None,
-):
+) -> Path:
     """Write a result folder (atomically) and return it.
 
     ``result`` is a PlanResult, a SimResult, a dict of SimResults by method

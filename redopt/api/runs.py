@@ -11,7 +11,10 @@ from redopt.config.source import TaskSource
 from redopt.errors import InputError
 
 if TYPE_CHECKING:
+    from redopt.comparison import Comparison
     from redopt.results import PlanResult, SimResult
+    from redopt.runs.batch import BatchRow
+    from redopt.tuning.tune import TuneResult
 
 
 def problem_of(task: Any) -> Any:
@@ -60,7 +63,7 @@ def simulate_all(
     return results
 
 
-def compare(source: TaskSource, progress: Callable[[str], None] | None = None):
+def compare(source: TaskSource, progress: Callable[[str], None] | None = None) -> Comparison:
     """The comparison of Fig. 2.3 on a point-to-point task (a Comparison)."""
     from redopt.comparison import compare as run_compare
 
@@ -82,7 +85,7 @@ def tune(
     storage: str | None = None,
     seed: int | None = None,
     study: str | None = None,
-):
+) -> TuneResult:
     """A staged grid search, or a sampled one, over task fields (a TuneResult).
 
     ``max_points`` raises the budget of grid points (default 1e5, docs/files.md).
@@ -127,7 +130,7 @@ def batch(
     progress: Callable[[Any], None] | None = None,
     found: Callable[[int], None] | None = None,
     root: Path | str | None = None,
-):
+) -> list[BatchRow]:
     """Every task found under ``paths``, each run by its kind (a list of BatchRow).
 
     Args:

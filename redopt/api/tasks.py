@@ -12,7 +12,14 @@ from redopt.config.source import Overrides, TaskSource
 from redopt.errors import InputError
 
 if TYPE_CHECKING:
+    from redopt.collocation.plan import PointToPointProblem
     from redopt.model import Robot
+    from redopt.model.inspect import RobotReport
+    from redopt.problem import PlanningProblem
+    from redopt.simulation.run import SimulationProblem
+
+    #: The plain problems :func:`load_task` gives, by the task's kind.
+    Problem = PlanningProblem | PointToPointProblem | SimulationProblem
 
 
 #: What a task may be given as: a task file, its fields as data, or a source.
@@ -48,7 +55,7 @@ def load_task(
     overrides: Overrides = None,
     method: str | None = None,
     folder: Path | str | None = None,
-) -> Any:
+) -> Problem:
     """The plain problem of a task: a path, point-to-point or simulation problem.
 
     ``task`` is what :func:`read_task` takes: a file, its fields as data, or a source.
@@ -153,7 +160,7 @@ def unused_overrides(source: TaskSource) -> list[str]:
     return [f"{', '.join(unused)} set on the command line but not used by {method}."]
 
 
-def parse_grid(text: str):
+def parse_grid(text: str) -> tuple[str, list[Any]]:
     """One ``KEY=SPEC`` grid option: the dotted key and its values."""
     from redopt.tuning.spec import parse_grid_option
 
@@ -178,7 +185,7 @@ def read_expected(path: Path | str) -> dict[str, Any]:
 MAX_ANGLE_RAD = 1e4
 
 
-def inspect(robot: Path | str, q: Iterable[float] | None = None):
+def inspect(robot: Path | str, q: Iterable[float] | None = None) -> RobotReport:
     """A :class:`~redopt.model.inspect.RobotReport`: joints, limits, frames and f(q).
 
     Args:
