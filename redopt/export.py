@@ -37,9 +37,16 @@ import numpy as np
 from redopt.errors import InputError
 from redopt.plan_folder import load_result
 from redopt.results.planned import PlannedMotion
+from redopt.ros_yaml import follow_joint_trajectory_goal_yaml, joint_trajectory_yaml
 
 #: Export formats and the suffix of the file (or folder) each writes.
-FORMATS = {"csv": ".csv", "json": ".json", "ros": "_ros.yaml", "rosbag2": "_rosbag2"}
+FORMATS = {
+    "csv": ".csv",
+    "json": ".json",
+    "ros": "_ros.yaml",
+    "goal": "_goal.yaml",
+    "rosbag2": "_rosbag2",
+}
 #: The formats written as a folder (a rosbag2 bag), not as one text file.
 FOLDER_FORMATS = ("rosbag2",)
 
@@ -266,7 +273,9 @@ def render(trajectory: ExportedTrajectory, fmt: str) -> str:
     if fmt == "json":
         return _json(trajectory)
     if fmt == "ros":
-        return _ros(trajectory)
+        return joint_trajectory_yaml(trajectory)
+    if fmt == "goal":
+        return follow_joint_trajectory_goal_yaml(trajectory)
     if fmt in FOLDER_FORMATS:
         raise InputError(f"--format {fmt}: writes a folder, not a text (redopt.rosbag).")
     raise InputError(f"--format {fmt!r}: expected one of {', '.join(FORMATS)}.")
@@ -304,49 +313,6 @@ def _json(trajectory: ExportedTrajectory) -> str:
         "efforts": trajectory.efforts.tolist(),
     }
     return json.dumps(data, indent=1) + "\n"
-
-
-def _yaml_float(value: float) -> str:
-    """A float YAML 1.1 readers (PyYAML) load as a float: '1.0e-05', not '1e-05'."""
-    text = repr(float(value))
-    if "e" in text:
-        mantissa, exponent = text.split("e")
-        if "." not in mantissa:
-            mantissa += ".0"
-        text = f"{mantissa}e{exponent}"
-    elif text in ("inf", "-inf", "nan"):
-        text = {"inf": ".inf", "-inf": "-.inf", "nan": ".nan"}[text]
-    return text
-
-
-def _yaml_list(values: np.ndarray) -> str:
-    return "[" + ", ".join(_yaml_float(v) for v in values) + "]"
-
-
-def _ros(trajectory: ExportedTrajectory) -> str:
-    """trajectory_msgs/msg/JointTrajectory as YAML (ROS 2 field names)."""
-    names = ", ".join(json.dumps(name) for name in trajectory.joint_names)
-    lines = [
-        "# trajectory_msgs/msg/JointTrajectory (ROS 2), written by redopt export",
-        f"# from {trajectory.source}: {len(trajectory.t)} points at {trajectory.rate_hz:g} Hz,",
-        f"# t_f = {trajectory.duration_s:.6g} s (the plan's {trajectory.plan_duration_s:.6g} s "
-        f"slowed by {trajectory.time_scale:.6g} to a whole number of periods)",
-        "header:",
-        "  stamp: {sec: 0, nanosec: 0}",
-        '  frame_id: ""',
-        f"joint_names: [{names}]",
-        "points:",
-    ]
-    for k in range(len(trajectory.t)):
-        seconds, nanoseconds = divmod(round(k * 1e9 / trajectory.rate_hz), 1_000_000_000)
-        lines += [
-            f"- positions: {_yaml_list(trajectory.positions[k])}",
-            f"  velocities: {_yaml_list(trajectory.velocities[k])}",
-            f"  accelerations: {_yaml_list(trajectory.accelerations[k])}",
-            f"  effort: {_yaml_list(trajectory.efforts[k])}",
-            f"  time_from_start: {{sec: {seconds}, nanosec: {nanoseconds}}}",
-        ]
-    return "\n".join(lines) + "\n"
 
 
 def export_folder(folder: Path | str, rate_hz: float) -> ExportedTrajectory:

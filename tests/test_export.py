@@ -24,8 +24,9 @@ from redopt import api
 from redopt.cli import app
 from redopt.config import load_robot
 from redopt.config.robots import example_robot_data_folder
-from redopt.export import _yaml_float, sample_times
+from redopt.export import sample_times
 from redopt.folders import MANIFEST
+from redopt.ros_yaml import yaml_float
 from tests.conftest import ROOT, TASK_3R_LINE, fast_few
 
 runner = CliRunner()
@@ -142,6 +143,19 @@ def test_ur10_export_uses_the_urdf_joint_names(plans, tmp_path):
         for key in ("positions", "velocities", "accelerations", "effort"):
             assert len(point[key]) == 6 and all(isinstance(v, float) for v in point[key])
     assert points[-1]["velocities"] == pytest.approx([0.0] * 6, abs=1e-9)
+
+
+def test_a_follow_joint_trajectory_goal_holds_the_ros_export_as_its_trajectory(plans):
+    folder = plans["ur10"]
+    assert run("export", folder, "-r", 500, "-f", "ros").exit_code == 0
+    result = run("export", folder, "-r", 500, "-f", "goal")
+    assert result.exit_code == 0, result.output
+    goal = yaml.safe_load((folder / "trajectory_500hz_goal.yaml").read_text())
+    trajectory = yaml.safe_load((folder / "trajectory_500hz_ros.yaml").read_text())
+    assert set(goal) == {"trajectory", "path_tolerance", "goal_tolerance", "goal_time_tolerance"}
+    assert goal["trajectory"] == trajectory
+    assert goal["path_tolerance"] == goal["goal_tolerance"] == []
+    assert goal["goal_time_tolerance"] == {"sec": 0, "nanosec": 0}
 
 
 def test_ros_yaml_of_the_table_2_1_plan(plans):
@@ -298,9 +312,9 @@ def test_sample_times_are_exact_and_end_at_the_motion_end():
 
 def test_yaml_floats_load_as_floats():
     for value in (1e-05, -3e-17, 1e20, 0.5, 2.0, -0.0, 123456.789):
-        loaded = yaml.safe_load(_yaml_float(value))
+        loaded = yaml.safe_load(yaml_float(value))
         assert isinstance(loaded, float) and loaded == value
-    assert math.isinf(yaml.safe_load(_yaml_float(float("inf"))))
+    assert math.isinf(yaml.safe_load(yaml_float(float("inf"))))
 
 
 @pytest.mark.parametrize(

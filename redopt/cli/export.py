@@ -24,7 +24,7 @@ from redopt.cli.common import (
 )
 from redopt.errors import InputError
 
-FORMAT_NAMES = ("csv", "json", "ros", "rosbag2")
+FORMAT_NAMES = ("csv", "json", "ros", "goal", "rosbag2")
 
 RateOption = Annotated[
     float,
@@ -42,7 +42,8 @@ FormatOption = Annotated[
         "-f",
         metavar="|".join(FORMAT_NAMES),
         help="csv (a row per sample), json (arrays and figures), ros (a "
-        "trajectory_msgs/JointTrajectory as YAML, ROS 2 field names), or rosbag2 (a bag "
+        "trajectory_msgs/JointTrajectory as YAML, ROS 2 field names), goal (a "
+        "control_msgs/FollowJointTrajectory goal as YAML), or rosbag2 (a bag "
         "folder, MCAP storage: /joint_trajectory and /joint_states; pip install "
         "'redopt[ros]').",
         autocompletion=lambda: list(FORMAT_NAMES),
