@@ -103,3 +103,31 @@ def test_index_links_every_data_file_describes_every_figure_at_four_digits(tmp_p
     # Four significant digits (summary.json, linked, has every digit); no list is cut.
     assert "<td>0.8991</td>" in index and "[0.1235, 2.5, 3, " in index and ", 11]" in index
     assert "0.89912345678" not in index
+
+
+def test_a_batch_folder_draws_its_overview(tmp_path):
+    import json
+
+    from redopt.errors import InputError
+    from redopt.figures.batch import _outcome
+
+    folder = tmp_path / "b"
+    folder.mkdir()
+    plan_figures = {"duration_s": 0.4, "max_torque_ratio": 1.0, "max_velocity_ratio": 0.7}
+    rows = [
+        {"name": "a", "kind": "plan", "status": "ok", "wall_s": 1.5, "figures": plan_figures,
+         "regressions": []},
+        {"name": "b", "kind": "plan", "status": "ok", "wall_s": 0.5, "figures": plan_figures,
+         "regressions": ["duration_s 0.4 != 0.3"]},
+        {"name": "c", "kind": "simulation", "status": "diverged", "wall_s": 2.0,
+         "figures": {"mean_torque_norm": 3.0}, "regressions": []},
+    ]  # fmt: skip
+    assert [_outcome(row) for row in rows] == ["ok", "regression", "failed"]
+    (folder / "batch.json").write_text(json.dumps(rows))
+    written = {path.name for path in plot_folder(folder)}
+    assert {"batch.png", "index.html"} <= written
+    assert matplotlib.image.imread(folder / "batch.png").shape[:2] == (640, 960)
+    assert "batch.png" in (folder / "index.html").read_text()
+    (folder / "batch.json").write_text('{"not": "rows"}')
+    with pytest.raises(InputError, match="not a batch's rows"):
+        plot_folder(folder)

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from redopt.errors import InputError
 from redopt.figures import plots
+from redopt.figures.batch import batch_overview
 from redopt.figures.data import read_csv, read_summary
 from redopt.figures.index import write_index
 from redopt.manifest import MANIFEST, verify_files
@@ -62,6 +63,7 @@ def plot_folder(folder: Path) -> list[Path]:
     elif (folder / "grid.csv").is_file():
         title = f"{folder.name}: {_sampler(folder)} search"
     elif (folder / "batch.json").is_file():
+        written.append(batch_overview(folder))
         title = f"{folder.name}: batch"
     else:
         raise InputError(
