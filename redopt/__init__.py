@@ -14,7 +14,8 @@ on first use so that ``import redopt`` stays fast::
 
 from redopt.version import __version__
 
-#: The API's names, from :mod:`redopt.api` (TaskSource from :mod:`redopt.config.source`).
+#: The API's names: functions of :mod:`redopt.api`; the task models and the source
+#: from :mod:`redopt.config` (see _ELSEWHERE).
 API = (
     "read_task",
     "load_task",
@@ -33,15 +34,24 @@ API = (
     "export_text",
     "schema_text",
     "TaskSource",
+    "Task",
+    "SimulationTask",
 )
+
+#: API names defined outside :mod:`redopt.api`: (module, name there).
+_ELSEWHERE = {
+    "TaskSource": ("redopt.config.source", "TaskSource"),
+    "Task": ("redopt.config.task", "TaskFile"),  # the task file's pydantic model
+    "SimulationTask": ("redopt.config.simulation", "SimulationTaskFile"),
+}
 
 
 def __getattr__(name: str):
     if name in API:
-        from redopt import api
-        from redopt.config.source import TaskSource
+        import importlib
 
-        return TaskSource if name == "TaskSource" else getattr(api, name)
+        module, attribute = _ELSEWHERE.get(name, ("redopt.api", name))
+        return getattr(importlib.import_module(module), attribute)
     raise AttributeError(f"module 'redopt' has no attribute {name!r}")
 
 

@@ -90,3 +90,16 @@ def test_the_package_lists_its_api():
     names = dir(redopt)
     assert {"plan", "simulate", "load_task", "load_robot", "robot_from_urdf"} <= set(names)
     assert set(redopt.__all__) <= set(names)
+
+
+def test_a_task_model_from_keywords_plans_as_its_file():
+    from redopt.config.files import read_task_data
+    from tests.conftest import TASK_3R_LINE
+
+    fields = read_task_data(TASK_3R_LINE)
+    task = redopt.Task(**fields)
+    from_model = redopt.plan(redopt.load_task(task, method="pgv", folder=TASK_3R_LINE.parent))
+    from_file = redopt.plan(redopt.load_task(TASK_3R_LINE, method="pgv"))
+    assert from_model.status == from_file.status == "ok"
+    assert from_model.duration_s == pytest.approx(from_file.duration_s, rel=1e-12)
+    assert redopt.SimulationTask.__name__ == "SimulationTaskFile"

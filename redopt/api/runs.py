@@ -21,7 +21,7 @@ def problem_of(task: Any) -> Any:
     """``task`` as a plain problem: built if it is a task (a file, data or a TaskSource)."""
     from redopt.api.tasks import load_task
 
-    if isinstance(task, str | Path | Mapping | TaskSource):
+    if isinstance(task, str | Path | Mapping | TaskSource) or hasattr(task, "model_dump"):
         return load_task(task)
     return task
 

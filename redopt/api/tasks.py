@@ -22,8 +22,9 @@ if TYPE_CHECKING:
     Problem = PlanningProblem | PointToPointProblem | SimulationProblem
 
 
-#: What a task may be given as: a task file, its fields as data, or a source.
-TaskLike = Path | str | Mapping[str, Any] | TaskSource
+#: What a task may be given as: a task file, its fields as data (or their
+#: validated model, ``redopt.Task``), or a source.
+TaskLike = Path | str | Mapping[str, Any] | TaskSource | Any
 
 
 def read_task(
@@ -37,7 +38,8 @@ def read_task(
     Args:
         task: A task file (YAML); or its fields as data (a dict, as the file
             would load; arrays may be numpy arrays, ``robot`` a robot of
-            :func:`load_robot`); or a TaskSource.
+            :func:`load_robot`); or a ``redopt.Task`` (the task file's pydantic
+            model, built from keyword arguments or a dict); or a TaskSource.
         overrides: ``{"planner.acc.gamma": 0.8}`` or ``["planner.acc.gamma=0.8"]``.
         method: The scheme (``planner.method`` or ``simulation.method``).
         folder: For a task given as data: what its relative references are
@@ -45,6 +47,8 @@ def read_task(
     """
     if isinstance(task, TaskSource):
         return task.with_overrides(overrides).with_method(method)
+    if callable(getattr(task, "model_dump", None)):  # a redopt.Task (the validated model)
+        task = task.model_dump(exclude_unset=True)
     if isinstance(task, Mapping):
         return TaskSource.from_data(task, folder, overrides).with_method(method)
     return TaskSource.from_file(task, overrides).with_method(method)
