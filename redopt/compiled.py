@@ -82,7 +82,10 @@ def compiled_library(
     names = folder / f"{digest}.names"
     lock = folder / f"{digest}.lock"
     if not library.is_file():
-        folder.mkdir(parents=True, exist_ok=True)
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError:
+            return None  # a read-only cache is no reason to fail a plan
         if not _take(lock):
             if mode == "auto" or not _wait_for(lock):
                 return None
@@ -120,7 +123,11 @@ def _build(key, build, digest: str, folder: Path, lock: Path, mode: str) -> bool
     finishes the build (this process, or the background compiler's shell).
     """
     start = time.perf_counter()
-    work = Path(tempfile.mkdtemp(dir=folder))
+    try:
+        work = Path(tempfile.mkdtemp(dir=folder))
+    except OSError:
+        lock.unlink(missing_ok=True)
+        return False
     try:
         functions = build()
         generator = ca.CodeGenerator(f"{digest}.c", {"with_header": False})

@@ -103,3 +103,11 @@ def test_a_task_model_from_keywords_plans_as_its_file():
     assert from_model.status == from_file.status == "ok"
     assert from_model.duration_s == pytest.approx(from_file.duration_s, rel=1e-12)
     assert redopt.SimulationTask.__name__ == "SimulationTaskFile"
+
+
+def test_an_unwritable_robot_store_gives_way_to_a_temporary_one(tmp_path, monkeypatch):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    monkeypatch.setenv("REDOPT_CACHE_DIR", str(blocker / "cache"))
+    robot = redopt.robot_from_urdf(UR5_URDF.read_text(), "tool0", frozen={6: 0.0})
+    assert robot.n == 5 and not robot.source.startswith(str(blocker))

@@ -139,3 +139,13 @@ def test_off_compiles_nothing(fresh_cache, monkeypatch):
     calls = []
     assert compiled.compiled_library(("x",), lambda: calls.append(1)) is None
     assert not calls and not list(fresh_cache.glob("*/*.so"))
+
+
+def test_an_unwritable_cache_folder_leaves_the_step_to_casadi(tmp_path, monkeypatch):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    monkeypatch.setenv("REDOPT_CACHE_DIR", str(blocker / "cache"))  # its parent is a file
+    monkeypatch.setattr(compiled, "_LOADED", {})
+    for mode in ("auto", "wait"):
+        monkeypatch.setenv("REDOPT_COMPILE", mode)
+        assert compiled.compiled_library(("squares",), _square_library) is None

@@ -133,16 +133,28 @@ def _session_store() -> Path:
 
 
 def stored_file(text: str, suffix: str) -> Path:
-    """``text`` in the robot store, named by its SHA-256 (written once, atomically)."""
-    folder = robot_store()
-    path = folder / f"{hashlib.sha256(text.encode()).hexdigest()[:20]}{suffix}"
-    if not path.is_file():
-        folder.mkdir(parents=True, exist_ok=True)
-        handle, temporary = tempfile.mkstemp(dir=folder, suffix=".tmp")
-        with os.fdopen(handle, "w") as file:
-            file.write(text)
-        os.replace(temporary, path)
-    return path
+    """``text`` in the robot store, named by its SHA-256 (written once, atomically).
+
+    A store that cannot be written (a read-only cache) gives way to this
+    process's temporary one.
+    """
+    name = f"{hashlib.sha256(text.encode()).hexdigest()[:20]}{suffix}"
+    for folder in (robot_store(), _session_store()):
+        path = folder / name
+        if path.is_file():
+            return path
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            handle, temporary = tempfile.mkstemp(dir=folder, suffix=".tmp")
+            with os.fdopen(handle, "w") as file:
+                file.write(text)
+            os.replace(temporary, path)
+        except OSError:
+            continue
+        return path
+    raise InputError(
+        f"cannot write the robot given as data to {robot_store()} or a temporary folder."
+    )
 
 
 def store_robot_data(data: Mapping[str, Any]) -> Path:
