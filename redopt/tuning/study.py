@@ -260,12 +260,13 @@ class _StageRun:
             if taken_before(study, math.inf) >= self.budget:
                 return FULL  # held already: asking would leave a trial that is not evaluated
             trial = study.ask(distributions)
+            # Owned at once: a run killed from here on leaves a trial the next one settles.
+            trial.set_user_attr(OWNER, this_owner())
             if taken_before(study, trial.number) >= self.budget:
                 # Runs sharing the storage hold the whole budget already: this one
                 # is not evaluated (failed without a status: not counted).
                 study.tell(trial, state=TrialState.FAIL)
                 return FULL
-            trial.set_user_attr(OWNER, this_owner())
             point = base.with_overrides({**self.fixed, **trial.params})
             digest = point.digest()
             trial.set_user_attr(DIGEST, digest)

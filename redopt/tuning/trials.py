@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import os
 import socket
+from datetime import datetime
 from typing import Any
 
 from redopt import interrupts
@@ -117,13 +118,27 @@ def settle_interrupted(
     pending.clear()
 
 
+#: A running trial with no owner this long after it was asked is a killed run's [s].
+UNOWNED_STALE_S = 10.0
+
+
+def _older_than(trial, seconds: float) -> bool:
+    started = trial.datetime_start
+    return started is not None and (datetime.now() - started).total_seconds() > seconds
+
+
 def settle_stale(study, known: dict[str, dict[str, str]], store: GridStore) -> None:
     """Finish the running trials of this host's dead runs (a kill): from grid.csv, or failed."""
     from optuna.trial import TrialState
 
     for trial in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
         owner = trial.user_attrs.get(OWNER)
-        if owner is None or alive(owner):
+        if owner is None:
+            # A run names its trial right after asking it: one left unnamed for
+            # longer was asked by a run killed in between.
+            if not _older_than(trial, UNOWNED_STALE_S):
+                continue
+        elif alive(owner):
             continue
         row = known.get(trial.user_attrs.get(DIGEST, ""))
         if row is not None and row["status"] == "ok":
