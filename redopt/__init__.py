@@ -21,6 +21,7 @@ API = (
     "load_task",
     "load_robot",
     "robot_from_urdf",
+    "robot_from_model",
     "plan",
     "simulate",
     "simulate_all",

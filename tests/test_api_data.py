@@ -111,3 +111,28 @@ def test_an_unwritable_robot_store_gives_way_to_a_temporary_one(tmp_path, monkey
     monkeypatch.setenv("REDOPT_CACHE_DIR", str(blocker / "cache"))
     robot = redopt.robot_from_urdf(UR5_URDF.read_text(), "tool0", frozen={6: 0.0})
     assert robot.n == 5 and not robot.source.startswith(str(blocker))
+
+
+def test_a_robot_from_a_pinocchio_model_plans_and_exports_as_from_its_urdf(tmp_path):
+    import pinocchio as pin
+
+    model = pin.buildModelFromUrdf(str(UR5_URDF))
+    model.gravity.linear = np.array([0.0, 0.0, -9.81])
+    from_model = redopt.robot_from_model(model, "tool0", frozen={6: 0.0})
+    from_urdf = redopt.robot_from_urdf(UR5_URDF, "tool0", frozen={6: 0.0})
+    assert from_model.n == from_urdf.n == 5
+    np.testing.assert_array_equal(from_model.limits.torque, from_urdf.limits.torque)
+    plans = []
+    for robot in (from_model, from_urdf):
+        task = {"name": "ur5", "robot": robot, "q0": Q0, "planner": {"method": "pgv"},
+                "path": {"type": "spline", "points": _waypoints(from_urdf)}}  # fmt: skip
+        problem = redopt.load_task(task)
+        plans.append((problem, redopt.plan(problem)))
+    (_, a), (_, b) = plans
+    assert a.status == b.status == "ok"
+    assert a.duration_s == pytest.approx(b.duration_s, rel=1e-12)
+    folder = redopt.write(tmp_path / "plan", plans[0][0], a)
+    trajectory, _ = redopt.export_plan(folder, 500.0, "csv")
+    assert trajectory.joint_names[:6] == [str(n) for n in list(model.names)[1:7]]
+    with pytest.raises(InputError, match="expected a pinocchio.Model"):
+        redopt.robot_from_model("not a model", "tool0")

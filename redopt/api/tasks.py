@@ -103,7 +103,8 @@ def robot_from_urdf(
     """A robot from a URDF file or a URDF's text, as a robot file of these fields would give.
 
     Args:
-        urdf: A URDF file, or the text of one (anything that contains ``<robot``).
+        urdf: A URDF file, or the text of one (anything that contains ``<robot``),
+            or a Pinocchio model saved as text (suffix ``.pinocchio``).
         end_effector: The task frame (a link or frame of the URDF).
         name: The robot's name (default: the URDF's).
         task: ``position``, ``position_xy``, ``axis`` or ``pose``, ...
@@ -136,6 +137,44 @@ def robot_from_urdf(
     if frozen:
         data["frozen"] = dict(frozen)
     return load_robot(data)
+
+
+def robot_from_model(
+    model: Any,
+    end_effector: str,
+    *,
+    name: str | None = None,
+    task: str = "position",
+    frozen: Mapping[int | str, float] | None = None,
+    gravity: Iterable[float] | None = None,
+    **fields: Any,
+) -> Robot:
+    """A robot from a ``pinocchio.Model`` (its joints, inertias, limits and frames).
+
+    The model is kept, saved as text (``Model.saveToString``), in the robot
+    store, and read as a URDF robot is: ``frozen``, ``task``, ``base`` and the
+    robot file's other fields work the same.
+
+    Args:
+        model: The Pinocchio model (serial chains or trees of one-coordinate joints).
+        end_effector: The task frame, one of the model's frames.
+        name: The robot's name (default: the model's).
+        task: ``position``, ``position_xy``, ``axis`` or ``pose``, ...
+        frozen: Joints held still, by number or name, and where [rad].
+        gravity: Gravity in the base frame [m/s^2] (default: the model's).
+        **fields: Any other robot-file field (``joints``, ``base``, ...).
+    """
+    from redopt.config.robots import stored_file
+
+    if not callable(getattr(model, "saveToString", None)):
+        raise InputError(f"model: expected a pinocchio.Model, not {type(model).__name__}.")
+    path = stored_file(model.saveToString(), ".pinocchio")
+    if gravity is None:
+        gravity = [float(v) for v in model.gravity.linear]
+    return robot_from_urdf(
+        path, end_effector, name=name or model.name or "robot", task=task, frozen=frozen,
+        gravity=gravity, **fields,
+    )  # fmt: skip
 
 
 def expect(source: TaskSource, command: str) -> TaskSource:

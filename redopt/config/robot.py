@@ -68,6 +68,8 @@ class URDFSpec(StrictModel):
     The URDF is ``file`` (relative to the robot file) or ``example_robot_data``,
     a path inside the robots folder of the example-robot-data package
     (``pip install example-robot-data``), e.g. ``panda_description/urdf/panda.urdf``.
+    A ``file`` with the suffix ``.pinocchio`` is a Pinocchio model saved as
+    text (``Model.saveToString``; what ``redopt.robot_from_model`` keeps).
     """
 
     file: FileReference | None = None

@@ -97,6 +97,27 @@ def _urdf_model(path: Path) -> pin.Model:
     raise ValueError(f"{path} is not a valid URDF model{detail}")
 
 
+#: The suffix of a Pinocchio model saved as text (``Model.saveToString``), read as a URDF is.
+PINOCCHIO_SUFFIX = ".pinocchio"
+
+
+def _saved_model(path: Path) -> pin.Model:
+    """A Pinocchio model saved by ``Model.saveToString``, within the joint budget."""
+    if not path.is_file():
+        raise ValueError(f"{path} is not a regular file")
+    if path.stat().st_size > MAX_URDF_BYTES:
+        raise ValueError(f"{path} is larger than {MAX_URDF_BYTES // 2**20} MiB")
+    model = pin.Model()
+    try:
+        model.loadFromString(path.read_text())
+    except (ValueError, RuntimeError, UnicodeDecodeError):
+        raise ValueError(f"{path} is not a Pinocchio model saved as text") from None
+    check_joint_count(model.njoints - 1, str(path))
+    if any(inertia.mass < 0 for inertia in model.inertias):
+        raise ValueError(f"{path}: a body of the model has a negative mass")
+    return model
+
+
 #: Pinocchio's continuous joints (an angle stored as cos, sin) and the revolute joint of each.
 _CONTINUOUS = {
     "JointModelRUBX": pin.JointModelRX,
@@ -278,8 +299,14 @@ def build_robot(description: RobotDescription) -> Robot:
             description.name, list(description.dh), list(description.links), description.joint_names
         )
     elif description.urdf is not None:
-        facts = check_urdf(Path(description.urdf)) if Path(description.urdf).is_file() else None
-        model, continuous = with_angles(_urdf_model(Path(description.urdf)))
+        saved = Path(description.urdf).suffix == PINOCCHIO_SUFFIX
+        facts = None
+        if not saved and Path(description.urdf).is_file():
+            facts = check_urdf(Path(description.urdf))
+        loaded = (
+            _saved_model(Path(description.urdf)) if saved else _urdf_model(Path(description.urdf))
+        )
+        model, continuous = with_angles(loaded)
         description = dataclasses.replace(description, continuous=tuple(continuous))
     else:
         raise ValueError("a robot description needs a DH table or a URDF file")
