@@ -144,17 +144,14 @@ def _build(key, build, digest: str, folder: Path, lock: Path, mode: str) -> bool
     source, target = work / f"{digest}.c", work / f"{digest}.so"
     compile_command = [compiler(), *COMPILE_FLAGS, "-o", str(target), str(source), "-lm"]
     # The names file first: a library is only ever seen with its names.
-    install = [
-        ["mv", "-f", str(work / f"{digest}.names"), str(folder / f"{digest}.names")],
-        ["mv", "-f", str(target), str(folder / f"{digest}.so")],
-    ]
+    moves = [(work / f"{digest}.names", folder / f"{digest}.names"), (target, folder / target.name)]
     if mode == "wait":
         try:
             subprocess.run(
                 compile_command, check=True, capture_output=True, timeout=COMPILE_TIMEOUT_S
             )
-            for command in install:
-                subprocess.run(command, check=True, capture_output=True)
+            for source_file, destination in moves:
+                os.replace(source_file, destination)
         except (OSError, subprocess.SubprocessError):
             return False
         finally:
@@ -163,6 +160,7 @@ def _build(key, build, digest: str, folder: Path, lock: Path, mode: str) -> bool
         COMPILED.append((key, time.perf_counter() - start))
         prune(folder.parent, keep=folder / f"{digest}.so")
         return True
+    install = [["mv", "-f", str(a), str(b)] for a, b in moves]
     script = " && ".join(shlex.join(command) for command in [compile_command, *install])
     script = f"nice -n 10 {script}; rm -rf {shlex.quote(str(work))}; rm -f {shlex.quote(str(lock))}"
     try:

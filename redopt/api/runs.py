@@ -6,6 +6,7 @@ from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from redopt.api.tasks import is_task_model, load_task
 from redopt.catalog import CONTROLLERS
 from redopt.config.source import TaskSource
 from redopt.errors import InputError
@@ -19,9 +20,7 @@ if TYPE_CHECKING:
 
 def problem_of(task: Any) -> Any:
     """``task`` as a plain problem: built if it is a task (a file, data or a TaskSource)."""
-    from redopt.api.tasks import load_task
-
-    if isinstance(task, str | Path | Mapping | TaskSource) or hasattr(task, "model_dump"):
+    if isinstance(task, str | Path | Mapping | TaskSource) or is_task_model(task):
         return load_task(task)
     return task
 

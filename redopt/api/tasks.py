@@ -27,6 +27,11 @@ if TYPE_CHECKING:
 TaskLike = Path | str | Mapping[str, Any] | TaskSource | Any
 
 
+def is_task_model(value: Any) -> bool:
+    """Whether ``value`` is a ``redopt.Task`` or ``SimulationTask`` (a validated pydantic model)."""
+    return callable(getattr(value, "model_dump", None))
+
+
 def read_task(
     task: TaskLike,
     overrides: Overrides = None,
@@ -47,7 +52,7 @@ def read_task(
     """
     if isinstance(task, TaskSource):
         return task.with_overrides(overrides).with_method(method)
-    if callable(getattr(task, "model_dump", None)):  # a redopt.Task (the validated model)
+    if is_task_model(task):
         task = task.model_dump(exclude_unset=True)
     if isinstance(task, Mapping):
         return TaskSource.from_data(task, folder, overrides).with_method(method)

@@ -89,7 +89,7 @@ class TaskSource:
             )
         robot = data.get("robot")
         if isinstance(robot, Mapping):
-            plain["robot"] = str(store_robot_data(plain_values(robot)))
+            plain["robot"] = str(store_robot_data(plain["robot"]))
         elif getattr(robot, "source", None):
             plain["robot"] = str(robot.source)
         name = str(plain.get("name") or "task")

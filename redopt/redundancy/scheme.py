@@ -35,7 +35,7 @@ from redopt.results import JointPath
 #: Task error at a sample beyond which the arm has lost the path [m].
 LOST_PATH_ERROR = 1e-3
 
-#: Samples per call of a compiled step's loop (:class:`CompiledIntegration`).
+#: Samples per call of a compiled step's loop (:class:`CompiledLoop`).
 CHUNK = 100
 
 #: Modules whose code goes into every compiled step (their source keys the cache).
