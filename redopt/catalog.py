@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import ast
 import importlib
+import re
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -112,26 +113,41 @@ def scheme_entries(folder: Path = Path(__file__).parent / "redundancy") -> list[
     """
     found = []
     for path in sorted(folder.glob("*.py")):
-        for node in ast.parse(path.read_text()).body:
-            if (
-                isinstance(node, ast.Assign)
-                and len(node.targets) == 1
-                and getattr(node.targets[0], "id", None) == "CATALOG"
-            ):
-                line = ast.literal_eval(node.value)
-                module = f"redopt.redundancy.{path.stem}"
-                params = line.get("params", "Params")
-                entry = Entry(
-                    path.stem,
-                    f"{module}:{line['class']}",
-                    line["help"],
-                    PATH_TASK,
-                    line.get("color", "tab:gray"),
-                    params=params if ":" in params else f"{module}:{params}",
-                    section=line.get("section", ""),
-                )
-                found.append((line.get("order", 100), path.stem, entry))
+        line = _catalog_literal(path.read_text())
+        if line is None:
+            continue
+        module = f"redopt.redundancy.{path.stem}"
+        params = line.get("params", "Params")
+        entry = Entry(
+            path.stem,
+            f"{module}:{line['class']}",
+            line["help"],
+            PATH_TASK,
+            line.get("color", "tab:gray"),
+            params=params if ":" in params else f"{module}:{params}",
+            section=line.get("section", ""),
+        )
+        found.append((line.get("order", 100), path.stem, entry))
     return [entry for _, _, entry in sorted(found)]
+
+
+def _catalog_literal(text: str) -> dict | None:
+    """A module's top-level ``CATALOG = {...}`` literal, or None if it has none.
+
+    Only that statement is parsed (its first lines that parse), not the whole
+    module: every command lists the schemes at start-up.
+    """
+    start = re.search(r"^CATALOG = ", text, re.MULTILINE)
+    if start is None:
+        return None
+    lines = text[start.start() :].splitlines()
+    for end in range(1, len(lines) + 1):
+        try:
+            statement = ast.parse("\n".join(lines[:end])).body[0]
+        except SyntaxError:
+            continue
+        return ast.literal_eval(statement.value)
+    return None
 
 
 #: ``planner.method``: step-1 schemes (path tasks) and the point-to-point solver.

@@ -64,7 +64,7 @@ def test_a_line_may_start_at_f_of_q0(tmp_path):
 def test_a_joint_that_cannot_move_the_task_point_is_named_with_the_line_to_add(tmp_path):
     robot = {key: value for key, value in XARM.items() if key != "frozen"}
     task = xarm_task(tmp_path, robot, [*Q0, 0.0])
-    with pytest.raises(InputError, match=r"joint 7 \('joint7'\).*frozen: \{7: 0\}"):
+    with pytest.raises(InputError, match=r"joint 7 \(joint7\) of robot.*frozen: \{7: 0\}"):
         redopt.load_task(task)
 
 

@@ -7,7 +7,7 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from redopt.catalog import CONTROLLERS, PLANNERS
+from redopt.catalog import CONTROLLERS, PATH_TASK, PLANNERS
 from redopt.config.source import Overrides, TaskSource
 from redopt.errors import InputError
 
@@ -262,22 +262,34 @@ def inspect(robot: Path | str, q: Iterable[float] | None = None) -> RobotReport:
 
 
 def describe_file(path: Path | str) -> str:
-    """What a valid task or robot file holds, in one line (an InputError if it is not valid)."""
+    """What a valid task or robot file holds, in one line (an InputError if it is not valid).
+
+    The schema and the fields are checked first; a model is built only for the
+    checks that need one. A DH robot's path task is checked against its DH
+    table's kinematics (:mod:`redopt.model.dh_chain`), without Pinocchio.
+    """
+    from redopt.config.checks import check_path_task_without_model
     from redopt.config.files import read_yaml
-    from redopt.config.robots import load_robot
+    from redopt.config.robots import load_dh_chain, load_robot
+    from redopt.config.task import TaskFile
 
     path = Path(path)
     if "kinematics" in read_yaml(path):
-        robot = load_robot(path)
+        robot = load_dh_chain(path) or load_robot(path)
         return f"valid robot file: {robot.name}, {robot.n} active joints, task {robot.task} " + (
             f"(m = {robot.m})."
         )
     source = read_task(path)
-    problem = source.build()
-    robot = problem.robot
+    chain = check_path_task_without_model(source) if source.kind == PATH_TASK else None
+    if chain is not None:
+        task = source.validated(TaskFile)
+        name, robot, method = task.name, chain, task.planner.method
+    else:
+        problem = source.build()
+        name, robot, method = problem.name, problem.robot, problem.method
     what = "simulation task file" if source.command == "simulate" else "task file"
-    text = f"valid {what}: {problem.name} on {robot.name} (n = {robot.n}, m = {robot.m}), "
-    text += f"method {problem.method}"
+    text = f"valid {what}: {name} on {robot.name} (n = {robot.n}, m = {robot.m}), "
+    text += f"method {method}"
     if source.command == "simulate":
         text += f", t_f = {problem.law.duration:.4f} s"
     return text + "."

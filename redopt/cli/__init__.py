@@ -12,28 +12,20 @@ One module per command; :mod:`redopt.cli.common` holds what they share.
 
 from __future__ import annotations
 
+import functools
+import importlib
 import json
 import os
 import sys
 import warnings
+from collections.abc import Iterable
 from typing import Annotated
 
 import typer
 from typer.core import TyperCommand, TyperGroup
 
-from redopt.cli.batch import batch
 from redopt.cli.common import Settings, console, fail
-from redopt.cli.compare import compare
-from redopt.cli.completion import completion, enable_if_asked
-from redopt.cli.export import export
-from redopt.cli.inspect import inspect
-from redopt.cli.plan import plan
-from redopt.cli.plot import plot
-from redopt.cli.schema import schema
-from redopt.cli.simulate import simulate
-from redopt.cli.track import track
-from redopt.cli.tune import tune
-from redopt.cli.validate import validate
+from redopt.cli.completion import COMPLETE_VAR, enable_if_asked
 from redopt.version import __version__
 
 
@@ -66,42 +58,12 @@ def _without_metavar(option):
     return option
 
 
-app = typer.Typer(
-    name="redopt",
-    cls=_Group,
-    help="Optimal redundancy control of robot manipulators: minimum-time planning "
-    "along Cartesian paths (PGV, WPV, ACC + TOPP-RA), global point-to-point minimum "
-    "time (collocation), and torque-control simulation (MTN, MTND, MBP, MBPD).",
-    add_completion=False,
-    no_args_is_help=True,
-    # -h as well as --help, on every command (subcommands inherit it).
-    context_settings={"help_option_names": ["-h", "--help"]},
-    pretty_exceptions_enable=False,
-)
-for command in (
-    plan,
-    compare,
-    simulate,
-    tune,
-    batch,
-    export,
-    track,
-    plot,
-    validate,
-    inspect,
-    schema,
-    completion,
-):
-    app.command(cls=_Command)(command)
-
-
 def _version(value: bool) -> None:
     if value:
         console.print(f"redopt {__version__}")
         raise typer.Exit()
 
 
-@app.callback()
 def _main(
     context: typer.Context,
     version: Annotated[
@@ -117,11 +79,64 @@ def _main(
     context.obj = Settings(debug=debug)
 
 
+#: The commands, in the order of ``redopt --help``: each is the function of
+#: the same name in ``redopt/cli/<name>.py``.
+COMMANDS = (
+    "plan",
+    "compare",
+    "simulate",
+    "tune",
+    "batch",
+    "export",
+    "track",
+    "plot",
+    "validate",
+    "inspect",
+    "schema",
+    "completion",
+)
+
+
+def build_app(commands: Iterable[str] = COMMANDS) -> typer.Typer:
+    """The command line with ``commands`` (all by default: ``redopt.cli.app``)."""
+    built = typer.Typer(
+        name="redopt",
+        cls=_Group,
+        help="Optimal redundancy control of robot manipulators: minimum-time planning "
+        "along Cartesian paths (PGV, WPV, ACC + TOPP-RA), global point-to-point minimum "
+        "time (collocation), and torque-control simulation (MTN, MTND, MBP, MBPD).",
+        add_completion=False,
+        no_args_is_help=True,
+        # -h as well as --help, on every command (subcommands inherit it).
+        context_settings={"help_option_names": ["-h", "--help"]},
+        pretty_exceptions_enable=False,
+    )
+    for name in commands:
+        built.command(cls=_Command)(getattr(importlib.import_module(f"redopt.cli.{name}"), name))
+    built.callback()(_main)
+    return built
+
+
+def commands_run(arguments: list[str]) -> tuple[str, ...]:
+    """The commands a command line needs: the one it names, or all of them.
+
+    Typer builds every registered command's options before running one, and
+    each command module imports what it renders with; ``redopt validate``
+    should not pay for ``tune``. The group's own options take no values, so
+    the first word that is not an option is the command. Help, a typo (whose
+    message lists the commands) and shell completion get them all.
+    """
+    words = [argument for argument in arguments if not argument.startswith("-")]
+    if words and words[0] in COMMANDS and not os.environ.get(COMPLETE_VAR):
+        return (words[0],)
+    return COMMANDS
+
+
 #: Click's base of usage errors (typer ships its own click: found through a public class).
 _CLICK_ERROR = next(c for c in typer.BadParameter.__mro__ if c.__name__ == "ClickException")
 
 
-def _run_for_json() -> None:
+def _run_for_json(app: typer.Typer) -> None:
     """Run the app; a usage error becomes a JSON error document on stdout (exit 2).
 
     Click prints usage errors (a missing argument, an unknown option, a value
@@ -155,8 +170,9 @@ def main() -> None:
         warnings.simplefilter("ignore")
         os.environ["PYTHONWARNINGS"] = "ignore"
     try:
+        app = build_app(commands_run(arguments))
         if "--json" in arguments:
-            _run_for_json()
+            _run_for_json(app)
         else:
             app(prog_name="redopt")
     except BrokenPipeError:
@@ -167,3 +183,15 @@ def main() -> None:
             fail(exc, debug="--debug" in sys.argv[1:])
         except typer.Exit as exit_:
             sys.exit(exit_.exit_code)
+
+
+def __getattr__(name: str) -> typer.Typer:
+    # ``redopt.cli.app``, every command (tests, typer's docs): built on first use.
+    if name == "app":
+        return _full_app()
+    raise AttributeError(f"module 'redopt.cli' has no attribute {name!r}")
+
+
+@functools.cache
+def _full_app() -> typer.Typer:
+    return build_app()

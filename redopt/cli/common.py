@@ -13,15 +13,17 @@ import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 from rich.console import Console
 from rich.markup import escape
-from rich.progress import Progress
-from rich.table import Table
 
 from redopt.errors import InputError, RedoptError
+
+if TYPE_CHECKING:
+    from rich.progress import Progress
+    from rich.table import Table
 
 
 @dataclass
@@ -54,11 +56,11 @@ class _Console(Console):
         raise BrokenPipeError  # redopt.entry exits 141, quietly
 
 
-console = _Console()
+console = _Console(emoji=False)
 #: Notes, warnings and progress: silent under --quiet.
-error_console = _Console(stderr=True)
+error_console = _Console(stderr=True, emoji=False)
 #: Errors: printed whatever the options.
-_errors = _Console(stderr=True)
+_errors = _Console(stderr=True, emoji=False)
 #: OSErrors that only a user's path causes: too long, a loop of links.
 _PATH_ERRORS = (errno.ENAMETOOLONG, errno.ELOOP)
 #: Exit code of an unexpected error (sysexits' EX_SOFTWARE), apart from 1, a regression.
@@ -71,6 +73,8 @@ def progress_bars(*columns, **options) -> Progress:
     In a log or a pipe they would print their last frame (cut to the width)
     among the results; there the commands' own lines say what finished.
     """
+    from rich.progress import Progress  # on use: ``validate`` and ``schema`` draw none
+
     return Progress(*columns, console=error_console, disable=not error_console.is_terminal,
                     **options)  # fmt: skip
 
@@ -206,6 +210,8 @@ def note(text: str) -> None:
 
 def table(title: str, columns: list[tuple[str, str]]) -> Table:
     """A Rich table whose cells fold onto more lines instead of being cut ("1.01e-...")."""
+    from rich.table import Table  # on use, as Progress
+
     result = Table(title=escape(title))
     for name, justify in columns:
         result.add_column(escape(name), justify=justify, overflow="fold")

@@ -9,50 +9,33 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+from typing import TYPE_CHECKING
 
-from redopt.catalog import SIMULATION
-from redopt.config.files import task_kind
-from redopt.config.robot import RobotFile
-from redopt.config.robots import load_robot, load_robot_file, shipped_robots
-from redopt.config.simulation import SimulationTaskFile
-from redopt.config.source import Overrides, TaskSource
-from redopt.config.task import TaskFile
+from redopt.lazy import lazy_names
 
+if TYPE_CHECKING:
+    from redopt.config.files import task_kind
+    from redopt.config.loading import load_simulation, load_task
+    from redopt.config.robot import RobotFile
+    from redopt.config.robots import load_robot, load_robot_file, shipped_robots
+    from redopt.config.simulation import SimulationTaskFile
+    from redopt.config.source import TaskSource
+    from redopt.config.task import TaskFile
 
-def load_task(path: Path | str, overrides: Overrides = None, method: str | None = None):
-    """A planning task file, validated, and its plain problem (path or point-to-point).
-
-    Args:
-        path: Task file.
-        overrides: ``KEY=VALUE`` texts or ``{dotted key: value}``, applied before validation.
-        method: Planner method overriding ``planner.method``.
-
-    Returns:
-        ``(TaskFile, problem)``.
-
-    Raises:
-        InputError: Anything in the task, its robot or the overrides is not acceptable.
-    """
-    source = TaskSource.from_file(path, overrides).with_method(method)
-    if source.kind == SIMULATION:  # not a planning task: name the fields that say so
-        source.validated(TaskFile)
-    problem = source.build()
-    return source.validated(TaskFile), problem
-
-
-def load_simulation(path: Path | str, overrides: Overrides = None, method: str | None = None):
-    """A simulation task file, validated, and its :class:`~redopt.simulation.SimulationProblem`.
-
-    Raises:
-        InputError: Anything in the task, its robot or the overrides is not acceptable.
-    """
-    source = TaskSource.from_file(path, overrides)
-    if source.kind != SIMULATION:
-        source.validated(SimulationTaskFile)
-    source = source.with_method(method)
-    return source.validated(SimulationTaskFile), source.build()
-
+#: Each public name and the module that defines it. They load on first use
+#: (PEP 562), so that reading one schema does not import every other one.
+_HOMES = {
+    "RobotFile": "robot",
+    "SimulationTaskFile": "simulation",
+    "TaskFile": "task",
+    "TaskSource": "source",
+    "load_robot": "robots",
+    "load_robot_file": "robots",
+    "load_simulation": "loading",
+    "load_task": "loading",
+    "shipped_robots": "robots",
+    "task_kind": "files",
+}
 
 __all__ = [
     "RobotFile",
@@ -66,3 +49,6 @@ __all__ = [
     "shipped_robots",
     "task_kind",
 ]
+
+
+__getattr__ = lazy_names(__name__, _HOMES)

@@ -50,7 +50,9 @@ from redopt.config.common import (
     Number,
     StrictModel,
 )
-from redopt.model import DHRow, JointLimits, LinkInertia, RobotDescription
+from redopt.model.description import RobotDescription
+from redopt.model.dh import DHRow, LinkInertia
+from redopt.model.limits import JointLimits
 
 
 class DHRowSpec(StrictModel):

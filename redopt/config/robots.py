@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import hashlib
 import os
 import tempfile
 from collections.abc import Mapping
@@ -16,6 +15,7 @@ import yaml
 from redopt.config.files import read_yaml, validate
 from redopt.config.robot import RobotFile
 from redopt.errors import InputError
+from redopt.model.dh_chain import DHChain
 
 
 def shipped_robots() -> dict[str, Path]:
@@ -112,6 +112,23 @@ def load_robot(path: Path | str):
     return robot
 
 
+def load_dh_chain(path: Path | str):
+    """A DH robot file's :class:`~redopt.model.dh_chain.DHChain` (no model built), or None.
+
+    None for a URDF robot: its kinematics need the model.
+    """
+    path = Path(path)
+    spec = load_robot_file(path)
+    if spec.kinematics.dh is None:
+        return None
+    try:
+        chain = DHChain(spec.to_description())
+    except ValueError as exc:
+        raise InputError(f"{path}: the model cannot be built: {exc}.") from None
+    chain.source = str(path.resolve())
+    return chain
+
+
 def robot_store() -> Path:
     """Where robots given as data are kept as files: ``REDOPT_CACHE_DIR/robots``.
 
@@ -138,6 +155,8 @@ def stored_file(text: str, suffix: str) -> Path:
     A store that cannot be written (a read-only cache) gives way to this
     process's temporary one.
     """
+    import hashlib  # on use: loading OpenSSL costs each start-up a few ms
+
     name = f"{hashlib.sha256(text.encode()).hexdigest()[:20]}{suffix}"
     for folder in (robot_store(), _session_store()):
         path = folder / name

@@ -11,15 +11,10 @@ from __future__ import annotations
 import numpy as np
 
 from redopt.config.budget import MAX_SIMULATION_STEPS, within
+from redopt.config.checks import check_start, path_origin, task_robot, with_orientation
 from redopt.config.gains import diagonal, simulation_step_defaults
 from redopt.config.paths import build_path
-from redopt.config.problems import (
-    applied_limits,
-    check_start,
-    path_origin,
-    task_robot,
-    with_orientation,
-)
+from redopt.config.problems import applied_limits
 from redopt.config.simulation import RestEquilibriumSpec, SimulationSpec, SimulationTaskFile
 from redopt.config.source import TaskSource
 from redopt.control import ControlParams, MBPParams, MTNDParams

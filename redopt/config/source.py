@@ -9,7 +9,6 @@ into YAML text and parsed again, and the file is read once.
 from __future__ import annotations
 
 import copy
-import hashlib
 import json
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -172,6 +171,8 @@ class TaskSource:
     def digest(self) -> str:
         """A short hash of the task's full data: equal data, equal digest."""
         text = json.dumps(self.data, sort_keys=True, default=str)
+        import hashlib  # on use: loading OpenSSL costs each start-up a few ms
+
         return hashlib.sha1(text.encode()).hexdigest()[:16]
 
     def portable_data(self) -> dict[str, Any]:

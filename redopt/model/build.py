@@ -6,61 +6,15 @@ import dataclasses
 import os
 import sys
 import tempfile
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 
-from redopt.model.dh import END_EFFECTOR_FRAME, DHRow, LinkInertia, build_dh_model
+from redopt.model.description import RobotDescription, check_frozen, check_joint_count
+from redopt.model.dh_model import build_dh_model
 from redopt.model.robot import JointLimits, Robot, frame_id
-from redopt.model.urdf_check import check_joint_count, check_urdf
-
-
-@dataclass(frozen=True)
-class RobotDescription:
-    """Everything needed to build a :class:`Robot`, as validated plain values.
-
-    Exactly one of ``dh`` (with ``links``) and ``urdf`` is given.
-
-    Attributes:
-        name: Robot name.
-        limits: Limits of all joints, frozen ones included; None takes a URDF's limits.
-        limit_overrides: A URDF robot's limits from its robot file, by 1-based joint
-            number or name: (range or None, velocity or None, torque or None).
-        gravity: Gravity vector in the base frame [m/s^2].
-        task: Kind of task coordinates (``position_xy`` or ``position``).
-        dh: Standard DH table.
-        links: Link inertias in their DH frames.
-        urdf: URDF file.
-        end_effector: Frame whose position is the task (URDF robots).
-        frozen: Joints held fixed, by 0-based index (or URDF joint name), with
-            their values [rad or m].
-        armature: Reflected rotor inertia of every joint, frozen ones included
-            [kg m^2], added to the diagonal of M(q); None for none.
-        continuous: 0-based indices of a URDF's continuous joints (set while building):
-            their range may be unbounded.
-        base: A URDF frame above which no joint moves (None: the root).
-        locked: 0-based indices of the joints locked off the chain (set while building).
-        joint_names: A DH robot's joint names (None: ``joint1`` ..); a URDF names its own.
-    """
-
-    name: str
-    limits: JointLimits | None
-    gravity: np.ndarray
-    task: str
-    dh: tuple[DHRow, ...] | None = None
-    links: tuple[LinkInertia, ...] | None = None
-    urdf: Path | None = None
-    end_effector: str = END_EFFECTOR_FRAME
-    frozen: dict[int | str, float] = field(default_factory=dict)
-    armature: tuple[float, ...] | None = None
-    limit_overrides: dict = field(default_factory=dict)
-    continuous: tuple[int, ...] = ()
-    base: str | None = None
-    locked: tuple[int, ...] = ()
-    joint_names: tuple[str, ...] | None = None
-
+from redopt.model.urdf_check import check_urdf
 
 #: The largest URDF file read [bytes].
 MAX_URDF_BYTES = 32 * 2**20
@@ -329,19 +283,8 @@ def build_robot(description: RobotDescription) -> Robot:
     if len(limits.torque) != model.nq:
         raise ValueError(f"{len(limits.torque)} joint limits for a model of {model.nq} joints")
     active = np.ones(model.nq, dtype=bool)
-    for index in description.frozen:
-        if not 0 <= index < model.nq:
-            raise ValueError(f"frozen joint {index + 1} is not in 1..{model.nq}")
-    if len(description.frozen) >= model.nq:
-        raise ValueError("every joint is frozen; at least one must move")
     full_names = list(model.names)[1:]
-    for index, value in description.frozen.items():
-        low, high = limits.position_lower[index], limits.position_upper[index]
-        if not low - 1e-9 <= value <= high + 1e-9:
-            raise ValueError(
-                f"frozen joint {index + 1} ('{full_names[index]}') is held at {value:g}, outside "
-                f"its range [{low:g}, {high:g}]"
-            )
+    check_frozen(description.frozen, limits, full_names)
     if description.urdf is not None and facts is not None:
         held = set(description.frozen) | set(description.locked)
         for index, name in enumerate(full_names):

@@ -13,14 +13,9 @@ import numpy as np
 import pinocchio as pin
 
 from redopt.model.chain import ChainKinematics
+from redopt.model.description import TASK_ROWS
 from redopt.model.limits import AppliedLimits, JointLimits  # noqa: F401 - re-exported
 from redopt.model.orientation import OrientationTask
-
-#: Rows of the frame's linear velocity that make up each kind of task.
-TASK_ROWS: dict[str, tuple[int, ...]] = {
-    "position_xy": (0, 1),
-    "position": (0, 1, 2),
-}
 
 _WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 

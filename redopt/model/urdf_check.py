@@ -9,36 +9,18 @@ bounded), so a bad file is an input error before anything is built.
 from __future__ import annotations
 
 import math
-import os
 import xml.etree.ElementTree as ElementTree
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-#: The most joints of a URDF redopt builds (raise with REDOPT_MAX_JOINTS for a real robot).
-MAX_JOINTS = 64
+from redopt.model.description import joint_budget
+
 #: Links may be up to this many times the joints (fixed frames, sensors).
 LINKS_PER_JOINT = 4
 #: A negative principal moment down to this [kg m^2] is taken as rounding in the file.
 INERTIA_ROUNDING = 1e-6
-
-
-def joint_budget() -> int:
-    """The joint budget: REDOPT_MAX_JOINTS if set to a positive integer, else MAX_JOINTS."""
-    text = os.environ.get("REDOPT_MAX_JOINTS", "")
-    return int(text) if text.isdigit() and int(text) > 0 else MAX_JOINTS
-
-
-def check_joint_count(count: int, what: str) -> None:
-    """A ValueError if a model of ``count`` joints is over the budget (a DH table's rows)."""
-    budget = joint_budget()
-    if count > budget:
-        raise ValueError(
-            f"{what} has {count} joints; redopt builds models of up to {budget} joints (its "
-            "planners slow down with the joints' number cubed). If this is a real robot, set "
-            "REDOPT_MAX_JOINTS to a larger budget"
-        )
 
 
 @dataclass(frozen=True)

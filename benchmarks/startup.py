@@ -1,0 +1,70 @@
+"""Start-up: `redopt validate` and `redopt --version` beyond a bare Python.
+
+Run: python benchmarks/startup.py [--repeat 9]. Each command runs in a new
+process, interleaved with ``python -c pass`` and with a Python that imports
+only the libraries every command needs (numpy, pydantic, yaml, typer,
+rich.console), so that the machine's load falls on all alike; the medians
+and their differences from the bare Python are printed. Target for
+``redopt validate tasks/thesis/ch2_3r_line.yaml``: under 0.4 s beyond the
+bare Python. Measure in the install the README makes (``pip install .``): an
+editable install adds its import hook (some 25 ms).
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+FLOOR = "import numpy, pydantic, yaml, typer, rich.console"
+
+
+def _redopt() -> list[str]:
+    script = Path(sys.executable).parent / "redopt"
+    found = script if script.is_file() else shutil.which("redopt")
+    return [str(found)] if found else [sys.executable, "-m", "redopt"]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=9)
+    repeat = parser.parse_args().repeat
+    redopt = _redopt()
+    commands = {
+        "python -c pass": [sys.executable, "-c", "pass"],
+        "libraries alone": [sys.executable, "-c", FLOOR],
+        "redopt --version": [*redopt, "--version"],
+        "redopt validate ch2_3r_line": [*redopt, "validate", "tasks/thesis/ch2_3r_line.yaml"],
+        "redopt validate xarm7_line (URDF)": [
+            *redopt,
+            "validate",
+            "tasks/examples/xarm7_line.yaml",
+        ],
+    }
+    for name, command in list(commands.items()):  # warm the file cache and the bytecode
+        if subprocess.run(command, capture_output=True, cwd=ROOT).returncode != 0:
+            print(f"{name}: left out (it needs pip install '.[robots]')")
+            del commands[name]
+    times: dict[str, list[float]] = {name: [] for name in commands}
+    for _ in range(repeat):
+        for name, command in commands.items():
+            start = time.perf_counter()
+            subprocess.run(command, capture_output=True, check=True, cwd=ROOT)
+            times[name].append(time.perf_counter() - start)
+    medians = {name: statistics.median(values) for name, values in times.items()}
+    bare = medians["python -c pass"]
+    print(f"median of {repeat}, interleaved ({' '.join(redopt)})")
+    print(f"{'command':36s} {'wall [s]':>9s} {'beyond bare python [s]':>23s}")
+    for name, value in medians.items():
+        print(f"{name:36s} {value:9.3f} {value - bare:23.3f}")
+    beyond = medians["redopt validate ch2_3r_line"] - bare
+    print(f"validate ch2_3r_line beyond bare python: {beyond:.3f} s (target < 0.4 s)")
+
+
+if __name__ == "__main__":
+    main()
