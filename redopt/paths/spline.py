@@ -2,11 +2,17 @@
 
 from __future__ import annotations
 
+from functools import cache
+
 import numpy as np
 
 from redopt.paths.path import CartesianPath
 
-_GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(8)
+
+@cache
+def _gauss_rule() -> tuple[np.ndarray, np.ndarray]:
+    """Gauss-Legendre nodes and weights of 8 points on [-1, 1] (made on first use)."""
+    return np.polynomial.legendre.leggauss(8)
 
 
 class SplinePath(CartesianPath):
@@ -53,9 +59,10 @@ class SplinePath(CartesianPath):
     def _segment_lengths(spline, knots: np.ndarray) -> np.ndarray:
         left, right = knots[:-1, None], knots[1:, None]
         half = 0.5 * (right - left)
-        nodes = left + half * (_GAUSS_NODES[None, :] + 1.0)
+        gauss_nodes, gauss_weights = _gauss_rule()
+        nodes = left + half * (gauss_nodes[None, :] + 1.0)
         speed = np.linalg.norm(spline(nodes, 1), axis=-1)
-        return np.sum(half * _GAUSS_WEIGHTS[None, :] * speed, axis=1)
+        return np.sum(half * gauss_weights[None, :] * speed, axis=1)
 
     @property
     def dim(self) -> int:
