@@ -3,8 +3,10 @@
 Run: python benchmarks/startup.py [--repeat 9]. Each command runs in a new
 process, interleaved with ``python -c pass`` and with a Python that imports
 only the libraries every command needs (numpy, pydantic, yaml, typer,
-rich.console), so that the machine's load falls on all alike; the medians
-and their differences from the bare Python are printed. Target for
+rich.console), and with the same libraries doing the least a validation
+does (one small pydantic model, one Typer command, one Rich line), so that
+the machine's load falls on all alike; the medians and their differences
+from the bare Python are printed. Target for
 ``redopt validate tasks/thesis/ch2_3r_line.yaml``: under 0.4 s beyond the
 bare Python. Measure in the install the README makes (``pip install .``): an
 editable install adds its import hook (some 25 ms).
@@ -22,6 +24,35 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 FLOOR = "import numpy, pydantic, yaml, typer, rich.console"
+#: The same libraries doing the least a validation does: one small model
+#: validated, in one Typer command with a path argument, printed by Rich.
+STACK = """
+import sys
+from pathlib import Path
+from typing import Annotated
+import numpy as np, typer, yaml
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
+from rich.console import Console
+
+class Spec(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    name: str = Field(pattern=r"^\\w+$")
+    ds: PositiveFloat = Field(default=0.001, le=0.5)
+
+app = typer.Typer()
+
+@app.command()
+def validate(file: Annotated[Path, typer.Argument()], quiet: bool = False) -> None:
+    data = yaml.safe_load(file.read_text())
+    spec = Spec.model_validate({"name": data["name"], "ds": data["planner"]["ds"]})
+    Console().print(f"{file}: valid {spec.name}, {np.float64(spec.ds)}")
+
+@app.callback()
+def main() -> None:
+    pass
+
+app()
+"""
 
 
 def _redopt() -> list[str]:
@@ -38,6 +69,13 @@ def main() -> None:
     commands = {
         "python -c pass": [sys.executable, "-c", "pass"],
         "libraries alone": [sys.executable, "-c", FLOOR],
+        "libraries, one model, one command": [
+            sys.executable,
+            "-c",
+            STACK,
+            "validate",
+            "tasks/thesis/ch2_3r_line.yaml",
+        ],
         "redopt --version": [*redopt, "--version"],
         "redopt validate ch2_3r_line": [*redopt, "validate", "tasks/thesis/ch2_3r_line.yaml"],
         "redopt validate xarm7_line (URDF)": [

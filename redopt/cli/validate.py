@@ -29,5 +29,5 @@ def validate(
     from redopt import api
 
     description = api.describe_file(file)
-    console.print(f"{file}: {description}")
+    console.print(f"{file}: {description}", soft_wrap=True, highlight=False, markup=False)
     emit({"file": str(file), "valid": True, "description": description})
