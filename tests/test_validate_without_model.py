@@ -138,6 +138,13 @@ def _idle_robot(tmp_path):
     ("changes", "expected"),
     [
         ({"q0": [0.7, 0.7]}, "has 2 values but robot 'planar3r' has 3"),
+        (
+            {
+                "q0": [0.7, 0.7],
+                "path": {"type": "line", "start": "auto", "direction": [1, 0], "length": 0.5},
+            },
+            "field 'q0' has 2 values",
+        ),
         ({"path__start": [0.005, "(1 + sqrt(2))/2"]}, "5.000 mm away"),
         ({"planner__acc__D": [1, 2]}, "planner.acc.D"),
         ({"planner__acc__kp": [1, 2, 3]}, "planner.acc.kp"),

@@ -176,6 +176,8 @@ def checked_path_task(source: TaskSource, task: TaskFile, robot) -> CheckedPathT
         "check samples",
     )
     auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
+    if auto is None:  # its size first: ``path.start: auto`` begins at f(q0)
+        joint_vector(source, "q0", task.q0, robot)
     origin = None if auto else path_origin(source, robot, task.q0)
     cartesian_path = build_path(task.path, source.path, origin)
     q_start = None if auto else np.asarray(task.q0, float)
