@@ -5,6 +5,15 @@ reach its path while a joint leaves its range or exceeds its velocity or
 torque limit. The check holds every sample of the run to the limits a task
 applies (``limits:``, all by default); a run beyond them by more than
 ``check.limit_tolerance`` is a ``limit_violation``.
+
+The torques checked are recomputed, not taken from the log: under the
+kinematic integrators the plant moves with the logged accelerations, so its
+torques are Pinocchio's RNEA of the plant's model at the logged states, eq.
+(1.32), whatever model the controller used (its CasADi expressions, a
+mismatched model). A logged torque that differs from them is a defect of the
+simulator, not of the motion: :class:`SimulationDefect`. Under the dynamic
+integrator the logged torque is the input the plant's forward dynamics
+integrated, and is checked as it is.
 """
 
 from __future__ import annotations
@@ -20,6 +29,14 @@ from redopt.model.robot import AppliedLimits
 from redopt.paths.oriented import OrientedPath
 from redopt.results import SimCheck, SimResult, SimStatus
 from redopt.timing.law import DesiredTrajectory
+
+#: How far a logged torque may be from the plant's RNEA of the logged motion, in
+#: units of the joint's torque limit, before the simulator is taken to be wrong.
+RECOMPUTED_TORQUE_TOLERANCE = 1e-9
+
+
+class SimulationDefect(RuntimeError):
+    """The simulator logged torques that its plant's dynamics do not give: a redopt bug."""
 
 
 @dataclass(frozen=True)
@@ -46,8 +63,46 @@ def _worst(robot: Robot, values: np.ndarray, t: np.ndarray, limits=None, unit=""
     return worst, where
 
 
-def check_simulation(robot: Robot, result: SimResult, limits: SimulationLimits) -> SimCheck:
-    """The limit ratios of every sample of ``result`` (none if it has no samples)."""
+def plant_torques(robot: Robot, result: SimResult, integrator: str) -> np.ndarray:
+    """The torques the plant ``robot`` applied along ``result`` [Nm], shape (K, n).
+
+    RNEA of the plant's model at the logged q, qd, qdd (kinematic integrators,
+    which move the plant with qdd), or the logged torque (the dynamic
+    integrator's input, held over each period).
+
+    Raises:
+        SimulationDefect: A logged torque is not the plant's.
+    """
+    if integrator == "dynamic":
+        return result.tau
+    recomputed = robot.inverse_dynamics_along(result.q, result.qd, result.qdd)
+    gap = np.abs(recomputed - result.tau) / robot.limits.torque
+    if gap.size and not float(gap.max()) <= RECOMPUTED_TORQUE_TOLERANCE:  # also nan
+        sample, joint = np.unravel_index(int(np.nanargmax(gap)), gap.shape)
+        raise SimulationDefect(
+            f"the simulation logged {result.tau[sample, joint]:.6g} Nm for "
+            f"{robot.joint_label(joint)} at t = {result.t[sample]:.4f} s, but the plant's "
+            f"dynamics (RNEA at the logged state) give {recomputed[sample, joint]:.6g} Nm: "
+            "the controller's model of the plant or the simulator is wrong"
+        )
+    return recomputed
+
+
+def check_simulation(
+    robot: Robot, result: SimResult, limits: SimulationLimits, integrator: str = "kinematic"
+) -> SimCheck:
+    """The limit ratios of every sample of ``result`` (none if it has no samples).
+
+    Args:
+        robot: The plant.
+        result: Its logged motion.
+        limits: The limits it is held to.
+        integrator: How the plant moved (``simulation.integrator``): the torques
+            checked are recomputed from it (:func:`plant_torques`).
+
+    Raises:
+        SimulationDefect: A logged torque is not the plant's.
+    """
     if len(result.t) == 0:
         return SimCheck(0.0, 0.0, 0.0, "", "", "", [], tolerance=limits.tolerance)
     joint_limits = robot.limits
@@ -55,7 +110,7 @@ def check_simulation(robot: Robot, result: SimResult, limits: SimulationLimits) 
     outside = np.maximum(np.maximum(lower - result.q, result.q - upper), 0.0)
     velocity_limits, torque_limits = limits.velocity_limits(robot), limits.torque_limits(robot)
     velocity = np.abs(result.qd) / velocity_limits
-    torque = np.abs(result.tau) / torque_limits
+    torque = np.abs(plant_torques(robot, result, integrator)) / torque_limits
     position_violation, worst_position = _worst(robot, outside, result.t)
     velocity_ratio, worst_velocity = _worst(robot, velocity, result.t, velocity_limits, "rad/s")
     torque_ratio, worst_torque = _worst(robot, torque, result.t, torque_limits, "Nm")
@@ -75,9 +130,11 @@ def check_simulation(robot: Robot, result: SimResult, limits: SimulationLimits) 
     )
 
 
-def checked(robot: Robot, result: SimResult, limits: SimulationLimits) -> SimResult:
+def checked(
+    robot: Robot, result: SimResult, limits: SimulationLimits, integrator: str = "kinematic"
+) -> SimResult:
     """``result`` with its check, and status ``limit_violation`` if an ok run breaks a limit."""
-    check = check_simulation(robot, result, limits)
+    check = check_simulation(robot, result, limits, integrator)
     status, message = result.status, result.message
     if status == SimStatus.OK and check.violations:
         status = SimStatus.LIMIT_VIOLATION

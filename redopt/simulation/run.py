@@ -99,7 +99,7 @@ def run_simulation(
     )
     errors = orientation_errors(problem.robot, desired, result)
     result = checked(problem.robot, dataclasses.replace(result, orientation_error_rad=errors),
-                     problem.limits)  # fmt: skip
+                     problem.limits, problem.settings.integrator)  # fmt: skip
     if result.status == SimStatus.OK:
         return result
     detail = divergence_detail(problem.robot, result, problem.limits.velocity_limits(problem.robot))
