@@ -21,22 +21,46 @@ from redopt.runs.evaluate import Outcome, evaluate
 
 #: Figures a batch reports (and --expect can check), per kind of task.
 FIGURES = {
-    "plan": ("duration_s", "max_torque_ratio", "max_velocity_ratio", "max_path_error_m"),
+    "plan": (
+        "duration_s",
+        "max_torque_ratio",
+        "max_velocity_ratio",
+        "min_range_margin_rad",
+        "max_path_error_m",
+    ),
     "simulate": (
         "mean_torque_norm",
         "peak_torque_norm",
         "final_velocity_norm",
         "max_velocity_norm",
         "max_cartesian_error_m",
+        "max_torque_ratio",
+        "max_velocity_ratio",
+        "max_position_violation_rad",
     ),
 }
-#: Figures an expectations file records, with (relative, absolute) tolerances.
+#: A figure pinned both ways: relative 1e-3 (0.1 %), and an absolute floor for
+#: values near zero only.
+PINNED = {"rel": 1e-3, "abs": 1e-9}
+#: A limit ratio (or how far a joint leaves its range) may fall, not rise by more than this.
+RATIO_RISE = {"rise": 1e-4}
+#: A joint-range margin [rad] may grow, not shrink by more than this.
+MARGIN_FALL = {"fall": 1e-4}
+#: Figures an expectations file records, with how each is compared.
 EXPECTED = {
-    "plan": {"duration_s": (1e-3, 0.0)},
+    "plan": {
+        "duration_s": PINNED,
+        "max_torque_ratio": RATIO_RISE,
+        "max_velocity_ratio": RATIO_RISE,
+        "min_range_margin_rad": MARGIN_FALL,
+    },
     "simulate": {
-        "mean_torque_norm": (1e-3, 0.0),
-        "peak_torque_norm": (1e-3, 0.0),
-        "final_velocity_norm": (1e-3, 1e-3),
+        "mean_torque_norm": PINNED,
+        "peak_torque_norm": PINNED,
+        "final_velocity_norm": PINNED,
+        "max_torque_ratio": RATIO_RISE,
+        "max_velocity_ratio": RATIO_RISE,
+        "max_position_violation_rad": RATIO_RISE,
     },
 }
 #: Relative tolerance of an expected figure that gives none.
@@ -113,7 +137,12 @@ def common_root(paths: list[Path]) -> Path:
 
 
 def read_expected(path: Path) -> dict[str, dict[str, Any]]:
-    """Expected figures by name: {name: {"status": s, figure: value or {value, rel, abs}}}."""
+    """Expected figures by name: {name: {"status": s, figure: value or a comparison}}.
+
+    A comparison is ``{value, rel, abs}`` (either way, within the larger of the
+    two), ``{value, rise}`` (at most value + rise: limit ratios) or ``{value,
+    fall}`` (at least value - fall: range margins).
+    """
     try:
         data = json.loads(Path(path).read_text())
     except (OSError, json.JSONDecodeError) as exc:
@@ -139,6 +168,16 @@ def regressions(row: BatchRow, expected: dict[str, Any]) -> list[str]:
             continue
         if have is None or not math.isfinite(have):
             found.append(f"{name} missing (expected {want:.6g})")
+            continue
+        if "rise" in spec:  # one-sided: may fall
+            if have > want + spec["rise"]:
+                bound = f"at most {want:.6g} + {spec['rise']:g}"
+                found.append(f"{name} = {have:.6g}, expected {bound}")
+            continue
+        if "fall" in spec:  # one-sided: may grow
+            if have < want - spec["fall"]:
+                bound = f"at least {want:.6g} - {spec['fall']:g}"
+                found.append(f"{name} = {have:.6g}, expected {bound}")
             continue
         tolerance = max(spec.get("rel", DEFAULT_RELATIVE) * abs(want), spec.get("abs", 0.0))
         if abs(have - want) > tolerance:
@@ -256,8 +295,8 @@ def expectations_from(rows: list[BatchRow]) -> dict[str, dict[str, Any]]:
     for row in rows:
         entry: dict[str, Any] = {"status": row.status}
         if row.status in ("ok", "limit_violation"):
-            for name, (relative, absolute) in EXPECTED[row.kind].items():
+            for name, comparison in EXPECTED[row.kind].items():
                 if row.figures.get(name) is not None:
-                    entry[name] = {"value": row.figures[name], "rel": relative, "abs": absolute}
+                    entry[name] = {"value": row.figures[name], **comparison}
         expected[row.name] = entry
     return expected
