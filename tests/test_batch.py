@@ -109,3 +109,50 @@ def test_write_expected_follows_the_single_file_rule(tmp_path):
     assert target.read_text() == "{}\n" and not (tmp_path / "again").exists()
     result, _ = run_batch(task, "--out", tmp_path / "again", "--write-expected", target, "--force")
     assert result.exit_code == 0 and json.loads(target.read_text()) == written
+
+
+def _row(**figures):
+    from redopt.runs.batch import BatchRow
+
+    return BatchRow("t.yaml", "t", "plan", "ok", 0.0, figures)
+
+
+def test_limit_ratios_may_fall_but_not_rise_and_margins_the_other_way():
+    from redopt.runs.batch import EXPECTED, regressions
+
+    spec = EXPECTED["plan"]
+    expected = {
+        "status": "ok",
+        "max_torque_ratio": {"value": 1.0, **spec["max_torque_ratio"]},
+        "min_range_margin_rad": {"value": 0.3, **spec["min_range_margin_rad"]},
+        "duration_s": {"value": 0.5, **spec["duration_s"]},
+    }
+    assert regressions(_row(max_torque_ratio=0.95, min_range_margin_rad=0.4, duration_s=0.5),
+                       expected) == []  # fmt: skip
+    assert regressions(_row(max_torque_ratio=1.00009, min_range_margin_rad=0.29991,
+                            duration_s=0.5), expected) == []  # fmt: skip
+    # A TOPP 0.19 % over its torque limits: within the check's 1 %, not within the pin.
+    found = regressions(_row(max_torque_ratio=1.0019, min_range_margin_rad=0.3, duration_s=0.5),
+                        expected)  # fmt: skip
+    assert found == ["max_torque_ratio = 1.0019, expected at most 1 + 0.0001"]
+    found = regressions(_row(max_torque_ratio=1.0, min_range_margin_rad=0.2998, duration_s=0.5),
+                        expected)  # fmt: skip
+    assert found == ["min_range_margin_rad = 0.2998, expected at least 0.3 - 0.0001"]
+    # t_f both ways at 0.1 %.
+    assert regressions(_row(max_torque_ratio=1.0, min_range_margin_rad=0.3, duration_s=0.4994),
+                       expected) == ["duration_s = 0.4994, expected 0.5 +- 0.0005"]  # fmt: skip
+
+
+def test_no_pinned_figure_of_the_shipped_expectations_can_move_by_more_than_0_1_percent():
+    expected = json.loads((THESIS / "expected.json").read_text())
+    assert len(expected) == 34
+    for name, entry in expected.items():
+        assert entry["status"] == "ok", name
+        for figure, spec in entry.items():
+            if figure == "status" or "rise" in spec or "fall" in spec:
+                continue
+            tolerance = max(spec["rel"] * abs(spec["value"]), spec["abs"])
+            assert tolerance <= 1e-3 * abs(spec["value"]) + 1e-9, (name, figure)
+        kind = "plan" if "duration_s" in entry else "simulate"
+        ratios = {"plan": ("max_torque_ratio",), "simulate": ("max_torque_ratio",)}[kind]
+        assert all(spec in entry for spec in ratios), name
