@@ -4,7 +4,8 @@ Every path task plans with each of the three schemes with status ok, every
 joint within its range, torques and velocities within 1.01 of the limits
 (and orientations within 1e-4 rad); every simulation's statuses agree with
 the limits it reports. The plans are checked here again, independently of
-the planner's own check: torques by Pinocchio's RNEA along the trajectory.
+the planner's own check: torques by Pinocchio's RNEA along the trajectory, on
+the model built again from the robot file (tests/independent.py).
 """
 
 import numpy as np
@@ -13,6 +14,7 @@ import pytest
 from redopt.api import load_task, simulate_all
 from redopt.planner import plan
 from tests.conftest import ROOT, fast_few
+from tests.independent import independent_robot
 
 EXAMPLES = ROOT / "tasks" / "examples"
 PATH_TASKS = sorted(
@@ -49,17 +51,12 @@ def test_example_paths_plan_within_every_limit(case):
     assert check.max_path_error_m <= 1e-4
     if problem.path.dim > 3:
         assert check.max_orientation_error_rad <= 1e-4
-    robot, trajectory = problem.robot, result.trajectory
-    lower, upper = robot.limits.position_lower, robot.limits.position_upper
-    assert np.all(trajectory.q >= lower) and np.all(trajectory.q <= upper)
-    tau = np.array(
-        [
-            robot.inverse_dynamics(*state)
-            for state in zip(trajectory.q, trajectory.qd, trajectory.qdd, strict=True)
-        ]
-    )
-    assert np.max(np.abs(tau) / robot.limits.torque) <= 1.01
-    assert np.max(np.abs(trajectory.qd) / robot.limits.velocity) <= 1.01
+    # The model and limits built again from the robot file, not redopt's.
+    reference, trajectory = independent_robot(problem.robot.source), result.trajectory
+    assert np.all(trajectory.q >= reference.lower) and np.all(trajectory.q <= reference.upper)
+    tau = reference.torques(trajectory.q, trajectory.qd, trajectory.qdd)
+    assert np.max(np.abs(tau) / reference.torque) <= 1.01
+    assert np.max(np.abs(trajectory.qd) / reference.velocity) <= 1.01
 
 
 @pytest.mark.slow
@@ -68,14 +65,20 @@ def test_example_simulations_report_statuses_that_match_their_limits(name):
     problem = load_task(EXAMPLES / f"{name}.yaml")
     outcomes = simulate_all(problem)
     statuses = {method: result.status for method, result in outcomes.items()}
+    # The limits recomputed from the logged motion on the model built again from the file.
+    reference = independent_robot(problem.robot.source)
     for method, result in outcomes.items():
-        check = result.check
+        tau = reference.torques(result.q, result.qd, result.qdd)
+        width = np.min(reference.upper - reference.lower)
+        outside = np.maximum(reference.lower - result.q, result.q - reference.upper).max()
         within = (
-            check.max_position_violation_rad == 0.0
-            and check.max_velocity_ratio <= 1.01
-            and check.max_torque_ratio <= 1.01
+            outside <= 0.01 * width
+            and np.max(np.abs(result.qd) / reference.velocity) <= 1.01
+            and np.max(np.abs(tau) / reference.torque) <= 1.01
         )
         assert (result.status == "ok") == within, (method, result.status)
+        np.testing.assert_allclose(np.max(np.abs(tau) / reference.torque),
+                                   result.check.max_torque_ratio, rtol=1e-9)  # fmt: skip
     # Chapter 3's finding on these arms: only the damped schemes hold the null space.
     assert statuses["mtnd"] == statuses["mbpd"] == "ok", statuses
     assert statuses["mtn"] != "ok" and statuses["mbp"] != "ok", statuses

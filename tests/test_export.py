@@ -22,12 +22,12 @@ from typer.testing import CliRunner
 
 from redopt import api
 from redopt.cli import app
-from redopt.config import load_robot
 from redopt.config.robots import example_robot_data_folder
 from redopt.export import sample_times
 from redopt.folders import MANIFEST
 from redopt.ros_yaml import yaml_float
 from tests.conftest import ROOT, TASK_3R_LINE, fast_few
+from tests.independent import independent_robot
 
 runner = CliRunner()
 UR10_LINE = ROOT / "tasks" / "thesis" / "ch2_ur10_line.yaml"
@@ -68,17 +68,6 @@ def read_csv(path: Path) -> tuple[list[str], np.ndarray]:
     return header, np.loadtxt(path, delimiter=",", skiprows=1)
 
 
-def robot_file_limits(robot_yaml: Path, scale: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
-    """Torque and velocity limits of a DH robot file's active joints, read from the YAML."""
-    data = yaml.safe_load(robot_yaml.read_text())
-    frozen = {int(k) - 1 for k in data.get("frozen", {})}
-    joints = [j for i, j in enumerate(data["joints"]) if i not in frozen]
-    return (
-        scale * np.array([float(j["torque"]) for j in joints]),
-        np.array([float(j["velocity"]) for j in joints]),
-    )
-
-
 @pytest.mark.parametrize("name", ["line", "ur10"])
 @pytest.mark.parametrize("rate", fast_few([1000.0, 500.0], fast=["1000.0"]))
 def test_export_at_a_controller_rate_holds_the_limits(plans, name, rate):
@@ -93,8 +82,9 @@ def test_export_at_a_controller_rate_holds_the_limits(plans, name, rate):
     assert t[0] == 0.0
     t_f = summary["duration_s"]
     assert t_f <= t[-1] < t_f + 1.0 / rate
-    robot = load_robot(summary["robot_file"])
-    names = list(robot.full_model.names)[1:]
+    # The model built again from the robot file, not redopt's (tests/independent.py).
+    reference = independent_robot(summary["robot_file"])
+    names = reference.joints
     count = len(names)
     assert header == ["t"] + [
         f"{kind}.{joint}"
@@ -105,19 +95,17 @@ def test_export_at_a_controller_rate_holds_the_limits(plans, name, rate):
     # At rest at both ends.
     assert np.abs(qd[0]).max() < 1e-9 and np.abs(qd[-1]).max() < 1e-9
     # Frozen joints hold their value; the active ones start at the plan's q0.
-    active = [i for i in range(count) if i not in robot.frozen_positions]
-    for index, value in robot.frozen_positions.items():
+    active = [names.index(name) for name in reference.active]
+    for name, value in reference.held.items():
+        index = names.index(name)
         assert np.all(q[:, index] == value) and np.all(qd[:, index] == 0.0)
     np.testing.assert_allclose(q[0, active], summary["q0"], atol=1e-12)
     np.testing.assert_allclose(q[-1, active], summary["q_final"], atol=1e-9)
     # Torques recomputed on the exported samples, against the robot file's limits.
-    model = robot.full_model
-    data = model.createData()
-    tau = np.array([pin.rnea(model, data, *row) for row in zip(q, qd, qdd, strict=True)])
+    tau = reference.full_torques(q, qd, qdd)
     np.testing.assert_allclose(tau, effort, rtol=1e-10, atol=1e-9)
-    torque_limit, velocity_limit = robot_file_limits(
-        Path(summary["robot_file"]), summary["limits"]["torque_scale"]
-    )
+    torque_limit = summary["limits"]["torque_scale"] * reference.torque
+    velocity_limit = reference.velocity
     torque_ratio = np.max(np.abs(tau[:, active]) / torque_limit)
     assert 0.95 < torque_ratio <= 1.01
     if summary["limits"]["velocity"]:
@@ -256,9 +244,8 @@ def test_collocation_export_has_no_path_columns_and_ends_at_rest(plans):
     np.testing.assert_allclose(q[0], nodes[0, 2:5], atol=1e-12)
     np.testing.assert_allclose(q[-1], nodes[-1, 2:5], atol=1e-9)
     # The goal position is reached: the end effector of the last sample.
-    robot = load_robot(summary["robot_file"])
     goal = yaml.safe_load(PTP_TASK1.read_text())["goal"]
-    reached = robot.forward_kinematics(q[-1])
+    reached = independent_robot(summary["robot_file"]).position(q[-1])
     np.testing.assert_allclose(reached, goal["position"], atol=1e-5)
     effort = table[:, 10:13]
     assert np.max(np.abs(effort) / 20.0) <= 1.01

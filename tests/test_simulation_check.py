@@ -103,8 +103,8 @@ def test_a_logged_torque_that_is_not_the_plants_is_a_defect(arm):
 
 
 def test_the_kinematic_update_with_a_mismatched_model_logs_the_plants_torque():
-    problem = load_task(ROOT / "tasks/thesis/ch3_3r_short.yaml",
-                        {"simulation.model_mismatch.mass_scale": 1.3, "simulation.method": "mtnd"})  # fmt: skip
+    changes = {"simulation.model_mismatch.mass_scale": 1.3, "simulation.method": "mtnd"}
+    problem = load_task(ROOT / "tasks/thesis/ch3_3r_short.yaml", changes)
     assert problem.model is not problem.robot
     result = run_simulation(problem)
     assert result.status == SimStatus.OK
