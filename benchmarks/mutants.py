@@ -148,13 +148,18 @@ MUTANTS = [
            "track applies torques beyond the limits"),
 ]  # fmt: skip
 
-IGNORED = shutil.ignore_patterns(
-    ".git", ".ci-venv", ".ci-results", "results", "__pycache__", "*.egg-info", ".pytest_cache"
-)
+#: Left out of the copy: anywhere, and (``results``, run outputs) at the top only.
+_ANYWHERE = shutil.ignore_patterns("__pycache__", "*.egg-info", ".pytest_cache")
+_AT_THE_TOP = {".git", ".ci-venv", ".ci-results", "results", "build"}
+
+
+def _ignored(folder: str, names: list[str]) -> set[str]:
+    ignored = set(_ANYWHERE(folder, names))
+    return ignored | (_AT_THE_TOP & set(names)) if Path(folder) == ROOT else ignored
 
 
 def _copy(destination: Path) -> Path:
-    shutil.copytree(ROOT, destination, ignore=IGNORED, symlinks=True)
+    shutil.copytree(ROOT, destination, ignore=_ignored, symlinks=True)
     return destination
 
 
