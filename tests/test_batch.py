@@ -131,6 +131,10 @@ def test_limit_ratios_may_fall_but_not_rise_and_margins_the_other_way():
                        expected) == []  # fmt: skip
     assert regressions(_row(max_torque_ratio=1.00009, min_range_margin_rad=0.29991,
                             duration_s=0.5), expected) == []  # fmt: skip
+    # Just beyond the allowance: 2e-4 over.
+    found = regressions(_row(max_torque_ratio=1.0002, min_range_margin_rad=0.3, duration_s=0.5),
+                        expected)  # fmt: skip
+    assert found == ["max_torque_ratio = 1.0002, expected at most 1 + 0.0001"]
     # A TOPP 0.19 % over its torque limits: within the check's 1 %, not within the pin.
     found = regressions(_row(max_torque_ratio=1.0019, min_range_margin_rad=0.3, duration_s=0.5),
                         expected)  # fmt: skip
