@@ -21,6 +21,7 @@ joints, ``frozen`` by number, ``joints`` by number); anything else raises.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import xml.etree.ElementTree as ElementTree
 from dataclasses import dataclass
@@ -80,12 +81,7 @@ class IndependentRobot:
 
     def full_torques(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray) -> np.ndarray:
         """RNEA at rows of every joint's angle, rate and acceleration (an export's columns)."""
-        active, held = self.active, self.held
-        try:
-            self.active, self.held = self.joints, {}
-            return np.array([self.torques(*row) for row in zip(q, qd, qdd, strict=True)])
-        finally:
-            self.active, self.held = active, held
+        return dataclasses.replace(self, active=self.joints, held={}).torques(q, qd, qdd)
 
     def _velocity_vector(self, values: np.ndarray) -> np.ndarray:
         vector = np.zeros(self.model.nv)

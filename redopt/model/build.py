@@ -309,15 +309,12 @@ def build_robot(description: RobotDescription) -> Robot:
         # Set on the reduced model, so that frozen joints drop their values.
         full_model.armature = np.asarray(description.armature, float)
         model.armature = np.asarray(description.armature, float)[active]
-    active_limits = JointLimits(
-        position_lower=np.asarray(limits.position_lower, float)[active],
-        position_upper=np.asarray(limits.position_upper, float)[active],
-        velocity=np.asarray(limits.velocity, float)[active],
-        torque=np.asarray(limits.torque, float)[active],
-        acceleration=np.asarray(limits.acceleration, float)[active],
-    )
     robot = Robot(
-        description.name, model, description.end_effector, description.task, active_limits
+        description.name,
+        model,
+        description.end_effector,
+        description.task,
+        limits.of_joints(active),
     )
     #: The robot file's 1-based number of each active joint (frozen ones are skipped).
     robot.joint_numbers = [int(i) + 1 for i in np.flatnonzero(active)]

@@ -13,7 +13,6 @@ from __future__ import annotations
 import numpy as np
 
 from redopt.model.description import TASK_ROWS, RobotDescription, check_frozen, check_joint_count
-from redopt.model.limits import JointLimits
 
 
 class DHChain:
@@ -47,19 +46,7 @@ class DHChain:
         self._held = np.array([description.frozen.get(i, 0.0) for i in range(len(rows))], float)
         self.joint_numbers = [int(i) + 1 for i in np.flatnonzero(active)]
         self.joint_names = [name for name, on in zip(names, active, strict=True) if on]
-        limits = description.limits
-        self.limits = JointLimits(
-            *(
-                np.asarray(values, float)[active]
-                for values in (
-                    limits.position_lower,
-                    limits.position_upper,
-                    limits.velocity,
-                    limits.torque,
-                    limits.acceleration,
-                )
-            )
-        )
+        self.limits = description.limits.of_joints(active)
         #: The robot file the chain was read from, if any (for messages).
         self.source: str | None = None
 

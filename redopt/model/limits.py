@@ -31,6 +31,21 @@ class JointLimits:
         if self.acceleration is None:
             object.__setattr__(self, "acceleration", np.full(len(self.torque), np.inf))
 
+    def of_joints(self, active: np.ndarray) -> JointLimits:
+        """The limits of the joints ``active`` selects (a boolean mask or indices)."""
+        return JointLimits(
+            *(
+                np.asarray(values, float)[active]
+                for values in (
+                    self.position_lower,
+                    self.position_upper,
+                    self.velocity,
+                    self.torque,
+                    self.acceleration,
+                )
+            )
+        )
+
 
 class WithLimits(Protocol):
     """Anything with joint limits (a :class:`~redopt.model.Robot`)."""
