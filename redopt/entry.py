@@ -8,12 +8,20 @@ runs for it as for Ctrl-C (:mod:`redopt.interrupts`).
 The process then ends with ``os._exit``: an interrupted interpreter that
 shuts down normally can print tracebacks from the threads of a process pool
 (or crash in an extension's exit handler), and nothing is left to finalize.
+
+A run that ends by itself ends the same way once its ``atexit`` handlers have
+run: the interpreter's teardown (freeing every module and object of numpy,
+pydantic, Pinocchio, CasADi) takes some 50 ms and does nothing a finished
+run needs. While another thread is alive it is left to the normal exit,
+which waits for it.
 """
 
 from __future__ import annotations
 
+import atexit
 import os
 import sys
+import threading
 
 from redopt import interrupts
 from redopt.interrupts import Terminated
@@ -31,6 +39,16 @@ def _leave(code: int) -> None:
         except Exception:  # noqa: BLE001, S110 - a closed pipe: nothing more to say
             pass
     os._exit(code)
+
+
+def _finish(code: object) -> None:
+    """End a run that completed with ``sys.exit(code)``: its exit handlers, then no teardown."""
+    if code is None:
+        code = 0
+    if not isinstance(code, int) or threading.active_count() > 1:
+        raise SystemExit(code)  # a message to print, or threads to wait for
+    atexit._run_exitfuncs()  # noqa: SLF001 - what a normal exit runs first
+    _leave(code)
 
 
 def main() -> None:
@@ -53,4 +71,5 @@ def main() -> None:
     except SystemExit as exit_:
         if exit_.code in (INTERRUPTED, TERMINATED):
             _leave(exit_.code)
-        raise
+        _finish(exit_.code)
+    _finish(0)

@@ -469,6 +469,54 @@ def test_commands_that_do_not_plan_import_no_solver_or_plotting():
     assert validating == "['pinocchio']"
 
 
+@pytest.mark.parametrize(
+    ("args", "line"),
+    [
+        (["validate", str(TASK_3R_LINE)], f"{TASK_3R_LINE}: valid task file: ch2_3r_line on"),
+        (["--version"], f"redopt {__version__}"),
+    ],
+)
+def test_validate_and_version_print_without_rich_and_without_pinocchio(args, line):
+    """The two quickest commands load neither Rich (a tenth of validate's start-up)
+    nor, for a DH robot's task, Pinocchio; they exit 0 and print their one line."""
+    process = subprocess.run(
+        [sys.executable, "-X", "importtime", "-m", "redopt", *args],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
+    assert process.returncode == 0, process.stderr[-2000:]
+    assert process.stdout.startswith(line) and process.stdout.count("\n") == 1
+    imported = {row.rsplit("|", 1)[-1].strip() for row in process.stderr.splitlines()}
+    assert "redopt.cli" in imported
+    assert not {name for name in imported if name.split(".")[0] in ("rich", "pinocchio")}
+
+
+@pytest.mark.parametrize(
+    ("task", "code"), [(TASK_3R_LINE, 0), (ROOT / "tests" / "data" / "missing.yaml", 2)]
+)
+@pytest.mark.parametrize("thread", [False, True])
+def test_a_finished_run_keeps_its_exit_code_its_exit_handlers_and_its_threads(task, code, thread):
+    """The console script skips the interpreter's teardown, not what a normal exit does:
+    atexit handlers run, the exit code is the command's, a live thread is waited for."""
+    script = (
+        "import atexit, sys, threading, time\n"
+        "atexit.register(lambda: print('exit handler ran', flush=True))\n"
+        f"if {thread}:\n"
+        "    threading.Thread(target=lambda: (time.sleep(0.3), print('thread done'))).start()\n"
+        f"sys.argv = ['redopt', 'validate', {str(task)!r}]\n"
+        "from redopt.entry import main\n"
+        "main()\n"
+    )
+    process = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert process.returncode == code, process.stderr[-2000:]
+    lines = process.stdout.splitlines()
+    assert lines[-1] == "exit handler ran"
+    assert ("thread done" in lines) == thread
+    assert (f"{task}: valid task file" in process.stdout) == (code == 0)
+    assert ("error:" in process.stderr) == (code != 0) and "Traceback" not in process.stderr
+
+
 @pytest.mark.parametrize("args", [["-h"], ["plan", "-h"], ["tune", "-h"]])
 def test_dash_h_is_help_on_every_command(args):
     result = runner.invoke(app, args)

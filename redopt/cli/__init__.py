@@ -24,7 +24,7 @@ from typing import Annotated
 import typer
 from typer.core import TyperCommand, TyperGroup
 
-from redopt.cli.common import Settings, console, fail
+from redopt.cli.common import Settings, fail, say
 from redopt.cli.completion import COMPLETE_VAR, enable_if_asked
 from redopt.version import __version__
 
@@ -60,7 +60,7 @@ def _without_metavar(option):
 
 def _version(value: bool) -> None:
     if value:
-        console.print(f"redopt {__version__}")
+        say(f"redopt {__version__}")
         raise typer.Exit()
 
 
@@ -124,11 +124,16 @@ def commands_run(arguments: list[str]) -> tuple[str, ...]:
     each command module imports what it renders with; ``redopt validate``
     should not pay for ``tune``. The group's own options take no values, so
     the first word that is not an option is the command. Help, a typo (whose
-    message lists the commands) and shell completion get them all.
+    message lists the commands) and shell completion get them all;
+    ``--version`` alone, which answers before any command, gets none.
     """
     words = [argument for argument in arguments if not argument.startswith("-")]
-    if words and words[0] in COMMANDS and not os.environ.get(COMPLETE_VAR):
+    if os.environ.get(COMPLETE_VAR):
+        return COMMANDS
+    if words and words[0] in COMMANDS:
         return (words[0],)
+    if not words and "--version" in arguments and not {"--help", "-h"} & set(arguments):
+        return ()
     return COMMANDS
 
 

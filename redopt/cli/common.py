@@ -13,11 +13,10 @@ import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from types import ModuleType
 from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
-from rich.console import Console
-from rich.markup import escape
 
 from redopt.errors import InputError, RedoptError
 
@@ -48,19 +47,34 @@ class Output:
 OUTPUT = Output()
 
 
-class _Console(Console):
-    """A Rich console whose closed pipe ends the run with redopt's code, not Rich's exit 1."""
+def _rich() -> ModuleType:
+    """:mod:`redopt.cli.consoles`, imported on the first Rich print and kept following OUTPUT."""
+    consoles = sys.modules.get("redopt.cli.consoles")
+    if consoles is None:
+        from redopt.cli import consoles  # on use: `validate` and `--version` print without Rich
 
-    def on_broken_pipe(self) -> None:
-        self.quiet = True
-        raise BrokenPipeError  # redopt.entry exits 141, quietly
+        consoles.follow(OUTPUT)
+    return consoles
 
 
-console = _Console(emoji=False)
-#: Notes, warnings and progress: silent under --quiet.
-error_console = _Console(stderr=True, emoji=False)
-#: Errors: printed whatever the options.
-_errors = _Console(stderr=True, emoji=False)
+def __getattr__(name: str) -> Any:
+    """``console`` (stdout) and ``error_console`` (notes, progress): Rich consoles, on first use."""
+    if name in ("console", "error_console"):
+        return getattr(_rich(), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def escape(text: str) -> str:
+    """``text`` with Rich's markup escaped."""
+    return _rich().escape(text)
+
+
+def say(text: str) -> None:
+    """A plain line on stdout (not under --quiet or --json), printed without Rich."""
+    if not (OUTPUT.quiet or OUTPUT.json):
+        sys.stdout.write(text + "\n")
+
+
 #: OSErrors that only a user's path causes: too long, a loop of links.
 _PATH_ERRORS = (errno.ENAMETOOLONG, errno.ELOOP)
 #: Exit code of an unexpected error (sysexits' EX_SOFTWARE), apart from 1, a regression.
@@ -75,8 +89,8 @@ def progress_bars(*columns, **options) -> Progress:
     """
     from rich.progress import Progress  # on use: ``validate`` and ``schema`` draw none
 
-    return Progress(*columns, console=error_console, disable=not error_console.is_terminal,
-                    **options)  # fmt: skip
+    stderr = _rich().error_console
+    return Progress(*columns, console=stderr, disable=not stderr.is_terminal, **options)
 
 
 #: Options several commands share.
@@ -160,13 +174,15 @@ def fail(exc: BaseException, debug: bool = False) -> None:
         exc = InputError(f"{shown}: {exc.strerror}; give a shorter path (or one without a loop).")
     if isinstance(exc, RedoptError):
         message, code = str(exc), exc.exit_code
-        _errors.print(f"[bold red]error:[/] {escape(message)}", highlight=False, soft_wrap=True)
+        _rich().errors.print(
+            f"[bold red]error:[/] {escape(message)}", highlight=False, soft_wrap=True
+        )
     else:
         message = (
             f"{type(exc).__name__}: {exc}. Run again with --debug for the traceback, and report it."
         )
         code = INTERNAL_ERROR
-        _errors.print(
+        _rich().errors.print(
             f"[bold red]internal error:[/] {escape(message)}", highlight=False, soft_wrap=True
         )
     if OUTPUT.json and not OUTPUT.emitted:
@@ -199,13 +215,13 @@ def set_output(quiet: bool = False, verbose: bool = False, json_out: bool = Fals
     """Set the running command's output settings and quiet the consoles they silence."""
     OUTPUT.quiet, OUTPUT.verbose, OUTPUT.json = quiet, verbose and not quiet, json_out
     OUTPUT.emitted = False
-    console.quiet = quiet or json_out
-    error_console.quiet = quiet
+    if "redopt.cli.consoles" in sys.modules:
+        _rich().follow(OUTPUT)
 
 
 def note(text: str) -> None:
     """A note on stderr (not under --quiet)."""
-    error_console.print(f"note: {escape(text)}", highlight=False, soft_wrap=True)
+    _rich().error_console.print(f"note: {escape(text)}", highlight=False, soft_wrap=True)
 
 
 def table(title: str, columns: list[tuple[str, str]]) -> Table:
@@ -225,7 +241,7 @@ def interrupted(exc: KeyboardInterrupt, outcome: str) -> None:
     """
     terminated = type(exc).__name__ == "Terminated"  # the CLI imports no redopt internals
     word = "terminated" if terminated else "interrupted"
-    error_console.print(f"{word}: {outcome}", highlight=False, soft_wrap=True)
+    _rich().error_console.print(f"{word}: {outcome}", highlight=False, soft_wrap=True)
     raise typer.Exit(143 if terminated else 130) from None
 
 
@@ -300,7 +316,7 @@ def plot(folder: Path) -> int:
 
     figures = api.draw(folder)
     noun = "figure" if figures == 1 else "figures"
-    console.print(f"{figures} {noun}, shown by {escape(str(folder))}/index.html")
+    _rich().console.print(f"{figures} {noun}, shown by {escape(str(folder))}/index.html")
     return figures
 
 
@@ -310,5 +326,7 @@ def results_in(folder: Path) -> None:
         from redopt import api
 
         for file, size in api.files_in(folder):
-            console.print(f"  {escape(str(file))}  ({size})", highlight=False, soft_wrap=True)
-    console.print(f"results in {escape(str(folder))}", soft_wrap=True)
+            _rich().console.print(
+                f"  {escape(str(file))}  ({size})", highlight=False, soft_wrap=True
+            )
+    _rich().console.print(f"results in {escape(str(folder))}", soft_wrap=True)

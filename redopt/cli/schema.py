@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from redopt.cli.common import OUTPUT, ForceOption, JsonOption, console, emit, reported
+from redopt.cli.common import OUTPUT, ForceOption, JsonOption, emit, reported, say
 
 KIND_NAMES = ("task", "robot", "simulation")
 
@@ -49,5 +49,5 @@ def schema(
             typer.echo(text, nl=False)
         return
     api.write_text_file(out, text, force)
-    console.print(f"{kind} schema written to {out}", highlight=False)
+    say(f"{kind} schema written to {out}")
     emit({"kind": kind, "file": str(out)})

@@ -11,9 +11,9 @@ from redopt.cli.common import (
     JsonOption,
     QuietOption,
     VerboseOption,
-    console,
     emit,
     reported,
+    say,
 )
 
 
@@ -29,5 +29,5 @@ def validate(
     from redopt import api
 
     description = api.describe_file(file)
-    console.print(f"{file}: {description}", soft_wrap=True, highlight=False, markup=False)
+    say(f"{file}: {description}")
     emit({"file": str(file), "valid": True, "description": description})

@@ -280,14 +280,14 @@ class CollocationSpec(StrictModel):
     #: re-simulation drifts past the velocity limits unless N is large.
     transcription: Literal[TRANSCRIPTIONS.names()] = "hermite_simpson"
     intervals: int = Field(default=50, ge=2, le=2000)
-    refine: list[Annotated[int, Field(ge=2, le=2000)]] = Field(default_factory=list)
+    refine: list[Annotated[int, Field(ge=2, le=2000)]] = []
     starts: int = Field(default=3, ge=1, le=100)
     seed: int = 0
     max_cpu_s: PositiveFloat = 60.0
     """CPU-time limit of one IPOPT solve [s]: a busy machine slows a start, it does not fail it."""
     max_wall_s: PositiveFloat | None = None
     """Wall-clock limit of one IPOPT solve [s], if one is wanted as well."""
-    ipopt: dict[str, float | int | str] = Field(default_factory=dict)
+    ipopt: dict[str, float | int | str] = {}
     interval_bounds: bool = True
     """Bound torque and velocity also at interval middles (trapezoid's interpolation)."""
     auto_refine: int = Field(default=2, ge=0, le=4)
@@ -314,7 +314,7 @@ class TuneSpec(StrictModel):
 
     method: str | None = None
     objective: str | None = None
-    stages: list[dict[str, GridValues]] = Field(default_factory=list)
+    stages: list[dict[str, GridValues]] = []
 
 
 #: Fields of a point-to-point task that a path task does not have.
