@@ -1,12 +1,14 @@
 """Start-up: `redopt validate` and `redopt --version` beyond a bare Python.
 
 Run: python benchmarks/startup.py [--repeat 9]. Each command runs in a new
-process, interleaved with ``python -c pass`` and with a Python that imports
-only the libraries every command needs (numpy, pydantic, yaml, typer,
-rich.console), and with the same libraries doing the least a validation
-does (one small pydantic model, one Typer command, one Rich line), so that
-the machine's load falls on all alike; the medians and their differences
-from the bare Python are printed. Target for
+process, interleaved with ``python -c pass``, with a Python that imports
+only the CLI's libraries (numpy, pydantic, yaml, typer, rich.console), and
+with the same libraries doing the least a validation does (one small
+pydantic model, one Typer command, one Rich line), so that the machine's
+load falls on all alike; the medians and their differences from the bare
+Python are printed. The two library rows are the floor a validation built
+on them stands on: this machine's speed varies by a factor of up to 1.5
+from one minute to the next, and they show by how much it moved. Target for
 ``redopt validate tasks/thesis/ch2_3r_line.yaml``: under 0.4 s beyond the
 bare Python. Measure in the install the README makes (``pip install .``): an
 editable install adds its import hook (some 25 ms).
