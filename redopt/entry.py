@@ -19,6 +19,7 @@ which waits for it.
 from __future__ import annotations
 
 import atexit
+import ctypes
 import os
 import sys
 import threading
@@ -38,6 +39,9 @@ def _leave(code: int) -> None:
             stream.flush()
         except Exception:  # noqa: BLE001, S110 - a closed pipe: nothing more to say
             pass
+    # And C's buffers, which os._exit does not flush: IPOPT's log (a task's
+    # collocation.ipopt.print_level), CasADi's and Pinocchio's messages.
+    ctypes.CDLL(None).fflush(None)
     os._exit(code)
 
 

@@ -498,9 +498,12 @@ def test_validate_and_version_print_without_rich_and_without_pinocchio(args, lin
 @pytest.mark.parametrize("thread", [False, True])
 def test_a_finished_run_keeps_its_exit_code_its_exit_handlers_and_its_threads(task, code, thread):
     """The console script skips the interpreter's teardown, not what a normal exit does:
-    atexit handlers run, the exit code is the command's, a live thread is waited for."""
+    atexit handlers run, the exit code is the command's, C's buffered output is written,
+    a live thread is waited for."""
     script = (
-        "import atexit, sys, threading, time\n"
+        "import atexit, ctypes, sys, threading, time\n"
+        # C's stdout, fully buffered in a pipe (as IPOPT's log would be): flushed too.
+        "ctypes.CDLL(None).printf(b'a line from C\\n')\n"
         "atexit.register(lambda: print('exit handler ran', flush=True))\n"
         f"if {thread}:\n"
         "    threading.Thread(target=lambda: (time.sleep(0.3), print('thread done'))).start()\n"
@@ -508,10 +511,14 @@ def test_a_finished_run_keeps_its_exit_code_its_exit_handlers_and_its_threads(ta
         "from redopt.entry import main\n"
         "main()\n"
     )
-    process = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    # Python unbuffered (PYTHONUNBUFFERED, -u) would leave C's stdout unbuffered too.
+    environment = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    process = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, env=environment
+    )
     assert process.returncode == code, process.stderr[-2000:]
     lines = process.stdout.splitlines()
-    assert lines[-1] == "exit handler ran"
+    assert "exit handler ran" in lines and "a line from C" in lines  # (C's comes when flushed)
     assert ("thread done" in lines) == thread
     assert (f"{task}: valid task file" in process.stdout) == (code == 0)
     assert ("error:" in process.stderr) == (code != 0) and "Traceback" not in process.stderr
