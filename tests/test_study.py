@@ -5,6 +5,7 @@ import json
 import os
 import signal
 import sys
+import threading
 
 import matplotlib.image
 import numpy as np
@@ -17,7 +18,9 @@ from redopt import api
 from redopt.cli import app
 from redopt.errors import InputError
 from redopt.tuning import parse_values
+from redopt.tuning import trials as study_trials
 from redopt.tuning.space import space_of
+from redopt.tuning.store import GridStore
 from redopt.tuning.study import stage_budgets
 from tests.conftest import TASK_3R_LINE, tune_in_background
 
@@ -197,6 +200,51 @@ def test_a_killed_run_s_trials_are_settled_by_the_next(tmp_path):
         assert all(t.state.name != "RUNNING" for t in trials)
     rows = read_rows(folder)
     assert len(rows) >= 16 and len(rows) - before >= 16 - before
+
+
+def _study_with_running_trial(owner):
+    study = optuna.create_study()
+    trial = study.ask({"x": optuna.distributions.FloatDistribution(0.0, 1.0)})
+    if owner is not None:
+        trial.set_user_attr(study_trials.OWNER, owner)
+    return study, trial
+
+
+@pytest.mark.parametrize(
+    ("owner", "state"),
+    [
+        ("DEAD", "FAIL"),  # a killed run's named trial
+        (None, "FAIL"),  # asked by a run killed before it could name it
+        ("LIVE", "RUNNING"),  # this run's: left to it
+    ],
+)
+def test_settling_fails_a_killed_runs_trials_at_once_even_an_unnamed_one(
+    tmp_path, monkeypatch, owner, state
+):
+    """A run resuming right after a kill settles every trial the killed run left
+    running, also one it asked but had not named yet (waited for up to
+    UNOWNED_STALE_S, then a killed run's); a live run's trial is left running."""
+    monkeypatch.setattr(study_trials, "UNOWNED_STALE_S", 0.5)
+    named = {"DEAD": f"{study_trials.this_owner().rpartition(':')[0]}:999999999",
+             "LIVE": study_trials.this_owner(), None: None}[owner]  # fmt: skip
+    study, trial = _study_with_running_trial(named)
+    store = GridStore(tmp_path, ["x"], "duration_s")
+    study_trials.settle_stale(study, {}, store)
+    assert study.trials[trial.number].state.name == state
+
+
+def test_settling_waits_for_a_trial_asked_just_now_to_be_named(tmp_path):
+    """A trial another live run asked a moment ago has no owner yet: it is left to
+    that run once named, not failed."""
+    study, trial = _study_with_running_trial(None)
+    # The other run names its trial 0.3 s later.
+    timer = threading.Timer(
+        0.3, trial.set_user_attr, (study_trials.OWNER, study_trials.this_owner())
+    )
+    timer.start()
+    study_trials.settle_stale(study, {}, GridStore(tmp_path, ["x"], "duration_s"))
+    timer.join()
+    assert study.trials[trial.number].state.name == "RUNNING"
 
 
 @pytest.mark.parametrize(

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import os
 import socket
+import time
 from datetime import datetime
 from typing import Any
 
@@ -127,19 +128,30 @@ def _older_than(trial, seconds: float) -> bool:
     return started is not None and (datetime.now() - started).total_seconds() > seconds
 
 
+def _owner_of(study, trial) -> str | None:
+    """The owner of a running trial; None if its run was killed before it could name it.
+
+    A run names its trial right after asking it (and the sampler drawing its
+    values): a trial unnamed for :data:`UNOWNED_STALE_S` was asked by a run
+    killed in between. One asked just now is waited for, so that a run
+    resuming at once after such a kill settles it too.
+    """
+    while trial.user_attrs.get(OWNER) is None and not _older_than(trial, UNOWNED_STALE_S):
+        time.sleep(0.1)
+        trial = study.get_trials(deepcopy=False)[trial.number]
+    return trial.user_attrs.get(OWNER)
+
+
 def settle_stale(study, known: dict[str, dict[str, str]], store: GridStore) -> None:
     """Finish the running trials of this host's dead runs (a kill): from grid.csv, or failed."""
     from optuna.trial import TrialState
 
     for trial in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
-        owner = trial.user_attrs.get(OWNER)
-        if owner is None:
-            # A run names its trial right after asking it: one left unnamed for
-            # longer was asked by a run killed in between.
-            if not _older_than(trial, UNOWNED_STALE_S):
-                continue
-        elif alive(owner):
+        owner = _owner_of(study, trial)
+        if owner is not None and alive(owner):
             continue
+        if study.get_trials(deepcopy=False)[trial.number].state != TrialState.RUNNING:
+            continue  # finished by its run while we waited for its name
         row = known.get(trial.user_attrs.get(DIGEST, ""))
         if row is not None and row["status"] == "ok":
             tell_from_row(study, trial.number, store.parsed(row))
