@@ -233,6 +233,33 @@ def test_settling_fails_a_killed_runs_trials_at_once_even_an_unnamed_one(
     assert study.trials[trial.number].state.name == state
 
 
+def test_settling_bounds_its_wait_by_this_hosts_clock(tmp_path, monkeypatch):
+    """An unnamed trial stamped by a host whose clock runs an hour ahead is still
+    settled after UNOWNED_STALE_S of this host's time, not an hour later."""
+    import datetime
+    import time
+
+    monkeypatch.setattr(study_trials, "UNOWNED_STALE_S", 0.3)
+    study = optuna.create_study()
+    ahead = datetime.datetime.now() + datetime.timedelta(hours=1)
+    study.add_trial(
+        optuna.trial.FrozenTrial(
+            number=0, state=optuna.trial.TrialState.RUNNING, value=None, datetime_start=ahead,
+            datetime_complete=None, params={}, distributions={}, user_attrs={},
+            system_attrs={}, intermediate_values={}, trial_id=0,
+        )
+    )  # fmt: skip
+    store = GridStore(tmp_path, ["x"], "duration_s")
+    start = time.monotonic()
+    settling = threading.Thread(
+        target=study_trials.settle_stale, args=(study, {}, store), daemon=True
+    )
+    settling.start()
+    settling.join(timeout=5.0)
+    assert not settling.is_alive() and time.monotonic() - start >= 0.3
+    assert study.trials[0].state.name == "FAIL"
+
+
 def test_settling_waits_for_a_trial_asked_just_now_to_be_named(tmp_path):
     """A trial another live run asked a moment ago has no owner yet: it is left to
     that run once named, not failed."""

@@ -134,9 +134,15 @@ def _owner_of(study, trial) -> str | None:
     A run names its trial right after asking it (and the sampler drawing its
     values): a trial unnamed for :data:`UNOWNED_STALE_S` was asked by a run
     killed in between. One asked just now is waited for, so that a run
-    resuming at once after such a kill settles it too.
+    resuming at once after such a kill settles it too. The wait is bounded by
+    this host's clock as well: another host's clock may run ahead of it.
     """
-    while trial.user_attrs.get(OWNER) is None and not _older_than(trial, UNOWNED_STALE_S):
+    deadline = time.monotonic() + UNOWNED_STALE_S
+    while (
+        trial.user_attrs.get(OWNER) is None
+        and not _older_than(trial, UNOWNED_STALE_S)
+        and time.monotonic() < deadline
+    ):
         time.sleep(0.1)
         trial = study.get_trials(deepcopy=False)[trial.number]
     return trial.user_attrs.get(OWNER)
