@@ -39,8 +39,8 @@ def _leave(code: int) -> None:
             stream.flush()
         except Exception:  # noqa: BLE001, S110 - a closed pipe: nothing more to say
             pass
-    # And C's buffers, which os._exit does not flush: IPOPT's log (a task's
-    # collocation.ipopt.print_level), CasADi's and Pinocchio's messages.
+    # And C's stdio buffers, which os._exit does not flush: a C library's lines
+    # in a pipe (fully buffered there) would be lost.
     ctypes.CDLL(None).fflush(None)
     os._exit(code)
 
