@@ -17,6 +17,7 @@ from redopt.api.tasks import describe_file, read_task
 from redopt.catalog import PATH_TASK
 from redopt.config.checks import check_path_task_without_model
 from redopt.config.robots import load_dh_chain, load_robot
+from redopt.config.task import TaskFile
 from redopt.errors import InputError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -83,9 +84,11 @@ def _path_tasks():
 def test_every_shipped_task_that_needs_no_model_passes_both_routes():
     light = 0
     for source in _path_tasks():
-        chain = check_path_task_without_model(source)
-        if chain is None:
+        checked = check_path_task_without_model(source)
+        if checked is None:
             continue
+        task, chain = checked
+        assert task.name == source.validated(TaskFile).name
         light += 1
         robot = source.build().robot
         assert (chain.n, chain.m) == (robot.n, robot.m), source.path

@@ -270,20 +270,20 @@ def describe_file(path: Path | str) -> str:
     """
     from redopt.config.checks import check_path_task_without_model
     from redopt.config.files import read_yaml
-    from redopt.config.robots import load_dh_chain, load_robot
-    from redopt.config.task import TaskFile
+    from redopt.config.robots import load_dh_chain, load_robot, load_robot_file
 
     path = Path(path)
     if "kinematics" in read_yaml(path):
-        robot = load_dh_chain(path) or load_robot(path)
+        spec = load_robot_file(path)
+        robot = load_dh_chain(path, spec) or load_robot(path, spec)
         return f"valid robot file: {robot.name}, {robot.n} active joints, task {robot.task} " + (
             f"(m = {robot.m})."
         )
     source = read_task(path)
-    chain = check_path_task_without_model(source) if source.kind == PATH_TASK else None
-    if chain is not None:
-        task = source.validated(TaskFile)
-        name, robot, method = task.name, chain, task.planner.method
+    checked = check_path_task_without_model(source) if source.kind == PATH_TASK else None
+    if checked is not None:
+        task, robot = checked
+        name, method = task.name, task.planner.method
     else:
         problem = source.build()
         name, robot, method = problem.name, problem.robot, problem.method

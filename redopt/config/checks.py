@@ -144,7 +144,6 @@ def check_torque_rate(source: TaskSource, task: TaskFile, robot) -> None:
 class CheckedPathTask(NamedTuple):
     """A path task's pieces that :func:`checked_path_task` checked against its robot."""
 
-    task: TaskFile
     robot: Any
     path: Any
     q0: np.ndarray
@@ -176,11 +175,10 @@ def checked_path_task(source: TaskSource, task: TaskFile, robot) -> CheckedPathT
         "check samples",
     )
     auto = task.q0.auto if isinstance(task.q0, AutoQ0Spec) else None
-    if auto is None:  # its size first: ``path.start: auto`` begins at f(q0)
-        joint_vector(source, "q0", task.q0, robot)
-    origin = None if auto else path_origin(source, robot, task.q0)
+    # Q0's size first: ``path.start: auto`` begins at f(q0).
+    q_start = None if auto else joint_vector(source, "q0", task.q0, robot)
+    origin = None if q_start is None else robot.forward_kinematics(q_start)
     cartesian_path = build_path(task.path, source.path, origin)
-    q_start = None if auto else np.asarray(task.q0, float)
     robot, cartesian_path = with_orientation(source, task, robot, cartesian_path, q_start)
     if auto is not None:
         steps = auto.max_time / auto.dt
@@ -190,21 +188,21 @@ def checked_path_task(source: TaskSource, task: TaskFile, robot) -> CheckedPathT
     if task.limits.torque_rate is not None:
         check_torque_rate(source, task, robot)
     field = "q0.auto.seed" if auto else "q0"
-    q0 = np.array(auto.seed if auto else task.q0, float)
+    q0 = np.array(auto.seed, float) if auto else q_start
     check_start(source, field, q0, robot, cartesian_path, task.start_tolerance_m, auto is None)
-    return CheckedPathTask(task, robot, cartesian_path, q0, auto)
+    return CheckedPathTask(robot, cartesian_path, q0, auto)
 
 
-def check_path_task_without_model(source: TaskSource):
+def check_path_task_without_model(source: TaskSource) -> tuple[TaskFile, Any] | None:
     """Every check :func:`build_path_problem` makes, against a DH chain: no model is built.
 
     A DH table's kinematics need no Pinocchio model (:mod:`redopt.model.dh_chain`),
     so ``redopt validate`` checks such a task in a fraction of the time.
 
     Returns:
-        The task's :class:`~redopt.model.dh_chain.DHChain`, or None when a check
-        needs the model built: a URDF robot, orientation rows, ``q0: auto``, or the
-        path optimum (method ``collocation``).
+        The validated task and its :class:`~redopt.model.dh_chain.DHChain`, or None
+        when a check needs the model built: a URDF robot, orientation rows,
+        ``q0: auto``, or the path optimum (method ``collocation``).
 
     Raises:
         InputError: A check does not hold.
@@ -223,7 +221,7 @@ def check_path_task_without_model(source: TaskSource):
         if name in SCHEMES:
             named = source.with_method(name)
             scheme_params(named, named.validated(TaskFile), chain.n, chain.m)
-    return chain
+    return task, chain
 
 
 def with_orientation(source: TaskSource, task, robot, cartesian_path, q_start):

@@ -65,7 +65,7 @@ def build_path_problem(source: TaskSource):
     from redopt.redundancy.params import InitialSearchSettings, JointRanges
 
     task = source.validated(TaskFile)
-    task, robot, cartesian_path, q0, auto = checked_path_task(
+    robot, cartesian_path, q0, auto = checked_path_task(
         source, task, task_robot(source, task.robot)
     )
     acc = task.planner.acc

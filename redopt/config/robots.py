@@ -97,12 +97,12 @@ def resolve_urdf(spec: RobotFile, path: Path) -> Path | None:
     return candidate
 
 
-def load_robot(path: Path | str):
-    """The :class:`redopt.model.Robot` built from a robot file."""
+def load_robot(path: Path | str, spec: RobotFile | None = None):
+    """The :class:`redopt.model.Robot` built from a robot file (``spec``: the file, read)."""
     from redopt.model import build_robot
 
     path = Path(path)
-    spec = load_robot_file(path)
+    spec = spec or load_robot_file(path)
     description = spec.to_description(resolve_urdf(spec, path))
     try:
         robot = build_robot(description)
@@ -112,13 +112,13 @@ def load_robot(path: Path | str):
     return robot
 
 
-def load_dh_chain(path: Path | str):
+def load_dh_chain(path: Path | str, spec: RobotFile | None = None):
     """A DH robot file's :class:`~redopt.model.dh_chain.DHChain` (no model built), or None.
 
-    None for a URDF robot: its kinematics need the model.
+    None for a URDF robot: its kinematics need the model. ``spec``: the file, read.
     """
     path = Path(path)
-    spec = load_robot_file(path)
+    spec = spec or load_robot_file(path)
     if spec.kinematics.dh is None:
         return None
     try:
