@@ -25,14 +25,13 @@ from redopt.redundancy import (
 from redopt.redundancy.initial import find_initial_configuration
 from redopt.results import IPOPT_OUTCOMES, PathMotion, PlanResult, PlanStatus
 from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize
+from redopt.timing.regrid import between_grid_points, finer_grid, grid_outcome
 from redopt.timing.torque_rate import TorqueRateFailure
 from redopt.verify import check_plan, sample_trajectory
 
 #: Rows of the time-uniform trajectory: at least this many, and 1 kHz at least.
 MIN_TRAJECTORY_ROWS = 1000
 TRAJECTORY_RATE_HZ = 1000.0
-#: The most time intervals regridding gives a third-order motion (topp.rate_intervals' bound).
-MAX_RATE_INTERVALS = 4000
 
 
 def plan(
@@ -49,10 +48,10 @@ def plan(
     """
     if isinstance(problem, PointToPointProblem):
         return solve(problem, progress)
+    if problem.method == "auto":
+        return default_plan(problem, progress)
     if problem.collocation is not None:
         return path_optimum(problem, progress)
-    if problem.params is None:
-        return best_of_schemes(problem, progress)
     # Imported here, not at start-up (validate and --help need neither), and
     # before the clocks start: an import is not step 1's or step 2's time.
     import scipy.interpolate  # noqa: F401 - the joint path's spline
@@ -157,13 +156,13 @@ def plan(
         start = time.perf_counter()
         result.check = _check(problem, result, topp)
         result.check_wall_s += time.perf_counter() - start
-        finer = _finer_grid(result, topp)
+        finer = finer_grid(result, topp)
         if finer is None:
             break
-        result.regrid += (_grid_outcome(result),)
+        result.regrid += (grid_outcome(result),)
         topp = finer
     if result.regrid:
-        result.regrid += (_grid_outcome(result),)
+        result.regrid += (grid_outcome(result),)
         first, last = result.regrid[0], result.regrid[-1]
         if topp.torque_rate is not None:
             note = (
@@ -188,7 +187,7 @@ def plan(
         hint = ""
         # The grid explains torque and velocity excesses between grid points; a
         # joint out of its range is the joint path's, whatever the grid.
-        if topp.torque_rate is not None and _between_grid_points(result.check):
+        if topp.torque_rate is not None and between_grid_points(result.check):
             tried = ", ".join(str(points - 1) for points, _, _ in result.regrid)
             hint = (
                 " Between the knots of the third-order motion the torques change faster than "
@@ -261,18 +260,69 @@ def path_optimum(
     return result
 
 
-def best_of_schemes(
+def default_plan(
     problem: PlanningProblem, progress: Callable[[str], None] | None = None
 ) -> PlanResult:
-    """``method: auto``: every scheme of ``problem.schemes``; the fastest plan that passes.
+    """``method: auto`` (a path task without a method): the path optimum, else the best two-step.
+
+    The two-step plans of every scheme seed the path optimum
+    (:func:`path_optimum`), which is the plan when it passes its check and
+    is not slower; otherwise the best two-step plan is, with a note saying
+    why. Either way the result records both times (``two_step_s``,
+    ``optimum_s``) and which start won.
+    """
+    plans: dict[str, PlanResult] = {}
+    two_step = best_of_schemes(problem, progress, plans)
+    if two_step.status == PlanStatus.OK:
+        two_step.two_step_s = two_step.duration_s
+        two_step.two_step_method = two_step.method
+    if problem.collocation is None:
+        two_step.notes.append(
+            "no path optimum: the task sets "
+            + " and ".join(f"{f} ({why})" for f, why in problem.unsupported_by_optimum)
+            + ", which it does not support"
+        )
+        return two_step
+    optimum = path_optimum(problem, progress, plans)
+    optimum.step1_wall_s += two_step.step1_wall_s
+    optimum.step2_wall_s += two_step.step2_wall_s
+    optimum.two_step_s, optimum.two_step_method = two_step.two_step_s, two_step.two_step_method
+    faster = optimum.status == PlanStatus.OK and (
+        two_step.status != PlanStatus.OK or optimum.duration_s <= two_step.duration_s
+    )
+    if faster:
+        optimum.notes.insert(0, two_step.notes[0])
+        return optimum
+    if optimum.status == PlanStatus.OK:
+        why = (
+            f"the path optimum's {optimum.duration_s:.4f} s is not below the two-step "
+            f"{two_step.duration_s:.4f} s (a local optimum)"
+        )
+        two_step.optimum_s = optimum.duration_s
+    else:
+        why = f"the path optimum failed ({optimum.status}: {optimum.message})"
+    two_step.collocation = optimum.collocation
+    two_step.notes.append(f"kept the best two-step plan: {why}")
+    return two_step
+
+
+def best_of_schemes(
+    problem: PlanningProblem,
+    progress: Callable[[str], None] | None = None,
+    plans: dict[str, PlanResult] | None = None,
+) -> PlanResult:
+    """Every scheme of ``problem.schemes``; the fastest plan that passes.
 
     Without a plan that passes, the fastest motion that failed its check is
-    kept (its status says so), else the first scheme's failure.
+    kept (its status says so), else the first scheme's failure. ``plans``,
+    when given, receives every scheme's plan by name.
     """
     results = []
     for scheme in problem.schemes:
         result = plan(scheme)
         results.append(result)
+        if plans is not None:
+            plans[scheme.method] = result
         if progress is not None:
             duration = "-" if result.duration_s is None else f"{result.duration_s:.4f} s"
             progress(f"{scheme.method.upper()}: {result.status}, t_f = {duration}")
@@ -287,8 +337,8 @@ def best_of_schemes(
     kept = "the fastest that passed its check" if passed else "none passed its check"
     best.notes.insert(
         0,
-        f"method auto: {outcomes}; kept {best.method.upper()} ({kept}; --method pgv|wpv|acc "
-        "runs one, --method collocation the path optimum)",
+        f"two-step plans: {outcomes}; the best is {best.method.upper()} ({kept}; "
+        "--method pgv|wpv|acc runs one)",
     )
     best.step1_wall_s = sum(r.step1_wall_s for r in results)
     best.step2_wall_s = sum(r.step2_wall_s for r in results)
@@ -313,58 +363,3 @@ def _check(problem: PlanningProblem, result: PlanResult, topp: ToppSettings):
         path_tolerance_m=problem.path_tolerance_m,
         orientation_tolerance_rad=problem.orientation_tolerance_rad,
     )
-
-
-def _between_grid_points(check) -> bool:
-    """Whether every violation is a limit excess step 2 enforces (a finer grid reduces it)."""
-    violations = check.violations
-    enforced = ("torque", "velocity", "joint acceleration", "path-point")  # and "torque rate"
-    return bool(violations) and all(v.startswith(enforced) for v in violations)
-
-
-def _finer_grid(result: PlanResult, topp: ToppSettings) -> ToppSettings | None:
-    """Step 2's settings on a grid of twice the intervals, if the check asks for it.
-
-    TOPP-RA enforces the limits at its grid points; between them the torques
-    and velocities of a fast-changing joint path can exceed them by more than
-    the check's tolerance. Halving the intervals shrinks that excess (about
-    fourfold), up to ``topp.regrid`` times and ``topp.max_gridpoints`` points.
-    """
-    if not _between_grid_points(result.check) or len(result.regrid) >= topp.regrid:
-        return None
-    if topp.torque_rate is not None:
-        return _retimed(result.check, topp)
-    points = 2 * (len(result.timing.grid) - 1) + 1
-    if points > topp.max_gridpoints:
-        return None
-    return dataclasses.replace(topp, gridpoints=points, refine_tolerance=None)
-
-
-def _retimed(check, topp: ToppSettings) -> ToppSettings | None:
-    """The third-order motion's settings again, when the check finds an excess.
-
-    Torques or velocities above their limits are between the program's points:
-    twice the time intervals. Torque rates above their bound alone come from
-    the program's smooth model of the torques (B-splines through RNEA's values
-    at step 1's samples), which the RNEA torques of the motion depart from:
-    the program's bound is tightened by the ratio the check found (and 0.2 %).
-    """
-    if all(v.startswith("torque rate") for v in check.violations):
-        tightening = topp.rate_tightening * check.max_torque_rate_ratio * 1.002
-        return dataclasses.replace(topp, rate_tightening=tightening)
-    if 2 * topp.rate_intervals > MAX_RATE_INTERVALS:
-        return None
-    return dataclasses.replace(topp, rate_intervals=2 * topp.rate_intervals)
-
-
-def _grid_outcome(result: PlanResult) -> tuple[int, float, float]:
-    """(grid points, t_f [s], worst torque or velocity ratio) of the plan so far."""
-    check = result.check
-    worst = max(
-        check.max_torque_ratio if check.torque_checked else 0.0,
-        check.max_velocity_ratio if check.velocity_checked else 0.0,
-        *(r for r in (check.max_acceleration_ratio, check.max_path_speed_ratio,
-                      check.max_path_acceleration_ratio, check.max_torque_rate_ratio)
-          if r is not None),
-    )  # fmt: skip
-    return (len(result.timing.grid), float(result.timing.duration), float(worst))

@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Any
 
 from redopt.redundancy.params import JointRanges
 from redopt.timing import ToppSettings
+from redopt.tolerances import CHECK_DENSITY, LIMIT_TOLERANCE, PATH_TOLERANCE_M
 
 if TYPE_CHECKING:
     import numpy as np
@@ -35,7 +36,7 @@ class PlanningProblem:
         ds: Step of the path samples.
         topp: What step 2 enforces.
         min_singular_value: Rank threshold on J [m/rad].
-        check_density: Dense samples per TOPP grid interval in the check (>= 10).
+        check_density: Dense samples per TOPP grid interval in the check.
         limit_tolerance: Relative excess over a limit that fails the check.
         path_tolerance_m: Path error that fails the check [m].
         orientation_tolerance_rad: Orientation error that fails the check [rad].
@@ -50,6 +51,9 @@ class PlanningProblem:
             PGV, WPV, ACC, of which auto keeps the best and which seed the
             path optimum.
         optimum_s: The path optimum's t_f [s] (``check.optimum_s``), for the gap.
+        unsupported_by_optimum: (field, what it asks) of the task's settings the
+            path optimum does not support (``method: auto`` then keeps the best
+            two-step plan).
     """
 
     name: str
@@ -61,9 +65,9 @@ class PlanningProblem:
     ds: float = 0.001
     topp: ToppSettings = ToppSettings()
     min_singular_value: float = 1e-4
-    check_density: int = 10
-    limit_tolerance: float = 0.01
-    path_tolerance_m: float = 1e-4
+    check_density: int = CHECK_DENSITY
+    limit_tolerance: float = LIMIT_TOLERANCE
+    path_tolerance_m: float = PATH_TOLERANCE_M
     orientation_tolerance_rad: float = 1e-4
     joint_ranges: JointRanges = JointRanges()
     initial_search: InitialSearchSettings | None = None
@@ -71,3 +75,4 @@ class PlanningProblem:
     collocation: CollocationSettings | None = None
     schemes: tuple[PlanningProblem, ...] = ()
     optimum_s: float | None = None
+    unsupported_by_optimum: tuple[tuple[str, str], ...] = ()

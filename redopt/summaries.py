@@ -122,6 +122,8 @@ class PlanSummary(Summary):
     max_path_acceleration_ratio: float | None = None
     max_torque_rate_ratio: float | None = None
     check_samples: int | None = None
+    s_range: list[float] | None = None
+    min_s_rate: float | None = None
     limits: dict[str, Any] = field(default_factory=dict)
     topp_gridpoints: int | None = None
     topp_refinement: list[list[float]] | None = None
@@ -134,6 +136,10 @@ class PlanSummary(Summary):
     collocation: dict[str, Any] | None = None
     optimum_s: float | None = None
     gap_percent: float | None = None
+    two_step_s: float | None = None
+    two_step_method: str | None = None
+    two_step_gap_percent: float | None = None
+    optimum_start: str | None = None
     redopt_version: str = __version__
 
     optional_figures: ClassVar[tuple[str, ...]] = (
@@ -151,7 +157,10 @@ class PlanSummary(Summary):
 
         ``gap_percent`` is t_f's excess over the path optimum's, 100 (t_f /
         t_f,opt - 1), when the optimum is known (``result.optimum_s``, or
-        the task's ``check.optimum_s``).
+        the task's ``check.optimum_s``). A plan that ran every scheme (a task
+        without a method) gives the best two-step plan's t_f and scheme, its
+        excess over the optimum (``two_step_gap_percent``) and the scheme
+        whose plan the optimum came from (``optimum_start``).
         """
         check, joint_path, topp = result.check, result.joint_path, problem.topp
         optimum = result.optimum_s or getattr(problem, "optimum_s", None)
@@ -184,6 +193,8 @@ class PlanSummary(Summary):
             ),
             max_torque_rate_ratio=None if check is None else check.max_torque_rate_ratio,
             check_samples=None if check is None else check.samples,
+            s_range=None if check is None or check.s_range is None else list(check.s_range),
+            min_s_rate=None if check is None else check.min_s_rate,
             limits={
                 "torque": topp.torque,
                 "velocity": topp.velocity,
@@ -212,6 +223,14 @@ class PlanSummary(Summary):
             collocation=result.collocation,
             optimum_s=optimum,
             gap_percent=gap,
+            two_step_s=result.two_step_s,
+            two_step_method=result.two_step_method,
+            two_step_gap_percent=(
+                None
+                if not optimum or result.two_step_s is None
+                else 100.0 * (result.two_step_s / optimum - 1.0)
+            ),
+            optimum_start=(result.collocation or {}).get("winner"),
         )
 
     @property

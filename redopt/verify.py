@@ -15,6 +15,7 @@ from redopt.paths import CartesianPath
 from redopt.paths.oriented import OrientedPath
 from redopt.results import JointPath, PathMotion, PlanCheck, TimeParameterization, Trajectory
 from redopt.timing import ToppSettings
+from redopt.tolerances import CHECK_DENSITY, LIMIT_TOLERANCE, PATH_TOLERANCE_M
 
 
 def check_plan(
@@ -23,9 +24,9 @@ def check_plan(
     joint_path: JointPath,
     timing: TimeParameterization,
     settings: ToppSettings,
-    density: int = 10,
-    tolerance: float = 0.01,
-    path_tolerance_m: float = 1e-4,
+    density: int = CHECK_DENSITY,
+    tolerance: float = LIMIT_TOLERANCE,
+    path_tolerance_m: float = PATH_TOLERANCE_M,
     orientation_tolerance_rad: float = 1e-4,
 ) -> PlanCheck:
     """Torque and velocity ratios to the applied limits, joint range excess, path error [m].
@@ -41,7 +42,7 @@ def check_plan(
         rates = torque_rates(robot, joint_path, timing, density)
     return check_motion(
         robot, path, settings, s, q, qd, qdd, rates, tolerance, path_tolerance_m,
-        orientation_tolerance_rad,
+        orientation_tolerance_rad, sd,
     )  # fmt: skip
 
 
@@ -54,11 +55,12 @@ def check_motion(
     qd: np.ndarray,
     qdd: np.ndarray,
     torque_rates: np.ndarray | None = None,
-    tolerance: float = 0.01,
-    path_tolerance_m: float = 1e-4,
+    tolerance: float = LIMIT_TOLERANCE,
+    path_tolerance_m: float = PATH_TOLERANCE_M,
     orientation_tolerance_rad: float = 1e-4,
+    sd: np.ndarray | None = None,
 ) -> PlanCheck:
-    """The check of :func:`check_plan` on a motion sampled densely: s, q, qd, qdd.
+    """The check of :func:`check_plan` on a motion sampled densely: s, q, qd, qdd (and s-dot).
 
     Torques come from Pinocchio's RNEA at the samples, task positions from
     its forward kinematics; ``torque_rates`` [Nm/s] are the motion's own
@@ -102,6 +104,8 @@ def check_motion(
         min_range_margin_rad=range_margin(robot, q),
         max_orientation_error_rad=orientation_error,
         orientation_tolerance_rad=orientation_tolerance_rad,
+        s_range=(float(np.min(s)), float(np.max(s))),
+        min_s_rate=None if sd is None else float(np.min(sd)),
         **beyond,
     )
 

@@ -222,11 +222,18 @@ def test_an_unverified_solution_is_solved_again_on_finer_grids():
     result = plan(load_task(task, ["collocation.intervals=5", "collocation.starts=1"]))
     assert result.status == "ok", result.message
     steps = result.collocation["refinements"]
+    # On 20 intervals the interpolation exceeds the torque limit by 0.1 % between
+    # nodes: that mesh's motion slowed by a hair passes (10 intervals': not within 1 %).
     assert [step["intervals"] for step in steps] == [10, 20]
-    assert [step["verified"] for step in steps] == [False, True]
+    assert [step["verified"] for step in steps] == [False, False]
+    assert [step["slowed"] for step in steps] == [False, True]
     assert result.collocation["intervals"] == 20
     assert steps[-1]["t_f"] == pytest.approx(0.2420, abs=5e-4)  # Table 2.2's t_f, converging
+    assert result.duration_s == pytest.approx(steps[-1]["t_f"], rel=1e-2)
+    assert result.duration_s > steps[-1]["t_f"]
+    assert result.check.max_torque_ratio <= 1.0001
     assert any("collocation.auto_refine" in note for note in result.notes)
+    assert any("slowed" in note for note in result.notes)
 
 
 def test_recursive_dynamics_match_pinocchio_and_the_lagrangian_form(rng):

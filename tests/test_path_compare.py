@@ -21,15 +21,18 @@ def cli(*args):
     return runner.invoke(app, [str(a) for a in args])
 
 
-def test_auto_keeps_the_fastest_scheme_that_passes():
+def test_auto_is_the_path_optimum_seeded_by_the_fastest_schemes():
     source = TaskSource.from_file(TASK_3R_LINE).with_method("auto")
     result = plan(source.build())
     single = {m: plan(source.with_method(m).build()) for m in ("pgv", "wpv", "acc")}
     fastest = min(single, key=lambda m: single[m].duration_s)
-    assert result.status == "ok"
-    assert result.method == fastest == "acc"
-    assert result.duration_s == pytest.approx(single[fastest].duration_s, rel=1e-12)
-    assert result.notes[0].startswith("method auto: PGV 0.5535 s (ok), WPV 0.4352 s (ok)")
+    assert result.status == "ok" and result.method == "collocation"
+    assert result.two_step_method == fastest == "acc"
+    assert result.two_step_s == pytest.approx(single[fastest].duration_s, rel=1e-12)
+    # The optimum is below every two-step plan, and only starts within 25 % are solved.
+    assert result.duration_s < 0.9 * result.two_step_s
+    assert result.notes[0].startswith("two-step plans: PGV 0.5535 s (ok), WPV 0.4352 s (ok)")
+    assert "PGV's plan is over 25% slower, not solved" in result.notes[1]
 
 
 def test_a_task_without_a_method_runs_auto_and_acc_defaults_match_pgv():

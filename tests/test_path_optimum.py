@@ -39,7 +39,9 @@ def test_a_path_task_with_collocation_is_seeded_by_the_three_schemes(optimum_pro
     assert optimum_problem.params is None
     assert [w.method for w in optimum_problem.schemes] == ["pgv", "wpv", "acc"]
     assert optimum_problem.collocation.intervals == 50
-    assert optimum_problem.collocation.refine == (100,)
+    # Finer meshes only where the dense check asks for them (settle.py).
+    assert optimum_problem.collocation.refine == ()
+    assert optimum_problem.collocation.max_intervals == 400
 
 
 def test_the_optimum_beats_every_two_step_plan_and_holds_every_limit(optimum, optimum_problem):
@@ -49,8 +51,8 @@ def test_the_optimum_beats_every_two_step_plan_and_holds_every_limit(optimum, op
     # same line is more than 10 % faster.
     assert optimum.duration_s < 0.9 * min(two_step)
     assert optimum.check.passed
-    assert optimum.check.max_torque_ratio <= 1.01
-    assert optimum.check.max_path_error_m < 1e-5
+    assert optimum.check.max_torque_ratio <= 1.0001
+    assert optimum.check.max_path_error_m <= 1e-5
     assert optimum.collocation["winner"] in ("pgv", "wpv", "acc")
     assert any("path optimum came from" in note for note in optimum.notes)
 
@@ -72,12 +74,13 @@ def test_the_optimum_rechecked_by_pinocchio_alone(optimum, optimum_problem):
         pin.framesForwardKinematics(model, data, q[k])
         tip = data.oMf[robot.frame_id].translation[:2]
         error = max(error, float(np.linalg.norm(tip - optimum_problem.path.position(s[k]))))
-    assert worst <= 1.01
-    assert error < 1e-5
-    # At rest at both ends, s from 0 to 1 and never backwards.
+    assert worst <= 1.0001
+    assert error <= 1e-5
+    # At rest at both ends, s from 0 to 1 and never backwards, between knots too.
     np.testing.assert_allclose(qd[[0, -1]], 0.0, atol=1e-9)
     assert s[0] == pytest.approx(0.0, abs=1e-12) and s[-1] == pytest.approx(1.0, abs=1e-9)
-    assert np.min(solution.sd) >= -1e-9
+    assert np.min(np.diff(s)) >= -1e-12
+    assert np.min(solution.path_states(times)[1]) >= -1e-9
 
 
 def test_the_arm_first_moves_in_its_null_space(optimum):
@@ -109,7 +112,7 @@ def test_interval_defects_vanish_on_the_exactly_integrated_motion(optimum_proble
 
     z0 = knot(y0[:n], y0[n + 1 : 2 * n + 1], a0[:n], y0[n], y0[-1], a0[n])
     z1 = knot(end[:n], end[n + 1 : 2 * n + 1], a1[:n], end[n], end[-1], a1[n])
-    defects = np.asarray(nlp._interval(z0, z1, h)).ravel()[: 2 * n + 2]
+    defects = nlp.interval(z0, z1, h)[: 2 * n + 2]
     np.testing.assert_allclose(defects, 0.0, atol=1e-10)
 
 
@@ -121,17 +124,15 @@ def test_knot_constraints_match_pinocchio_and_their_jacobian_finite_differences(
     nlp = AlongPath(robot, path, np.zeros(3), limits, CollocationSettings(), time_unit=0.3)
     z = rng.normal(size=nlp.width)
     z[9] = 0.4  # s
-    values = np.asarray(nlp._knot(z)).ravel()
+    values = nlp.knot(z)
     q, qd, a = z[:3], z[3:6], z[6:9]
     np.testing.assert_allclose(values[:2], robot.forward_kinematics(q) - path.position(0.4))
     torque = pin.rnea(robot.model, robot.model.createData(), q, qd, a)
     np.testing.assert_allclose(values[2:5], torque / limits.torque_limits(robot), rtol=1e-9)
-    jacobian = np.asarray(nlp._knot.jacobian()(z, 0)).reshape(len(values), nlp.width)
+    jacobian = nlp.knot_jacobian(z)
     step = 1e-6
     numeric = np.array([
-        (np.asarray(nlp._knot(z + step * e)).ravel() - np.asarray(nlp._knot(z - step * e)).ravel())
-        / (2 * step)
-        for e in np.eye(nlp.width)
+        (nlp.knot(z + step * e) - nlp.knot(z - step * e)) / (2 * step) for e in np.eye(nlp.width)
     ]).T  # fmt: skip
     np.testing.assert_allclose(jacobian, numeric, atol=1e-6)
 
@@ -220,7 +221,8 @@ def test_the_assembled_derivatives_are_casadis_own(optimum_problem, rng):
     built = nlp._nlp(4)
     mine = built.solver.get_function("nlp_hess_l")
     w = ca.MX.sym("w", len(built.scale))
-    g = built.constraints(w)
+    constraints = nlp.constraints(4)
+    g = constraints(w)
     lam = ca.MX.sym("lam", g.numel())
     reference = ca.Function("reference", [w, lam], [ca.triu(ca.hessian(ca.dot(lam, g), w)[0])])
     x = rng.normal(size=len(built.scale))
@@ -230,7 +232,7 @@ def test_the_assembled_derivatives_are_casadis_own(optimum_problem, rng):
     assert np.max(np.abs(expected)) > 1.0
     np.testing.assert_allclose(got, expected, rtol=1e-9, atol=1e-9)
     values, jacobian = built.solver.get_function("nlp_jac_g")(x, [])
-    np.testing.assert_allclose(np.asarray(values).ravel(), np.asarray(built.constraints(x)).ravel())
+    np.testing.assert_allclose(np.asarray(values).ravel(), np.asarray(constraints(x)).ravel())
     reference_jacobian = ca.Function("reference_jacobian", [w], [ca.jacobian(g, w)])
     np.testing.assert_allclose(
         np.asarray(ca.densify(jacobian)), np.asarray(ca.densify(reference_jacobian(x))),

@@ -106,23 +106,26 @@ def test_circle_task_plans(tmp_path):
 def test_a_grid_too_coarse_for_the_joint_path_is_flagged(tmp_path):
     """ACC with the Table 2.1 damping on a circle: 1001 grid points miss fast features."""
     task = circle_task(tmp_path)
-    coarse = plan(load_task(task, ["topp.regrid=0"], "acc")[1])
+    # ACC's own path error on this circle is 1.9e-5 m: the grid is what is tested.
+    loose = "check.path_tolerance_m=1e-4"
+    coarse = plan(load_task(task, ["topp.regrid=0", loose], "acc")[1])
     assert coarse.status == "limit_violation"
     assert "topp.gridpoints" in coarse.message and not coarse.regrid
-    fine = plan(load_task(task, ["topp.gridpoints=4001", "topp.regrid=0"], "acc")[1])
-    assert fine.status == "ok" and fine.check.max_torque_ratio <= 1.01
+    fine = plan(load_task(task, ["topp.gridpoints=32001", "topp.regrid=0", loose], "acc")[1])
+    assert fine.status == "ok" and fine.check.max_torque_ratio <= 1.0001
 
 
 def test_the_check_sends_step_2_to_finer_grids(tmp_path):
     """With topp.regrid, the same plan doubles its grid until the check passes."""
     task = circle_task(tmp_path)
-    coarse = plan(load_task(task, ["topp.regrid=0"], "acc")[1])
-    result = plan(load_task(task, [], "acc")[1])
+    loose = "check.path_tolerance_m=1e-4"  # ACC's own path error here is 1.9e-5 m
+    coarse = plan(load_task(task, ["topp.regrid=0", loose], "acc")[1])
+    result = plan(load_task(task, [loose], "acc")[1])
     assert result.status == "ok", result.message
     points = [grid[0] for grid in result.regrid]
     assert points[0] == 1001 and points == [1000 * 2**k + 1 for k in range(len(points))]
     assert result.regrid[0][2] == pytest.approx(coarse.check.max_torque_ratio)
-    assert result.regrid[-1][2] <= 1.01 < result.regrid[0][2]
+    assert result.regrid[-1][2] <= 1.0001 < 1.01 < result.regrid[0][2]
     assert len(result.timing.grid) == points[-1]
     assert any("topp.regrid" in note for note in result.notes)
     # TOPP-RA's t_f converges from above as the grid is refined.

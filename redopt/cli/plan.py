@@ -148,6 +148,15 @@ def _table(problem, summary) -> Table:
     if summary.gap_percent is not None and summary.method != "collocation":
         gap = f"{summary.gap_percent:+.2f} (optimum {summary.optimum_s:.4f} s)"
         rows.append(("above the path optimum [%]", gap))
+    if summary.two_step_s is not None:
+        method = summary.two_step_method.upper()
+        rows.append((f"best two-step t_f [s] ({method})", f"{summary.two_step_s:.4f}"))
+        if summary.two_step_gap_percent is not None:
+            start = summary.optimum_start
+            rows.append(("path optimum t_f [s]", f"{summary.optimum_s:.4f}"))
+            rows.append(("two-step above the optimum [%]", f"{summary.two_step_gap_percent:+.2f}"))
+            if start:
+                rows.append(("optimum from the plan of", start.upper()))
     if problem.path is None:
         rows.append(("terminal error", number(summary.verification.get("terminal_error"), ".2e")))
     else:

@@ -32,13 +32,17 @@ import casadi as ca
 import numpy as np
 
 from redopt import interrupts
-from redopt.collocation.path_expression import path_expression
+from redopt.collocation.path_pieces import Structure, interval_rows, knot_rows, piece_functions
 from redopt.collocation.path_solution import PathSolution
 from redopt.collocation.problem import CollocationSettings
-from redopt.collocation.separable import Piece, constraint_jacobian, lagrangian_hessian
-from redopt.collocation.transcription import integrate_acceleration, interval_coefficients
+from redopt.collocation.separable import (
+    Piece,
+    constraint_jacobian,
+    constraint_values,
+    lagrangian_hessian,
+)
+from redopt.collocation.tightening import Tightening
 from redopt.model import Robot
-from redopt.model.symbolic import symbolic_robot
 from redopt.paths import CartesianPath
 from redopt.timing import ToppSettings
 
@@ -48,17 +52,41 @@ from redopt.timing import ToppSettings
 #: from 0.3700 s to another basin at 0.3919 s; with these it ends at 0.3699 s).
 WARM_START = {"mu_init": 1e-6, "bound_push": 1e-8, "bound_frac": 1e-8}
 
+#: The multipliers of parameters (there are none) and the bounds' consistency
+#: would ask CasADi for the gradient of the Lagrangian through the compiled
+#: derivative pieces, which have no derivatives of their own.
+#: IPOPT's options when the guess is a solution on the same mesh with its
+#: multipliers (bounds tightened since): it starts from the solution's primal
+#: and dual point instead of its own.
+SAME_MESH = {
+    "warm_start_init_point": "yes",
+    "mu_init": 1e-7,
+    "warm_start_bound_push": 1e-9,
+    "warm_start_bound_frac": 1e-9,
+    "warm_start_slack_bound_push": 1e-9,
+    "warm_start_slack_bound_frac": 1e-9,
+    "warm_start_mult_bound_push": 1e-9,
+}
+
+NO_GRADIENT = {"calc_lam_p": False, "bound_consistency": False}
+
 
 @dataclass
 class _Nlp:
     solver: ca.Function
-    torques: ca.Function
-    constraints: ca.Function
+    w: ca.MX
+    g: ca.MX
     lbx: np.ndarray
     ubx: np.ndarray
     lbg: np.ndarray
     ubg: np.ndarray
     scale: np.ndarray
+    #: Indices into g of the rows a tightening scales: torque (knots, then
+    #: middles; one row per joint) and the path point's squared speed and
+    #: acceleration (knots, then middles).
+    torque_rows: tuple[np.ndarray, np.ndarray]
+    speed_rows: np.ndarray
+    acceleration_rows: tuple[np.ndarray, np.ndarray]
 
 
 class AlongPath:
@@ -87,7 +115,15 @@ class AlongPath:
         self.robot, self.path, self.q0 = robot, path, np.asarray(q0, float)
         self.limits, self.settings, self.time_unit = limits, settings, float(time_unit)
         self._nlps: dict[tuple[int, bool, float | None], _Nlp] = {}
-        self._knot, self._interval = self._functions()
+        self.structure = Structure(
+            path_speed=limits.path_speed is not None,
+            path_acceleration=limits.path_acceleration is not None,
+        )
+        self.functions = piece_functions(robot, path, limits.torque_limits(robot), self.structure)
+        self._knot_rows = knot_rows(robot, self.structure)
+        self._interval_rows = interval_rows(robot, self.structure)
+        self._knot_rows_count = max(r.stop for r in self._knot_rows.values())
+        self._interval_rows_count = max(r.stop for r in self._interval_rows.values())
 
     @property
     def width(self) -> int:
@@ -110,109 +146,45 @@ class AlongPath:
         )
         return np.concatenate([np.ones(robot.n), velocity, acceleration, [1.0, 1 / T, 1 / T**2]])
 
-    def _functions(self) -> tuple[ca.Function, ca.Function]:
-        """The per-knot and per-interval constraint functions (SX), in SI units."""
-        robot, n, limits = self.robot, self.robot.n, self.limits
-        sym = symbolic_robot(robot)
-        torque_unit = self.limits.torque_limits(robot)
-        z0, z1, h = ca.SX.sym("z0", self.width), ca.SX.sym("z1", self.width), ca.SX.sym("h")
-
-        def parts(z):
-            return z[:n], z[n : 2 * n], z[2 * n : 3 * n], z[3 * n], z[3 * n + 1], z[3 * n + 2]
-
-        def rnea(q, qd, a):
-            return sym.recursive_inverse_dynamics(q, qd, a) / ca.DM(torque_unit)
-
-        def point_acceleration(q, qd, a):
-            """The task point's squared acceleration [m^2/s^4] from the joint motion.
-
-            J a + J' qd (by the recursive forward pass), as the check
-            measures it: between knots the joints are not tied to x(s(t)),
-            and a bound on x' s-dd + x'' s-dot^2 alone lets the motion
-            exceed it by 2 % (UR10 line).
-            """
-            if limits.path_acceleration is None:
-                return []
-            return [ca.sumsqr(sym.task_point_acceleration(q, qd, a))]
-
-        q, qd, a, s, sd, sdd = parts(z0)
-        x, x_s, _ = path_expression(self.path, s)
-        position = ca.substitute(sym.position, sym.q, q)
-        knot = [position - x, rnea(q, qd, a)]
-        if limits.path_speed is not None:
-            # At the knots, where f(q) = x(s): the check finds at most 0.5 % more
-            # between them on the UR10 line.
-            knot.append(ca.sumsqr(x_s[:3] * sd))
-        knot += point_acceleration(q, qd, a)
-        knot_function = ca.Function("knot", [z0], [ca.vertcat(*knot)])
-
-        q1, qd1, a1, s1, sd1, sdd1 = parts(z1)
-        joints = interval_coefficients(a, a1)
-        end_q, end_qd, _ = integrate_acceleration(q, qd, joints, h, 1.0)
-        end_s, end_sd, _ = integrate_acceleration(s, sd, interval_coefficients(sdd, sdd1), h, 1.0)
-        middle_q, middle_qd, middle_a = integrate_acceleration(q, qd, joints, h, 0.5)
-        interval = [
-            ca.vertcat(q1 - end_q, qd1 - end_qd, s1 - end_s, sd1 - end_sd),
-            rnea(middle_q, middle_qd, middle_a),
-            qd + 0.5 * h * a,  # the inner Bezier point of the quadratic qd
-            q + h * qd / 3.0,  # the inner Bezier points of the cubic q
-            q1 - h * qd1 / 3.0,
-            *point_acceleration(middle_q, middle_qd, middle_a),
-        ]
-        interval_function = ca.Function("interval", [z0, z1, h], [ca.vertcat(*interval)])
-        return knot_function, interval_function
-
-    def _nlp(self, intervals: int, warm: bool = False, barrier: float | None = None) -> _Nlp:
+    def _nlp(self, intervals: int, warm: bool | str = False, barrier: float | None = None) -> _Nlp:
         key = (intervals, warm, barrier)
         if key in self._nlps:
             return self._nlps[key]
         robot, n, limits, width = self.robot, self.robot.n, self.limits, self.width
         units = self.units()
         scale = np.concatenate([[self.time_unit], np.tile(units, intervals + 1)])
-        w = ca.MX.sym("w", 1 + width * (intervals + 1))
-        values = w * ca.DM(scale)
-        T = values[0]
-        Z = ca.reshape(values[1:], width, intervals + 1)
-        knots = self._knot.map(intervals + 1)(Z)
-        inside = self._interval.map(intervals)(
-            Z[:, :-1], Z[:, 1:], ca.repmat(T / intervals, 1, intervals)
-        )
+        pieces = self._pieces(intervals, scale)
+        w, g = constraint_values(len(scale), pieces)
+        knot_count = pieces[0].rows.shape[1]
+        interval_count = pieces[1].rows.shape[1]
 
-        m = len(robot.rows) + (0 if robot.orientation is None else robot.orientation.dim)
-        rows_lower, rows_upper = [np.zeros(m)], [np.zeros(m)]
         infinite = np.full(n, np.inf)
-        if limits.torque:
-            rows_lower.append(-np.ones(n)), rows_upper.append(np.ones(n))
-        else:
-            rows_lower.append(-infinite), rows_upper.append(infinite)
-        if limits.path_speed is not None:
-            rows_lower.append([0.0]), rows_upper.append([limits.path_speed**2])
-        if limits.path_acceleration is not None:
-            rows_lower.append([0.0]), rows_upper.append([limits.path_acceleration**2])
-        velocity = limits.velocity_limits(robot) if limits.velocity else infinite
         torque_bound = np.ones(n) if limits.torque else infinite
+        knot_lower, knot_upper = np.zeros(knot_count), np.zeros(knot_count)
+        knot, inside = self._knot_rows, self._interval_rows
+        knot_lower[knot["torque"]], knot_upper[knot["torque"]] = -torque_bound, torque_bound
+        if limits.path_speed is not None:
+            knot_upper[knot["path_speed"]] = limits.path_speed**2
+        if limits.path_acceleration is not None:
+            knot_upper[knot["path_acceleration"]] = limits.path_acceleration**2
+        velocity = limits.velocity_limits(robot) if limits.velocity else infinite
         lowest, highest = -infinite, infinite
         if limits.position:
             lowest, highest = robot.limits.position_lower, robot.limits.position_upper
-        accelerated = [limits.path_acceleration**2] if limits.path_acceleration is not None else []
-        interval_lower = np.concatenate(
-            [
-                np.zeros(2 * n + 2),
-                -torque_bound,
-                -velocity,
-                lowest,
-                lowest,
-                np.zeros(len(accelerated)),
-            ]
-        )
-        interval_upper = np.concatenate(
-            [np.zeros(2 * n + 2), torque_bound, velocity, highest, highest, accelerated]
-        )
-        lbg = np.concatenate([np.tile(np.concatenate(rows_lower), intervals + 1),
-                              np.tile(interval_lower, intervals)])  # fmt: skip
-        ubg = np.concatenate([np.tile(np.concatenate(rows_upper), intervals + 1),
-                              np.tile(interval_upper, intervals)])  # fmt: skip
-        g = ca.vertcat(ca.vec(knots), ca.vec(inside))
+        interval_lower, interval_upper = np.zeros(interval_count), np.zeros(interval_count)
+        for name, lower, upper in (
+            ("torque", -torque_bound, torque_bound),
+            ("velocity_bezier", -velocity, velocity),
+            ("position_bezier", np.tile(lowest, 2), np.tile(highest, 2)),
+            ("s_rate_bezier", [0.0], [np.inf]),
+        ):
+            interval_lower[inside[name]], interval_upper[inside[name]] = lower, upper
+        if limits.path_acceleration is not None:
+            interval_upper[inside["path_acceleration"]] = limits.path_acceleration**2
+        lbg, ubg = np.zeros(g.numel()), np.zeros(g.numel())
+        for piece, lower, upper in ((pieces[0], knot_lower, knot_upper),
+                                    (pieces[1], interval_lower, interval_upper)):  # fmt: skip
+            lbg[piece.rows], ubg[piece.rows] = lower[None, :], upper[None, :]
 
         lower = np.full((width, intervals + 1), -np.inf)
         upper = np.full((width, intervals + 1), np.inf)
@@ -240,59 +212,94 @@ class AlongPath:
         options = {
             "print_level": 0,
             "sb": "yes",
-            **self.settings.time_limits(),
+            **self.settings.time_limits(along_path=True),
             "max_iter": 3000,
-            **(WARM_START if warm else {} if barrier is None else {"mu_init": barrier}),
+            **(
+                SAME_MESH
+                if warm == "same_mesh"
+                else WARM_START
+                if warm
+                else {}
+                if barrier is None
+                else {"mu_init": barrier}
+            ),  # fmt: skip
             **self.settings.ipopt,
         }
-        extra = {}
+        extra = {"jac_g": constraint_jacobian(len(scale), g.numel(), pieces)}
         if self.settings.hessian == "limited-memory":
             options = {"hessian_approximation": "limited-memory", **options}
-        pieces = self._pieces(intervals, scale, knots.shape[0], g.numel())
-        extra["jac_g"] = constraint_jacobian(len(scale), g.numel(), pieces)
-        if self.settings.hessian != "limited-memory":
+        else:
             extra["hess_lag"] = lagrangian_hessian(len(scale), g.numel(), pieces)
         solver = ca.nlpsol(
             "along_path", "ipopt", {"x": w, "f": w[0], "g": g},
-            {"print_time": False, "ipopt": options, **extra},
+            {"print_time": False, "ipopt": options, **NO_GRADIENT, **extra},
         )  # fmt: skip
-        torques = ca.Function("torques", [w], [knots[m : m + n, :]])
-        constraints = ca.Function("constraints", [w], [g])
-        nlp = _Nlp(solver, torques, constraints, lbx, ubx, lbg, ubg, scale)
+
+        def rows(piece, where):
+            return piece.rows[:, where]
+
+        acceleration = knot.get("path_acceleration"), inside.get("path_acceleration")
+        nlp = _Nlp(
+            solver, w, g, lbx, ubx, lbg, ubg, scale,
+            torque_rows=(rows(pieces[0], knot["torque"]), rows(pieces[1], inside["torque"])),
+            speed_rows=rows(pieces[0], knot["path_speed"]).ravel(),
+            acceleration_rows=tuple(
+                rows(p, a).ravel() for p, a in zip(pieces, acceleration, strict=True)
+            ),
+        )  # fmt: skip
         self._nlps[key] = nlp
         return nlp
 
-    def _pieces(
-        self, intervals: int, scale: np.ndarray, knot_rows: int, constraints: int
-    ) -> list[Piece]:
-        """The knot and interval functions and where they sit (:mod:`.separable`)."""
-        width = self.width
-        y = ca.SX.sym("y", 2 * width + 1)
-        interval = ca.Function(
-            "interval", [y], [self._interval(y[:width], y[width : 2 * width], y[2 * width])]
-        )
-        interval_rows = (constraints - knot_rows * (intervals + 1)) // intervals
+    def _pieces(self, intervals: int, scale: np.ndarray) -> list[Piece]:
+        """The knot and interval pieces and where they sit (:mod:`.separable`)."""
+        width, functions = self.width, self.functions
+        knot_rows = self._knot_rows_count
+        interval_rows = self._interval_rows_count
         knot_columns = 1 + width * np.arange(intervals + 1)[:, None] + np.arange(width)
         interval_columns = np.hstack(
             [knot_columns[:-1], knot_columns[1:], np.zeros((intervals, 1), int)]
         )
         interval_factors = scale[interval_columns]
         interval_factors[:, -1] = self.time_unit / intervals  # h = T / N
-        pieces = [
-            Piece(self._knot, knot_columns, scale[knot_columns],
-                  knot_rows * np.arange(intervals + 1)[:, None] + np.arange(knot_rows)),
-            Piece(interval, interval_columns, interval_factors,
-                  knot_rows * (intervals + 1) + interval_rows * np.arange(intervals)[:, None]
-                  + np.arange(interval_rows)),
+        first_interval_row = knot_rows * (intervals + 1)
+        return [
+            Piece(functions.knot, knot_columns, scale[knot_columns],
+                  knot_rows * np.arange(intervals + 1)[:, None] + np.arange(knot_rows),
+                  functions.parameters),
+            Piece(functions.interval, interval_columns, interval_factors,
+                  first_interval_row + interval_rows * np.arange(intervals)[:, None]
+                  + np.arange(interval_rows), functions.parameters),
         ]  # fmt: skip
-        return pieces
+
+    def knot(self, z: np.ndarray) -> np.ndarray:
+        """The knot piece's rows at one knot's variables z (SI units)."""
+        return np.asarray(self.functions.knot["value"](z, self.functions.parameters)).ravel()
+
+    def interval(self, z0: np.ndarray, z1: np.ndarray, h: float) -> np.ndarray:
+        """The interval piece's rows between two knots' variables, h [s] apart."""
+        y = np.concatenate([z0, z1, [h]])
+        return np.asarray(self.functions.interval["value"](y, self.functions.parameters)).ravel()
+
+    def knot_jacobian(self, z: np.ndarray) -> np.ndarray:
+        """The knot piece's Jacobian at z, as the NLP's derivatives take it."""
+        jacobian = self.functions.knot["jacobian"](z, self.functions.parameters)[1]
+        return np.asarray(ca.densify(jacobian))
+
+    def constraints(self, intervals: int) -> ca.Function:
+        """g(w) of the NLP on ``intervals`` intervals (scaled variables), for tests."""
+        nlp = self._nlp(intervals)
+        return ca.Function("constraints", [nlp.w], [nlp.g])
 
     def build(self, intervals: int, warm: bool = False, barrier: float | None = None) -> None:
         """Build the NLP on ``intervals`` intervals now (before forking workers)."""
         self._nlp(intervals, warm, barrier)
 
     def solve(
-        self, guess: PathSolution, warm: bool = False, barrier: float | None = None
+        self,
+        guess: PathSolution,
+        warm: bool = False,
+        barrier: float | None = None,
+        tightening: Tightening | None = None,
     ) -> PathSolution:
         """One IPOPT solve on the guess's mesh.
 
@@ -303,26 +310,41 @@ class AlongPath:
                 that it keeps the guess's active set instead of wandering to
                 another basin.
             barrier: IPOPT's initial barrier parameter mu_init (None: its default).
+            tightening: Bounds tighter than the limits, where a check found excesses.
         """
         n, intervals = self.robot.n, guess.intervals
         nlp = self._nlp(intervals, warm, barrier)
+        lbg, ubg = nlp.lbg, nlp.ubg
+        if tightening is not None and tightening.tightened:
+            lbg, ubg = tightening.bounds(
+                nlp.lbg, nlp.ubg, nlp.torque_rows, nlp.speed_rows, nlp.acceleration_rows
+            )
+        same_mesh = warm and guess.multipliers is not None
+        if same_mesh:
+            nlp = self._nlp(intervals, "same_mesh", barrier)
         knots = np.hstack([guess.q, guess.qd, guess.qdd, guess.s[:, None], guess.sd[:, None],
                            guess.sdd[:, None]])  # fmt: skip
         x0 = np.concatenate([[guess.t_f], knots.ravel()]) / nlp.scale
         x0 = np.clip(x0, nlp.lbx, nlp.ubx)
-        arguments = {"x0": x0, "lbx": nlp.lbx, "ubx": nlp.ubx, "lbg": nlp.lbg, "ubg": nlp.ubg}
-        start = time.perf_counter()
+        arguments = {"x0": x0, "lbx": nlp.lbx, "ubx": nlp.ubx, "lbg": lbg, "ubg": ubg}
+        if same_mesh:
+            arguments["lam_x0"], arguments["lam_g0"] = guess.multipliers
+        start, cpu_start = time.perf_counter(), time.process_time()
+        multipliers = None
         try:
-            scaled = np.asarray(nlp.solver(**arguments)["x"]).ravel()
+            output = nlp.solver(**arguments)
+            scaled = np.asarray(output["x"]).ravel()
+            multipliers = (np.asarray(output["lam_x"]).ravel(), np.asarray(output["lam_g"]).ravel())
             stats = nlp.solver.stats()
         except RuntimeError as exc:  # an evaluation error CasADi raises: a failed solve
             scaled, stats = x0, {"return_status": f"solver_failed ({exc})"[:200]}
         interrupts.raise_pending()
-        wall = time.perf_counter() - start
+        wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
         values = scaled * nlp.scale
         t_f = float(values[0])
         knots = values[1:].reshape(intervals + 1, self.width)
-        tau = np.asarray(nlp.torques(scaled)).T * self.limits.torque_limits(self.robot)
+        q, qd, qdd = knots[:, :n], knots[:, n : 2 * n], knots[:, 2 * n : 3 * n]
+        tau = self.robot.inverse_dynamics_along(q, qd, qdd)
         return PathSolution(
             t_f=t_f,
             t=np.linspace(0.0, t_f, intervals + 1),
@@ -334,8 +356,10 @@ class AlongPath:
             success=bool(stats.get("success", False)),
             iterations=int(stats.get("iter_count", 0)),
             wall_s=wall,
-            qdd=knots[:, 2 * n : 3 * n].copy(),
+            cpu_s=cpu,
+            qdd=qdd.copy(),
             s=knots[:, 3 * n].copy(),
             sd=knots[:, 3 * n + 1].copy(),
             sdd=knots[:, 3 * n + 2].copy(),
+            multipliers=multipliers,
         )

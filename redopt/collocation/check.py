@@ -7,7 +7,7 @@ interpolation, with the task's ``check`` tolerances.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -168,3 +168,71 @@ def verify(
         tolerances=tolerances,
     )
     return verification, simulated
+
+
+def slowed(robot: Robot, solution: Solution, factor: float) -> Solution:
+    """The same joint path ``factor`` (>= 1) times slower: t * k, qd / k, qdd / k^2.
+
+    Rest to rest stays rest to rest, and the goal is the same; the torques
+    are RNEA's of the slower motion (their dynamic part falls as 1 / k^2).
+    """
+    k = float(factor)
+
+    def torques(q, qd, qdd):
+        return robot.inverse_dynamics_along(q, qd, qdd)
+
+    qd, qdd = solution.qd / k, None if solution.qdd is None else solution.qdd / k**2
+    middle = None
+    if solution.middle is not None:
+        q_m, qd_m, _, qdd_m = solution.middle
+        middle = (q_m, qd_m / k, torques(q_m, qd_m / k, qdd_m / k**2), qdd_m / k**2)
+    tau = solution.tau if qdd is None else torques(solution.q, qd, qdd)
+    return replace(
+        solution, t_f=solution.t_f * k, t=solution.t * k, qd=qd, qdd=qdd, tau=tau, middle=middle
+    )
+
+
+#: Time scalings tried on a solution just over its limits, and the most slowing allowed.
+SLOWING_TRIES = 4
+MAX_SLOWING = 1.01
+
+
+def slowed_to_limits(
+    robot: Robot,
+    solution: Solution,
+    goal: Goal,
+    limits: ToppSettings,
+    tolerances: Tolerances,
+    verification: Verification,
+) -> tuple[Solution, Verification, Trajectory] | None:
+    """The solution slowed just enough that it passes, if at most 1 % slower does it.
+
+    A solution whose motion exceeds a limit between its nodes by a fraction
+    of a percent (the NLP bounds the nodes and a few phases) is slowed by
+    about the square root of its torque excess (the dynamic part of the
+    torques falls as 1 / k^2, the velocities as 1 / k), checked again, and
+    slowed further if needed. None when the excess is not so small, or is
+    the goal's or gravity's (which no slowing removes).
+    """
+    if verification.terminal_error > tolerances.terminal:
+        return None
+    limit = tolerances.limit_ratio
+    k = 1.0
+    for _ in range(SLOWING_TRIES):
+        worst_torque = max(verification.max_torque_ratio, verification.interpolation_torque_ratio)
+        worst_velocity = max(
+            verification.max_velocity_ratio, verification.interpolation_velocity_ratio
+        )
+        step = max(
+            np.sqrt(worst_torque / limit) if limits.torque else 1.0,
+            worst_velocity / limit if limits.velocity else 1.0,
+            1.0,
+        ) * (1.0 + 1e-6)
+        k *= step
+        if k > MAX_SLOWING:
+            return None
+        candidate = slowed(robot, solution, k)
+        verification, simulated = verify(robot, candidate, goal, limits, tolerances)
+        if verification.passed:
+            return candidate, verification, simulated
+    return None

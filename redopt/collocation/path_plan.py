@@ -2,11 +2,15 @@
 
 Each warm start is a two-step plan (PGV, WPV, ACC) of the same task: its
 motion, sampled at the mesh's knots, starts IPOPT on the NLP of
-:mod:`redopt.collocation.along_path`. The starts are solved at once on the
-first mesh (in worker processes when there are cores to spare), since they
-can land in different local optima; the fastest one that passes the
-independent check is refined, each finer mesh warm-started from the last, and
-the fastest verified solution of any mesh is the plan.
+:mod:`redopt.collocation.along_path`. The distinct starts are solved once
+each on the first mesh (in worker processes when there are cores to spare),
+since they can land in different local optima; the fastest is refined, each
+finer mesh warm-started from the last. The NLP bounds the limits at the
+knots and the interval middles only, so the last mesh is then settled: the
+dense check finds where a limit is exceeded between them, those bounds are
+tightened by the excess and the mesh is solved again (warm), until every
+limit holds at every check sample (or a path error sends it to a finer
+mesh). The fastest verified solution is the plan.
 """
 
 from __future__ import annotations
@@ -23,19 +27,19 @@ from redopt.collocation.check import joint_path_by_length
 from redopt.collocation.path_solution import PathSolution, guess_from_samples
 from redopt.collocation.plan import failure_status, start_jobs
 from redopt.collocation.problem import CollocationSettings
+from redopt.collocation.settle import Budget, check, refine, settle
 from redopt.executor import Backend, run_all
 from redopt.results import NodeMotion, PlanCheck, PlanResult, PlanStatus, Trajectory, joint_states
-from redopt.verify import check_motion
 
 #: Rows of the time-uniform trajectory: 1 kHz, and at least this many.
 MIN_ROWS = 1000
 
-#: IPOPT's initial barrier parameters each warm start is solved with. The NLP
-#: has several local optima, and which one IPOPT reaches from the same start
-#: depends on its first steps: on the UR10 line (50 intervals) mu_init = 0.1,
-#: its default, reaches 0.3926 s from every scheme's plan, and 0.01 reaches
-#: 0.3703 s.
-BARRIERS = (0.1, 0.01)
+#: IPOPT's initial barrier parameters each warm start is solved with. Before
+#: s-dot was bounded between knots (its Bezier point), 0.01 reached a faster
+#: basin on the UR10 line (0.3703 s against 0.3926 s): the end effector went
+#: back along the path there. With s monotone both reach 0.3926 s, and one
+#: solve per start is enough.
+BARRIERS = (0.1,)
 
 
 @dataclass(frozen=True)
@@ -47,26 +51,38 @@ class WarmStart:
     trajectory: Trajectory
 
 
+#: A warm start whose two-step t_f is this much above the fastest start's is
+#: not solved: on the shipped tasks such starts (xArm 7 circle: WPV at 5.6
+#: times ACC's t_f) ended in slower local optima or in the same one.
+START_SPREAD = 0.25
+
 #: Two warm starts whose joint positions, at the same share of their motion
 #: time, stay this close [rad] (and whose durations agree within 1 %) are one.
 SAME_MOTION_RAD = 0.01
 
 
 def distinct(starts: list[WarmStart]) -> tuple[list[WarmStart], dict[str, str]]:
-    """The starts without those that repeat an earlier one's motion, and which those were.
+    """The starts worth solving, fastest first, and why each other one is not.
 
     ACC at its defaults follows PGV's joint path on most arms: solving both
-    would land twice in one basin.
+    would land twice in one basin (the start left out maps to the one it
+    repeats); a start far slower than the fastest (``START_SPREAD``) maps to
+    ``"slow"``.
     """
     kept: list[WarmStart] = []
     same: dict[str, str] = {}
     phases = np.linspace(0.0, 1.0, 101)
+    fastest = min(start.duration_s for start in starts)
+    starts = sorted(starts, key=lambda start: start.duration_s)
 
     def positions(start):
         t = start.trajectory.t
         return np.array([np.interp(phases * t[-1], t, q) for q in start.trajectory.q.T]).T
 
     for start in starts:
+        if start.duration_s > (1.0 + START_SPREAD) * fastest:
+            same[start.scheme] = "slow"
+            continue
         for other in kept:
             close = np.max(np.abs(positions(start) - positions(other))) < SAME_MOTION_RAD
             if close and abs(start.duration_s / other.duration_s - 1.0) < 0.01:
@@ -92,24 +108,6 @@ def slow_motion(joint_path: Any, velocity_limits: np.ndarray, samples: int = 100
     s, sd, sdd = 3 * tau**2 - 2 * tau**3, 6 * (tau - tau**2) / T, 6 * (1 - 2 * tau) / T**2
     q, qd, qdd = joint_states(joint_path, s, sd, sdd)
     return Trajectory(t=t, s=s, sd=sd, sdd=sdd, q=q, qd=qd, qdd=qdd, tau=np.zeros_like(q))
-
-
-def check(problem: Any, solution: PathSolution) -> PlanCheck:
-    """The independent check of a solution at ``check_density`` samples per interval.
-
-    The motion is the solution's own interpolation (linear accelerations
-    between knots, integrated exactly); torques are Pinocchio's RNEA on it
-    and the path error is forward kinematics against x(s(t)), as for every
-    two-step plan (:func:`redopt.verify.check_motion`).
-    """
-    times = np.linspace(0.0, solution.t_f, problem.check_density * solution.intervals + 1)
-    q, qd, qdd = solution.states(times)
-    s = solution.path_states(times)[0]
-    return check_motion(
-        problem.robot, problem.path, problem.topp, s, q, qd, qdd,
-        tolerance=problem.limit_tolerance, path_tolerance_m=problem.path_tolerance_m,
-        orientation_tolerance_rad=problem.orientation_tolerance_rad,
-    )  # fmt: skip
 
 
 #: The NLP the worker processes solve (fork keeps it), and its problem.
@@ -230,11 +228,16 @@ def plan_along_path(
     verified = [c for c in candidates if c[2].passed]
     chains = [candidates[0], *(c for c in verified[:1] if c is not candidates[0])]
     refinements: list[dict[str, Any]] = []
+    spent = sum(solution.cpu_s for _, solution, _ in candidates)
     for name, solution, _ in chains:
-        chain = _refine(nlp, problem, solution, settings.refine, progress)
+        budget = Budget(settings.budget_cpu_s, spent)
+        chain = refine(nlp, problem, solution, settings.refine, progress, budget)
+        last = chain[-1][0] if chain else solution
+        chain += settle(nlp, problem, last, progress, budget)
+        spent = budget.spent
         refinements += [_record(name, mesh, mesh_check) for mesh, mesh_check in chain]
         verified += [(name, mesh, mesh_check) for mesh, mesh_check in chain if mesh_check.passed]
-        if any(mesh_check.passed for _, mesh_check in chain) or not settings.refine:
+        if any(mesh_check.passed for _, mesh_check in chain) or spent >= settings.budget_cpu_s:
             break
     winner, best, best_check = min(verified or candidates, key=lambda c: c[1].t_f)
     result.step2_wall_s = time.perf_counter() - begin
@@ -245,6 +248,8 @@ def plan_along_path(
         "same_motion": same,
         "t_f": best.t_f,
         "intervals": best.intervals,
+        "cpu_s": spent,
+        "budget_cpu_s": settings.budget_cpu_s,
     }
     fastest: dict[str, float | None] = {}
     for r in records:
@@ -252,7 +257,9 @@ def plan_along_path(
         fastest[r["start"]] = r["t_f"] if known is None else min(known, r["t_f"] or known)
     found = ", ".join(f"{name.upper()} {_seconds(t_f)}" for name, t_f in fastest.items())
     repeated = "".join(
-        f"; {name.upper()}'s motion is {other.upper()}'s, solved once"
+        f"; {name.upper()}'s plan is over {START_SPREAD:.0%} slower, not solved"
+        if other == "slow"
+        else f"; {name.upper()}'s motion is {other.upper()}'s, solved once"
         for name, other in same.items()
     )
     result.notes.append(
@@ -261,35 +268,12 @@ def plan_along_path(
         f"{best.intervals} intervals)"
     )
     _finish(problem, result, best, best_check)
+    if result.status != PlanStatus.OK and spent >= settings.budget_cpu_s:
+        result.message += (
+            f" Its CPU budget, collocation.budget_cpu_s = {settings.budget_cpu_s:g} s, was "
+            f"spent ({spent:.1f} s): give it more."
+        )
     return result
-
-
-def _refine(
-    nlp: AlongPath,
-    problem: Any,
-    solution: PathSolution,
-    meshes: tuple[int, ...],
-    progress: Callable[[str], None] | None,
-) -> list[tuple[PathSolution, PlanCheck]]:
-    """The solution solved again on each finer mesh, warm-started from the last.
-
-    Stops at a mesh where IPOPT fails (its solution would not be a plan).
-    """
-    chain = []
-    for intervals in meshes:
-        while solution.intervals < intervals:
-            solution = solution.refined()
-        solution = nlp.solve(solution, warm=True)
-        if progress is not None:
-            progress(
-                f"refined on {solution.intervals} intervals: {solution.status}, "
-                f"t_f = {solution.t_f:.4f} s, {solution.iterations} iterations, "
-                f"{solution.wall_s:.2f} s"
-            )
-        if not solution.success:
-            break
-        chain.append((solution, check(problem, solution)))
-    return chain
 
 
 def _seconds(value: float | None) -> str:

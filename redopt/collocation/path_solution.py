@@ -19,12 +19,16 @@ from redopt.collocation.transcription import integrate_acceleration, interval_co
 class PathSolution(Solution):
     """A collocation solution along a path: the joint nodes and s, sd, sdd at them.
 
-    ``qdd`` holds the knots' joint accelerations (linear between knots).
+    ``qdd`` holds the knots' joint accelerations (linear between knots);
+    ``multipliers`` the NLP's (lam_x, lam_g) at the solution (None for a guess
+    or a refined motion), which a solve on the same mesh starts from.
     """
 
     s: np.ndarray | None = None
     sd: np.ndarray | None = None
     sdd: np.ndarray | None = None
+    multipliers: tuple[np.ndarray, np.ndarray] | None = None
+    cpu_s: float = 0.0
 
     def path_states(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """S, sd, sdd at ``times``, integrating the linear sdd from the knots."""

@@ -16,6 +16,7 @@ from redopt.collocation.check import (  # noqa: F401 - verify is part of this mo
     DEFAULT_TOLERANCES,
     Tolerances,
     joint_path_by_length,
+    slowed_to_limits,
     verify,
 )
 from redopt.collocation.guess import goal_configuration, straight_guess, time_guess
@@ -25,6 +26,7 @@ from redopt.executor import WORKER_ENV, Backend, default_jobs, run_all
 from redopt.model import Robot
 from redopt.results import IPOPT_OUTCOMES, NodeMotion, PlanCheck, PlanResult, PlanStatus, Trajectory
 from redopt.timing import ToppSettings
+from redopt.tolerances import CHECK_DENSITY, LIMIT_TOLERANCE
 
 #: Spread of the random perturbations of q0 that seed the goal configurations [rad].
 PERTURBATION = 0.3
@@ -55,8 +57,8 @@ class PointToPointProblem:
     topp: ToppSettings
     collocation: CollocationSettings
     method: str
-    check_density: int = 10
-    limit_tolerance: float = 0.01
+    check_density: int = CHECK_DENSITY
+    limit_tolerance: float = LIMIT_TOLERANCE
     goal_tolerance: float = 1e-3
     source: Any = None
     #: A point-to-point task has no Cartesian path and no path sampling step.
@@ -93,6 +95,19 @@ _FAILURE_ORDER = (
     PlanStatus.SOLVER_FAILED,
     PlanStatus.INFEASIBLE,
 )
+
+
+def _excess(verification) -> float:
+    """The largest excess over a limit a verification found (relative)."""
+    return (
+        max(
+            verification.max_torque_ratio,
+            verification.interpolation_torque_ratio,
+            verification.max_velocity_ratio,
+            verification.interpolation_velocity_ratio,
+        )
+        - 1.0
+    )
 
 
 def failure_status(start_statuses: list[str]) -> PlanStatus:
@@ -243,6 +258,21 @@ def plan_point_to_point(
             if not verification.passed and (unverified is None or solution.t_f < unverified[0].t_f):
                 unverified = candidate
     records.sort(key=lambda r: r.index)
+
+    def slowed_by_a_hair(candidate):
+        # Just over a limit between nodes: slowed by a hair, before a finer mesh.
+        solution, verification, _ = candidate
+        slower = slowed_to_limits(robot, solution, goal, limits, tolerances, verification)
+        if slower is not None:
+            result.notes.append(
+                f"the fastest solution on {solution.intervals} intervals exceeded its limits "
+                f"between nodes by {_excess(verification):.2%}; its motion was slowed to "
+                f"t_f = {slower[0].t_f:.4f} s (+{slower[0].t_f / solution.t_f - 1:.3%})"
+            )
+        return slower
+
+    if best is None and unverified is not None:
+        best = slowed_by_a_hair(unverified)
     refinements = []
     while best is None and unverified is not None and len(refinements) < settings.auto_refine:
         # The fastest solution broke a limit between nodes or drifted when
@@ -264,6 +294,8 @@ def plan_point_to_point(
             best = (solution, verification, simulated)
         else:
             unverified = (solution, verification, simulated)
+            best = slowed_by_a_hair(unverified)
+            step["slowed"] = best is not None
     if refinements:
         passed = best is not None
         result.notes.append(

@@ -5,11 +5,13 @@ mesh: c_k(y_k), where y_k gathers some of the variables (a knot's, an
 interval's), each times a constant. The Jacobian's rows of instance k are
 dc_k/dy_k at y_k's variables, and the Hessian of the Lagrangian is the sum of
 the pieces' Hessians, sum_k d^2 (lambda_k^T c_k) / dy_k^2, placed likewise.
-Each piece is differentiated symbolically once (SX) and mapped over its
-instances, and a constant sparse matrix puts the blocks in place (adding
-where they overlap). CasADi's own derivatives of the same MX graph (through
-the maps) cost two to three times as much per evaluation on a 7-joint arm,
-and expanding the graph into SX instead costs 10-30 s to build.
+Each piece comes with its value, its Jacobian and the Hessian of its
+weighted sum (differentiated once, in SX, and compiled to C where a library
+is there: :mod:`.path_pieces`); they are mapped over the instances, and a
+constant sparse matrix puts the blocks in place (adding where they
+overlap). CasADi's own derivatives of the same MX graph (through the maps)
+cost two to three times as much per evaluation on a 7-joint arm, and
+expanding the graph into SX instead costs 10-30 s to build.
 """
 
 from __future__ import annotations
@@ -26,16 +28,19 @@ class Piece:
     """One constraint function and where its instances sit in the NLP.
 
     Attributes:
-        function: y (one input, ny) -> c (one output, r), in SX.
+        functions: ``value`` (y, p) -> c (r); ``jacobian`` (y, p) -> (c, dc/dy);
+            ``hessian`` (y, p, lam) -> the upper triangle of d^2 (lam^T c) / dy^2.
         columns: (count, ny) the NLP variable of each input of each instance.
         factors: (count, ny) y = factors * x[columns] (the variables' units).
         rows: (count, r) the constraint (multiplier) of each output of each instance.
+        parameters: p, the same for every instance.
     """
 
-    function: ca.Function
+    functions: dict[str, ca.Function]
     columns: np.ndarray
     factors: np.ndarray
     rows: np.ndarray
+    parameters: np.ndarray
 
 
 def lagrangian_hessian(variables: int, constraints: int, pieces: list[Piece]) -> ca.Function:
@@ -48,16 +53,13 @@ def lagrangian_hessian(variables: int, constraints: int, pieces: list[Piece]) ->
     values, triplets = [], []
     offset = 0
     for piece in pieces:
-        count, width = piece.columns.shape
-        y = ca.SX.sym("y", width)
-        lam = ca.SX.sym("lam", piece.rows.shape[1])
-        hessian = ca.triu(ca.hessian(ca.dot(lam, piece.function(y)), y)[0])
-        local_rows, local_cols = hessian.sparsity().get_triplet()
-        local_rows, local_cols = np.asarray(local_rows, int), np.asarray(local_cols, int)
-        blocks = ca.Function("hessian_block", [y, lam], [hessian.nz[:]])
+        count = piece.columns.shape[0]
+        blocks = piece.functions["hessian"]
+        local_rows, local_cols = (np.asarray(i, int) for i in blocks.sparsity_out(0).get_triplet())
         inputs = _gather(x, piece.columns, piece.factors)
         multipliers = _gather(lam_g, piece.rows, np.ones(piece.rows.shape))
-        values.append(ca.vec(blocks.map(count)(inputs, multipliers)))
+        mapped = blocks.map(count)(inputs, ca.DM(piece.parameters), multipliers)
+        values.append(ca.vec(_nonzeros(mapped, count)))
         nonzeros = len(local_rows)
         first, second = piece.columns[:, local_rows], piece.columns[:, local_cols]
         weight = piece.factors[:, local_rows] * piece.factors[:, local_cols]
@@ -90,15 +92,15 @@ def constraint_jacobian(variables: int, constraints: int, pieces: list[Piece]) -
     outputs, blocks, g_rows, triplets = [], [], [], []
     offset = 0
     for piece in pieces:
-        count, width = piece.columns.shape
-        y = ca.SX.sym("y", width)
-        c = piece.function(y)
-        jacobian = ca.jacobian(c, y)
-        local_rows, local_cols = (np.asarray(i, int) for i in jacobian.sparsity().get_triplet())
-        functions = ca.Function("piece", [y], [c, jacobian.nz[:]]).map(count)
-        values, entries = functions(_gather(x, piece.columns, piece.factors))
+        count = piece.columns.shape[0]
+        function = piece.functions["jacobian"]
+        sparsity = function.sparsity_out(1)
+        local_rows, local_cols = (np.asarray(i, int) for i in sparsity.get_triplet())
+        values, entries = function.map(count)(
+            _gather(x, piece.columns, piece.factors), ca.DM(piece.parameters)
+        )
         outputs.append(ca.vec(values))
-        blocks.append(ca.vec(entries))
+        blocks.append(ca.vec(_nonzeros(entries, count)))
         g_rows.append(piece.rows.ravel())  # instance by instance, as vec() stacks them
         nonzeros = len(local_rows)
         value_index = offset + np.arange(count * nonzeros).reshape(count, nonzeros)
@@ -118,6 +120,24 @@ def constraint_jacobian(variables: int, constraints: int, pieces: list[Piece]) -
     g = ca.vertcat(*outputs)[np.argsort(order).tolist()]
     p = ca.MX.sym("p", 0, 1)
     return ca.Function("nlp_jac_g", [x, p], [g, jacobian], ["x", "p"], ["g", "jac_g_x"])
+
+
+def constraint_values(variables: int, pieces: list[Piece]) -> ca.MX:
+    """g(x) of the pieces, in the order of their ``rows``, and the symbol x."""
+    x = ca.MX.sym("x", variables)
+    outputs, g_rows = [], []
+    for piece in pieces:
+        count = piece.columns.shape[0]
+        value = piece.functions["value"].map(count)
+        outputs.append(ca.vec(value(_gather(x, piece.columns, piece.factors),
+                                    ca.DM(piece.parameters))))  # fmt: skip
+        g_rows.append(piece.rows.ravel())
+    return x, ca.vertcat(*outputs)[np.argsort(np.concatenate(g_rows)).tolist()]
+
+
+def _nonzeros(blocks: ca.MX, count: int) -> ca.MX:
+    """The nonzeros of ``count`` side-by-side sparse blocks, instance by instance."""
+    return blocks.nz[:]
 
 
 def _assembly(position, value_index, weight, rows: int, columns: int) -> ca.DM:

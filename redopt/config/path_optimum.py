@@ -8,6 +8,9 @@ from redopt.config.source import TaskSource
 from redopt.config.task import TaskFile
 from redopt.errors import InputError
 
+#: The finest mesh the path optimum's settling may refine to (its check's size).
+MAX_INTERVALS = 400
+
 #: ``collocation`` fields that shape the point-to-point solver only.
 POINT_TO_POINT_ONLY = ("transcription", "starts", "seed", "interval_bounds", "auto_refine")
 
@@ -15,11 +18,20 @@ POINT_TO_POINT_ONLY = ("transcription", "starts", "seed", "interval_bounds", "au
 def path_collocation_settings(source: TaskSource, task: TaskFile):
     """The path optimum's mesh and IPOPT settings, or an InputError for what does not apply.
 
-    The first mesh is ``collocation.intervals`` (50 unless given); without a
-    ``refine`` list, the winner is refined once on twice the intervals.
-    """
-    from redopt.collocation.problem import CollocationSettings
+    ``method: collocation`` is the path optimum; ``method: auto`` (a task
+    without a method) too, where the task has nothing it does not support
+    (otherwise auto keeps the best two-step plan and says why, from
+    :func:`unsupported_by_optimum`); a named scheme has none (None).
 
+    The first mesh is ``collocation.intervals`` (50 unless given); without a
+    ``refine`` list, the winner is refined only where its dense check asks for
+    it (a path error, or a limit exceeded by more than a tightening fixes).
+    """
+    from redopt.collocation.settings import CollocationSettings
+
+    method = task.planner.method
+    if method in SCHEMES or (method == "auto" and unsupported_by_optimum(task)):
+        return None
     c = task.collocation
     given = [name for name in POINT_TO_POINT_ONLY if name in c.model_fields_set]
     if given:
@@ -28,7 +40,39 @@ def path_collocation_settings(source: TaskSource, task: TaskFile):
             "(a 'goal'); along a path, collocation is seeded by the two-step plans "
             "(collocation.warm_starts) on its own transcription: remove it."
         )
-    unsupported = [
+    unsupported = unsupported_by_optimum(task)
+    if unsupported:
+        field, reason = unsupported[0]
+        raise InputError(
+            f"{source.path}: field '{field}' {reason}, which the path optimum (method "
+            "collocation) does not support yet: plan it with pgv, wpv or acc."
+        )
+    refine = tuple(c.refine)
+    if any(b != 2 * a for a, b in zip((c.intervals, *refine), refine, strict=False)):
+        raise InputError(
+            f"{source.path}: field 'collocation.refine' is {list(refine)}: along a path each "
+            f"mesh doubles the last (from collocation.intervals = {c.intervals}), e.g. "
+            f"[{2 * c.intervals}, {4 * c.intervals}]."
+        )
+    fields = "check.density x collocation intervals (collocation.intervals, refine)"
+    most = max(c.intervals, *refine, MAX_INTERVALS)
+    within(source.path, fields, task.check.density * most, MAX_CHECK_SAMPLES, "check samples")
+    return CollocationSettings(
+        intervals=c.intervals,
+        refine=refine,
+        max_intervals=max(MAX_INTERVALS, c.intervals, *refine),
+        max_cpu_s=c.max_cpu_s,
+        budget_cpu_s=c.budget_cpu_s,
+        max_wall_s=c.max_wall_s,
+        ipopt=dict(c.ipopt),
+        hessian="exact" if c.hessian == "auto" else c.hessian,
+        jobs=c.jobs,
+    )
+
+
+def unsupported_by_optimum(task: TaskFile) -> list[tuple[str, str]]:
+    """(field, what it asks) of each setting of ``task`` the path optimum does not support."""
+    return [
         (field, reason)
         for field, reason, applies in (
             ("limits.torque_rate", "bounds torque rates", task.limits.torque_rate is not None),
@@ -37,31 +81,6 @@ def path_collocation_settings(source: TaskSource, task: TaskFile):
         )
         if applies
     ]
-    if unsupported:
-        field, reason = unsupported[0]
-        raise InputError(
-            f"{source.path}: field '{field}' {reason}, which the path optimum (method "
-            "collocation) does not support yet: plan it with pgv, wpv or acc."
-        )
-    refine = tuple(c.refine) if "refine" in c.model_fields_set else (2 * c.intervals,)
-    if any(b != 2 * a for a, b in zip((c.intervals, *refine), refine, strict=False)):
-        raise InputError(
-            f"{source.path}: field 'collocation.refine' is {list(refine)}: along a path each "
-            f"mesh doubles the last (from collocation.intervals = {c.intervals}), e.g. "
-            f"[{2 * c.intervals}, {4 * c.intervals}]."
-        )
-    fields = "check.density x collocation intervals (collocation.intervals, refine)"
-    most = max(c.intervals, *refine)
-    within(source.path, fields, task.check.density * most, MAX_CHECK_SAMPLES, "check samples")
-    return CollocationSettings(
-        intervals=c.intervals,
-        refine=refine,
-        max_cpu_s=c.max_cpu_s,
-        max_wall_s=c.max_wall_s,
-        ipopt=dict(c.ipopt),
-        hessian="exact" if c.hessian == "auto" else c.hessian,
-        jobs=c.jobs,
-    )
 
 
 def schemes_run(task: TaskFile) -> tuple[str, ...]:

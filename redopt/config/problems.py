@@ -15,7 +15,11 @@ from redopt.catalog import SCHEMES
 from redopt.config.budget import MAX_CHECK_SAMPLES, within
 from redopt.config.checks import checked_path_task, joint_vector, task_robot
 from redopt.config.gains import diagonal, scheme_params
-from redopt.config.path_optimum import path_collocation_settings, schemes_run
+from redopt.config.path_optimum import (
+    path_collocation_settings,
+    schemes_run,
+    unsupported_by_optimum,
+)
 from redopt.config.source import TaskSource
 from redopt.config.task import TaskFile
 from redopt.errors import InputError
@@ -105,13 +109,10 @@ def build_path_problem(source: TaskSource):
         ),
         initial_search=initial_search,
         source=source,
-        collocation=(
-            path_collocation_settings(source, task)
-            if task.planner.method == "collocation"
-            else None
-        ),
+        collocation=path_collocation_settings(source, task),
         schemes=tuple(source.with_method(name).build() for name in schemes_run(task)),
         optimum_s=task.check.optimum_s,
+        unsupported_by_optimum=tuple(unsupported_by_optimum(task)),
     )
 
 

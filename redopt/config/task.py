@@ -56,6 +56,7 @@ from redopt.config.schemes import (  # noqa: F401 - the sections are re-exported
     PGVSection,
     WPVSection,
 )
+from redopt.tolerances import CHECK_DENSITY, LIMIT_TOLERANCE, PATH_TOLERANCE_M
 
 
 class JointRangeSection(StrictModel):
@@ -146,8 +147,9 @@ class ToppSpec(StrictModel):
     refine_tolerance: PositiveFloat | None = Field(default=None, le=0.1)
     max_gridpoints: int = Field(default=65537, ge=3, le=MAX_PATH_SAMPLES)
     #: Grid doublings allowed when the check finds torque or velocity excesses
-    #: between grid points (0: report them as limit_violation at once).
-    regrid: int = Field(default=3, ge=0, le=6)
+    #: between grid points (0: report them as limit_violation at once). Each
+    #: doubling cuts the excess about fourfold; five take 1 % to within 1e-4.
+    regrid: int = Field(default=5, ge=0, le=8)
     rest_to_rest: bool = True
     sd_start: NonNegativeFloat = 0.0
     sd_end: NonNegativeFloat = 0.0
@@ -213,9 +215,9 @@ class CheckSpec(StrictModel):
     [s] (``redopt plan --optimum RESULT`` sets it), which summaries measure the gap to.
     """
 
-    density: PositiveInt = Field(default=10, ge=10, le=10_000)
-    limit_tolerance: float = Field(default=0.01, ge=0.0)
-    path_tolerance_m: PositiveFloat = 1e-4
+    density: PositiveInt = Field(default=CHECK_DENSITY, ge=10, le=10_000)
+    limit_tolerance: float = Field(default=LIMIT_TOLERANCE, ge=0.0)
+    path_tolerance_m: PositiveFloat = PATH_TOLERANCE_M
     orientation_tolerance_rad: PositiveFloat = 1e-4
     goal_tolerance: PositiveFloat = 1e-3
     optimum_s: PositiveFloat | None = None
@@ -287,6 +289,9 @@ class CollocationSpec(StrictModel):
     """CPU-time limit of one IPOPT solve [s]: a busy machine slows a start, it does not fail it."""
     max_wall_s: PositiveFloat | None = None
     """Wall-clock limit of one IPOPT solve [s], if one is wanted as well."""
+    budget_cpu_s: PositiveFloat = 60.0
+    """Along a path: the CPU time [s] the path optimum may use in all (no solve starts
+    once it is spent); past it, a task without a method keeps its best two-step plan."""
     ipopt: dict[str, float | int | str] = {}
     interval_bounds: bool = True
     """Bound torque and velocity also at interval middles (trapezoid's interpolation)."""

@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
 from redopt.results.motion import JointPath, TimeParameterization, Trajectory
 from redopt.results.planned import PlannedMotion
 from redopt.results.status import PlanStatus
+from redopt.tolerances import LIMIT_TOLERANCE, PATH_TOLERANCE_M
 
 
 @dataclass
@@ -25,6 +26,9 @@ class PlanCheck:
     ``max_orientation_error_rad`` is the largest angle between the desired and
     the reached orientation (None without an orientation task). The joint
     acceleration and path-point ratios are None where those limits do not apply.
+    ``s_range`` is the smallest and largest path parameter of the samples, and
+    ``min_s_rate`` the smallest s-dot [1/s] among them: s stays in [0, 1]
+    and never goes back (s-dot >= 0) in a plan that passes.
     """
 
     samples: int
@@ -33,8 +37,8 @@ class PlanCheck:
     max_path_error_m: float | None
     torque_checked: bool
     velocity_checked: bool
-    tolerance: float = 0.01
-    path_tolerance_m: float = 1e-4
+    tolerance: float = LIMIT_TOLERANCE
+    path_tolerance_m: float = PATH_TOLERANCE_M
     max_position_excess_rad: float = 0.0
     position_checked: bool = False
     worst_position: str = ""
@@ -46,6 +50,11 @@ class PlanCheck:
     max_path_speed_ratio: float | None = None
     max_path_acceleration_ratio: float | None = None
     max_torque_rate_ratio: float | None = None
+    s_range: tuple[float, float] | None = None
+    min_s_rate: float | None = None
+
+    #: How far s may leave [0, 1] or go back, from rounding alone.
+    S_ROUNDING: ClassVar[float] = 1e-9
 
     @property
     def violations(self) -> list[str]:
@@ -63,6 +72,18 @@ class PlanCheck:
         ):
             if ratio is not None and ratio > 1.0 + self.tolerance:
                 found.append(f"{what} reaches {ratio:.4f} of its limit")
+        if self.s_range is not None and (
+            self.s_range[0] < -self.S_ROUNDING or self.s_range[1] > 1.0 + self.S_ROUNDING
+        ):
+            found.append(
+                f"the path parameter s leaves [0, 1] (from {self.s_range[0]:.3g} to "
+                f"{self.s_range[1]:.9g}): the end effector passes an end of the path"
+            )
+        if self.min_s_rate is not None and self.min_s_rate < -self.S_ROUNDING:
+            found.append(
+                f"s-dot reaches {self.min_s_rate:.3g} 1/s: the end effector moves backwards "
+                "along the path"
+            )
         if self.position_checked and self.max_position_excess_rad > 0.0:
             found.append(
                 f"{self.worst_position} leaves its position range by "
@@ -111,6 +132,8 @@ class PlanResult:
             None if no motion was found.
         optimum_s: The path optimum's t_f on the same task [s], when known
             (``check.optimum_s``, ``redopt compare``): the summary gives the gap.
+        two_step_s, two_step_method: The best two-step plan's t_f [s] and scheme,
+            when the plan (``method: auto``) ran them all.
     """
 
     status: PlanStatus
@@ -132,6 +155,8 @@ class PlanResult:
     regrid: tuple[tuple[int, float, float], ...] = ()
     notes: list[str] = field(default_factory=list)
     optimum_s: float | None = None
+    two_step_s: float | None = None
+    two_step_method: str | None = None
 
     @property
     def duration_s(self) -> float | None:

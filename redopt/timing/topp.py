@@ -57,7 +57,7 @@ class ToppSettings(AppliedLimits):
     gridpoints: int | None = None
     refine_tolerance: float | None = None
     max_gridpoints: int = 65537
-    regrid: int = 3
+    regrid: int = 5
     sd_start: float = 0.0
     sd_end: float = 0.0
     duration: float | None = None
@@ -167,6 +167,35 @@ def velocity_mvc(qp: np.ndarray, velocity_limits: np.ndarray) -> np.ndarray:
     """Maximum velocity curve MVC_v(s) = min_i qd_max_i / |q'_i(s)|, eqs. (2.7)-(2.8)."""
     with np.errstate(divide="ignore"):
         return np.min(velocity_limits / np.abs(qp), axis=1)
+
+
+#: Samples per grid interval at which :func:`interval_velocity_bounds` looks at q'(s).
+VELOCITY_SAMPLES = 8
+
+
+def interval_velocity_bounds(
+    joint_path: JointPath, grid: np.ndarray, velocity_limits: np.ndarray
+) -> np.ndarray:
+    """The bound on x = s-dot^2 at each grid point that keeps |qd| within limits between them.
+
+    Step 2's motion has s-dd constant on each grid interval, so x is linear
+    in s there and never above the larger of its two ends. Bounding x at
+    each grid point by the least of MVC_v^2 over both intervals beside it
+    (sampled at ``VELOCITY_SAMPLES`` points each) therefore bounds the
+    velocities between grid points too, not only at them: toppra's
+    velocity constraint, at the grid points alone, let a joint path that
+    turns fast between them (WPV's wrist on the Z1 circle) exceed its
+    velocity limit by 1.8 % on 1000 intervals.
+    """
+    fractions = np.arange(VELOCITY_SAMPLES + 1) / VELOCITY_SAMPLES
+    inside = grid[:-1, None] + np.diff(grid)[:, None] * fractions[None, :]
+    rates = np.abs(joint_path(inside.ravel(), 1)).reshape(*inside.shape, -1)
+    with np.errstate(divide="ignore"):
+        least = np.min((velocity_limits / rates) ** 2, axis=(1, 2))
+    bounds = np.full(len(grid), np.inf)
+    bounds[:-1] = least
+    bounds[1:] = np.minimum(bounds[1:], least)
+    return bounds
 
 
 def time_grid(joint_path: JointPath, settings: ToppSettings) -> np.ndarray:
@@ -321,7 +350,8 @@ def _parameterize_on(
     if settings.torque:
         constraints.append(toppra_backend.symmetric_constraint(a, b, g, torque_limits))
     if settings.velocity:
-        constraints.append(toppra_backend.velocity_constraint(velocity_limits))
+        bounds = interval_velocity_bounds(joint_path, grid, velocity_limits)
+        constraints.append(toppra_backend.speed_bound_constraint(bounds))
     extra = {}
     if settings.acceleration:
         limits = settings.acceleration_limits(robot)

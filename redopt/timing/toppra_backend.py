@@ -74,9 +74,13 @@ def symmetric_constraint(a: np.ndarray, b: np.ndarray, c: np.ndarray, limits: np
     )
 
 
-def velocity_constraint(velocity_limits: np.ndarray):
-    """|qd_i| <= qd_max_i, toppra's joint velocity constraint."""
-    return toppra.constraint.JointVelocityConstraint(velocity_limits)
+def speed_bound_constraint(bounds: np.ndarray):
+    """X = s-dot^2 <= bounds[i] at grid point i (one row: x / bound <= 1; inf: none)."""
+    count = len(bounds)
+    with np.errstate(divide="ignore"):
+        b = np.where(np.isfinite(bounds), 1.0 / bounds, 0.0)[:, None]
+    zero = np.zeros((count, 1))
+    return RowsConstraint(zero, b, zero, np.ones((1, 1)), np.ones(1))
 
 
 def toppra_instance(constraints: list, joint_path: JointPath, grid: np.ndarray):

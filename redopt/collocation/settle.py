@@ -1,0 +1,127 @@
+"""The path optimum's last steps: finer meshes, and bounds tightened until the check passes.
+
+The NLP of :mod:`redopt.collocation.along_path` bounds the limits at the
+knots and the interval middles only. :func:`settle` solves the last mesh
+again until every limit holds at every sample of the dense check: a limit
+exceeded between those points tightens that interval's bounds by the excess
+(warm-started from the solution and its multipliers), a path error beyond
+the tolerance (O(h^2) between knots) or a large excess halves the intervals.
+Every solve counts against the optimum's CPU budget.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from redopt.collocation.along_path import AlongPath
+from redopt.collocation.excess import dense_check
+from redopt.collocation.path_solution import PathSolution
+from redopt.collocation.tightening import Tightening
+from redopt.results import PlanCheck
+
+#: Rounds of tightening and finer meshes that settle the last mesh.
+SETTLE_ROUNDS = 4
+#: An excess between knots above this ratio asks for a finer mesh, not tighter bounds.
+REFINE_ABOVE = 1.02
+#: A tightened bound aims this far below its limit (relative).
+TIGHTENING_MARGIN = 2e-5
+
+
+def check(problem: Any, solution: PathSolution) -> PlanCheck:
+    """The independent check of a solution at ``check_density`` samples per interval."""
+    return dense_check(problem, solution)[0]
+
+
+@dataclass
+class Budget:
+    """The path optimum's CPU budget [s] (``collocation.budget_cpu_s``) and what is spent."""
+
+    total_s: float
+    spent: float = 0.0
+
+    @property
+    def left(self) -> bool:
+        """Whether another solve may start."""
+        return self.spent < self.total_s
+
+    def solve(self, nlp: AlongPath, guess: PathSolution, **options) -> PathSolution:
+        """``nlp.solve``, its CPU time counted."""
+        solution = nlp.solve(guess, **options)
+        self.spent += solution.cpu_s
+        return solution
+
+
+def refine(
+    nlp: AlongPath,
+    problem: Any,
+    solution: PathSolution,
+    meshes: tuple[int, ...],
+    progress: Callable[[str], None] | None,
+    budget: Budget,
+) -> list[tuple[PathSolution, PlanCheck]]:
+    """The solution solved again on each finer mesh, warm-started from the last.
+
+    Stops at a mesh where IPOPT fails (its solution would not be a plan), or
+    when the budget is spent.
+    """
+    chain = []
+    for intervals in meshes:
+        if not budget.left:
+            break
+        while solution.intervals < intervals:
+            solution = solution.refined()
+        solution = budget.solve(nlp, solution, warm=True)
+        if progress is not None:
+            progress(
+                f"refined on {solution.intervals} intervals: {solution.status}, "
+                f"t_f = {solution.t_f:.4f} s, {solution.iterations} iterations, "
+                f"{solution.wall_s:.2f} s"
+            )
+        if not solution.success:
+            break
+        chain.append((solution, check(problem, solution)))
+    return chain
+
+
+def settle(
+    nlp: AlongPath,
+    problem: Any,
+    solution: PathSolution,
+    progress: Callable[[str], None] | None,
+    budget: Budget,
+) -> list[tuple[PathSolution, PlanCheck]]:
+    """The solution solved again until its dense check passes: tighter bounds, finer meshes.
+
+    A limit exceeded between the knots and middles (where the NLP bounds it)
+    tightens that interval's bounds by the excess found; a path error beyond
+    the tolerance (O(h^2) between knots) halves the intervals.
+    """
+    chain: list[tuple[PathSolution, PlanCheck]] = []
+    tightening = Tightening.none(solution.intervals, problem.robot.n)
+    for _ in range(SETTLE_ROUNDS):
+        verified, excess = dense_check(problem, solution)
+        if verified.passed or not solution.success or not budget.left:
+            break
+        path_off = any(v.startswith(("path error", "orientation")) for v in verified.violations)
+        coarse = path_off or excess.worst > REFINE_ABOVE
+        if coarse and 2 * solution.intervals <= nlp.settings.max_intervals:
+            solution, tightening = solution.refined(), tightening.refined()
+            why = "path error" if path_off else f"limits reached {excess.worst:.4f} between knots"
+            what = f"refined on {solution.intervals} intervals ({why})"
+        elif excess.exceeded:
+            tightening = excess.tighten(tightening, TIGHTENING_MARGIN)
+            what = f"bounds tightened on {excess.count} intervals"
+        else:
+            break
+        solution = budget.solve(nlp, solution, warm=True, tightening=tightening)
+        if progress is not None:
+            progress(
+                f"{what}: {solution.status}, t_f = {solution.t_f:.4f} s, "
+                f"{solution.iterations} iterations, {solution.wall_s:.2f} s"
+            )
+        if not solution.success:
+            break
+        chain.append((solution, check(problem, solution)))
+    return chain
