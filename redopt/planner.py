@@ -168,8 +168,8 @@ def plan(
             note = (
                 f"the first third-order motion reached {first[2]:.4f} of its limits in the "
                 f"check; step 2 ran {len(result.regrid) - 1} more time(s), on {last[0] - 1} "
-                f"intervals with the program's torque-rate bound at "
-                f"1/{topp.rate_tightening:.4f} of the task's"
+                f"intervals with the program's torque-rate and torque bounds at "
+                f"1/{topp.rate_tightening:.4f} and 1/{topp.torque_tightening:.4f} of the task's"
             )
         else:
             note = (

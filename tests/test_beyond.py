@@ -196,10 +196,14 @@ def test_a_prescribed_duration_is_met_exactly_within_the_limits(thesis_line):
 
 @pytest.mark.slow
 def test_a_duration_below_the_minimum_is_infeasible():
-    problem = load_task(BEYOND / "ur10_line_duration.yaml", {"topp.duration": 0.3})
-    result = plan(problem)
+    fastest = plan(load_task(BEYOND / "ur10_line_duration.yaml", {"topp.duration": None}))
+    result = plan(load_task(BEYOND / "ur10_line_duration.yaml", {"topp.duration": 0.3}))
+    assert fastest.status == "ok" and 0.3 < fastest.duration_s < 0.5
     assert result.status == "infeasible"
-    assert "shorter than the minimum time along this joint path, t_f* = 0.4353" in result.message
+    minimum = (
+        f"shorter than the minimum time along this joint path, t_f* = {fastest.duration_s:.6f}"
+    )
+    assert minimum in result.message
 
 
 def test_a_duration_needs_a_rest_to_rest_motion():

@@ -29,9 +29,8 @@ PARAMETERS = {"acc": ("gamma", "delta2", "delta1_max", "D"), "wpv": ("gamma",), 
 
 
 def winner(result) -> dict:
-    """The verification of the start that gave the result."""
-    starts = [s for s in result.collocation["starts"] if s["verified"]]
-    return min(starts, key=lambda s: s["t_f"])["verification"]
+    """The verification of the plan (the fastest start's, slowed if it had to be)."""
+    return result.collocation["verification"]
 
 
 def table_2_2_part() -> None:

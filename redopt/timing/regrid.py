@@ -16,6 +16,12 @@ from redopt.timing.topp import ToppSettings
 #: The most time intervals regridding gives a third-order motion (topp.rate_intervals' bound).
 MAX_RATE_INTERVALS = 4000
 
+#: A third-order motion's torque excess up to this ratio is its torque model's.
+MODEL_EXCESS = 1.003
+
+#: A tightened bound of the third-order program aims this far below the excess found.
+TIGHTENING_MARGIN = 1.0005
+
 
 def between_grid_points(check) -> bool:
     """Whether every violation is a limit excess step 2 enforces (a finer grid reduces it)."""
@@ -45,15 +51,22 @@ def finer_grid(result: PlanResult, topp: ToppSettings) -> ToppSettings | None:
 def _retimed(check, topp: ToppSettings) -> ToppSettings | None:
     """The third-order motion's settings again, when the check finds an excess.
 
-    Torques or velocities above their limits are between the program's points:
-    twice the time intervals. Torque rates above their bound alone come from
-    the program's smooth model of the torques (B-splines through RNEA's values
-    at step 1's samples), which the RNEA torques of the motion depart from:
-    the program's bound is tightened by the ratio the check found (and 0.2 %).
+    The program's smooth model of the torques (B-splines through RNEA's
+    values at step 1's samples) departs from the RNEA torques of the motion
+    by a few 1e-4: torques and torque rates that far above their limits are
+    the model's, and the program's bounds are tightened by the ratio the
+    check found (and :data:`TIGHTENING_MARGIN`). Larger torque or velocity
+    excesses are between the program's points: twice the time intervals.
     """
-    if all(v.startswith("torque rate") for v in check.violations):
-        tightening = topp.rate_tightening * check.max_torque_rate_ratio * 1.002
-        return dataclasses.replace(topp, rate_tightening=tightening)
+    model_sized = check.max_torque_ratio <= MODEL_EXCESS or not check.torque_checked
+    if model_sized and not any(v.startswith("velocity") for v in check.violations):
+        rate = check.max_torque_rate_ratio or 0.0
+        torque = check.max_torque_ratio if check.torque_checked else 0.0
+        return dataclasses.replace(
+            topp,
+            rate_tightening=topp.rate_tightening * max(1.0, rate * TIGHTENING_MARGIN),
+            torque_tightening=topp.torque_tightening * max(1.0, torque * TIGHTENING_MARGIN),
+        )
     if 2 * topp.rate_intervals > MAX_RATE_INTERVALS:
         return None
     return dataclasses.replace(topp, rate_intervals=2 * topp.rate_intervals)

@@ -52,6 +52,9 @@ class ToppSettings(AppliedLimits):
         rate_tightening: The program's torque-rate bound is the applied one
             divided by this (>= 1; set by the planner when the check finds the
             rates of the motion above the bound).
+        torque_tightening: Likewise for the program's torque bound (set when
+            the motion's RNEA torques exceed it by a model's error, not a
+            mesh's).
     """
 
     gridpoints: int | None = None
@@ -63,6 +66,7 @@ class ToppSettings(AppliedLimits):
     duration: float | None = None
     rate_intervals: int = 160
     rate_tightening: float = 1.0
+    torque_tightening: float = 1.0
 
 
 def linear_mvc(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> np.ndarray:

@@ -101,7 +101,11 @@ def rate_problem(robot, joint_path: JointPath, settings, grid: np.ndarray) -> Ra
         b=b,
         g=g,
         qp=joint_path(grid, 1),
-        torque_limits=settings.torque_limits(robot) if settings.torque else np.full(n, np.inf),
+        torque_limits=(
+            settings.torque_limits(robot) / settings.torque_tightening
+            if settings.torque
+            else np.full(n, np.inf)
+        ),
         velocity_limits=(
             settings.velocity_limits(robot) if settings.velocity else np.full(n, np.inf)
         ),

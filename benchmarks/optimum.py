@@ -1,0 +1,96 @@
+"""The path optimum against the two-step plans: t_f, CPU, their ratio and the gap.
+
+Run: python benchmarks/optimum.py [TASK ...] [--methods pgv,collocation,auto]
+
+Each plan runs in a fresh Python process (the compile cache on disk warm,
+nothing in memory) and its CPU time is measured there around
+``redopt.plan`` only: user + system, worker processes included, the import
+of redopt not. Per task it prints t_f and CPU [s] of each method, the CPU
+of collocation and of the default plan (auto) over PGV's, and the gap of
+the best two-step plan (the default plan's ``two_step_s``) to the optimum.
+Run it twice: the first run may fill the compile cache.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+DEFAULT_TASKS = [
+    "tasks/thesis/ch2_ur10_line.yaml",
+    "tasks/thesis/ch2_lwr_line.yaml",
+    "tasks/examples/xarm7_circle.yaml",
+    "tasks/thesis/ch2_3r_line.yaml",
+    "tasks/examples/z1_line.yaml",
+]
+
+#: The child: one plan, its CPU time (self and reaped children) around it.
+CHILD = """
+import json, resource, sys
+import redopt
+task = redopt.load_task(sys.argv[1], method=sys.argv[2])
+def cpu():
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+start = cpu()
+result = redopt.plan(task)
+spent = cpu() - start
+print(json.dumps({"status": str(result.status), "t_f": result.duration_s, "cpu_s": spent,
+                  "two_step_s": result.two_step_s, "two_step_method": result.two_step_method}))
+"""
+
+
+def measure(task: Path, method: str) -> dict:
+    """One plan of ``task`` by ``method`` in a fresh process."""
+    output = subprocess.run(
+        [sys.executable, "-c", CHILD, str(task), method],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return json.loads(output.stdout.strip().splitlines()[-1])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("tasks", nargs="*", default=DEFAULT_TASKS)
+    parser.add_argument("--methods", default="pgv,collocation,auto")
+    args = parser.parse_args()
+    methods = args.methods.split(",")
+    print(
+        "| task | "
+        + " | ".join(f"{m} t_f [s] | {m} CPU [s]" for m in methods)
+        + " | collocation / PGV CPU | default / PGV CPU | best two-step | gap |"
+    )
+    print("|---" * (2 + 2 * len(methods) + 3) + "|")
+    for name in args.tasks:
+        task = Path(name) if Path(name).is_absolute() else ROOT / name
+        runs = {method: measure(task, method) for method in methods}
+        cells = []
+        for method in methods:
+            run = runs[method]
+            t_f = f"{run['t_f']:.4f}" if run["status"] == "ok" else run["status"]
+            cells += [t_f, f"{run['cpu_s']:.1f}"]
+        pgv = runs.get("pgv", {}).get("cpu_s")
+
+        def ratio(method):
+            if pgv is None or method not in runs:
+                return "-"
+            return f"{runs[method]['cpu_s'] / pgv:.1f}x"
+
+        auto = runs.get("auto")
+        best, gap = "-", "-"
+        if auto is not None and auto.get("two_step_s"):
+            best = f"{auto['two_step_method']} {auto['two_step_s']:.4f}"
+            gap = f"{100 * (auto['two_step_s'] / auto['t_f'] - 1):.1f} %"
+        cells += [ratio("collocation"), ratio("auto"), best, gap]
+        print(f"| {task.stem} | " + " | ".join(cells) + " |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
