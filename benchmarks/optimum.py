@@ -76,20 +76,20 @@ def main() -> None:
             run = runs[method]
             t_f = f"{run['t_f']:.4f}" if run["status"] == "ok" else run["status"]
             cells += [t_f, f"{run['cpu_s']:.1f}"]
-        pgv = runs.get("pgv", {}).get("cpu_s")
-
-        def ratio(method):
-            if pgv is None or method not in runs:
-                return "-"
-            return f"{runs[method]['cpu_s'] / pgv:.1f}x"
-
         auto = runs.get("auto")
         best, gap = "-", "-"
         if auto is not None and auto.get("two_step_s"):
             best = f"{auto['two_step_method']} {auto['two_step_s']:.4f}"
             gap = f"{100 * (auto['two_step_s'] / auto['t_f'] - 1):.1f} %"
-        cells += [ratio("collocation"), ratio("auto"), best, gap]
+        cells += [_ratio(runs, "collocation"), _ratio(runs, "auto"), best, gap]
         print(f"| {task.stem} | " + " | ".join(cells) + " |", flush=True)
+
+
+def _ratio(runs: dict, method: str) -> str:
+    """A method's CPU over PGV's."""
+    if "pgv" not in runs or method not in runs:
+        return "-"
+    return f"{runs[method]['cpu_s'] / runs['pgv']['cpu_s']:.1f}x"
 
 
 if __name__ == "__main__":
