@@ -146,8 +146,14 @@ class AlongPath:
         )
         return np.concatenate([np.ones(robot.n), velocity, acceleration, [1.0, 1 / T, 1 / T**2]])
 
-    def _nlp(self, intervals: int, warm: bool | str = False, barrier: float | None = None) -> _Nlp:
-        key = (intervals, warm, barrier)
+    def _nlp(
+        self,
+        intervals: int,
+        warm: bool | str = False,
+        barrier: float | None = None,
+        tol: float | None = None,
+    ) -> _Nlp:
+        key = (intervals, warm, barrier, tol)
         if key in self._nlps:
             return self._nlps[key]
         robot, n, limits, width = self.robot, self.robot.n, self.limits, self.width
@@ -223,6 +229,7 @@ class AlongPath:
                 if barrier is None
                 else {"mu_init": barrier}
             ),  # fmt: skip
+            **({} if tol is None else {"tol": tol}),
             **self.settings.ipopt,
         }
         extra = {"jac_g": constraint_jacobian(len(scale), g.numel(), pieces)}
@@ -290,9 +297,15 @@ class AlongPath:
         nlp = self._nlp(intervals)
         return ca.Function("constraints", [nlp.w], [nlp.g])
 
-    def build(self, intervals: int, warm: bool = False, barrier: float | None = None) -> None:
+    def build(
+        self,
+        intervals: int,
+        warm: bool = False,
+        barrier: float | None = None,
+        tol: float | None = None,
+    ) -> None:
         """Build the NLP on ``intervals`` intervals now (before forking workers)."""
-        self._nlp(intervals, warm, barrier)
+        self._nlp(intervals, warm, barrier, tol)
 
     def solve(
         self,
@@ -300,6 +313,7 @@ class AlongPath:
         warm: bool = False,
         barrier: float | None = None,
         tightening: Tightening | None = None,
+        tol: float | None = None,
     ) -> PathSolution:
         """One IPOPT solve on the guess's mesh.
 
@@ -311,9 +325,10 @@ class AlongPath:
                 another basin.
             barrier: IPOPT's initial barrier parameter mu_init (None: its default).
             tightening: Bounds tighter than the limits, where a check found excesses.
+            tol: IPOPT's convergence tolerance (None: the task's, or IPOPT's 1e-8).
         """
         n, intervals = self.robot.n, guess.intervals
-        nlp = self._nlp(intervals, warm, barrier)
+        nlp = self._nlp(intervals, warm, barrier, tol)
         lbg, ubg = nlp.lbg, nlp.ubg
         if tightening is not None and tightening.tightened:
             lbg, ubg = tightening.bounds(
@@ -321,7 +336,7 @@ class AlongPath:
             )
         same_mesh = warm and guess.multipliers is not None
         if same_mesh:
-            nlp = self._nlp(intervals, "same_mesh", barrier)
+            nlp = self._nlp(intervals, "same_mesh", barrier, tol)
         knots = np.hstack([guess.q, guess.qd, guess.qdd, guess.s[:, None], guess.sd[:, None],
                            guess.sdd[:, None]])  # fmt: skip
         x0 = np.concatenate([[guess.t_f], knots.ravel()]) / nlp.scale

@@ -61,21 +61,24 @@ def refine(
     progress: Callable[[str], None] | None,
     budget: Budget,
 ) -> list[tuple[PathSolution, PlanCheck]]:
-    """The solution solved again on each finer mesh, warm-started from the last.
+    """The solution solved again on each mesh, warm-started from the last.
 
-    Stops at a mesh where IPOPT fails (its solution would not be a plan), or
-    when the budget is spent.
+    A mesh of the solution's own intervals polishes it (at IPOPT's full
+    tolerance, from its multipliers); a finer one refines it. Stops at a mesh
+    where IPOPT fails (its solution would not be a plan), or when the budget
+    is spent.
     """
     chain = []
     for intervals in meshes:
         if not budget.left:
             break
+        what = "polished" if intervals == solution.intervals else "refined"
         while solution.intervals < intervals:
             solution = solution.refined()
         solution = budget.solve(nlp, solution, warm=True)
         if progress is not None:
             progress(
-                f"refined on {solution.intervals} intervals: {solution.status}, "
+                f"{what} on {solution.intervals} intervals: {solution.status}, "
                 f"t_f = {solution.t_f:.4f} s, {solution.iterations} iterations, "
                 f"{solution.wall_s:.2f} s"
             )
