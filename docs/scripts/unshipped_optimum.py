@@ -44,8 +44,9 @@ def main() -> None:
             if default.status == "ok" and finer.status == "ok"
             else "-"
         )
-        print(f"| {problem.robot.name} | {task.stem} | {problem.robot.n}, {problem.robot.m} | "
-              f"{two_step} | {duration(default)} | {gap} | {duration(finer)} | {excess} |")  # fmt: skip
+        arm = f"{problem.robot.name} | {task.stem} | {problem.robot.n}, {problem.robot.m}"
+        print(f"| {arm} | {two_step} | {duration(default)} | {gap} | {duration(finer)} | "
+              f"{excess} |")  # fmt: skip
 
 
 if __name__ == "__main__":
