@@ -50,6 +50,20 @@ class Excess:
         over = np.any(self.torque > 1.0, axis=1) | (self.speed > 1.0) | (self.acceleration > 1.0)
         return int(np.sum(over))
 
+    def halved(self) -> Excess:
+        """The excess each half of every interval is expected to reach on twice the intervals.
+
+        Between the points where the NLP bounds a limit, a smooth torque (or
+        speed) departs from its bounded values by O(h^2): a quarter of the
+        excess on half the interval length.
+        """
+
+        def half(ratio: np.ndarray) -> np.ndarray:
+            expected = np.where(ratio > 1.0, 1.0 + 0.25 * (ratio - 1.0), ratio)
+            return np.repeat(expected, 2, axis=0)
+
+        return Excess(half(self.torque), half(self.speed), half(self.acceleration))
+
     def tighten(self, tightening: Tightening, margin: float) -> Tightening:
         """``tightening`` with each exceeded interval's bounds divided by its excess.
 

@@ -243,9 +243,9 @@ def plan_along_path(
         meshes = settings.refine or tuple(
             m for m in (2 * solution.intervals,) if m <= settings.max_intervals
         )
-        chain = refine(nlp, problem, solution, meshes, progress, budget)
+        chain, tightening = refine(nlp, problem, solution, meshes, progress, budget)
         last = chain[-1][0] if chain else solution
-        chain += settle(nlp, problem, last, progress, budget)
+        chain += settle(nlp, problem, last, progress, budget, tightening if chain else None)
         spent = budget.spent
         refinements += [_record(name, mesh, mesh_check) for mesh, mesh_check in chain]
         verified += [(name, mesh, mesh_check) for mesh, mesh_check in chain if mesh_check.passed]

@@ -60,32 +60,42 @@ def refine(
     meshes: tuple[int, ...],
     progress: Callable[[str], None] | None,
     budget: Budget,
-) -> list[tuple[PathSolution, PlanCheck]]:
-    """The solution solved again on each mesh, warm-started from the last.
+) -> tuple[list[tuple[PathSolution, PlanCheck]], Tightening]:
+    """The solution solved again on each finer mesh, warm-started from the last.
 
-    A mesh of the solution's own intervals polishes it (at IPOPT's full
-    tolerance, from its multipliers); a finer one refines it. Stops at a mesh
-    where IPOPT fails (its solution would not be a plan), or when the budget
-    is spent.
+    The excess the dense check finds between the knots of one mesh predicts
+    the next one's (a quarter of it, :meth:`Excess.halved`): each finer mesh
+    is solved with its bounds tightened by that much where the last one
+    exceeded them, which saves the settling a round on most tasks. Stops at a
+    mesh where IPOPT fails (its solution would not be a plan), or when the
+    budget is spent.
+
+    Returns:
+        Each mesh's solution and check, and the tightening of the last.
     """
     chain = []
+    tightening = Tightening.none(solution.intervals, problem.robot.n)
+    excess = dense_check(problem, solution)[1]
     for intervals in meshes:
         if not budget.left:
             break
-        what = "polished" if intervals == solution.intervals else "refined"
         while solution.intervals < intervals:
-            solution = solution.refined()
-        solution = budget.solve(nlp, solution, warm=True)
+            solution, tightening = solution.refined(), tightening.refined()
+            excess = excess.halved()
+        if excess.exceeded:
+            tightening = excess.tighten(tightening, TIGHTENING_MARGIN)
+        solution = budget.solve(nlp, solution, warm=True, tightening=tightening)
         if progress is not None:
             progress(
-                f"{what} on {solution.intervals} intervals: {solution.status}, "
+                f"refined on {solution.intervals} intervals: {solution.status}, "
                 f"t_f = {solution.t_f:.4f} s, {solution.iterations} iterations, "
                 f"{solution.wall_s:.2f} s"
             )
         if not solution.success:
             break
-        chain.append((solution, check(problem, solution)))
-    return chain
+        verified, excess = dense_check(problem, solution)
+        chain.append((solution, verified))
+    return chain, tightening
 
 
 def settle(
@@ -94,6 +104,7 @@ def settle(
     solution: PathSolution,
     progress: Callable[[str], None] | None,
     budget: Budget,
+    tightening: Tightening | None = None,
 ) -> list[tuple[PathSolution, PlanCheck]]:
     """The solution solved again until its dense check passes: tighter bounds, finer meshes.
 
@@ -102,7 +113,8 @@ def settle(
     the tolerance (O(h^2) between knots) halves the intervals.
     """
     chain: list[tuple[PathSolution, PlanCheck]] = []
-    tightening = Tightening.none(solution.intervals, problem.robot.n)
+    if tightening is None or len(tightening.torque_middles) != solution.intervals:
+        tightening = Tightening.none(solution.intervals, problem.robot.n)
     for _ in range(SETTLE_ROUNDS):
         verified, excess = dense_check(problem, solution)
         if verified.passed or not solution.success or not budget.left:

@@ -3,8 +3,8 @@
 # vertical circle of radius 0.1 m through f(q0), at the defaults. The wrist
 # (joint 5) turns far under WPV's inertia weight: the joint-range term of
 # step 1 keeps it in its range, and step 2 refines its grid once (see the
-# notes that `redopt plan` prints). Without a method, auto keeps the fastest
-# of PGV, WPV and ACC; -m collocation gives the path optimum (0.4102 s).
+# notes that `redopt plan` prints). Without a method, the plan is the path
+# optimum (0.4120 s), seeded by PGV, WPV and ACC; -m pgv|wpv|acc keeps one.
 #
 #   redopt plan tasks/examples/xarm7_circle.yaml [-m pgv|wpv|acc|collocation]
 name: xarm7_circle
