@@ -70,6 +70,12 @@ SAME_MESH = {
 
 NO_GRADIENT = {"calc_lam_p": False, "bound_consistency": False}
 
+#: MUMPS orders the KKT matrix by approximate minimum degree (AMD) rather
+#: than by its automatic choice: on the banded matrices of a mesh along the
+#: path, IPOPT's time falls from 2.6-3.2 s to 1.3-1.8 s on the LWR line and
+#: from 1.7 to 1.45 s on the xArm 7 circle, the same solutions.
+LINEAR_SOLVER = {"mumps_pivot_order": 0}
+
 
 @dataclass
 class _Nlp:
@@ -220,6 +226,7 @@ class AlongPath:
             "sb": "yes",
             **self.settings.time_limits(along_path=True),
             "max_iter": 3000,
+            **LINEAR_SOLVER,
             **(
                 SAME_MESH
                 if warm == "same_mesh"
