@@ -176,6 +176,11 @@ def plan(
                 f"torques or velocities between the {first[0]} TOPP grid points reached "
                 f"{first[2]:.4f} of their limits; step 2 ran again on {last[0]} points"
             )
+            if topp.torque_tightening > 1.0:
+                note += (
+                    f", its torque bound at 1/{topp.torque_tightening:.5f} of the limits "
+                    "(an excess finer grids did not shrink)"
+                )
         result.notes.append(f"{note} (worst {last[2]:.4f}; topp.regrid, summary.json topp_regrid)")
     start = time.perf_counter()
     rows = max(MIN_TRAJECTORY_ROWS, int(np.ceil(result.timing.duration * TRAJECTORY_RATE_HZ)) + 1)

@@ -14,7 +14,7 @@ from redopt.planner import plan
 from redopt.results import PlanCheck
 from redopt.timing import ToppSettings
 from redopt.timing.topp import interval_velocity_bounds
-from tests.conftest import TASK_3R_LINE
+from tests.conftest import ROOT, TASK_3R_LINE
 
 
 @pytest.fixture(scope="module")
@@ -101,3 +101,17 @@ def test_every_two_step_plan_bounds_velocity_between_its_grid_points():
     assert np.all(bounds[index + 1] <= least * (1 + 1e-3))
     assert result.check.max_velocity_ratio <= 1.0001
     assert result.check.samples >= 40 * (len(grid) - 1)
+
+
+def test_a_torque_excess_finer_grids_do_not_shrink_tightens_step_2s_bound():
+    """TIAGo's arm on a circle (ACC): 1.7e-4 over its torque limits on 1000 intervals, 1.5e-4 on
+    2000; doubling on to 16000 intervals took 5 s. The bound is tightened by the excess instead."""
+    task = TaskSource.from_file(ROOT / "tests" / "data" / "unshipped" / "tiago_arm_circle.yaml")
+    result = plan(task.with_method("acc").build())
+    assert result.status == "ok", result.message
+    points = [grid[0] for grid in result.regrid]
+    assert points == [1001, 2001, 2001], result.regrid
+    first, finer, tightened = (grid[2] for grid in result.regrid)
+    assert finer - 1.0 > 0.5 * (first - 1.0) > 0.0
+    assert result.check.max_torque_ratio <= 1.0001 and tightened <= 1.0001
+    assert "its torque bound at 1/1.000" in result.notes[0]

@@ -22,6 +22,9 @@ MODEL_EXCESS = 1.003
 #: A tightened bound of the third-order program aims this far below the excess found.
 TIGHTENING_MARGIN = 1.0005
 
+#: TOPP-RA's tightened torque bound aims this far below the excess found.
+TOPP_TIGHTENING_MARGIN = 1.00002
+
 
 def between_grid_points(check) -> bool:
     """Whether every violation is a limit excess step 2 enforces (a finer grid reduces it)."""
@@ -42,10 +45,28 @@ def finer_grid(result: PlanResult, topp: ToppSettings) -> ToppSettings | None:
         return None
     if topp.torque_rate is not None:
         return _retimed(result.check, topp)
+    if _torque_excess_persists(result):
+        ratio = result.check.max_torque_ratio * TOPP_TIGHTENING_MARGIN
+        return dataclasses.replace(topp, torque_tightening=topp.torque_tightening * ratio)
     points = 2 * (len(result.timing.grid) - 1) + 1
     if points > topp.max_gridpoints:
         return None
     return dataclasses.replace(topp, gridpoints=points, refine_tolerance=None)
+
+
+def _torque_excess_persists(result: PlanResult) -> bool:
+    """Whether a finer grid left the torque excess above half of what it was.
+
+    Between grid points an excess shrinks about fourfold per halving; one
+    that does not (TIAGo's arm on a circle: 1.7e-4, 1.5e-4, 1.3e-4 over 1000
+    to 4000 intervals) is not the grid's, and the torque bound of step 2 is
+    tightened by it instead.
+    """
+    check = result.check
+    if not result.regrid or any(not v.startswith("torque") for v in check.violations):
+        return False
+    before, now = result.regrid[-1][2], grid_outcome(result)[2]
+    return now - 1.0 > 0.5 * (before - 1.0)
 
 
 def _retimed(check, topp: ToppSettings) -> ToppSettings | None:

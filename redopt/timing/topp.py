@@ -52,9 +52,9 @@ class ToppSettings(AppliedLimits):
         rate_tightening: The program's torque-rate bound is the applied one
             divided by this (>= 1; set by the planner when the check finds the
             rates of the motion above the bound).
-        torque_tightening: Likewise for the program's torque bound (set when
-            the motion's RNEA torques exceed it by a model's error, not a
-            mesh's).
+        torque_tightening: Likewise for the torque bound of the program (the
+            third-order one, or TOPP-RA's), set when the motion's RNEA torques
+            exceed it by an excess that finer grids do not shrink.
     """
 
     gridpoints: int | None = None
@@ -342,9 +342,12 @@ def _parameterize_on(
 ) -> TimeParameterization:
     a, b, g = dynamics_coefficients(robot, joint_path, grid)
     torque_limits = settings.torque_limits(robot)
+    # The bound TOPP-RA enforces: below the limit when the check found the
+    # torques over it by an excess that finer grids do not shrink.
+    program_torque = torque_limits / settings.torque_tightening
     velocity_limits = settings.velocity_limits(robot)
     qp, qpp = joint_path(grid, 1), joint_path(grid, 2)
-    mvc_t = torque_mvc(a, b, g, torque_limits)
+    mvc_t = torque_mvc(a, b, g, program_torque)
     mvc_v = velocity_mvc(qp, velocity_limits)
 
     # toppra (and the matplotlib it imports) loads only when step 2 runs.
@@ -352,7 +355,7 @@ def _parameterize_on(
 
     constraints = []
     if settings.torque:
-        constraints.append(toppra_backend.symmetric_constraint(a, b, g, torque_limits))
+        constraints.append(toppra_backend.symmetric_constraint(a, b, g, program_torque))
     if settings.velocity:
         bounds = interval_velocity_bounds(joint_path, grid, velocity_limits)
         constraints.append(toppra_backend.speed_bound_constraint(bounds))
