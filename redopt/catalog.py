@@ -156,8 +156,9 @@ PLANNERS = Registry(
     *scheme_entries(),
     Entry(
         "auto",
-        "redopt.planner:best_of_schemes",
-        "PGV, WPV and ACC, each with its section's parameters: the fastest plan that passes",
+        "redopt.planner:default_plan",
+        "the path optimum seeded by PGV, WPV and ACC (each with its section's parameters), "
+        "or the fastest of their plans if the optimum does not pass or is slower",
         PATH_TASK,
         "tab:brown",
     ),

@@ -138,9 +138,9 @@ def with_path_optimum(source: TaskSource) -> TaskSource:
 def _scheme_of_grid(source: TaskSource, keys: list[str]) -> TaskSource:
     """The scheme a grid tunes, when the task runs ``auto`` and the grid is one scheme's.
 
-    Auto keeps the fastest of the three schemes, so a grid over
-    ``planner.acc.*`` would mostly report PGV's or WPV's time: such a grid
-    runs ACC alone.
+    Auto is the path optimum seeded by the three schemes (or the fastest of
+    them), so a grid over ``planner.acc.*`` would mostly report another
+    method's time: such a grid runs ACC alone.
     """
     planner = source.data.get("planner")
     method = planner.get("method", "auto") if isinstance(planner, dict) else "auto"
