@@ -179,7 +179,7 @@ def plan(
             if topp.torque_tightening > 1.0:
                 note += (
                     f", its torque bound at 1/{topp.torque_tightening:.5f} of the limits "
-                    "(an excess finer grids did not shrink)"
+                    "(its last run: a small excess removed on the same grid)"
                 )
         result.notes.append(f"{note} (worst {last[2]:.4f}; topp.regrid, summary.json topp_regrid)")
     start = time.perf_counter()

@@ -103,15 +103,16 @@ def test_every_two_step_plan_bounds_velocity_between_its_grid_points():
     assert result.check.samples >= 40 * (len(grid) - 1)
 
 
-def test_a_torque_excess_finer_grids_do_not_shrink_tightens_step_2s_bound():
-    """TIAGo's arm on a circle (ACC): 1.7e-4 over its torque limits on 1000 intervals, 1.5e-4 on
-    2000; doubling on to 16000 intervals took 5 s. The bound is tightened by the excess instead."""
-    task = TaskSource.from_file(ROOT / "tests" / "data" / "unshipped" / "tiago_arm_circle.yaml")
-    result = plan(task.with_method("acc").build())
+def test_step_2s_last_run_tightens_its_torque_bound_by_an_excess_doubling_did_not_halve():
+    """TIAGo's arm on a circle (ACC) is 1.7e-4 over its torque limits on 1000 intervals and
+    1.5e-4 on 2000 (by default it doubles on to 16000, about 5 s). With two regrids allowed,
+    the last runs on 2000 intervals again with its torque bound that much lower, and passes."""
+    path = ROOT / "tests" / "data" / "unshipped" / "tiago_arm_circle.yaml"
+    task = TaskSource.from_file(path, {"topp.regrid": 2}).with_method("acc")
+    result = plan(task.build())
     assert result.status == "ok", result.message
-    points = [grid[0] for grid in result.regrid]
-    assert points == [1001, 2001, 2001], result.regrid
-    first, finer, tightened = (grid[2] for grid in result.regrid)
-    assert finer - 1.0 > 0.5 * (first - 1.0) > 0.0
-    assert result.check.max_torque_ratio <= 1.0001 and tightened <= 1.0001
+    assert [grid[0] for grid in result.regrid] == [1001, 2001, 2001], result.regrid
+    first, doubled, tightened = (grid[2] for grid in result.regrid)
+    assert doubled - 1.0 > 0.5 * (first - 1.0) > 0.0
+    assert tightened <= 1.0001 and result.check.max_torque_ratio <= 1.0001
     assert "its torque bound at 1/1.000" in result.notes[0]

@@ -25,6 +25,11 @@ TIGHTENING_MARGIN = 1.0005
 #: TOPP-RA's tightened torque bound aims this far below the excess found.
 TOPP_TIGHTENING_MARGIN = 1.00002
 
+#: A TOPP-RA torque excess up to this ratio may be tightened away; a larger
+#: one is the grid's (between its points), and only a finer grid removes it
+#: without slowing the motion by as much.
+TOPP_TIGHTENABLE = 1.001
+
 
 def between_grid_points(check) -> bool:
     """Whether every violation is a limit excess step 2 enforces (a finer grid reduces it)."""
@@ -45,28 +50,40 @@ def finer_grid(result: PlanResult, topp: ToppSettings) -> ToppSettings | None:
         return None
     if topp.torque_rate is not None:
         return _retimed(result.check, topp)
-    if _torque_excess_persists(result):
+    points = 2 * (len(result.timing.grid) - 1) + 1
+    if _tighten_instead(result, topp, points):
         ratio = result.check.max_torque_ratio * TOPP_TIGHTENING_MARGIN
         return dataclasses.replace(topp, torque_tightening=topp.torque_tightening * ratio)
-    points = 2 * (len(result.timing.grid) - 1) + 1
     if points > topp.max_gridpoints:
         return None
     return dataclasses.replace(topp, gridpoints=points, refine_tolerance=None)
 
 
-def _torque_excess_persists(result: PlanResult) -> bool:
-    """Whether a finer grid left the torque excess above half of what it was.
+def _tighten_instead(result: PlanResult, topp: ToppSettings, points: int) -> bool:
+    """Whether step 2's last run should tighten its torque bound rather than double its grid.
 
-    Between grid points an excess shrinks about fourfold per halving; one
-    that does not (TIAGo's arm on a circle: 1.7e-4, 1.5e-4, 1.3e-4 over 1000
-    to 4000 intervals) is not the grid's, and the torque bound of step 2 is
-    tightened by it instead.
+    Between grid points an excess shrinks about fourfold per halving, and a
+    finer grid also finds a shorter t_f (the 3R line under WPV: 0.6005 s on
+    8001 points, 0.6002 s on 16001), so doubling comes first. On the last run
+    allowed (``topp.regrid``, ``topp.max_gridpoints``) a torque excess of at
+    most :data:`TOPP_TIGHTENABLE` is removed on the same grid instead, by a
+    torque bound that much below the limits, when doubling would not remove
+    it: a quarter of it would still fail the check, or the last doubling did
+    not even halve it (TIAGo's arm on a circle under ACC: 1.7e-4 on 1000
+    intervals, 1.5e-4 on 2000).
     """
     check = result.check
-    if not result.regrid or any(not v.startswith("torque") for v in check.violations):
+    if any(not v.startswith("torque") for v in check.violations):
         return False
-    before, now = result.regrid[-1][2], grid_outcome(result)[2]
-    return now - 1.0 > 0.5 * (before - 1.0)
+    if check.max_torque_ratio > TOPP_TIGHTENABLE:
+        return False
+    if points > topp.max_gridpoints:
+        return True
+    if len(result.regrid) + 1 < topp.regrid:
+        return False
+    excess = check.max_torque_ratio - 1.0
+    stalled = bool(result.regrid) and excess > 0.5 * (result.regrid[-1][2] - 1.0)
+    return stalled or 0.25 * excess > check.tolerance
 
 
 def _retimed(check, topp: ToppSettings) -> ToppSettings | None:

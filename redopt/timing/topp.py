@@ -53,8 +53,8 @@ class ToppSettings(AppliedLimits):
             divided by this (>= 1; set by the planner when the check finds the
             rates of the motion above the bound).
         torque_tightening: Likewise for the torque bound of the program (the
-            third-order one, or TOPP-RA's), set when the motion's RNEA torques
-            exceed it by an excess that finer grids do not shrink.
+            third-order one, or TOPP-RA's on its last run), set when the motion's
+            RNEA torques exceed it by a small excess.
     """
 
     gridpoints: int | None = None
@@ -342,8 +342,8 @@ def _parameterize_on(
 ) -> TimeParameterization:
     a, b, g = dynamics_coefficients(robot, joint_path, grid)
     torque_limits = settings.torque_limits(robot)
-    # The bound TOPP-RA enforces: below the limit when the check found the
-    # torques over it by an excess that finer grids do not shrink.
+    # The bound TOPP-RA enforces: below the limit on step 2's last run, when
+    # the check found the torques over it by a small excess (timing.regrid).
     program_torque = torque_limits / settings.torque_tightening
     velocity_limits = settings.velocity_limits(robot)
     qp, qpp = joint_path(grid, 1), joint_path(grid, 2)
