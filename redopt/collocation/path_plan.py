@@ -252,6 +252,10 @@ def plan_along_path(
         if any(mesh_check.passed for _, mesh_check in chain) or spent >= settings.budget_cpu_s:
             break
     winner, best, best_check = min(verified or candidates, key=lambda c: c[1].t_f)
+    # The meshes solved, not only those the task named (a refinement or the
+    # settling may add finer ones).
+    meshes_solved = {settings.intervals, *(record["intervals"] for record in refinements)}
+    result.params["intervals"] = sorted(meshes_solved)
     result.step2_wall_s = time.perf_counter() - begin
     result.collocation = {
         "starts": records,
