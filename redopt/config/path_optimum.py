@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from redopt.catalog import SCHEMES
+from redopt.collocation.settings import CollocationSettings
 from redopt.config.budget import MAX_CHECK_SAMPLES, within
 from redopt.config.source import TaskSource
 from redopt.config.task import TaskFile
@@ -24,11 +25,10 @@ def path_collocation_settings(source: TaskSource, task: TaskFile):
     :func:`unsupported_by_optimum`); a named scheme has none (None).
 
     The first mesh is ``collocation.intervals`` (50 unless given); without a
-    ``refine`` list, the winner is refined only where its dense check asks for
-    it (a path error, or a limit exceeded by more than a tightening fixes).
+    ``refine`` list, the winner is solved again on twice the intervals, and
+    finer only where its dense check asks for it (a path error, or a limit
+    exceeded by more than a tightening fixes).
     """
-    from redopt.collocation.settings import CollocationSettings
-
     method = task.planner.method
     if method in SCHEMES or (method == "auto" and unsupported_by_optimum(task)):
         return None
