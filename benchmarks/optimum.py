@@ -1,6 +1,6 @@
 """The path optimum against the two-step plans: t_f, CPU, their ratio and the gap.
 
-Run: python benchmarks/optimum.py [TASK ...] [--methods pgv,collocation,auto]
+Run: python benchmarks/optimum.py [TASK ...] [--methods pgv,collocation,auto] [--repeat 3]
 
 Each plan runs in a fresh Python process (the compile cache on disk warm,
 nothing in memory) and its CPU time is measured there around
@@ -8,13 +8,16 @@ nothing in memory) and its CPU time is measured there around
 of redopt not. Per task it prints t_f and CPU [s] of each method, the CPU
 of collocation and of the default plan (auto) over PGV's, and the gap of
 the best two-step plan (the default plan's ``two_step_s``) to the optimum.
-Run it twice: the first run may fill the compile cache.
+Each CPU time is the median of ``--repeat`` runs (a 2-core machine's
+figures vary by 20-40 % from run to run). Run it twice: the first run may
+fill the compile cache.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import statistics
 import subprocess
 import sys
 from pathlib import Path
@@ -45,21 +48,25 @@ print(json.dumps({"status": str(result.status), "t_f": result.duration_s, "cpu_s
 """
 
 
-def measure(task: Path, method: str) -> dict:
-    """One plan of ``task`` by ``method`` in a fresh process."""
-    output = subprocess.run(
-        [sys.executable, "-c", CHILD, str(task), method],
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    return json.loads(output.stdout.strip().splitlines()[-1])
+def measure(task: Path, method: str, repeat: int = 1) -> dict:
+    """Plans of ``task`` by ``method``, each in a fresh process: the last, with the median CPU."""
+    runs = []
+    for _ in range(repeat):
+        output = subprocess.run(
+            [sys.executable, "-c", CHILD, str(task), method],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        runs.append(json.loads(output.stdout.strip().splitlines()[-1]))
+    return {**runs[-1], "cpu_s": statistics.median(run["cpu_s"] for run in runs)}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("tasks", nargs="*", default=DEFAULT_TASKS)
     parser.add_argument("--methods", default="pgv,collocation,auto")
+    parser.add_argument("--repeat", type=int, default=3, help="runs per CPU figure (median)")
     args = parser.parse_args()
     methods = args.methods.split(",")
     print(
@@ -70,7 +77,7 @@ def main() -> None:
     print("|---" * (2 + 2 * len(methods) + 3) + "|")
     for name in args.tasks:
         task = Path(name) if Path(name).is_absolute() else ROOT / name
-        runs = {method: measure(task, method) for method in methods}
+        runs = {method: measure(task, method, args.repeat) for method in methods}
         cells = []
         for method in methods:
             run = runs[method]

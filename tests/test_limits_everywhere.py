@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from redopt.collocation.along_path import AlongPath
-from redopt.collocation.excess import dense_check
+from redopt.collocation.excess import dense_check, slowing_to_limits
 from redopt.collocation.path_solution import guess_from_samples
 from redopt.collocation.tightening import Tightening
 from redopt.config.source import TaskSource
@@ -60,6 +60,59 @@ def test_tightening_the_bounds_where_they_were_exceeded_brings_them_within(first
     assert tightening.tightened
     assert 0.98 < np.min(tightening.torque_middles) < 1.0
     assert np.mean(tightening.torque_middles == 1.0) > 0.5
+
+
+def test_a_slowed_motion_is_the_same_path_in_stretched_time(first_mesh):
+    _, _, solution = first_mesh
+    k = 1.01
+    slowed = solution.time_scaled(k)
+    times = np.linspace(0.0, solution.t_f, 333)
+    q, qd, qdd = solution.states(times)
+    s, sd, sdd = solution.path_states(times)
+    q_k, qd_k, qdd_k = slowed.states(k * times)
+    s_k, sd_k, sdd_k = slowed.path_states(k * times)
+    assert slowed.t_f == pytest.approx(k * solution.t_f, rel=1e-15)
+    np.testing.assert_allclose(q_k, q, atol=1e-12)
+    np.testing.assert_allclose(qd_k, qd / k, atol=1e-12)
+    np.testing.assert_allclose(qdd_k, qdd / k**2, atol=1e-10)
+    np.testing.assert_allclose(np.column_stack([s_k, sd_k, sdd_k]),
+                               np.column_stack([s, sd / k, sdd / k**2]), atol=1e-10)  # fmt: skip
+    assert slowed.multipliers is None
+
+
+@pytest.fixture(scope="module")
+def ur10_motion():
+    """The UR10 line's PGV plan as a motion on 50 knots: gravity carries much of its torque."""
+    source = TaskSource.from_file(ROOT / "tasks/thesis/ch2_ur10_line.yaml")
+    problem = source.with_method("pgv").build()
+    t = plan(problem).trajectory
+    return problem, guess_from_samples(t.t, t.q, t.qd, t.qdd, t.s, t.sd, t.sdd, 50)
+
+
+def test_the_least_slowing_that_keeps_every_limit(ur10_motion):
+    problem, motion = ur10_motion
+    problem = dataclasses.replace(problem, topp=dataclasses.replace(problem.topp,
+                                                                    torque_scale=0.97))  # fmt: skip
+    verified, _ = dense_check(problem, motion)
+    assert verified.max_torque_ratio > 1.01
+    factor = slowing_to_limits(problem, motion)
+    # (The motion between these knots leaves the path: only its limits are looked at.)
+    within, _ = dense_check(problem, motion.time_scaled(factor * (1 + 1e-9)))
+    assert max(within.max_torque_ratio, within.max_velocity_ratio) <= 1.0 + 1e-9
+    short, _ = dense_check(problem, motion.time_scaled(1.0 + 0.99 * (factor - 1.0)))
+    assert max(short.max_torque_ratio, short.max_velocity_ratio) > 1.0
+    # The dynamic torques fall as 1 / k^2, gravity's do not: k is above sqrt(r).
+    assert factor > 1.05 * np.sqrt(verified.max_torque_ratio)
+
+
+def test_no_slowing_helps_where_gravity_alone_exceeds_a_torque_limit(ur10_motion):
+    problem, motion = ur10_motion
+    robot = problem.robot
+    gravity = robot.inverse_dynamics_along(motion.q, 0 * motion.q, 0 * motion.q)
+    scale = 0.9 * float(np.max(np.abs(gravity) / problem.topp.torque_limits(robot)))
+    weak = dataclasses.replace(problem, topp=dataclasses.replace(problem.topp,
+                                                                 torque_scale=scale))  # fmt: skip
+    assert slowing_to_limits(weak, motion) is None
 
 
 def test_a_tightening_on_a_finer_mesh_keeps_its_factors():

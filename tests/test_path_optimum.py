@@ -276,3 +276,28 @@ def test_a_spline_through_the_line_has_the_lines_optimum(tmp_path, optimum_probl
     spline, line = from_pgv(problem), from_pgv(optimum_problem)
     assert spline.status == "ok" and line.status == "ok", spline.message
     assert spline.duration_s == pytest.approx(line.duration_s, rel=1e-3)
+
+
+def test_each_barrier_parameter_may_find_another_optimum_and_the_fastest_is_kept():
+    """The UR10 line: from mu_init 0.1 IPOPT ends in a basin 5 % slower than from 1e-3."""
+    source = TaskSource.from_file(ROOT / "tasks/thesis/ch2_ur10_line.yaml")
+
+    def optimum(barriers):
+        override = {} if barriers is None else {"collocation.barriers": barriers}
+        problem = TaskSource.from_file(source.path, override).with_method("collocation").build()
+        return plan(problem)
+
+    default, large, both = optimum(None), optimum([0.1]), optimum([0.1, 1e-3])
+    assert default.status == large.status == both.status == "ok"
+    assert default.collocation["starts"][0]["mu_init"] == 1e-3
+    assert default.duration_s < 0.97 * large.duration_s
+    assert {r["mu_init"] for r in both.collocation["starts"]} == {0.1, 1e-3}
+    assert both.duration_s == pytest.approx(default.duration_s, rel=1e-3)
+
+
+def test_barrier_parameters_are_the_path_optimums_only():
+    task = ROOT / "tasks/thesis/ch2_3r_ptp_task1.yaml"
+    with pytest.raises(InputError, match=r"collocation\.barriers"):
+        TaskSource.from_file(task, {"collocation.barriers": [0.01]}).build()
+    with pytest.raises(InputError, match=r"barriers"):
+        TaskSource.from_file(TASK_3R_LINE, {"collocation.barriers": [0.0]}).build()

@@ -10,6 +10,8 @@ from __future__ import annotations
 import argparse
 from collections.abc import Callable
 
+from redopt.api import load_task, plan
+
 
 def small(error: float) -> str:
     """A path error [m]; below 1e-10 it is rounding, which differs between machines."""
@@ -33,3 +35,17 @@ def print_parts(parts: dict[str, Callable[[], None]], description: str) -> None:
     for name in parser.parse_args().part or parts:
         print(f"<!-- part: {name} -->")
         parts[name]()
+
+
+#: The broadest search the docs compare the default plan with: every warm
+#: start, four initial barrier parameters, twice the intervals and refined.
+BROAD_SEARCH = {
+    "collocation.intervals": 100,
+    "collocation.refine": [200],
+    "collocation.barriers": [0.1, 0.01, 0.001, 0.0001],
+}
+
+
+def broad_search(task):
+    """The path optimum of ``task`` found by :data:`BROAD_SEARCH` (a PlanResult)."""
+    return plan(load_task(task, BROAD_SEARCH, method="collocation"))

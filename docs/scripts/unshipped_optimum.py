@@ -3,32 +3,32 @@
 Run: python docs/scripts/unshipped_optimum.py (needs ``pip install '.[robots]'``).
 For each task of tests/data/unshipped/ (URDF arms of example-robot-data):
 the best two-step plan (scheme, t_f), the default plan's t_f and status,
-the two-step plan's excess over it, and the path optimum found with more
-intervals (collocation.intervals 100, refined on 200): the default plan's
-excess over that finer optimum. CPU times are in benchmarks/optimum.py.
+the two-step plan's excess over it, and the path optimum of a broader
+search (every warm start, barrier parameters 0.1, 0.01, 0.001 and 1e-4,
+collocation.intervals 100 refined on 200): the default plan's excess over
+it. CPU times are in benchmarks/optimum.py.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from parts import duration
+from parts import broad_search, duration
 
 from redopt.api import load_task, plan
 
 ROOT = Path(__file__).resolve().parents[2]
 TASKS = sorted((ROOT / "tests" / "data" / "unshipped").glob("*.yaml"))
-FINER = {"collocation.intervals": 100, "collocation.refine": [200]}
 
 
 def main() -> None:
     print("| arm | task | n, m | best two-step [s] | default [s] | two-step above default "
-          "| finer optimum [s] | default above finer |")  # fmt: skip
+          "| broad search [s] | default above it |")  # fmt: skip
     print("|---|---|---|---|---|---|---|---|")
     for task in TASKS:
         problem = load_task(task)
         default = plan(problem)
-        finer = plan(load_task(task, FINER, method="collocation"))
+        finer = broad_search(task)
         two_step = (
             f"{default.two_step_method.upper()} {default.two_step_s:.4f}"
             if default.two_step_s is not None

@@ -171,25 +171,20 @@ def verify(
 
 
 def slowed(robot: Robot, solution: Solution, factor: float) -> Solution:
-    """The same joint path ``factor`` (>= 1) times slower: t * k, qd / k, qdd / k^2.
+    """The same joint path ``factor`` (>= 1) times slower (:meth:`Solution.time_scaled`).
 
     Rest to rest stays rest to rest, and the goal is the same; the torques
     are RNEA's of the slower motion (their dynamic part falls as 1 / k^2).
     """
-    k = float(factor)
-
-    def torques(q, qd, qdd):
-        return robot.inverse_dynamics_along(q, qd, qdd)
-
-    qd, qdd = solution.qd / k, None if solution.qdd is None else solution.qdd / k**2
-    middle = None
-    if solution.middle is not None:
-        q_m, qd_m, _, qdd_m = solution.middle
-        middle = (q_m, qd_m / k, torques(q_m, qd_m / k, qdd_m / k**2), qdd_m / k**2)
-    tau = solution.tau if qdd is None else torques(solution.q, qd, qdd)
-    return replace(
-        solution, t_f=solution.t_f * k, t=solution.t * k, qd=qd, qdd=qdd, tau=tau, middle=middle
-    )
+    scaled = solution.time_scaled(factor)
+    if scaled.qdd is None:
+        return scaled
+    middle = scaled.middle
+    if middle is not None:
+        q_m, qd_m, _, qdd_m = middle
+        middle = (q_m, qd_m, robot.inverse_dynamics_along(q_m, qd_m, qdd_m), qdd_m)
+    tau = robot.inverse_dynamics_along(scaled.q, scaled.qd, scaled.qdd)
+    return replace(scaled, tau=tau, middle=middle)
 
 
 #: Time scalings tried on a solution just over its limits, and the most slowing allowed.

@@ -102,9 +102,7 @@ def dense_check(problem, solution: PathSolution) -> tuple[PlanCheck, Excess]:
     """
     density, intervals = problem.check_density, solution.intervals
     robot, topp = problem.robot, problem.topp
-    times = np.linspace(0.0, solution.t_f, density * intervals + 1)
-    q, qd, qdd = solution.states(times)
-    s, sd, _ = solution.path_states(times)
+    q, qd, qdd, s, sd = _samples(problem, solution)
     verified = check_motion(
         robot, problem.path, topp, s, q, qd, qdd,
         tolerance=problem.limit_tolerance, path_tolerance_m=problem.path_tolerance_m,
@@ -130,3 +128,49 @@ def dense_check(problem, solution: PathSolution) -> tuple[PlanCheck, Excess]:
             norm = np.linalg.norm(point_acceleration, axis=1)
             acceleration = per_interval(norm / topp.path_acceleration)
     return verified, Excess(torque, speed, acceleration)
+
+
+def _samples(problem, solution: PathSolution) -> tuple[np.ndarray, ...]:
+    """q, qd, qdd, s, sd at the dense check's samples (``check_density`` per interval)."""
+    times = np.linspace(0.0, solution.t_f, problem.check_density * solution.intervals + 1)
+    q, qd, qdd = solution.states(times)
+    s, sd, _ = solution.path_states(times)
+    return q, qd, qdd, s, sd
+
+
+def slowing_to_limits(problem, solution: PathSolution) -> float | None:
+    """The least factor k >= 1 that, slowing the motion k times, keeps every limit at every sample.
+
+    Slowed k times (:meth:`PathSolution.time_scaled`), the joint path and
+    s stay; velocities fall as 1 / k, accelerations and the dynamic part of
+    the torques as 1 / k^2, and gravity's part stays: at each sample,
+    |g + d u| <= tau_max for u = 1 / k^2 holds up to u = (tau_max - sign(d) g) / |d|.
+    None when gravity alone exceeds a torque limit somewhere (no slowing helps).
+    """
+    robot, topp = problem.robot, problem.topp
+    q, qd, qdd, _, _ = _samples(problem, solution)
+    bounds = [np.ones(1)]  # u = 1: no slowing
+    if topp.torque:
+        limits = topp.torque_limits(robot)
+        gravity = robot.inverse_dynamics_along(q, np.zeros_like(qd), np.zeros_like(qdd))
+        dynamic = robot.inverse_dynamics_along(q, qd, qdd) - gravity
+        room = limits - np.sign(dynamic) * gravity
+        if np.any(np.abs(gravity) > limits):
+            return None
+        moving = np.abs(dynamic) > 0.0
+        bounds.append(room[moving] / np.abs(dynamic[moving]))
+    if topp.velocity:
+        speed = np.abs(qd) / topp.velocity_limits(robot)
+        bounds.append(1.0 / np.maximum(speed**2, 1e-300))
+    if topp.acceleration:
+        bounds.append(topp.acceleration_limits(robot) / np.maximum(np.abs(qdd), 1e-300))
+    if topp.path_limited:
+        velocity, acceleration = robot.point_motion(q, qd, qdd)
+        if topp.path_speed is not None:
+            speed = np.linalg.norm(velocity, axis=1) / topp.path_speed
+            bounds.append(1.0 / np.maximum(speed**2, 1e-300))
+        if topp.path_acceleration is not None:
+            norm = np.linalg.norm(acceleration, axis=1)
+            bounds.append(topp.path_acceleration / np.maximum(norm, 1e-300))
+    u = min(float(np.min(b)) for b in bounds if b.size)
+    return 1.0 / np.sqrt(u) if u > 0.0 else None

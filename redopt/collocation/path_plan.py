@@ -34,13 +34,6 @@ from redopt.results import NodeMotion, PlanCheck, PlanResult, PlanStatus, Trajec
 #: Rows of the time-uniform trajectory: 1 kHz, and at least this many.
 MIN_ROWS = 1000
 
-#: IPOPT's initial barrier parameters each warm start is solved with. Before
-#: s-dot was bounded between knots (its Bezier point), 0.01 reached a faster
-#: basin on the UR10 line (0.3703 s against 0.3926 s): the end effector went
-#: back along the path there. With s monotone both reach 0.3926 s, and one
-#: solve per start is enough.
-BARRIERS = (0.1,)
-
 #: IPOPT's tolerance on the first mesh, where the starts are ranked: on the
 #: LWR line each start reaches t_f within 0.05 % of its optimum in 24
 #: iterations instead of 80 at the default 1e-8. The fastest is then solved
@@ -176,7 +169,7 @@ def plan_along_path(
         )
         for start in starts
     }
-    for barrier in BARRIERS:  # before forking: the workers share them
+    for barrier in settings.barriers:  # before forking: the workers share them
         nlp.build(settings.intervals, barrier=barrier, tol=RANKING_TOL)
     records: list[dict[str, Any]] = []
     candidates: list[tuple[str, PathSolution, PlanCheck]] = []
@@ -202,7 +195,7 @@ def plan_along_path(
     _ACTIVE = (nlp, problem)
     try:
         work = [((name, barrier), (guess, barrier))
-                for barrier in BARRIERS for name, guess in guesses.items()]  # fmt: skip
+                for barrier in settings.barriers for name, guess in guesses.items()]  # fmt: skip
         jobs = start_jobs(settings, len(work))
         if jobs == 1:
             for key, arguments in work:

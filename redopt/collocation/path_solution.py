@@ -7,7 +7,7 @@ interpolation samples the motion for the check, the files and exports.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -38,6 +38,16 @@ class PathSolution(Solution):
             self.s[k, None], self.sd[k, None], coefficients, h, sigma
         )
         return s[:, 0], sd[:, 0], sdd[:, 0]
+
+    def time_scaled(self, factor: float) -> PathSolution:
+        """The same motion ``factor`` times slower, s-dot / k and s-ddot / k^2 with it.
+
+        The NLP's multipliers belong to the unscaled point: they are dropped.
+        """
+        k = float(factor)
+        scaled = super().time_scaled(k)
+        return replace(scaled, sd=self.sd / k, sdd=self.sdd / k**2, multipliers=None,
+                       status="slowed", iterations=0, wall_s=0.0, cpu_s=0.0)  # fmt: skip
 
     def refined(self) -> PathSolution:
         """The same motion on twice the intervals (each one split at its middle)."""

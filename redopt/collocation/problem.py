@@ -5,7 +5,7 @@ The NLP itself is :mod:`redopt.collocation.solver`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -61,6 +61,19 @@ class Solution:
         middles = None if self.middle is None else self.middle[3][k]
         coefficients = interval_coefficients(self.qdd[k], self.qdd[k + 1], middles)
         return integrate_acceleration(self.q[k], self.qd[k], coefficients, h, sigma)
+
+    def time_scaled(self, factor: float) -> Solution:
+        """The same motion ``factor`` times slower: t * k, qd / k, qdd / k^2 (tau as it was).
+
+        Rest to rest stays rest to rest along the same joint path; the caller
+        recomputes the torques, whose dynamic part falls as 1 / k^2.
+        """
+        k = float(factor)
+        middle = self.middle
+        if middle is not None:
+            middle = (middle[0], middle[1] / k, middle[2], middle[3] / k**2)
+        qdd = None if self.qdd is None else self.qdd / k**2
+        return replace(self, t_f=self.t_f * k, t=self.t * k, qd=self.qd / k, qdd=qdd, middle=middle)
 
     def torque(self, times: np.ndarray) -> np.ndarray:
         """The control at ``times``.

@@ -36,6 +36,8 @@ class CollocationSettings:
             send the solution to (a path error, a large excess between knots).
         budget_cpu_s: Along a path: the CPU time [s] of all the path
             optimum's solves together; none starts once it is spent.
+        barriers: Along a path: IPOPT's initial barrier parameters mu_init that
+            each distinct warm start is solved with on the first mesh.
         interval_bounds: Also bound torque and velocity at each interval's
             middle, along the transcription's own interpolation (trapezoid);
             without it the motion between nodes can exceed the torque bounds
@@ -56,6 +58,7 @@ class CollocationSettings:
     jobs: int | None = None
     max_intervals: int = 400
     budget_cpu_s: float = 60.0
+    barriers: tuple[float, ...] = (1e-3,)
 
     def time_limits(self, along_path: bool = False) -> dict[str, float]:
         """IPOPT's time limits of one solve: CPU time, and wall time if one is set.

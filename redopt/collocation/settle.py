@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from redopt.collocation.along_path import AlongPath
-from redopt.collocation.excess import dense_check
+from redopt.collocation.excess import dense_check, slowing_to_limits
 from redopt.collocation.path_solution import PathSolution
 from redopt.collocation.tightening import Tightening
 from redopt.results import PlanCheck
@@ -27,6 +27,11 @@ SETTLE_ROUNDS = 4
 REFINE_ABOVE = 1.02
 #: A tightened bound aims this far below its limit (relative).
 TIGHTENING_MARGIN = 2e-5
+#: The most a motion just over a limit between knots is slowed (relative t_f)
+#: instead of solved again with its bounds tightened there. A re-solve finds
+#: a t_f a few 1e-5 above the untightened one (LWR line: 0.47474 -> 0.47475
+#: s) and costs a warm solve (0.6 s there); slowing costs two dense checks.
+MAX_SLOWING = 2e-3
 
 
 def check(problem: Any, solution: PathSolution) -> PlanCheck:
@@ -126,6 +131,15 @@ def settle(
             why = "path error" if path_off else f"limits reached {excess.worst:.4f} between knots"
             what = f"refined on {solution.intervals} intervals ({why})"
         elif excess.exceeded:
+            slowed = _slowed_a_hair(problem, solution)
+            if slowed is not None:
+                chain.append(slowed)
+                if progress is not None:
+                    progress(
+                        f"slowed by {slowed[0].t_f / solution.t_f - 1:.3%} to keep every limit "
+                        f"between knots: t_f = {slowed[0].t_f:.4f} s"
+                    )
+                break
             tightening = excess.tighten(tightening, TIGHTENING_MARGIN)
             what = f"bounds tightened on {excess.count} intervals"
         else:
@@ -140,3 +154,14 @@ def settle(
             break
         chain.append((solution, check(problem, solution)))
     return chain
+
+
+def _slowed_a_hair(problem: Any, solution: PathSolution) -> tuple[PathSolution, PlanCheck] | None:
+    """The solution slowed just enough to keep every limit, if by at most ``MAX_SLOWING``."""
+    factor = slowing_to_limits(problem, solution)
+    if factor is None or factor - 1.0 > MAX_SLOWING:
+        return None
+    # Aim a hair below the limits, so that rounding cannot leave one exceeded.
+    slowed = solution.time_scaled(factor * (1.0 + 1e-7))
+    verified = check(problem, slowed)
+    return (slowed, verified) if verified.passed else None

@@ -15,6 +15,9 @@ MAX_INTERVALS = 400
 #: ``collocation`` fields that shape the point-to-point solver only.
 POINT_TO_POINT_ONLY = ("transcription", "starts", "seed", "interval_bounds", "auto_refine")
 
+#: ``collocation`` fields that shape the path optimum only.
+PATH_ONLY = ("warm_starts", "barriers")
+
 
 def path_collocation_settings(source: TaskSource, task: TaskFile):
     """The path optimum's mesh and IPOPT settings, or an InputError for what does not apply.
@@ -67,6 +70,7 @@ def path_collocation_settings(source: TaskSource, task: TaskFile):
         ipopt=dict(c.ipopt),
         hessian="exact" if c.hessian == "auto" else c.hessian,
         jobs=c.jobs,
+        barriers=tuple(dict.fromkeys(c.barriers)),
     )
 
 

@@ -304,6 +304,11 @@ class CollocationSpec(StrictModel):
     """Worker processes solving starts at once (default: one per core, at most one per start)."""
     warm_starts: list[Literal[SCHEMES.names()]] = Field(default=list(SCHEMES.names()), min_length=1)
     """Along a path: the two-step plans that seed the path optimum (docs/files.md)."""
+    barriers: list[Annotated[float, Field(gt=0.0, le=1e3)]] = Field(
+        default=[1e-3], min_length=1, max_length=8
+    )
+    """Along a path: IPOPT's initial barrier parameters (mu_init) each distinct warm
+    start is solved with on the first mesh; each value may lead to another local optimum."""
 
 
 GridValues = list[Number | str] | str
