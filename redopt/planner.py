@@ -25,7 +25,7 @@ from redopt.redundancy import (
 from redopt.redundancy.initial import find_initial_configuration
 from redopt.results import IPOPT_OUTCOMES, PathMotion, PlanResult, PlanStatus
 from redopt.timing import InfeasibleParameterization, ToppSettings, parameterize
-from redopt.timing.regrid import between_grid_points, finer_grid, grid_outcome
+from redopt.timing.regrid import between_grid_points, finer_grid, grid_outcome, regrid_note
 from redopt.timing.torque_rate import TorqueRateFailure
 from redopt.verify import check_plan, sample_trajectory
 
@@ -58,6 +58,84 @@ def plan(
 
     import redopt.timing.toppra_backend  # noqa: F401 - step 2
 
+    result = _joint_path(problem)
+    if result.joint_path is None:
+        return result
+    topp = problem.topp
+    while True:
+        start = time.perf_counter()
+        try:
+            result.timing = parameterize(problem.robot, result.joint_path, topp)
+        except InfeasibleParameterization as exc:
+            result.status = PlanStatus.INFEASIBLE
+            result.message = f"Step 2 failed: {exc}."
+            return result
+        except TorqueRateFailure as exc:
+            result.status = IPOPT_OUTCOMES.get(exc.return_status, PlanStatus.SOLVER_FAILED)
+            result.message = (
+                f"Step 2 failed: the third-order program of limits.torque_rate did not "
+                f"converge ({exc}); try fewer topp.rate_intervals, or a looser bound."
+            )
+            return result
+        finally:
+            result.step2_wall_s += time.perf_counter() - start
+        if topp.duration is not None:
+            shortest = result.timing.duration
+            if topp.duration < shortest * (1.0 - 1e-12):
+                result.status = PlanStatus.INFEASIBLE
+                result.message = (
+                    f"Step 2 failed: topp.duration = {topp.duration:g} s is shorter than the "
+                    f"minimum time along this joint path, t_f* = {shortest:.6f} s, under the "
+                    "applied limits: give a duration of at least that."
+                )
+                return result
+            result.timing = result.timing.slowed_to(topp.duration)
+        start = time.perf_counter()
+        result.check = _check(problem, result, topp)
+        result.check_wall_s += time.perf_counter() - start
+        finer = finer_grid(result, topp)
+        if finer is None:
+            break
+        result.regrid += (grid_outcome(result),)
+        topp = finer
+    if result.regrid:
+        result.regrid += (grid_outcome(result),)
+        result.notes.append(regrid_note(result.regrid, topp))
+    start = time.perf_counter()
+    _sample(problem, result)
+    result.check_wall_s += time.perf_counter() - start
+    if not result.check.passed:
+        result.status = PlanStatus.LIMIT_VIOLATION
+        hint = ""
+        # The grid explains torque and velocity excesses between grid points; a
+        # joint out of its range is the joint path's, whatever the grid.
+        if topp.torque_rate is not None and between_grid_points(result.check):
+            tried = ", ".join(str(points - 1) for points, _, _ in result.regrid)
+            hint = (
+                " Between the knots of the third-order motion the torques change faster than "
+                "its time intervals resolve"
+                + (f" ({tried} intervals were tried)" if tried else "")
+                + ": try more topp.rate_intervals or topp.regrid."
+            )
+        elif any(v.startswith(("torque", "velocity")) for v in result.check.violations):
+            tried = ", ".join(str(points) for points, _, _ in result.regrid)
+            hint = (
+                " Between grid points the joint path changes faster than the TOPP grid "
+                "resolves"
+                + (f" (grids of {tried} points were tried)" if tried else "")
+                + ": try more topp.gridpoints or topp.regrid (or a smoother joint path)."
+            )
+        violations = "; ".join(result.check.violations)
+        result.message = f"The plan fails its independent check: {violations}.{hint}"
+    return result
+
+
+def _joint_path(problem: PlanningProblem) -> PlanResult:
+    """Step 1: q0 (searched, or moved onto the path's start) and the scheme's joint path q(s).
+
+    Returns:
+        A result with ``joint_path`` set, or without it and a status saying why.
+    """
     scheme_class = SCHEMES[problem.method]
     scheme = scheme_class(
         problem.robot, problem.params, problem.min_singular_value, problem.joint_ranges
@@ -124,93 +202,39 @@ def plan(
             "(planner.acc.fallback_D; summary.json step1_info.damping_fallback)"
         )
 
-    topp = problem.topp
-    while True:
-        start = time.perf_counter()
-        try:
-            result.timing = parameterize(problem.robot, result.joint_path, topp)
-        except InfeasibleParameterization as exc:
-            result.status = PlanStatus.INFEASIBLE
-            result.message = f"Step 2 failed: {exc}."
-            return result
-        except TorqueRateFailure as exc:
-            result.status = IPOPT_OUTCOMES.get(exc.return_status, PlanStatus.SOLVER_FAILED)
-            result.message = (
-                f"Step 2 failed: the third-order program of limits.torque_rate did not "
-                f"converge ({exc}); try fewer topp.rate_intervals, or a looser bound."
-            )
-            return result
-        finally:
-            result.step2_wall_s += time.perf_counter() - start
-        if topp.duration is not None:
-            shortest = result.timing.duration
-            if topp.duration < shortest * (1.0 - 1e-12):
-                result.status = PlanStatus.INFEASIBLE
-                result.message = (
-                    f"Step 2 failed: topp.duration = {topp.duration:g} s is shorter than the "
-                    f"minimum time along this joint path, t_f* = {shortest:.6f} s, under the "
-                    "applied limits: give a duration of at least that."
-                )
-                return result
-            result.timing = result.timing.slowed_to(topp.duration)
-        start = time.perf_counter()
-        result.check = _check(problem, result, topp)
-        result.check_wall_s += time.perf_counter() - start
-        finer = finer_grid(result, topp)
-        if finer is None:
-            break
-        result.regrid += (grid_outcome(result),)
-        topp = finer
-    if result.regrid:
-        result.regrid += (grid_outcome(result),)
-        first, last = result.regrid[0], result.regrid[-1]
-        if topp.torque_rate is not None:
-            note = (
-                f"the first third-order motion reached {first[2]:.4f} of its limits in the "
-                f"check; step 2 ran {len(result.regrid) - 1} more time(s), on {last[0] - 1} "
-                f"intervals with the program's torque-rate and torque bounds at "
-                f"1/{topp.rate_tightening:.4f} and 1/{topp.torque_tightening:.4f} of the task's"
-            )
-        else:
-            note = (
-                f"torques or velocities between the {first[0]} TOPP grid points reached "
-                f"{first[2]:.4f} of their limits; step 2 ran again on {last[0]} points"
-            )
-            if topp.torque_tightening > 1.0:
-                note += (
-                    f", its torque bound at 1/{topp.torque_tightening:.5f} of the limits "
-                    "(its last run: a small excess removed on the same grid)"
-                )
-        result.notes.append(f"{note} (worst {last[2]:.4f}; topp.regrid, summary.json topp_regrid)")
+    return result
+
+
+def warm_start(problem: PlanningProblem) -> PlanResult:
+    """Steps 1 and 2 once, unchecked (``check`` None): a motion that seeds the path optimum.
+
+    The optimum's own dense check is what decides; its starts need neither
+    their check nor a finer TOPP grid (on the Table 2.1 line the check of a
+    scheme's plan, 328 000 samples, costs three times its steps 1 and 2).
+    """
+    import redopt.timing.toppra_backend  # noqa: F401 - step 2, before its clock starts
+
+    result = _joint_path(problem)
+    if result.joint_path is None:
+        return result
     start = time.perf_counter()
+    try:
+        result.timing = parameterize(problem.robot, result.joint_path, problem.topp)
+    except InfeasibleParameterization as exc:
+        result.status = PlanStatus.INFEASIBLE
+        result.message = f"Step 2 failed: {exc}."
+        return result
+    finally:
+        result.step2_wall_s += time.perf_counter() - start
+    _sample(problem, result)
+    return result
+
+
+def _sample(problem: PlanningProblem, result: PlanResult) -> None:
+    """The plan's motion, and its trajectory at 1 kHz (at least ``MIN_TRAJECTORY_ROWS``)."""
     rows = max(MIN_TRAJECTORY_ROWS, int(np.ceil(result.timing.duration * TRAJECTORY_RATE_HZ)) + 1)
     result.motion = PathMotion(result.joint_path, result.timing, problem.robot)
     result.trajectory = sample_trajectory(problem.robot, result.joint_path, result.timing, rows)
-    result.check_wall_s += time.perf_counter() - start
-    if not result.check.passed:
-        result.status = PlanStatus.LIMIT_VIOLATION
-        hint = ""
-        # The grid explains torque and velocity excesses between grid points; a
-        # joint out of its range is the joint path's, whatever the grid.
-        if topp.torque_rate is not None and between_grid_points(result.check):
-            tried = ", ".join(str(points - 1) for points, _, _ in result.regrid)
-            hint = (
-                " Between the knots of the third-order motion the torques change faster than "
-                "its time intervals resolve"
-                + (f" ({tried} intervals were tried)" if tried else "")
-                + ": try more topp.rate_intervals or topp.regrid."
-            )
-        elif any(v.startswith(("torque", "velocity")) for v in result.check.violations):
-            tried = ", ".join(str(points) for points, _, _ in result.regrid)
-            hint = (
-                " Between grid points the joint path changes faster than the TOPP grid "
-                "resolves"
-                + (f" (grids of {tried} points were tried)" if tried else "")
-                + ": try more topp.gridpoints or topp.regrid (or a smoother joint path)."
-            )
-        violations = "; ".join(result.check.violations)
-        result.message = f"The plan fails its independent check: {violations}.{hint}"
-    return result
 
 
 def path_optimum(
@@ -229,7 +253,7 @@ def path_optimum(
     start = time.perf_counter()
     starts, failures, q0, first_failure = [], [], None, None
     for warm in problem.schemes:
-        two_step = plans[warm.method] if plans is not None else plan(warm)
+        two_step = plans[warm.method] if plans is not None else warm_start(warm)
         motion = two_step.trajectory
         if motion is None and two_step.joint_path is not None:
             # Step 2 found no timing on this joint path; the NLP may still
@@ -248,7 +272,9 @@ def path_optimum(
         else:
             what = f"t_f = {two_step.duration_s:.4f} s"
         if progress is not None:
-            progress(f"warm start {warm.method.upper()}: {two_step.status}, {what}")
+            unchecked = two_step.trajectory is not None and two_step.check is None
+            status = "unchecked" if unchecked else two_step.status
+            progress(f"warm start {warm.method.upper()}: {status}, {what}")
     step1_wall = time.perf_counter() - start
     if not starts:
         result = PlanResult(status=first_failure, method=problem.method, params={})

@@ -27,7 +27,7 @@ from redopt.collocation.check import joint_path_by_length
 from redopt.collocation.path_solution import PathSolution, guess_from_samples
 from redopt.collocation.plan import failure_status, start_jobs
 from redopt.collocation.problem import CollocationSettings
-from redopt.collocation.settle import Budget, check, refine, settle
+from redopt.collocation.settle import REFINE_TOL, Budget, check, refine, settle
 from redopt.executor import Backend, run_all
 from redopt.results import NodeMotion, PlanCheck, PlanResult, PlanStatus, Trajectory, joint_states
 
@@ -116,9 +116,11 @@ def slow_motion(joint_path: Any, velocity_limits: np.ndarray, samples: int = 100
 _ACTIVE: tuple[AlongPath, Any] | None = None
 
 
-def _solve_start(guess: PathSolution, barrier: float) -> tuple[PathSolution, PlanCheck | None]:
+def _solve_start(
+    guess: PathSolution, barrier: float, tol: float
+) -> tuple[PathSolution, PlanCheck | None]:
     nlp, problem = _ACTIVE
-    solution = nlp.solve(guess, barrier=barrier, tol=RANKING_TOL)
+    solution = nlp.solve(guess, barrier=barrier, tol=tol)
     return solution, check(problem, solution) if solution.success else None
 
 
@@ -163,14 +165,20 @@ def plan_along_path(
     time_unit = min(start.duration_s for start in starts)
     nlp = AlongPath(problem.robot, problem.path, problem.q0, problem.topp, settings, time_unit)
     fields = ("t", "q", "qd", "qdd", "s", "sd", "sdd")
+    # One start and one barrier leave nothing to rank: that start is solved
+    # directly on the first finer mesh, at its tolerance (on the xArm 7
+    # circle 28 iterations on 50 intervals and 43 on 100 become 31 on 100).
+    finer = settings.refine or (2 * settings.intervals,)
+    direct = len(starts) * len(settings.barriers) == 1 and finer[0] <= settings.max_intervals
+    first, tol = (finer[0], REFINE_TOL) if direct else (settings.intervals, RANKING_TOL)
     guesses = {
         start.scheme: guess_from_samples(
-            *(getattr(start.trajectory, name) for name in fields), settings.intervals
+            *(getattr(start.trajectory, name) for name in fields), first
         )
         for start in starts
     }
     for barrier in settings.barriers:  # before forking: the workers share them
-        nlp.build(settings.intervals, barrier=barrier, tol=RANKING_TOL)
+        nlp.build(first, barrier=barrier, tol=tol)
     records: list[dict[str, Any]] = []
     candidates: list[tuple[str, PathSolution, PlanCheck]] = []
 
@@ -190,11 +198,11 @@ def plan_along_path(
     def crashed(key, message):
         status = f"solver_failed ({message})"
         records.append({"start": key[0], "mu_init": key[1], "t_f": None, "verified": False,
-                        "status": status, "intervals": settings.intervals})  # fmt: skip
+                        "status": status, "intervals": first})  # fmt: skip
 
     _ACTIVE = (nlp, problem)
     try:
-        work = [((name, barrier), (guess, barrier))
+        work = [((name, barrier), (guess, barrier, tol))
                 for barrier in settings.barriers for name, guess in guesses.items()]  # fmt: skip
         jobs = start_jobs(settings, len(work))
         if jobs == 1:
@@ -233,9 +241,7 @@ def plan_along_path(
     spent = sum(solution.cpu_s for _, solution, _ in candidates)
     for name, solution, _ in chains:
         budget = Budget(settings.budget_cpu_s, spent)
-        meshes = settings.refine or tuple(
-            m for m in (2 * solution.intervals,) if m <= settings.max_intervals
-        )
+        meshes = tuple(m for m in finer if solution.intervals < m <= settings.max_intervals)
         chain, tightening = refine(nlp, problem, solution, meshes, progress, budget)
         last = chain[-1][0] if chain else solution
         chain += settle(nlp, problem, last, progress, budget, tightening if chain else None)
@@ -247,7 +253,7 @@ def plan_along_path(
     winner, best, best_check = min(verified or candidates, key=lambda c: c[1].t_f)
     # The meshes solved, not only those the task named (a refinement or the
     # settling may add finer ones).
-    meshes_solved = {settings.intervals, *(record["intervals"] for record in refinements)}
+    meshes_solved = {first, *(record["intervals"] for record in refinements)}
     result.params["intervals"] = sorted(meshes_solved)
     result.step2_wall_s = time.perf_counter() - begin
     result.collocation = {
@@ -273,7 +279,7 @@ def plan_along_path(
     )
     result.notes.append(
         f"the path optimum came from the {winner.upper()} plan's motion (from each plan on "
-        f"{settings.intervals} intervals: {found}{repeated}; t_f = {best.t_f:.4f} s on "
+        f"{first} intervals: {found}{repeated}; t_f = {best.t_f:.4f} s on "
         f"{best.intervals} intervals)"
     )
     _finish(problem, result, best, best_check)

@@ -25,6 +25,10 @@ from redopt.results import PlanCheck
 SETTLE_ROUNDS = 4
 #: An excess between knots above this ratio asks for a finer mesh, not tighter bounds.
 REFINE_ABOVE = 1.02
+#: IPOPT's tolerance on the finer meshes. At IPOPT's default 1e-8 the last
+#: 0.01 % of t_f costs as many iterations again (LWR line: 43 iterations
+#: against 17, t_f 0.47474 against 0.47476 s; Z1 line 51 against 18).
+REFINE_TOL = 1e-6
 #: A tightened bound aims this far below its limit (relative).
 TIGHTENING_MARGIN = 2e-5
 #: The most a motion just over a limit between knots is slowed (relative t_f)
@@ -89,7 +93,7 @@ def refine(
             excess = excess.halved()
         if excess.exceeded:
             tightening = excess.tighten(tightening, TIGHTENING_MARGIN)
-        solution = budget.solve(nlp, solution, warm=True, tightening=tightening)
+        solution = budget.solve(nlp, solution, warm=True, tightening=tightening, tol=REFINE_TOL)
         if progress is not None:
             progress(
                 f"refined on {solution.intervals} intervals: {solution.status}, "
@@ -144,7 +148,7 @@ def settle(
             what = f"bounds tightened on {excess.count} intervals"
         else:
             break
-        solution = budget.solve(nlp, solution, warm=True, tightening=tightening)
+        solution = budget.solve(nlp, solution, warm=True, tightening=tightening, tol=REFINE_TOL)
         if progress is not None:
             progress(
                 f"{what}: {solution.status}, t_f = {solution.t_f:.4f} s, "

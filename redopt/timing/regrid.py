@@ -67,10 +67,11 @@ def _tighten_instead(result: PlanResult, topp: ToppSettings, points: int) -> boo
     8001 points, 0.6002 s on 16001), so doubling comes first. On the last run
     allowed (``topp.regrid``, ``topp.max_gridpoints``) a torque excess of at
     most :data:`TOPP_TIGHTENABLE` is removed on the same grid instead, by a
-    torque bound that much below the limits, when doubling would not remove
-    it: a quarter of it would still fail the check, or the last doubling did
-    not even halve it (TIAGo's arm on a circle under ACC: 1.7e-4 on 1000
-    intervals, 1.5e-4 on 2000).
+    torque bound that much below the limits, when a quarter of it would
+    still fail the check. So is one that the last doubling did not even
+    halve, on whichever run: further doublings would not remove it either
+    (TIAGo's arm on a circle under ACC: 1.7e-4 on 1000 intervals, 1.5e-4 on
+    2000; doubling on to 16000 cost 4 s).
     """
     check = result.check
     if any(not v.startswith("torque") for v in check.violations):
@@ -79,11 +80,11 @@ def _tighten_instead(result: PlanResult, topp: ToppSettings, points: int) -> boo
         return False
     if points > topp.max_gridpoints:
         return True
-    if len(result.regrid) + 1 < topp.regrid:
-        return False
     excess = check.max_torque_ratio - 1.0
     stalled = bool(result.regrid) and excess > 0.5 * (result.regrid[-1][2] - 1.0)
-    return stalled or 0.25 * excess > check.tolerance
+    if stalled:
+        return True
+    return len(result.regrid) + 1 >= topp.regrid and 0.25 * excess > check.tolerance
 
 
 def _retimed(check, topp: ToppSettings) -> ToppSettings | None:
@@ -121,3 +122,26 @@ def grid_outcome(result: PlanResult) -> tuple[int, float, float]:
           if r is not None),
     )  # fmt: skip
     return (len(result.timing.grid), float(result.timing.duration), float(worst))
+
+
+def regrid_note(regrid: tuple[tuple[int, float, float], ...], topp: ToppSettings) -> str:
+    """The plan's note on step 2's runs: ``regrid`` holds each run's :func:`grid_outcome`."""
+    first, last = regrid[0], regrid[-1]
+    if topp.torque_rate is not None:
+        note = (
+            f"the first third-order motion reached {first[2]:.4f} of its limits in the "
+            f"check; step 2 ran {len(regrid) - 1} more time(s), on {last[0] - 1} "
+            f"intervals with the program's torque-rate and torque bounds at "
+            f"1/{topp.rate_tightening:.4f} and 1/{topp.torque_tightening:.4f} of the task's"
+        )
+    else:
+        note = (
+            f"torques or velocities between the {first[0]} TOPP grid points reached "
+            f"{first[2]:.4f} of their limits; step 2 ran again on {last[0]} points"
+        )
+        if topp.torque_tightening > 1.0:
+            note += (
+                f", its torque bound at 1/{topp.torque_tightening:.5f} of the limits "
+                "(its last run: a small excess removed on the same grid)"
+            )
+    return f"{note} (worst {last[2]:.4f}; topp.regrid, summary.json topp_regrid)"
