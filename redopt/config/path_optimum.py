@@ -36,13 +36,11 @@ def path_collocation_settings(source: TaskSource, task: TaskFile):
     if method in SCHEMES or (method == "auto" and unsupported_by_optimum(task)):
         return None
     c = task.collocation
-    given = [name for name in POINT_TO_POINT_ONLY if name in c.model_fields_set]
-    if given:
-        raise InputError(
-            f"{source.path}: field 'collocation.{given[0]}' applies to a point-to-point task "
-            "(a 'goal'); along a path, collocation is seeded by the two-step plans "
-            "(collocation.warm_starts) on its own transcription: remove it."
-        )
+    refuse_given(
+        source, c, POINT_TO_POINT_ONLY,
+        "applies to a point-to-point task (a 'goal'); along a path, collocation is seeded by "
+        "the two-step plans (collocation.warm_starts) on its own transcription",
+    )  # fmt: skip
     unsupported = unsupported_by_optimum(task)
     if unsupported:
         field, reason = unsupported[0]
@@ -72,6 +70,13 @@ def path_collocation_settings(source: TaskSource, task: TaskFile):
         jobs=c.jobs,
         barriers=tuple(dict.fromkeys(c.barriers)),
     )
+
+
+def refuse_given(source: TaskSource, collocation, names: tuple[str, ...], why: str) -> None:
+    """An InputError naming the first of ``collocation``'s fields ``names`` the file sets."""
+    given = [name for name in names if name in collocation.model_fields_set]
+    if given:
+        raise InputError(f"{source.path}: field 'collocation.{given[0]}' {why}: remove it.")
 
 
 def unsupported_by_optimum(task: TaskFile) -> list[tuple[str, str]]:

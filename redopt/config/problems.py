@@ -18,6 +18,7 @@ from redopt.config.gains import diagonal, scheme_params
 from redopt.config.path_optimum import (
     PATH_ONLY,
     path_collocation_settings,
+    refuse_given,
     schemes_run,
     unsupported_by_optimum,
 )
@@ -146,13 +147,11 @@ def build_point_to_point_problem(source: TaskSource):
         q=None if spec.q is None else joint_vector(source, "goal.q", spec.q, robot),
     )
     c = task.collocation
-    given = [name for name in PATH_ONLY if name in c.model_fields_set]
-    if given:
-        raise InputError(
-            f"{source.path}: field 'collocation.{given[0]}' applies to the path optimum (a "
-            "task with a 'path'); a point-to-point task's collocation starts from its own "
-            "guesses (collocation.starts): remove it."
-        )
+    refuse_given(
+        source, c, PATH_ONLY,
+        "applies to the path optimum (a task with a 'path'); a point-to-point task's "
+        "collocation starts from its own guesses (collocation.starts)",
+    )  # fmt: skip
     intervals = max([c.intervals, *c.refine])
     fields = "check.density x collocation intervals (collocation.intervals, refine)"
     within(source.path, fields, task.check.density * intervals, MAX_CHECK_SAMPLES, "check samples")
