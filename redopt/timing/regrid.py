@@ -67,11 +67,13 @@ def _tighten_instead(result: PlanResult, topp: ToppSettings, points: int) -> boo
     8001 points, 0.6002 s on 16001), so doubling comes first. On the last run
     allowed (``topp.regrid``, ``topp.max_gridpoints``) a torque excess of at
     most :data:`TOPP_TIGHTENABLE` is removed on the same grid instead, by a
-    torque bound that much below the limits, when a quarter of it would
-    still fail the check. So is one that the last doubling did not even
-    halve, on whichever run: further doublings would not remove it either
-    (TIAGo's arm on a circle under ACC: 1.7e-4 on 1000 intervals, 1.5e-4 on
-    2000; doubling on to 16000 cost 4 s).
+    torque bound that much below the limits, when doubling would not remove
+    it: a quarter of it would still fail the check, or the last doubling did
+    not even halve it (TIAGo's arm on a circle under ACC: 1.7e-4 on 1000
+    intervals, 1.5e-4 on 2000). Tightening as soon as a doubling stalls
+    moved the 3R tables by up to 0.3 % (Table 2.1's WPV sweep at gamma = 2:
+    0.9914 -> 0.9945 s; later doublings do remove those excesses), so it
+    waits for the last run.
     """
     check = result.check
     if any(not v.startswith("torque") for v in check.violations):
@@ -80,11 +82,11 @@ def _tighten_instead(result: PlanResult, topp: ToppSettings, points: int) -> boo
         return False
     if points > topp.max_gridpoints:
         return True
+    if len(result.regrid) + 1 < topp.regrid:
+        return False
     excess = check.max_torque_ratio - 1.0
     stalled = bool(result.regrid) and excess > 0.5 * (result.regrid[-1][2] - 1.0)
-    if stalled:
-        return True
-    return len(result.regrid) + 1 >= topp.regrid and 0.25 * excess > check.tolerance
+    return stalled or 0.25 * excess > check.tolerance
 
 
 def _retimed(check, topp: ToppSettings) -> ToppSettings | None:
