@@ -8,8 +8,9 @@ nothing in memory) and its CPU time is measured there around
 of redopt not. Per task it prints t_f and CPU [s] of each method, the CPU
 of collocation and of the default plan (auto) over PGV's, and the gap of
 the best two-step plan (the default plan's ``two_step_s``) to the optimum.
-Each CPU time is the median of ``--repeat`` runs (a 2-core machine's
-figures vary by 20-40 % from run to run). Run it twice: the first run may
+Each CPU time is the median of ``--repeat`` rounds, the methods taking
+turns in each (on a 2-core machine PGV's figure alone varies from 1.0 to
+1.6 s from run to run). Run it twice: the first run may
 fill the compile cache.
 """
 
@@ -48,18 +49,31 @@ print(json.dumps({"status": str(result.status), "t_f": result.duration_s, "cpu_s
 """
 
 
-def measure(task: Path, method: str, repeat: int = 1) -> dict:
-    """Plans of ``task`` by ``method``, each in a fresh process: the last, with the median CPU."""
-    runs = []
+def measure(task: Path, method: str) -> dict:
+    """One plan of ``task`` by ``method`` in a fresh process."""
+    output = subprocess.run(
+        [sys.executable, "-c", CHILD, str(task), method],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return json.loads(output.stdout.strip().splitlines()[-1])
+
+
+def measure_all(task: Path, methods: list[str], repeat: int) -> dict[str, dict]:
+    """Each method's last run, with the median CPU of ``repeat`` rounds.
+
+    The methods take turns within each round, so that a slow spell of the
+    machine weighs on all of them alike.
+    """
+    runs: dict[str, list[dict]] = {method: [] for method in methods}
     for _ in range(repeat):
-        output = subprocess.run(
-            [sys.executable, "-c", CHILD, str(task), method],
-            capture_output=True,
-            text=True,
-            check=True,
-        )
-        runs.append(json.loads(output.stdout.strip().splitlines()[-1]))
-    return {**runs[-1], "cpu_s": statistics.median(run["cpu_s"] for run in runs)}
+        for method in methods:
+            runs[method].append(measure(task, method))
+    return {
+        method: {**done[-1], "cpu_s": statistics.median(run["cpu_s"] for run in done)}
+        for method, done in runs.items()
+    }
 
 
 def main() -> None:
@@ -77,7 +91,7 @@ def main() -> None:
     print("|---" * (2 + 2 * len(methods) + 3) + "|")
     for name in args.tasks:
         task = Path(name) if Path(name).is_absolute() else ROOT / name
-        runs = {method: measure(task, method, args.repeat) for method in methods}
+        runs = measure_all(task, methods, args.repeat)
         cells = []
         for method in methods:
             run = runs[method]
