@@ -293,6 +293,12 @@ def test_each_barrier_parameter_may_find_another_optimum_and_the_fastest_is_kept
     assert default.duration_s < 0.97 * large.duration_s
     assert {r["mu_init"] for r in both.collocation["starts"]} == {0.1, 1e-3}
     assert both.duration_s == pytest.approx(default.duration_s, rel=1e-3)
+    for result in (default, large, both):
+        winner = result.solution
+        note = next(n for n in result.notes if "path optimum came from" in n)
+        assert ("slowed" in note) == (winner.slowed_from_s is not None)
+        if winner.slowed_from_s is not None:  # by a hair, and said so
+            assert 1.0 < result.duration_s / winner.slowed_from_s <= 1.002
 
 
 def test_barrier_parameters_are_the_path_optimums_only():

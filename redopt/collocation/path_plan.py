@@ -277,10 +277,16 @@ def plan_along_path(
         else f"; {name.upper()}'s motion is {other.upper()}'s, solved once"
         for name, other in same.items()
     )
+    slowed = (
+        f", slowed {best.t_f / best.slowed_from_s - 1:.3%} from the NLP's "
+        f"{best.slowed_from_s:.4f} s to keep every limit between knots"
+        if best.slowed_from_s
+        else ""
+    )
     result.notes.append(
         f"the path optimum came from the {winner.upper()} plan's motion (from each plan on "
         f"{first} intervals: {found}{repeated}; t_f = {best.t_f:.4f} s on "
-        f"{best.intervals} intervals)"
+        f"{best.intervals} intervals{slowed})"
     )
     _finish(problem, result, best, best_check)
     if result.status != PlanStatus.OK and spent >= settings.budget_cpu_s:

@@ -29,6 +29,8 @@ class PathSolution(Solution):
     sdd: np.ndarray | None = None
     multipliers: tuple[np.ndarray, np.ndarray] | None = None
     cpu_s: float = 0.0
+    #: The NLP solution's t_f [s] when this is that solution slowed (:meth:`time_scaled`).
+    slowed_from_s: float | None = None
 
     def path_states(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """S, sd, sdd at ``times``, integrating the linear sdd from the knots."""
@@ -47,7 +49,8 @@ class PathSolution(Solution):
         k = float(factor)
         scaled = super().time_scaled(k)
         return replace(scaled, sd=self.sd / k, sdd=self.sdd / k**2, multipliers=None,
-                       status="slowed", iterations=0, wall_s=0.0, cpu_s=0.0)  # fmt: skip
+                       status="slowed", iterations=0, wall_s=0.0, cpu_s=0.0,
+                       slowed_from_s=self.slowed_from_s or self.t_f)  # fmt: skip
 
     def refined(self) -> PathSolution:
         """The same motion on twice the intervals (each one split at its middle)."""
