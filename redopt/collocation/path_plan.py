@@ -167,7 +167,7 @@ def plan_along_path(
     fields = ("t", "q", "qd", "qdd", "s", "sd", "sdd")
     # One start and one barrier leave nothing to rank: that start is solved
     # directly on the first finer mesh, at its tolerance (on the xArm 7
-    # circle 28 iterations on 50 intervals and 43 on 100 become 31 on 100).
+    # circle 28 iterations on 50 intervals and 43 on 100 become 27 on 100).
     finer = settings.refine or (2 * settings.intervals,)
     direct = len(starts) * len(settings.barriers) == 1 and finer[0] <= settings.max_intervals
     first, tol = (finer[0], REFINE_TOL) if direct else (settings.intervals, RANKING_TOL)
